@@ -1,0 +1,121 @@
+// fieldstar: traditional A* on the occupancy grid.
+//
+// Source: P. E. Hart, N. J. Nilsson, B. Raphael, "A Formal Basis for the Heuristic Determination
+// of Minimum Cost Paths", IEEE Trans. Systems Science and Cybernetics 4(2), 1968.
+// 4- or 8-connected; 8-connected moves never cut a corner (a diagonal step needs both orthogonal
+// neighbours free: the Moving AI rule). Step cost 1 straight, sqrt(2) diagonal.
+// Flat per-cell arrays stamped with a search generation (no clearing per query, no allocation per
+// node), a binary heap with lazy deletion, deterministic tie-breaking (lower f, then higher g,
+// then lower cell index).
+#pragma once
+
+#include "fieldstar/grid.hpp"
+#include "fieldstar/planner.hpp"
+
+#include <cstdint>
+#include <string_view>
+#include <vector>
+
+namespace fieldstar {
+
+enum class Heuristic : std::uint8_t { Manhattan, Octile, Euclidean };
+std::string_view heuristicName(Heuristic h);
+
+struct AStarParams {
+  int connectivity = 8;                   ///< 4 or 8
+  Heuristic heuristic = Heuristic::Octile;
+  double heuristicWeight = 1.0;           ///< >1 gives weighted A* (not optimal) [1]
+  long maxExpansions = 100'000'000;       ///< iteration bound [expansions]
+};
+AStarParams defaultAStarParams();
+/// The paper's A*: 4-connected, Manhattan heuristic (section 2.2, "Manhattan Distance which was tested").
+AStarParams paperAStarParams();
+void validate(const AStarParams& params);
+
+/// Reusable best-first search over grid cells; the engine under A*, modified A* and Theta*.
+/// Buffers are sized once per grid and reused across queries.
+class GridSearch {
+ public:
+  explicit GridSearch(const OccupancyGrid& grid);
+
+  const OccupancyGrid& grid() const { return *grid_; }
+  /// Starts a search; start and goal must be free cells.
+  void begin(Cell start, Cell goal, const AStarParams& params, bool anyAngle);
+  /// Expands up to `budget` nodes. Returns Running, Reached or NoPath.
+  Status run(long budget, EventSink* sink, Algorithm tag);
+  long expansions() const { return expansions_; }
+  /// Cells from start to goal (after Reached).
+  std::vector<Cell> route() const;
+  /// Cost of the found route [cells].
+  double routeCost() const;
+  /// True when cell index i was expanded in the current search (for drawing the search area).
+  bool expanded(std::size_t i) const { return stamp_[i] == closedStamp(); }
+  std::size_t expandedCount() const { return std::size_t(expansions_); }
+
+ private:
+  struct HeapItem {
+    double f;
+    double g;
+    std::uint32_t cell;
+  };
+  static bool worse(const HeapItem& a, const HeapItem& b);
+  void push(HeapItem item);
+  HeapItem pop();
+  double heuristic(std::uint32_t cell) const;
+  bool lineOfSight(std::uint32_t a, std::uint32_t b) const;
+  std::uint32_t openStamp() const { return generation_ * 2u; }
+  std::uint32_t closedStamp() const { return generation_ * 2u + 1u; }
+
+  const OccupancyGrid* grid_;
+  int width_ = 0;
+  std::vector<double> g_;
+  std::vector<std::uint32_t> parent_;
+  std::vector<std::uint32_t> stamp_;
+  std::vector<HeapItem> heap_;
+  std::uint32_t generation_ = 0;
+  std::uint32_t startCell_ = 0, goalCell_ = 0;
+  int goalX_ = 0, goalY_ = 0;
+  AStarParams params_;
+  bool anyAngle_ = false;
+  bool found_ = false;
+  long expansions_ = 0;
+};
+
+/// Traditional A* as a Planner.
+class AStarPlanner : public Planner {
+ public:
+  AStarPlanner(const OccupancyGrid& grid, const AStarParams& params = defaultAStarParams());
+  Algorithm algorithm() const override { return Algorithm::AStar; }
+  void reset(const Query& query) override;
+  Status step(long budget) override;
+  const PlanResult& result() const override { return result_; }
+  void debugDraw(DebugDraw& draw) const override;
+  const GridSearch& search() const { return search_; }
+  const AStarParams& params() const { return params_; }
+
+ protected:
+  AStarPlanner(const OccupancyGrid& grid, const AStarParams& params, Algorithm tag, bool anyAngle);
+
+ private:
+  void finish(Status s, std::string message);
+  const OccupancyGrid* grid_;
+  AStarParams params_;
+  Algorithm tag_;
+  bool anyAngle_;
+  GridSearch search_;
+  PlanResult result_;
+};
+
+/// Theta* (A. Nash, K. Daniel, S. Koenig, A. Felner, "Theta*: Any-Angle Path Planning on Grids",
+/// AAAI 2007): A* whose parent pointers jump along lines of sight, giving near-shortest
+/// any-angle paths. The reference for path length.
+class ThetaStarPlanner : public AStarPlanner {
+ public:
+  explicit ThetaStarPlanner(const OccupancyGrid& grid, const AStarParams& params = defaultAStarParams());
+  Algorithm algorithm() const override { return Algorithm::ThetaStar; }
+};
+
+/// Checks a grid query: InvalidStart / InvalidGoal when a point is outside or blocked, else Running.
+Status checkQuery(const OccupancyGrid& grid, const Query& query);
+
+}  // namespace fieldstar

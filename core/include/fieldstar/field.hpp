@@ -1,0 +1,104 @@
+// fieldstar: the artificial potential field.
+//
+// Source: O. Khatib, "Real-time obstacle avoidance for manipulators and mobile robots",
+// Int. J. Robotics Research 5(1), 1986. Attractive potential quadratic within d* of the goal and
+// conic beyond (continuous, with a continuous gradient); repulsive potential
+// 0.5*eta*(1/rho - 1/rho0)^2 within the influence distance rho0, zero beyond.
+//
+// rho comes from an exact Euclidean distance transform of the occupancy grid
+// (P. Felzenszwalb, D. Huttenlocher, "Distance Transforms of Sampled Functions",
+// Theory of Computing 8, 2012), linear in the number of cells.
+#pragma once
+
+#include "fieldstar/grid.hpp"
+#include "fieldstar/types.hpp"
+
+#include <vector>
+
+namespace fieldstar {
+
+/// Field parameters. Units: cells for distances; gains are in potential units per cell^2
+/// (attractive) and potential units * cell^2 (repulsive). Only the ratio of the forces matters to
+/// the planners (APF steps along the force direction with a fixed step length).
+struct FieldParams {
+  double attractiveGain = 1.0;       ///< xi: attractive gain
+  double attractiveDistance = 20.0;  ///< d*: quadratic within, conic beyond [cells]
+  double repulsiveGain = 2000.0;     ///< eta: repulsive gain
+  double influenceDistance = 8.0;    ///< rho0: obstacles further than this do not repel [cells]
+  double minimumDistance = 0.25;     ///< rho is clamped to at least this, so U stays finite [cells]
+  bool borderIsObstacle = true;      ///< the map border repels like a wall
+};
+
+/// The field parameters used when nothing else is said (Box2D-style default definition).
+FieldParams defaultFieldParams();
+
+/// Throws std::invalid_argument naming the parameter when a value is NaN, infinite or out of range.
+void validate(const FieldParams& params);
+
+/// Exact squared Euclidean distance transform (Felzenszwalb-Huttenlocher). For each cell, the
+/// squared distance in cells from its centre to the nearest blocked cell centre; blocked cells get
+/// 0; a grid with no blocked cell gets +infinity everywhere. `out` is resized to the cell count.
+void squaredDistanceTransform(const OccupancyGrid& grid, std::vector<float>& out);
+
+/// Per-map part of the field: obstacle distance rho and its gradient, one entry per cell.
+/// Built once per map (and per border/minimum-distance setting) and shared by every query; the
+/// goal and the gains are applied when the field is sampled, so changing them costs nothing.
+class DistanceField {
+ public:
+  DistanceField() = default;
+  /// Builds the field; about 10 ns per cell natively.
+  DistanceField(const OccupancyGrid& grid, bool borderIsObstacle = true, double minimumDistance = 0.25);
+
+  int width() const { return width_; }
+  int height() const { return height_; }
+  bool empty() const { return rho_.empty(); }
+  /// Distance from cell centre to the nearest obstacle surface (centre distance - 0.5), clamped
+  /// to minimumDistance [cells].
+  float rhoAt(int x, int y) const { return rho_[index(x, y)]; }
+  /// Bilinear samples at a sub-cell position (clamped to the grid).
+  double rho(const Vec2& p) const;
+  Vec2 rhoGradient(const Vec2& p) const;
+  /// rho and its gradient in one pass (the hot path of every APF step).
+  void sample(const Vec2& p, double& rho, Vec2& gradient) const;
+
+ private:
+  std::size_t index(int x, int y) const { return std::size_t(y) * std::size_t(width_) + std::size_t(x); }
+  int width_ = 0;
+  int height_ = 0;
+  std::vector<float> rho_;
+  std::vector<float> gradX_;
+  std::vector<float> gradY_;
+};
+
+/// A view of the total field for one goal and one set of gains. Cheap to copy; refers to the
+/// DistanceField, which must outlive it.
+class PotentialField {
+ public:
+  PotentialField(const DistanceField& distance, const FieldParams& params, const Vec2& goal);
+
+  const FieldParams& params() const { return params_; }
+  const Vec2& goal() const { return goal_; }
+  const DistanceField& distance() const { return *distance_; }
+  /// The same field with another goal (the fusion manager re-plans toward a local minimum).
+  PotentialField withGoal(const Vec2& goal) const { return PotentialField(*distance_, params_, goal); }
+  /// The same field with the repulsive gain multiplied by `factor`.
+  PotentialField withRepulsiveScale(double factor) const;
+
+  double attractivePotential(const Vec2& p) const;
+  double repulsivePotential(const Vec2& p) const;
+  double potential(const Vec2& p) const { return attractivePotential(p) + repulsivePotential(p); }
+  /// Forces are minus the gradients.
+  Vec2 attractiveForce(const Vec2& p) const;
+  Vec2 repulsiveForce(const Vec2& p) const;
+  Vec2 force(const Vec2& p) const { return attractiveForce(p) + repulsiveForce(p); }
+
+  /// Repulsive potential for a given rho (the heat map evaluates it per cell).
+  double repulsiveForRho(double rho) const;
+
+ private:
+  const DistanceField* distance_;
+  FieldParams params_;
+  Vec2 goal_;
+};
+
+}  // namespace fieldstar

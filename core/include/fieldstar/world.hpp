@@ -1,0 +1,41 @@
+// fieldstar: a map with its distance field, and a factory for every planner on it.
+#pragma once
+
+#include "fieldstar/fusion.hpp"
+
+#include <memory>
+#include <optional>
+#include <string_view>
+
+namespace fieldstar {
+
+/// Owns the grid and the per-map distance field (built once, reused by every query).
+class World {
+ public:
+  explicit World(OccupancyGrid grid, const FieldParams& field = defaultFieldParams());
+  const OccupancyGrid& grid() const { return grid_; }
+  const DistanceField& distance() const { return distance_; }
+  /// Replaces the grid and rebuilds the distance field (the demo's paint brush).
+  void setGrid(OccupancyGrid grid);
+  /// Rebuilds the distance field if the border / minimum-distance settings changed.
+  void setFieldParams(const FieldParams& field);
+  /// Time the last distance-field build took [ms].
+  double fieldBuildMs() const { return fieldBuildMs_; }
+
+ private:
+  void rebuild();
+  OccupancyGrid grid_;
+  bool borderIsObstacle_;
+  double minimumDistance_;
+  DistanceField distance_;
+  double fieldBuildMs_ = 0.0;
+};
+
+/// A planner of the given kind on `world` (which must outlive it). Algorithm::ModifiedAStar
+/// needs a field: its goal is set on reset from the query.
+std::unique_ptr<Planner> makePlanner(Algorithm algorithm, const World& world, const PlannerConfig& config);
+
+/// "astar", "apf", "modified-apf", "hybrid", "theta" (and "modified-astar"); nullopt otherwise.
+std::optional<Algorithm> parseAlgorithm(std::string_view name);
+
+}  // namespace fieldstar

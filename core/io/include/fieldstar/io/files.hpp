@@ -1,0 +1,17 @@
+// fieldstar::io: the only code that touches the file system.
+#pragma once
+
+#include "fieldstar/io/scenario.hpp"
+
+#include <string>
+
+namespace fieldstar::io {
+
+/// Whole file as bytes; ReadError when it cannot be opened or exceeds `maxBytes`.
+std::string readFile(const std::string& path, std::size_t maxBytes = std::size_t(1) << 31);
+/// A .map or .pgm file.
+OccupancyGrid loadMap(const std::string& path, const ReadLimits& limits = {});
+/// A scenario file; its map paths resolve relative to the file's folder.
+Scenario loadScenarioFile(const std::string& path, const ReadLimits& limits = {});
+
+}  // namespace fieldstar::io

@@ -1,0 +1,20 @@
+// fieldstar::io: PGM occupancy images (Netpbm P2 ASCII and P5 binary, maxval up to 65535), as
+// written by ROS map_server: dark pixels are obstacles.
+#pragma once
+
+#include "fieldstar/grid.hpp"
+#include "fieldstar/io/read_error.hpp"
+
+#include <string>
+#include <string_view>
+
+namespace fieldstar::io {
+
+/// A pixel is blocked when value / maxval < `freeThreshold` (0.5 by default: dark = occupied).
+OccupancyGrid parsePgm(std::string_view bytes, const std::string& source, double freeThreshold = 0.5,
+                       const ReadLimits& limits = {});
+
+/// Binary P5, free = 255, blocked = 0.
+std::string formatPgm(const OccupancyGrid& grid);
+
+}  // namespace fieldstar::io

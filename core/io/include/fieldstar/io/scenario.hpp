@@ -1,0 +1,62 @@
+// fieldstar::io: scenario files (JSON). One scenario = a map, a start, a goal, parameters and
+// the expected outcome; the same files feed the tests, the CLI, the benchmarks and the demo.
+//
+// {
+//   "name": "case2", "description": "...",
+//   "map": {"width": W, "height": H, "obstacles": [{"rect": [x0,y0,x1,y1]}, {"circle": [cx,cy,r]},
+//                                                   {"segment": [x0,y0,x1,y1,halfWidth]}]}
+//        | {"file": "maps/arena.map"}        (Moving AI .map or .pgm, relative to the scenario)
+//        | {"rows": ["....@@..", ...]}
+//        | {"generator": "random", "width": W, "height": H, "density": 0.2, "seed": 7}
+//        | {"generator": "maze", "cols": C, "rows": R, "corridor": 4, "wall": 2, "seed": 3},
+//   "start": [x, y], "goal": [x, y],
+//   "parameters": {"repulsive-gain": 500, "connectivity": 8, "heuristic": "octile", "mode": "robust", ...},
+//   "expected": {"astar": "reached", "apf": "local_minimum", "hybrid": "reached",
+//                "hybrid_min_local_minima": 2, "hybrid_first_astar_ends_at": "border"}
+// }
+#pragma once
+
+#include "fieldstar/fusion.hpp"
+#include "fieldstar/grid.hpp"
+#include "fieldstar/io/read_error.hpp"
+
+#include <functional>
+#include <map>
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace fieldstar::io {
+
+struct ExpectedOutcome {
+  std::map<std::string, std::string> status;  ///< algorithm name -> status name
+  int hybridMinLocalMinima = -1;              ///< -1: not stated
+  std::string hybridFirstAStarEndsAt;         ///< "border", "goal" or empty
+};
+
+struct Scenario {
+  std::string name;
+  std::string description;
+  std::string source;  ///< file it came from
+  OccupancyGrid grid;
+  Cell start, goal;
+  PlannerConfig config = defaultPlannerConfig();
+  ExpectedOutcome expected;
+};
+
+/// Returns the text of a file named in a scenario (relative path as written), or nullopt.
+using Resolver = std::function<std::optional<std::string>(const std::string& path)>;
+
+/// Parses a scenario. Map files are read through `resolve`. Throws ReadError naming the source,
+/// the JSON line where possible and the offending value.
+Scenario parseScenario(std::string_view json, const std::string& source, const Resolver& resolve,
+                       const ReadLimits& limits = {});
+
+/// Applies "parameters" style settings (names from the parameter table plus "connectivity",
+/// "heuristic", "mode", "replan-stretch") to `config`. Throws std::invalid_argument.
+void applySetting(PlannerConfig& config, const std::string& name, const std::string& value);
+
+/// Parses a map file by its extension (.map, .pgm); throws ReadError.
+OccupancyGrid parseMapFile(std::string_view content, const std::string& source, const ReadLimits& limits = {});
+
+}  // namespace fieldstar::io

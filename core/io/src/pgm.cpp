@@ -1,0 +1,102 @@
+// fieldstar::io: PGM (P2 / P5) occupancy images.
+#include "fieldstar/io/pgm.hpp"
+
+#include "text.hpp"
+
+#include <cmath>
+
+namespace fieldstar::io {
+
+namespace {
+// Header tokenizer: whitespace and '#' comments, tracking line numbers for messages.
+struct Tokens {
+  std::string_view data;
+  std::size_t pos = 0;
+  long line = 1;
+  std::string_view next() {
+    for (;;) {
+      while (pos < data.size() && (data[pos] == ' ' || data[pos] == '\t' || data[pos] == '\r' || data[pos] == '\n')) {
+        if (data[pos] == '\n') ++line;
+        ++pos;
+      }
+      if (pos < data.size() && data[pos] == '#') {
+        while (pos < data.size() && data[pos] != '\n') ++pos;
+        continue;
+      }
+      break;
+    }
+    const std::size_t start = pos;
+    while (pos < data.size() && !(data[pos] == ' ' || data[pos] == '\t' || data[pos] == '\r' || data[pos] == '\n' ||
+                                  data[pos] == '#'))
+      ++pos;
+    return data.substr(start, pos - start);
+  }
+};
+}  // namespace
+
+OccupancyGrid parsePgm(std::string_view bytes, const std::string& source, double freeThreshold, const ReadLimits& limits) {
+  if (bytes.empty()) throw ReadError(source, 0, "empty file");
+  if (!(freeThreshold >= 0.0 && freeThreshold <= 1.0))
+    throw ReadError(source, 0, "free threshold " + std::to_string(freeThreshold) + " must be in [0, 1]");
+  Tokens t{bytes};
+  const std::string_view magic = t.next();
+  if (magic != "P2" && magic != "P5") throw ReadError(source, 1, "not a PGM file: magic " + detail::quote(magic) + " is not P2 or P5");
+  long long dims[3];
+  static const char* names[3] = {"width", "height", "maxval"};
+  for (int k = 0; k < 3; ++k) {
+    const std::string_view tok = t.next();
+    if (tok.empty()) throw ReadError(source, t.line, std::string("file ends before the ") + names[k]);
+    const auto v = detail::parseInteger(tok);
+    if (!v) throw ReadError(source, t.line, std::string(names[k]) + " " + detail::quote(tok) + " is not a number");
+    if (*v <= 0) throw ReadError(source, t.line, std::string(names[k]) + " " + detail::quote(tok) + " must be positive");
+    if (k < 2 && *v > limits.maxDimension)
+      throw ReadError(source, t.line, std::string(names[k]) + " " + detail::quote(tok) + " exceeds the limit of " +
+                                          std::to_string(limits.maxDimension));
+    if (k == 2 && *v > 65535) throw ReadError(source, t.line, "maxval " + detail::quote(tok) + " exceeds 65535");
+    dims[k] = *v;
+  }
+  const long long w = dims[0], h = dims[1], maxval = dims[2];
+  if (w * h > limits.maxCells)
+    throw ReadError(source, t.line, "image of " + std::to_string(w) + "x" + std::to_string(h) + " pixels exceeds the limit of " +
+                                        std::to_string(limits.maxCells) + " cells");
+  const double threshold = freeThreshold * double(maxval);
+  if (magic == "P5") {
+    if (t.pos >= bytes.size()) throw ReadError(source, t.line, "file ends before the pixel data");
+    const std::size_t dataStart = t.pos + 1;  // exactly one whitespace byte after maxval
+    const std::size_t bpp = maxval < 256 ? 1 : 2;
+    const std::size_t need = std::size_t(w) * std::size_t(h) * bpp;
+    if (bytes.size() < dataStart || bytes.size() - dataStart < need)
+      throw ReadError(source, t.line, "truncated pixel data: " + std::to_string(bytes.size() - std::min(bytes.size(), dataStart)) +
+                                          " bytes, expected " + std::to_string(need));
+    OccupancyGrid grid(static_cast<int>(w), static_cast<int>(h));
+    const auto* p = reinterpret_cast<const unsigned char*>(bytes.data() + dataStart);
+    for (long long i = 0; i < w * h; ++i) {
+      const unsigned v = bpp == 1 ? p[i] : (unsigned(p[2 * i]) << 8) | p[2 * i + 1];
+      if (v > unsigned(maxval))
+        throw ReadError(source, 0, "pixel " + std::to_string(i) + " value " + std::to_string(v) + " exceeds maxval " + std::to_string(maxval));
+      if (double(v) < threshold) grid.setBlocked(int(i % w), int(i / w));
+    }
+    return grid;
+  }
+  OccupancyGrid grid(static_cast<int>(w), static_cast<int>(h));
+  for (long long i = 0; i < w * h; ++i) {
+    const std::string_view tok = t.next();
+    if (tok.empty())
+      throw ReadError(source, t.line, "truncated pixel data: " + std::to_string(i) + " of " + std::to_string(w * h) + " pixels");
+    const auto v = detail::parseInteger(tok);
+    if (!v || *v < 0 || *v > maxval)
+      throw ReadError(source, t.line, "pixel value " + detail::quote(tok) + " is not in [0, " + std::to_string(maxval) + "]");
+    if (double(*v) < threshold) grid.setBlocked(int(i % w), int(i / w));
+  }
+  return grid;
+}
+
+std::string formatPgm(const OccupancyGrid& grid) {
+  std::string out = "P5\n" + std::to_string(grid.width()) + " " + std::to_string(grid.height()) + "\n255\n";
+  out.reserve(out.size() + grid.cellCount());
+  for (int y = 0; y < grid.height(); ++y)
+    for (int x = 0; x < grid.width(); ++x) out += grid.blocked(x, y) ? char(0) : char(255);
+  return out;
+}
+
+}  // namespace fieldstar::io

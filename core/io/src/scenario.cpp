@@ -1,0 +1,271 @@
+// fieldstar::io: scenario JSON files.
+#include "fieldstar/io/scenario.hpp"
+
+#include "fieldstar/generate.hpp"
+#include "fieldstar/io/movingai.hpp"
+#include "fieldstar/io/pgm.hpp"
+#include "fieldstar/params.hpp"
+#include "text.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace fieldstar::io {
+
+using nlohmann::json;
+
+namespace {
+
+// Error context: the scenario text (to find the line of a key) and its source name.
+struct Context {
+  std::string_view text;
+  const std::string& source;
+  long lineOfKey(const std::string& key) const {
+    const std::size_t at = text.find("\"" + key + "\"");
+    if (at == std::string_view::npos) return 0;
+    return long(std::count(text.begin(), text.begin() + std::ptrdiff_t(at), '\n')) + 1;
+  }
+  [[noreturn]] void fail(const std::string& key, const std::string& problem) const {
+    throw ReadError(source, lineOfKey(key), problem);
+  }
+};
+
+std::string shortDump(const json& v) {
+  std::string s = v.dump();
+  if (s.size() > 60) s = s.substr(0, 57) + "...";
+  return s;
+}
+
+double number(const Context& cx, const json& v, const std::string& key, const std::string& path) {
+  if (!v.is_number()) cx.fail(key, path + ": " + shortDump(v) + " is not a number");
+  const double d = v.get<double>();
+  if (!std::isfinite(d)) cx.fail(key, path + ": " + shortDump(v) + " is not finite");
+  return d;
+}
+
+long long integer(const Context& cx, const json& v, const std::string& key, const std::string& path, long long lo,
+                  long long hi) {
+  const double d = number(cx, v, key, path);
+  if (d != std::floor(d) || d < double(lo) || d > double(hi))
+    cx.fail(key, path + ": " + shortDump(v) + " must be an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+  return (long long)d;
+}
+
+Cell point(const Context& cx, const json& root, const std::string& key) {
+  if (!root.contains(key)) cx.fail(key, "missing \"" + key + "\"");
+  const json& v = root[key];
+  if (!v.is_array() || v.size() != 2) cx.fail(key, key + ": " + shortDump(v) + " is not an [x, y] pair");
+  return Cell{int(integer(cx, v[0], key, key + "[0]", -(1LL << 30), 1LL << 30)),
+              int(integer(cx, v[1], key, key + "[1]", -(1LL << 30), 1LL << 30))};
+}
+
+OccupancyGrid buildMap(const Context& cx, const json& map, const Resolver& resolve, const ReadLimits& limits) {
+  if (!map.is_object()) cx.fail("map", "map: " + shortDump(map) + " is not an object");
+  auto sizeOf = [&](const char* key) {
+    if (!map.contains(key)) cx.fail("map", std::string("map: missing \"") + key + "\"");
+    return int(integer(cx, map[key], key, std::string("map.") + key, 1, limits.maxDimension));
+  };
+  auto checkCells = [&](long long w, long long h) {
+    if (w * h > limits.maxCells)
+      cx.fail("map", "map of " + std::to_string(w) + "x" + std::to_string(h) + " cells exceeds the limit of " +
+                         std::to_string(limits.maxCells));
+  };
+  if (map.contains("file")) {
+    if (!map["file"].is_string()) cx.fail("file", "map.file: " + shortDump(map["file"]) + " is not a string");
+    const std::string path = map["file"].get<std::string>();
+    const auto content = resolve ? resolve(path) : std::nullopt;
+    if (!content) cx.fail("file", "map.file: cannot read '" + path + "'");
+    return parseMapFile(*content, path, limits);
+  }
+  if (map.contains("rows")) {
+    const json& rows = map["rows"];
+    if (!rows.is_array() || rows.empty()) cx.fail("rows", "map.rows: not a non-empty array of strings");
+    std::string text = "type octile\nheight " + std::to_string(rows.size()) + "\nwidth ";
+    std::string body;
+    std::size_t width = 0;
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      if (!rows[i].is_string()) cx.fail("rows", "map.rows[" + std::to_string(i) + "]: " + shortDump(rows[i]) + " is not a string");
+      const std::string r = rows[i].get<std::string>();
+      if (i == 0) width = r.size();
+      body += r + "\n";
+    }
+    text += std::to_string(width) + "\nmap\n" + body;
+    try {
+      return parseMovingAiMap(text, cx.source + " (map.rows)", limits);
+    } catch (const ReadError& e) {
+      cx.fail("rows", std::string("map.rows: ") + e.what());
+    }
+  }
+  if (map.contains("generator")) {
+    const std::string gen = map["generator"].is_string() ? map["generator"].get<std::string>() : "";
+    const auto seed = std::uint64_t(map.contains("seed") ? integer(cx, map["seed"], "seed", "map.seed", 0, 1LL << 53) : 1);
+    if (gen == "random") {
+      const int w = sizeOf("width"), h = sizeOf("height");
+      checkCells(w, h);
+      const double density = map.contains("density") ? number(cx, map["density"], "density", "map.density") : 0.2;
+      if (density < 0 || density > 1) cx.fail("density", "map.density: " + std::to_string(density) + " must be in [0, 1]");
+      OccupancyGrid g = randomClutter(w, h, density, seed);
+      // "clear" areas keep the start and goal surroundings open.
+      if (map.contains("clear"))
+        for (const json& c : map["clear"]) {
+          if (!c.is_array() || c.size() != 3) cx.fail("clear", "map.clear: " + shortDump(c) + " is not [cx, cy, r]");
+          g.fillCircle(number(cx, c[0], "clear", "map.clear"), number(cx, c[1], "clear", "map.clear"),
+                       number(cx, c[2], "clear", "map.clear"), false);
+        }
+      return g;
+    }
+    if (gen == "maze") {
+      auto get = [&](const char* k, long long def) {
+        return map.contains(k) ? int(integer(cx, map[k], k, std::string("map.") + k, 1, 4096)) : int(def);
+      };
+      const int cols = get("cols", 10), rows = get("rows", 10), corridor = get("corridor", 4), wall = get("wall", 2);
+      checkCells((long long)cols * (corridor + wall) + wall, (long long)rows * (corridor + wall) + wall);
+      return maze(cols, rows, corridor, wall, seed);
+    }
+    cx.fail("generator", "map.generator: " + shortDump(map["generator"]) + " is not \"random\" or \"maze\"");
+  }
+  const int w = sizeOf("width"), h = sizeOf("height");
+  checkCells(w, h);
+  OccupancyGrid g(w, h);
+  if (map.contains("obstacles")) {
+    const json& obs = map["obstacles"];
+    if (!obs.is_array()) cx.fail("obstacles", "map.obstacles: not an array");
+    for (std::size_t i = 0; i < obs.size(); ++i) {
+      const json& o = obs[i];
+      const std::string path = "map.obstacles[" + std::to_string(i) + "]";
+      auto nums = [&](const char* kind, std::size_t n) {
+        const json& a = o[kind];
+        if (!a.is_array() || a.size() != n)
+          cx.fail(kind, path + "." + kind + ": " + shortDump(a) + " needs " + std::to_string(n) + " numbers");
+        std::vector<double> v;
+        for (std::size_t k = 0; k < n; ++k) v.push_back(number(cx, a[k], kind, path + "." + kind));
+        return v;
+      };
+      const bool clear = o.contains("clear") && o["clear"].is_boolean() && o["clear"].get<bool>();
+      if (o.contains("rect")) {
+        const auto v = nums("rect", 4);
+        g.fillRect(int(v[0]), int(v[1]), int(v[2]), int(v[3]), !clear);
+      } else if (o.contains("circle")) {
+        const auto v = nums("circle", 3);
+        g.fillCircle(v[0], v[1], v[2], !clear);
+      } else if (o.contains("segment")) {
+        const auto v = nums("segment", 5);
+        g.fillSegment(Vec2(v[0], v[1]), Vec2(v[2], v[3]), v[4], !clear);
+      } else {
+        cx.fail("obstacles", path + ": " + shortDump(o) + " is not a rect, circle or segment");
+      }
+    }
+  }
+  return g;
+}
+
+}  // namespace
+
+OccupancyGrid parseMapFile(std::string_view content, const std::string& source, const ReadLimits& limits) {
+  auto endsWith = [&](const char* suffix) {
+    const std::string s(suffix);
+    return source.size() >= s.size() && source.compare(source.size() - s.size(), s.size(), s) == 0;
+  };
+  if (endsWith(".pgm")) return parsePgm(content, source, 0.5, limits);
+  if (endsWith(".map")) return parseMovingAiMap(content, source, limits);
+  // Unknown extension: sniff.
+  if (content.size() >= 2 && content[0] == 'P' && (content[1] == '2' || content[1] == '5'))
+    return parsePgm(content, source, 0.5, limits);
+  return parseMovingAiMap(content, source, limits);
+}
+
+void applySetting(PlannerConfig& config, const std::string& rawName, const std::string& value) {
+  std::string name = rawName;
+  std::replace(name.begin(), name.end(), '_', '-');
+  if (name == "connectivity") {
+    if (value != "4" && value != "8") throw std::invalid_argument("connectivity: '" + value + "' must be 4 or 8");
+    config.astar.connectivity = value == "4" ? 4 : 8;
+  } else if (name == "heuristic") {
+    if (value == "manhattan") config.astar.heuristic = Heuristic::Manhattan;
+    else if (value == "octile") config.astar.heuristic = Heuristic::Octile;
+    else if (value == "euclidean") config.astar.heuristic = Heuristic::Euclidean;
+    else throw std::invalid_argument("heuristic: '" + value + "' must be manhattan, octile or euclidean");
+  } else if (name == "mode") {
+    if (value == "paper") config = [&] {
+      PlannerConfig c = config;
+      c.fusion.mode = FusionMode::Paper;
+      c.modifiedApf.stallIterations = 0;
+      return c;
+    }();
+    else if (value == "robust") config.fusion.mode = FusionMode::Robust;
+    else throw std::invalid_argument("mode: '" + value + "' must be robust or paper");
+  } else if (name == "replan-stretch") {
+    if (value != "true" && value != "false") throw std::invalid_argument("replan-stretch: '" + value + "' must be true or false");
+    config.fusion.replanStretch = value == "true";
+  } else if (name == "border-is-obstacle") {
+    if (value != "true" && value != "false") throw std::invalid_argument("border-is-obstacle: '" + value + "' must be true or false");
+    config.field.borderIsObstacle = value == "true";
+  } else {
+    const auto v = detail::parseNumber(value);
+    if (!v) {
+      if (findParameter(name) == nullptr) throw std::invalid_argument("unknown parameter '" + rawName + "'");
+      throw std::invalid_argument("parameter " + name + ": '" + value + "' is not a finite number");
+    }
+    setParameter(config, name, *v);
+  }
+}
+
+Scenario parseScenario(std::string_view text, const std::string& source, const Resolver& resolve, const ReadLimits& limits) {
+  const Context cx{text, source};
+  if (detail::trim(text).empty()) throw ReadError(source, 0, "empty file");
+  json root;
+  try {
+    root = json::parse(text.begin(), text.end());
+  } catch (const json::parse_error& e) {
+    const std::size_t at = std::min<std::size_t>(e.byte, text.size());
+    const long line = long(std::count(text.begin(), text.begin() + std::ptrdiff_t(at ? at - 1 : 0), '\n')) + 1;
+    std::string what = e.what();
+    const auto pos = what.find("parse error");
+    throw ReadError(source, line, "invalid JSON: " + (pos == std::string::npos ? what : what.substr(pos)));
+  }
+  if (!root.is_object()) throw ReadError(source, 1, "a scenario is a JSON object, got " + shortDump(root));
+  Scenario s;
+  s.source = source;
+  s.name = root.contains("name") && root["name"].is_string() ? root["name"].get<std::string>() : source;
+  s.description = root.contains("description") && root["description"].is_string() ? root["description"].get<std::string>() : "";
+  if (!root.contains("map")) cx.fail("map", "missing \"map\"");
+  s.grid = buildMap(cx, root["map"], resolve, limits);
+  s.start = point(cx, root, "start");
+  s.goal = point(cx, root, "goal");
+  if (!s.grid.inBounds(s.start) || s.grid.blocked(s.start))
+    cx.fail("start", "start [" + std::to_string(s.start.x) + "," + std::to_string(s.start.y) + "] is outside the map or on an obstacle");
+  if (!s.grid.inBounds(s.goal) || s.grid.blocked(s.goal))
+    cx.fail("goal", "goal [" + std::to_string(s.goal.x) + "," + std::to_string(s.goal.y) + "] is outside the map or on an obstacle");
+  if (root.contains("parameters")) {
+    const json& p = root["parameters"];
+    if (!p.is_object()) cx.fail("parameters", "parameters: not an object");
+    for (auto it = p.begin(); it != p.end(); ++it) {
+      std::string value = it->is_string() ? it->get<std::string>() : it->dump();
+      try {
+        applySetting(s.config, it.key(), value);
+      } catch (const std::invalid_argument& e) {
+        cx.fail(it.key(), e.what());
+      }
+    }
+    try {
+      validate(s.config);
+    } catch (const std::invalid_argument& e) {
+      cx.fail("parameters", e.what());
+    }
+  }
+  if (root.contains("expected")) {
+    const json& e = root["expected"];
+    if (!e.is_object()) cx.fail("expected", "expected: not an object");
+    for (auto it = e.begin(); it != e.end(); ++it) {
+      if (it.key() == "hybrid_min_local_minima") s.expected.hybridMinLocalMinima = int(integer(cx, *it, it.key(), "expected." + it.key(), 0, 1000));
+      else if (it.key() == "hybrid_first_astar_ends_at" && it->is_string()) s.expected.hybridFirstAStarEndsAt = it->get<std::string>();
+      else if (it->is_string()) s.expected.status[it.key()] = it->get<std::string>();
+      else cx.fail(it.key(), "expected." + it.key() + ": " + shortDump(*it) + " is not a status name");
+    }
+  }
+  return s;
+}
+
+}  // namespace fieldstar::io

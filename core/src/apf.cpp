@@ -1,0 +1,286 @@
+// fieldstar: traditional APF (Khatib 1986) and the fusion paper's modified APF (section 2.1).
+#include "fieldstar/apf.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace fieldstar {
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+
+void requireRange(double v, double lo, double hi, const char* name) {
+  if (!std::isfinite(v) || v < lo || v > hi)
+    throw std::invalid_argument(std::string("parameter ") + name + ": " + std::to_string(v) + " must be in [" +
+                                std::to_string(lo) + ", " + std::to_string(hi) + "]");
+}
+}  // namespace
+
+ApfParams defaultApfParams() { return ApfParams{}; }
+ModifiedApfParams defaultModifiedApfParams() { return ModifiedApfParams{}; }
+
+void validate(const ApfParams& p) {
+  requireRange(p.stepLength, 1e-3, 100.0, "step");
+  requireRange(double(p.maxIterations), 1.0, 1e9, "max-iterations");
+  requireRange(p.goalTolerance, 1e-6, 1e6, "goal-tolerance");
+  requireRange(double(p.stallIterations), 1.0, 1e9, "stall-iterations");
+  requireRange(p.forceEpsilon, 0.0, 1.0, "force-epsilon");
+  requireRange(double(p.maxStepHalvings), 0.0, 30.0, "max-step-halvings");
+}
+
+void validate(const ModifiedApfParams& p) {
+  requireRange(p.oscillationAngleDeg, 0.0, 180.0, "oscillation-angle");
+  requireRange(p.localMinimumProbeRadius, 1e-3, 100.0, "local-minimum-radius");
+  requireRange(p.localMinimumRatio, 0.0, 1.0, "local-minimum-ratio");
+  requireRange(double(p.stallIterations), 0.0, 1e9, "modified-stall-iterations");
+}
+
+double oscillationAngleDeg(const Vec2& p1, const Vec2& p2, const Vec2& p3) {
+  // Algorithm 1: a = |p3 - p1| (opposite the middle point), b = |p2 - p1|, c = |p3 - p2|,
+  // theta = acos((b^2 + c^2 - a^2) / (2bc)); the paper prints "2 + b^2" for 2bc.
+  const double a = (p3 - p1).norm(), b = (p2 - p1).norm(), c = (p3 - p2).norm();
+  if (b < 1e-12 || c < 1e-12) return 180.0;
+  const double cosine = std::clamp((b * b + c * c - a * a) / (2.0 * b * c), -1.0, 1.0);
+  return std::acos(cosine) * 180.0 / kPi;
+}
+
+bool isDiscreteMinimum(const PotentialField& field, const Vec2& p, double radius) {
+  static constexpr int kOffsets[8][2] = {{-1, -1}, {0, -1}, {1, -1}, {-1, 0}, {1, 0}, {-1, 1}, {0, 1}, {1, 1}};
+  const double u = field.potential(p);
+  for (const auto& o : kOffsets)
+    if (field.potential(p + radius * Vec2(o[0], o[1])) < u) return false;
+  return true;
+}
+
+double forceCancellationRatio(const PotentialField& field, const Vec2& p, double radius) {
+  // Fig. 3b: the 8 points of the 3x3 neighbourhood, scaled by `radius`.
+  static constexpr int kOffsets[8][2] = {{-1, -1}, {0, -1}, {1, -1}, {-1, 0}, {1, 0}, {-1, 1}, {0, 1}, {1, 1}};
+  Vec2 sum = Vec2::Zero();
+  double magnitudes = 0.0;
+  for (const auto& o : kOffsets) {
+    const Vec2 f = field.force(p + radius * Vec2(o[0], o[1]));
+    sum += f;
+    magnitudes += f.norm();
+  }
+  return magnitudes > 0.0 ? sum.norm() / magnitudes : 0.0;
+}
+
+// ---------------------------------------------------------------------------------------------
+
+ApfPlannerBase::ApfPlannerBase(const OccupancyGrid& grid, const DistanceField& distance, const FieldParams& field,
+                               const ApfParams& apf, Algorithm tag)
+    : grid_(&grid), distance_(&distance), fieldParams_(field), apfParams_(apf), tag_(tag),
+      field_(distance, field, Vec2::Zero()) {
+  validate(fieldParams_);
+  validate(apfParams_);
+  result_.algorithm = tag_;
+}
+
+void ApfPlannerBase::emit(EventType type, const Vec2& at, double value) {
+  Event e;
+  e.type = type;
+  e.algorithm = tag_;
+  e.iteration = result_.iterations;
+  e.at = at;
+  e.value = value;
+  if (!isHighVolume(type)) result_.events.push_back(e);
+  if (sink_ != nullptr && (!isHighVolume(type) || sink_->wantsHighVolume())) sink_->onEvent(e);
+}
+
+void ApfPlannerBase::finish(Status s, std::string message) {
+  result_.status = s;
+  result_.message = std::move(message);
+  result_.length = pathLength(result_.path);
+  if (!result_.path.empty()) result_.segments = {Segment{tag_, 0, int(result_.path.size()) - 1}};
+  emit(EventType::Finished, result_.path.empty() ? query_.start : result_.path.back(), double(int(s)));
+}
+
+void ApfPlannerBase::beginRun(const Query& query) {
+  query_ = query;
+  result_ = PlanResult{};
+  result_.algorithm = tag_;
+  field_ = PotentialField(*distance_, fieldParams_, query.goal);
+  const Status check = checkQueryPoints(query);
+  if (check != Status::Running) {
+    finish(check, check == Status::InvalidStart ? "start is outside the map or on an obstacle"
+                                                : "goal is outside the map or on an obstacle");
+    return;
+  }
+  result_.path.push_back(query.start);
+  result_.segments = {Segment{tag_, 0, 0}};
+  bestPotential_ = field_.potential(query.start);
+  bestIteration_ = 0;
+  bestIndex_ = 0;
+}
+
+Status ApfPlannerBase::checkQueryPoints(const Query& query) const {
+  if (!query.start.allFinite() || !grid_->pointIsFree(query.start)) return Status::InvalidStart;
+  if (!query.goal.allFinite() || !grid_->pointIsFree(query.goal)) return Status::InvalidGoal;
+  return Status::Running;
+}
+
+bool ApfPlannerBase::terminationRequested() {
+  if (termination_.cancel && termination_.cancel()) {
+    finish(Status::Cancelled, "cancelled");
+    return true;
+  }
+  if (std::chrono::steady_clock::now() > termination_.deadline) {
+    finish(Status::Timeout, "deadline passed");
+    return true;
+  }
+  return false;
+}
+
+bool ApfPlannerBase::descend(Vec2& next) const {
+  const Vec2 p = result_.path.back();
+  const Vec2 f = field_.force(p);
+  const double magnitude = f.norm();
+  const double reference = fieldParams_.attractiveGain * fieldParams_.attractiveDistance;
+  if (!(magnitude > apfParams_.forceEpsilon * reference) || !std::isfinite(magnitude)) return false;
+  const Vec2 direction = f / magnitude;
+  double length = apfParams_.stepLength;
+  for (int attempt = 0; attempt <= apfParams_.maxStepHalvings; ++attempt, length *= 0.5) {
+    const Vec2 candidate = p + length * direction;
+    if (grid_->pointIsFree(candidate) && grid_->segmentIsFree(p, candidate)) {
+      next = candidate;
+      return true;
+    }
+  }
+  return false;
+}
+
+bool ApfPlannerBase::reachGoalIfClose() {
+  const Vec2 p = result_.path.back();
+  if ((p - query_.goal).norm() > apfParams_.goalTolerance) return false;
+  if ((p - query_.goal).norm() > 0.0) {
+    if (!grid_->segmentIsFree(p, query_.goal)) return false;
+    result_.path.push_back(query_.goal);
+  }
+  finish(Status::Reached, "goal reached");
+  return true;
+}
+
+bool ApfPlannerBase::stalled(long limit) {
+  const double u = field_.potential(result_.path.back());
+  if (u < bestPotential_ - 1e-12 * std::max(1.0, std::abs(bestPotential_))) {
+    bestPotential_ = u;
+    bestIteration_ = result_.iterations;
+    bestIndex_ = result_.path.size() - 1;
+    return false;
+  }
+  return limit > 0 && result_.iterations - bestIteration_ >= limit;
+}
+
+void ApfPlannerBase::stopInLocalMinimum(const std::string& why, bool trimToBest) {
+  if (trimToBest && bestIndex_ + 1 < result_.path.size()) result_.path.resize(bestIndex_ + 1);
+  const Vec2 p = result_.path.back();
+  emit(EventType::LocalMinimum, p,
+       forceCancellationRatio(field_, p, 1.0));
+  finish(Status::LocalMinimum, why);
+}
+
+Status ApfPlannerBase::step(long budget) {
+  if (isFinished(result_.status)) return result_.status;
+  if (terminationRequested()) return result_.status;
+  const auto t0 = std::chrono::steady_clock::now();
+  budget = std::max(budget, 1L);
+  for (long done = 0; done < budget && !isFinished(result_.status); ++done) {
+    if ((done & 1023) == 1023 && terminationRequested()) break;
+    advance();
+  }
+  result_.elapsedMs += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  return result_.status;
+}
+
+void ApfPlannerBase::debugDraw(DebugDraw& draw) const { Planner::debugDraw(draw); }
+
+// ---------------------------------------------------------------------------------------------
+
+TraditionalApfPlanner::TraditionalApfPlanner(const OccupancyGrid& grid, const DistanceField& distance,
+                                             const FieldParams& field, const ApfParams& apf)
+    : ApfPlannerBase(grid, distance, field, apf, Algorithm::Apf) {}
+
+void TraditionalApfPlanner::reset(const Query& query) { beginRun(query); }
+
+void TraditionalApfPlanner::advance() {
+  if (reachGoalIfClose()) return;
+  if (result_.iterations >= apfParams_.maxIterations) {
+    finish(Status::IterationLimit, "iteration bound reached");
+    return;
+  }
+  Vec2 next;
+  if (!descend(next)) {
+    stopInLocalMinimum("no descent direction (zero force or blocked)");
+    return;
+  }
+  result_.path.push_back(next);
+  ++result_.iterations;
+  result_.segments.back().last = int(result_.path.size()) - 1;
+  emit(EventType::ApfStep, next, 0.0);
+  if (stalled(apfParams_.stallIterations))
+    stopInLocalMinimum("potential did not drop for " + std::to_string(apfParams_.stallIterations) + " steps");
+}
+
+// ---------------------------------------------------------------------------------------------
+
+ModifiedApfPlanner::ModifiedApfPlanner(const OccupancyGrid& grid, const DistanceField& distance,
+                                       const FieldParams& field, const ApfParams& apf,
+                                       const ModifiedApfParams& modified)
+    : ApfPlannerBase(grid, distance, field, apf, Algorithm::ModifiedApf), modified_(modified) {
+  validate(modified_);
+}
+
+void ModifiedApfPlanner::reset(const Query& query) { beginRun(query); }
+
+void ModifiedApfPlanner::advance() {
+  // Section 2.1, for each point of the path: 1. goal check, 2. oscillation check, 3. local-minimum
+  // check. The start point only gets the goal check (there is no triangle and no history yet).
+  if (reachGoalIfClose()) return;
+  if (result_.iterations >= apfParams_.maxIterations) {
+    finish(Status::IterationLimit, "iteration bound reached");
+    return;
+  }
+  Vec2 next;
+  if (!descend(next)) {
+    stopInLocalMinimum("no descent direction (zero force or blocked)");
+    return;
+  }
+  result_.path.push_back(next);
+  ++result_.iterations;
+  result_.segments.back().last = int(result_.path.size()) - 1;
+  // 1. Goal check for the new point.
+  if (reachGoalIfClose()) return;
+  // 2. Oscillation check (Algorithm 1) on the last three points; on oscillation the newest point
+  //    becomes the mean of the last two (it stays on the free segment between them).
+  const std::size_t n = result_.path.size();
+  if (n >= 3) {
+    const double angle = oscillationAngleDeg(result_.path[n - 3], result_.path[n - 2], result_.path[n - 1]);
+    if (angle < modified_.oscillationAngleDeg) {
+      result_.path[n - 1] = 0.5 * (result_.path[n - 2] + result_.path[n - 1]);
+      emit(EventType::Oscillation, result_.path[n - 1], angle);
+    }
+  }
+  emit(EventType::ApfStep, result_.path.back(), 0.0);
+  // 3. Local-minimum check on the 8 surrounding points (Fig. 3b).
+  const Vec2 p = result_.path.back();
+  const double ratio = forceCancellationRatio(field_, p, modified_.localMinimumProbeRadius);
+  if (ratio < modified_.localMinimumRatio) {
+    emit(EventType::LocalMinimum, p, ratio);
+    finish(Status::LocalMinimum, "the forces around the point cancel (ratio " + std::to_string(ratio) + ")");
+    return;
+  }
+  if (modified_.discreteMinimumTest && isDiscreteMinimum(field_, p, modified_.localMinimumProbeRadius)) {
+    emit(EventType::LocalMinimum, p, ratio);
+    finish(Status::LocalMinimum, "no lower point around it");
+    return;
+  }
+  // Robust addition: no new best potential for a long time is a minimum too; the path is cut
+  // back to the best point (the limit cycle after it is no progress).
+  if (stalled(modified_.stallIterations))
+    stopInLocalMinimum("potential did not drop for " + std::to_string(modified_.stallIterations) + " steps", true);
+}
+
+}  // namespace fieldstar

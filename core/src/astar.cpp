@@ -1,0 +1,307 @@
+// fieldstar: A* and Theta* on the occupancy grid (Hart, Nilsson, Raphael 1968; Nash et al. 2007).
+#include "fieldstar/astar.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+namespace fieldstar {
+
+namespace {
+constexpr double kSqrt2 = 1.4142135623730951;
+constexpr std::uint32_t kNoParent = std::numeric_limits<std::uint32_t>::max();
+}  // namespace
+
+std::string_view heuristicName(Heuristic h) {
+  switch (h) {
+    case Heuristic::Manhattan: return "manhattan";
+    case Heuristic::Octile: return "octile";
+    case Heuristic::Euclidean: return "euclidean";
+  }
+  return "unknown";
+}
+
+AStarParams defaultAStarParams() { return AStarParams{}; }
+
+AStarParams paperAStarParams() {
+  AStarParams p;
+  p.connectivity = 4;
+  p.heuristic = Heuristic::Manhattan;
+  return p;
+}
+
+void validate(const AStarParams& p) {
+  if (p.connectivity != 4 && p.connectivity != 8)
+    throw std::invalid_argument("parameter connectivity: " + std::to_string(p.connectivity) + " must be 4 or 8");
+  if (!std::isfinite(p.heuristicWeight) || p.heuristicWeight < 1.0 || p.heuristicWeight > 100.0)
+    throw std::invalid_argument("parameter heuristic-weight: " + std::to_string(p.heuristicWeight) +
+                                " must be in [1, 100]");
+  if (p.maxExpansions <= 0)
+    throw std::invalid_argument("parameter max-expansions: " + std::to_string(p.maxExpansions) + " must be > 0");
+}
+
+Status checkQuery(const OccupancyGrid& grid, const Query& query) {
+  if (!query.start.allFinite() || !grid.pointIsFree(query.start)) return Status::InvalidStart;
+  if (!query.goal.allFinite() || !grid.pointIsFree(query.goal)) return Status::InvalidGoal;
+  return Status::Running;
+}
+
+// ---------------------------------------------------------------------------------------------
+// GridSearch
+
+GridSearch::GridSearch(const OccupancyGrid& grid) : grid_(&grid), width_(grid.width()) {
+  const std::size_t n = grid.cellCount();
+  g_.resize(n);
+  parent_.resize(n);
+  stamp_.assign(n, 0);
+  heap_.reserve(1024);
+}
+
+bool GridSearch::worse(const HeapItem& a, const HeapItem& b) {
+  // a ranks below b: higher f, then (ties) lower g (prefer deeper nodes), then higher index.
+  if (a.f != b.f) return a.f > b.f;
+  if (a.g != b.g) return a.g < b.g;
+  return a.cell > b.cell;
+}
+
+void GridSearch::push(HeapItem item) {
+  heap_.push_back(item);
+  std::size_t i = heap_.size() - 1;
+  while (i > 0) {
+    const std::size_t parent = (i - 1) / 2;
+    if (!worse(heap_[parent], item)) break;
+    heap_[i] = heap_[parent];
+    i = parent;
+  }
+  heap_[i] = item;
+}
+
+GridSearch::HeapItem GridSearch::pop() {
+  const HeapItem top = heap_.front();
+  const HeapItem last = heap_.back();
+  heap_.pop_back();
+  const std::size_t n = heap_.size();
+  if (n > 0) {
+    std::size_t i = 0;
+    for (;;) {
+      std::size_t child = 2 * i + 1;
+      if (child >= n) break;
+      if (child + 1 < n && worse(heap_[child], heap_[child + 1])) ++child;
+      if (!worse(last, heap_[child])) break;
+      heap_[i] = heap_[child];
+      i = child;
+    }
+    heap_[i] = last;
+  }
+  return top;
+}
+
+double GridSearch::heuristic(std::uint32_t cell) const {
+  const int x = int(cell % std::uint32_t(width_)), y = int(cell / std::uint32_t(width_));
+  const double dx = std::abs(x - goalX_), dy = std::abs(y - goalY_);
+  double h;
+  switch (params_.heuristic) {
+    case Heuristic::Manhattan: h = dx + dy; break;
+    case Heuristic::Octile: h = dx + dy + (kSqrt2 - 2.0) * std::min(dx, dy); break;
+    default: h = std::sqrt(dx * dx + dy * dy); break;
+  }
+  return h * params_.heuristicWeight;
+}
+
+bool GridSearch::lineOfSight(std::uint32_t a, std::uint32_t b) const {
+  const Vec2 pa(double(a % std::uint32_t(width_)), double(a / std::uint32_t(width_)));
+  const Vec2 pb(double(b % std::uint32_t(width_)), double(b / std::uint32_t(width_)));
+  return grid_->segmentIsFree(pa, pb);
+}
+
+void GridSearch::begin(Cell start, Cell goal, const AStarParams& params, bool anyAngle) {
+  if (g_.size() != grid_->cellCount() || width_ != grid_->width()) {
+    width_ = grid_->width();
+    g_.assign(grid_->cellCount(), 0.0);
+    parent_.assign(grid_->cellCount(), kNoParent);
+    stamp_.assign(grid_->cellCount(), 0);
+    generation_ = 0;
+  }
+  params_ = params;
+  anyAngle_ = anyAngle;
+  ++generation_;
+  if (generation_ >= 0x7fffffffu) {  // stamps would wrap: clear once every two billion searches
+    std::fill(stamp_.begin(), stamp_.end(), 0u);
+    generation_ = 1;
+  }
+  heap_.clear();
+  found_ = false;
+  expansions_ = 0;
+  goalX_ = goal.x;
+  goalY_ = goal.y;
+  startCell_ = std::uint32_t(grid_->index(start.x, start.y));
+  goalCell_ = std::uint32_t(grid_->index(goal.x, goal.y));
+  g_[startCell_] = 0.0;
+  parent_[startCell_] = startCell_;
+  stamp_[startCell_] = openStamp();
+  push(HeapItem{heuristic(startCell_), 0.0, startCell_});
+}
+
+Status GridSearch::run(long budget, EventSink* sink, Algorithm tag) {
+  if (found_) return Status::Reached;
+  const bool report = sink != nullptr && sink->wantsHighVolume();
+  const std::uint8_t* cells = grid_->cells().data();
+  const int w = width_, h = grid_->height();
+  const std::uint32_t open = openStamp(), closed = closedStamp();
+  const bool eight = params_.connectivity == 8;
+  for (long done = 0; done < budget; ++done) {
+    // Pop the best node that is not closed yet (lazy deletion of stale heap entries).
+    HeapItem item{};
+    bool have = false;
+    while (!heap_.empty()) {
+      item = pop();
+      if (stamp_[item.cell] != closed && item.g <= g_[item.cell]) {
+        have = true;
+        break;
+      }
+    }
+    if (!have) return Status::NoPath;
+    const std::uint32_t cur = item.cell;
+    stamp_[cur] = closed;
+    ++expansions_;
+    if (report) {
+      Event e;
+      e.type = EventType::NodeExpanded;
+      e.algorithm = tag;
+      e.iteration = expansions_;
+      e.at = Vec2(double(cur % std::uint32_t(w)), double(cur / std::uint32_t(w)));
+      sink->onEvent(e);
+    }
+    if (cur == goalCell_) {
+      found_ = true;
+      return Status::Reached;
+    }
+    if (expansions_ >= params_.maxExpansions) return Status::IterationLimit;
+    const int cx = int(cur % std::uint32_t(w)), cy = int(cur / std::uint32_t(w));
+    const double gcur = g_[cur];
+    const bool left = cx > 0 && !cells[cur - 1], right = cx + 1 < w && !cells[cur + 1];
+    const bool up = cy > 0 && !cells[cur - std::uint32_t(w)], down = cy + 1 < h && !cells[cur + std::uint32_t(w)];
+    const std::uint32_t parentOfCur = parent_[cur];
+    auto relax = [&](std::uint32_t nb, double stepCost) {
+      const std::uint32_t st = stamp_[nb];
+      if (st == closed) return;
+      double gNew = gcur + stepCost;
+      std::uint32_t par = cur;
+      if (anyAngle_ && parentOfCur != cur && lineOfSight(parentOfCur, nb)) {
+        const double dx = double(int(parentOfCur % std::uint32_t(w)) - int(nb % std::uint32_t(w)));
+        const double dy = double(int(parentOfCur / std::uint32_t(w)) - int(nb / std::uint32_t(w)));
+        gNew = g_[parentOfCur] + std::sqrt(dx * dx + dy * dy);
+        par = parentOfCur;
+      }
+      if (st == open && gNew >= g_[nb]) return;
+      g_[nb] = gNew;
+      parent_[nb] = par;
+      stamp_[nb] = open;
+      push(HeapItem{gNew + heuristic(nb), gNew, nb});
+    };
+    const std::uint32_t uw = std::uint32_t(w);
+    if (left) relax(cur - 1, 1.0);
+    if (right) relax(cur + 1, 1.0);
+    if (up) relax(cur - uw, 1.0);
+    if (down) relax(cur + uw, 1.0);
+    if (eight) {
+      // No corner cutting: a diagonal needs both orthogonal neighbours free.
+      if (left && up && !cells[cur - uw - 1]) relax(cur - uw - 1, kSqrt2);
+      if (right && up && !cells[cur - uw + 1]) relax(cur - uw + 1, kSqrt2);
+      if (left && down && !cells[cur + uw - 1]) relax(cur + uw - 1, kSqrt2);
+      if (right && down && !cells[cur + uw + 1]) relax(cur + uw + 1, kSqrt2);
+    }
+  }
+  return Status::Running;
+}
+
+std::vector<Cell> GridSearch::route() const {
+  std::vector<Cell> out;
+  if (!found_) return out;
+  const std::uint32_t w = std::uint32_t(width_);
+  std::uint32_t c = goalCell_;
+  // Bounded by the cell count: parent chains cannot be longer than that.
+  for (std::size_t guard = 0; guard <= g_.size(); ++guard) {
+    out.push_back(Cell{int(c % w), int(c / w)});
+    if (c == startCell_) break;
+    c = parent_[c];
+  }
+  std::reverse(out.begin(), out.end());
+  return out;
+}
+
+double GridSearch::routeCost() const { return found_ ? g_[goalCell_] : std::numeric_limits<double>::infinity(); }
+
+// ---------------------------------------------------------------------------------------------
+// AStarPlanner
+
+AStarPlanner::AStarPlanner(const OccupancyGrid& grid, const AStarParams& params)
+    : AStarPlanner(grid, params, Algorithm::AStar, false) {}
+
+AStarPlanner::AStarPlanner(const OccupancyGrid& grid, const AStarParams& params, Algorithm tag, bool anyAngle)
+    : grid_(&grid), params_(params), tag_(tag), anyAngle_(anyAngle), search_(grid) {
+  validate(params_);
+  result_.algorithm = tag_;
+  result_.status = Status::Running;
+}
+
+ThetaStarPlanner::ThetaStarPlanner(const OccupancyGrid& grid, const AStarParams& params)
+    : AStarPlanner(grid, params, Algorithm::ThetaStar, true) {}
+
+void AStarPlanner::finish(Status s, std::string message) {
+  result_.status = s;
+  result_.message = std::move(message);
+  result_.length = pathLength(result_.path);
+  Event e;
+  e.type = EventType::Finished;
+  e.algorithm = tag_;
+  e.iteration = result_.expansions;
+  e.at = result_.path.empty() ? Vec2::Zero() : result_.path.back();
+  e.value = double(int(s));
+  result_.events.push_back(e);
+  if (sink_ != nullptr) sink_->onEvent(e);
+}
+
+void AStarPlanner::reset(const Query& query) {
+  result_ = PlanResult{};
+  result_.algorithm = tag_;
+  const Status check = checkQuery(*grid_, query);
+  if (check != Status::Running) {
+    finish(check, check == Status::InvalidStart ? "start is outside the map or on an obstacle"
+                                                : "goal is outside the map or on an obstacle");
+    return;
+  }
+  const Cell s = cellOf(query.start), g = cellOf(query.goal);
+  search_.begin(s, g, params_, anyAngle_);
+}
+
+Status AStarPlanner::step(long budget) {
+  if (isFinished(result_.status)) return result_.status;
+  if (termination_.cancel && termination_.cancel()) {
+    finish(Status::Cancelled, "cancelled");
+    return result_.status;
+  }
+  if (std::chrono::steady_clock::now() > termination_.deadline) {
+    finish(Status::Timeout, "deadline passed");
+    return result_.status;
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  const Status s = search_.run(std::max(budget, 1L), sink_, tag_);
+  result_.expansions = search_.expansions();
+  if (s == Status::Reached) {
+    for (const Cell& c : search_.route()) result_.path.push_back(centreOf(c));
+    result_.segments = {Segment{tag_, 0, int(result_.path.size()) - 1}};
+  }
+  result_.elapsedMs += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  if (s == Status::Reached) finish(s, "goal reached");
+  else if (s == Status::NoPath) finish(s, "the goal is not reachable from the start");
+  else if (s == Status::IterationLimit) finish(s, "expansion bound reached");
+  return result_.status;
+}
+
+void AStarPlanner::debugDraw(DebugDraw& draw) const { Planner::debugDraw(draw); }
+
+}  // namespace fieldstar

@@ -1,0 +1,215 @@
+// fieldstar: distance transform and Khatib's potential field.
+#include "fieldstar/field.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+namespace fieldstar {
+
+FieldParams defaultFieldParams() { return FieldParams{}; }
+
+namespace {
+void requireFinitePositive(double v, const char* name, bool allowZero = false) {
+  if (!std::isfinite(v) || v < 0.0 || (!allowZero && v == 0.0))
+    throw std::invalid_argument(std::string("parameter ") + name + ": " + std::to_string(v) +
+                                (allowZero ? " must be finite and >= 0" : " must be finite and > 0"));
+}
+
+// Rho stored for a cell without any obstacle in reach: large but finite so differences stay 0.
+constexpr float kFar = 1.0e9f;
+}  // namespace
+
+void validate(const FieldParams& p) {
+  requireFinitePositive(p.attractiveGain, "attractive-gain");
+  requireFinitePositive(p.attractiveDistance, "attractive-distance");
+  requireFinitePositive(p.repulsiveGain, "repulsive-gain", true);
+  requireFinitePositive(p.influenceDistance, "influence");
+  requireFinitePositive(p.minimumDistance, "minimum-distance");
+  if (p.minimumDistance >= p.influenceDistance)
+    throw std::invalid_argument("parameter minimum-distance: " + std::to_string(p.minimumDistance) +
+                                " must be below influence " + std::to_string(p.influenceDistance));
+}
+
+void squaredDistanceTransform(const OccupancyGrid& grid, std::vector<float>& out) {
+  const int w = grid.width(), h = grid.height();
+  const float inf = std::numeric_limits<float>::infinity();
+  out.assign(grid.cellCount(), inf);
+  if (grid.empty()) return;
+  const auto& cells = grid.cells();
+  // Pass 1, along each row: distance to the nearest blocked cell in the same row (two scans).
+  // Kept as a plain distance (not squared) in `out` for now.
+  for (int y = 0; y < h; ++y) {
+    const std::uint8_t* row = cells.data() + std::size_t(y) * std::size_t(w);
+    float* d = out.data() + std::size_t(y) * std::size_t(w);
+    float run = inf;
+    for (int x = 0; x < w; ++x) {
+      run = row[x] ? 0.0f : run + 1.0f;
+      d[x] = run;
+    }
+    run = inf;
+    for (int x = w - 1; x >= 0; --x) {
+      run = row[x] ? 0.0f : run + 1.0f;
+      d[x] = std::min(d[x], run);
+    }
+  }
+  // Pass 2, along each column: the lower envelope of parabolas (Felzenszwalb-Huttenlocher),
+  // f(q) = rowdist(q)^2, D(p) = min_q (p-q)^2 + f(q). Columns are gathered into contiguous buffers.
+  // double: (q^2 + f) reaches 3e7 on a 4096-row map, beyond float's exact integers.
+  const std::size_t rows = static_cast<std::size_t>(h);
+  std::vector<double> f(rows), dcol(rows), z(rows + 1);
+  const double dinf = std::numeric_limits<double>::infinity();
+  std::vector<int> v(rows);
+  for (int x = 0; x < w; ++x) {
+    int finiteCount = 0;
+    for (int y = 0; y < h; ++y) {
+      const float r = out[std::size_t(y) * std::size_t(w) + std::size_t(x)];
+      f[std::size_t(y)] = double(r) * double(r);
+      finiteCount += std::isfinite(r) ? 1 : 0;
+    }
+    if (finiteCount == 0) continue;  // stays +infinity
+    int k = -1;
+    for (int q = 0; q < h; ++q) {
+      const double fq = f[std::size_t(q)];
+      if (!std::isfinite(fq)) continue;
+      double s = 0.0;
+      while (k >= 0) {
+        const int vk = v[std::size_t(k)];
+        s = ((fq + double(q) * q) - (f[std::size_t(vk)] + double(vk) * vk)) / (2.0 * (q - vk));
+        if (s <= z[std::size_t(k)]) {
+          --k;
+        } else {
+          break;
+        }
+      }
+      ++k;
+      v[std::size_t(k)] = q;
+      z[std::size_t(k)] = k == 0 ? -dinf : s;
+      z[std::size_t(k) + 1] = dinf;
+    }
+    int j = 0;
+    for (int q = 0; q < h; ++q) {
+      while (z[std::size_t(j) + 1] < double(q)) ++j;
+      const int vj = v[std::size_t(j)];
+      const double dq = double(q - vj);
+      dcol[std::size_t(q)] = dq * dq + f[std::size_t(vj)];
+    }
+    for (int y = 0; y < h; ++y) out[std::size_t(y) * std::size_t(w) + std::size_t(x)] = float(dcol[std::size_t(y)]);
+  }
+}
+
+DistanceField::DistanceField(const OccupancyGrid& grid, bool borderIsObstacle, double minimumDistance)
+    : width_(grid.width()), height_(grid.height()) {
+  (void)minimumDistance;  // clamping happens when the potential is evaluated
+  std::vector<float> d2;
+  squaredDistanceTransform(grid, d2);
+  const std::size_t n = grid.cellCount();
+  rho_.resize(n);
+  for (int y = 0; y < height_; ++y) {
+    const float by = float(std::min(y + 1, height_ - y));
+    for (int x = 0; x < width_; ++x) {
+      const std::size_t i = index(x, y);
+      float s = d2[i];
+      if (borderIsObstacle) {
+        const float b = std::min(by, float(std::min(x + 1, width_ - x)));
+        s = std::min(s, b * b);
+      }
+      // Distance from the cell centre to the nearest obstacle surface (half a cell before its centre).
+      rho_[i] = std::isfinite(s) ? std::sqrt(s) - 0.5f : kFar;
+    }
+  }
+  gradX_.resize(n);
+  gradY_.resize(n);
+  for (int y = 0; y < height_; ++y) {
+    const int ym = std::max(y - 1, 0), yp = std::min(y + 1, height_ - 1);
+    const float sy = yp - ym > 0 ? 1.0f / float(yp - ym) : 0.0f;
+    for (int x = 0; x < width_; ++x) {
+      const int xm = std::max(x - 1, 0), xp = std::min(x + 1, width_ - 1);
+      const float sx = xp - xm > 0 ? 1.0f / float(xp - xm) : 0.0f;
+      const std::size_t i = index(x, y);
+      gradX_[i] = (rho_[index(xp, y)] - rho_[index(xm, y)]) * sx;
+      gradY_[i] = (rho_[index(x, yp)] - rho_[index(x, ym)]) * sy;
+    }
+  }
+}
+
+void DistanceField::sample(const Vec2& p, double& rho, Vec2& gradient) const {
+  if (rho_.empty()) {
+    rho = kFar;
+    gradient.setZero();
+    return;
+  }
+  const double px = std::clamp(p.x(), 0.0, double(width_ - 1));
+  const double py = std::clamp(p.y(), 0.0, double(height_ - 1));
+  int x0 = int(std::floor(px)), y0 = int(std::floor(py));
+  x0 = std::min(x0, std::max(width_ - 2, 0));
+  y0 = std::min(y0, std::max(height_ - 2, 0));
+  const int x1 = std::min(x0 + 1, width_ - 1), y1 = std::min(y0 + 1, height_ - 1);
+  const double fx = px - x0, fy = py - y0;
+  const double w00 = (1 - fx) * (1 - fy), w10 = fx * (1 - fy), w01 = (1 - fx) * fy, w11 = fx * fy;
+  const std::size_t i00 = index(x0, y0), i10 = index(x1, y0), i01 = index(x0, y1), i11 = index(x1, y1);
+  rho = w00 * rho_[i00] + w10 * rho_[i10] + w01 * rho_[i01] + w11 * rho_[i11];
+  gradient.x() = w00 * gradX_[i00] + w10 * gradX_[i10] + w01 * gradX_[i01] + w11 * gradX_[i11];
+  gradient.y() = w00 * gradY_[i00] + w10 * gradY_[i10] + w01 * gradY_[i01] + w11 * gradY_[i11];
+}
+
+double DistanceField::rho(const Vec2& p) const {
+  double r;
+  Vec2 g;
+  sample(p, r, g);
+  return r;
+}
+
+Vec2 DistanceField::rhoGradient(const Vec2& p) const {
+  double r;
+  Vec2 g;
+  sample(p, r, g);
+  return g;
+}
+
+PotentialField::PotentialField(const DistanceField& distance, const FieldParams& params, const Vec2& goal)
+    : distance_(&distance), params_(params), goal_(goal) {}
+
+PotentialField PotentialField::withRepulsiveScale(double factor) const {
+  FieldParams p = params_;
+  p.repulsiveGain *= factor;
+  return PotentialField(*distance_, p, goal_);
+}
+
+double PotentialField::attractivePotential(const Vec2& p) const {
+  const double d = (p - goal_).norm();
+  const double xi = params_.attractiveGain, ds = params_.attractiveDistance;
+  return d <= ds ? 0.5 * xi * d * d : ds * xi * d - 0.5 * xi * ds * ds;
+}
+
+Vec2 PotentialField::attractiveForce(const Vec2& p) const {
+  const Vec2 toGoal = goal_ - p;
+  const double d = toGoal.norm();
+  const double xi = params_.attractiveGain, ds = params_.attractiveDistance;
+  if (d <= ds) return xi * toGoal;
+  return (ds * xi / d) * toGoal;
+}
+
+double PotentialField::repulsiveForRho(double rho) const {
+  const double r = std::max(rho, params_.minimumDistance);
+  if (r >= params_.influenceDistance) return 0.0;
+  const double t = 1.0 / r - 1.0 / params_.influenceDistance;
+  return 0.5 * params_.repulsiveGain * t * t;
+}
+
+double PotentialField::repulsivePotential(const Vec2& p) const { return repulsiveForRho(distance_->rho(p)); }
+
+Vec2 PotentialField::repulsiveForce(const Vec2& p) const {
+  double rho;
+  Vec2 g;
+  distance_->sample(p, rho, g);
+  const double r = std::max(rho, params_.minimumDistance);
+  if (r >= params_.influenceDistance) return Vec2::Zero();
+  // F = -dU/drho * grad(rho) = eta (1/rho - 1/rho0) / rho^2 * grad(rho): away from the obstacle.
+  const double magnitude = params_.repulsiveGain * (1.0 / r - 1.0 / params_.influenceDistance) / (r * r);
+  return magnitude * g;
+}
+
+}  // namespace fieldstar

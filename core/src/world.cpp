@@ -1,0 +1,54 @@
+// fieldstar: World and the planner factory.
+#include "fieldstar/world.hpp"
+
+#include <chrono>
+
+namespace fieldstar {
+
+World::World(OccupancyGrid grid, const FieldParams& field)
+    : grid_(std::move(grid)), borderIsObstacle_(field.borderIsObstacle), minimumDistance_(field.minimumDistance) {
+  rebuild();
+}
+
+void World::rebuild() {
+  const auto t0 = std::chrono::steady_clock::now();
+  distance_ = DistanceField(grid_, borderIsObstacle_, minimumDistance_);
+  fieldBuildMs_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+void World::setGrid(OccupancyGrid grid) {
+  grid_ = std::move(grid);
+  rebuild();
+}
+
+void World::setFieldParams(const FieldParams& field) {
+  if (field.borderIsObstacle == borderIsObstacle_ && field.minimumDistance == minimumDistance_) return;
+  borderIsObstacle_ = field.borderIsObstacle;
+  minimumDistance_ = field.minimumDistance;
+  rebuild();
+}
+
+std::unique_ptr<Planner> makePlanner(Algorithm algorithm, const World& world, const PlannerConfig& config) {
+  switch (algorithm) {
+    case Algorithm::AStar: return std::make_unique<AStarPlanner>(world.grid(), config.astar);
+    case Algorithm::ThetaStar: return std::make_unique<ThetaStarPlanner>(world.grid(), config.astar);
+    case Algorithm::Apf: return std::make_unique<TraditionalApfPlanner>(world.grid(), world.distance(), config.field, config.apf);
+    case Algorithm::ModifiedApf:
+      return std::make_unique<ModifiedApfPlanner>(world.grid(), world.distance(), config.field, config.apf,
+                                                  config.modifiedApf);
+    case Algorithm::ModifiedAStar:
+      return std::make_unique<ModifiedAStarPlanner>(world.grid(), world.distance(), config.field, config.astar,
+                                                    config.modifiedAStar);
+    case Algorithm::Hybrid: return std::make_unique<FusionPlanner>(world.grid(), world.distance(), config);
+  }
+  return nullptr;
+}
+
+std::optional<Algorithm> parseAlgorithm(std::string_view name) {
+  for (Algorithm a : {Algorithm::AStar, Algorithm::Apf, Algorithm::ModifiedApf, Algorithm::ModifiedAStar,
+                      Algorithm::Hybrid, Algorithm::ThetaStar})
+    if (algorithmName(a) == name) return a;
+  return std::nullopt;
+}
+
+}  // namespace fieldstar
