@@ -57,6 +57,7 @@ void validate(const FusionParams& p) {
   requireRange(double(p.maxBorderProbes), 1.0, 1e6, "max-border-probes");
   requireRange(double(p.borderProbeSkip), 0.0, 1e6, "border-probe-skip");
   requireRange(p.minimumMergeRadius, 0.0, 1e6, "minimum-merge-radius");
+  requireRange(p.minimumProgress, 0.0, 1e6, "minimum-progress");
 }
 
 PlannerConfig defaultPlannerConfig() { return PlannerConfig{}; }
@@ -280,14 +281,17 @@ void FusionPlanner::handleApfResult(const PlanResult& r) {
     default: finish(r.status, r.message); return;
   }
   const Vec2 m = r.path.back();
-  if (handoffs_ >= config_.fusion.maxHandoffs) {
+  const bool robust = config_.fusion.mode == FusionMode::Robust;
+  const bool bounded = handoffs_ >= config_.fusion.maxHandoffs;
+  if (bounded && !robust) {
     finish(Status::IterationLimit, "handoff bound (" + std::to_string(config_.fusion.maxHandoffs) + ") reached");
     return;
   }
   ++handoffs_;
   const bool known = isKnownMinimum(m);
   if (!known) minima_.push_back(m);
-  const bool allTheWay = config_.fusion.mode == FusionMode::Robust && known;
+  // Robust: a minimum met twice, or one past the handoff bound, is left with A* all the way.
+  const bool allTheWay = robust && (known || bounded);
   emit(EventType::HandoffToAStar, Algorithm::Hybrid, m, allTheWay ? 1.0 : 0.0, query_.goal);
   startAStar(m, allTheWay);
 }
@@ -335,9 +339,11 @@ void FusionPlanner::onProbeFinished() {
   const auto& candidates = astar_.borderCandidates();
   const int index = candidates[candidateCursor_];
   const Vec2 end = r.path.empty() ? Vec2::Zero() : r.path.back();
+  const double progress = (currentMinimum_ - query_.goal).norm() - (end - query_.goal).norm();
   const bool accepted = r.status == Status::Reached ||
                         (r.status == Status::LocalMinimum && !isKnownMinimum(end) &&
-                         (end - currentMinimum_).norm() > config_.fusion.minimumMergeRadius);
+                         (end - currentMinimum_).norm() > config_.fusion.minimumMergeRadius &&
+                         progress >= config_.fusion.minimumProgress);
   if (accepted) {
     continuation_ = r;
     continuation_->events = probeBuffer();

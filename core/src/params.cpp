@@ -62,6 +62,8 @@ const std::vector<ParameterInfo>& parameterTable() {
                fusion.borderProbeSkip),
       FS_PARAM("minimum-merge-radius", "two local minima closer than this are the same", "cells", 0.0, 1e6, false,
                fusion.minimumMergeRadius),
+      FS_PARAM("minimum-progress", "robust: a new minimum must be this much closer to the goal", "cells", 0.0, 1e6,
+               false, fusion.minimumProgress),
   };
   return table;
 }

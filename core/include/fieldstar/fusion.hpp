@@ -90,7 +90,8 @@ struct FusionParams {
   double repulsiveGainFactor = 0.5;
   /// Re-plan the A* stretch with reduced-gain APF (section 2.3); off keeps the A* stretch.
   bool replanStretch = true;
-  /// Bound on APF -> A* handoffs; past it the run ends with IterationLimit [handoffs].
+  /// Bound on APF -> A* handoffs. Past it, robust mode goes A* all the way from the current
+  /// minimum; paper mode ends with IterationLimit [handoffs].
   int maxHandoffs = 16;
   /// Robust: border candidates tried per local minimum before going A* all the way [probes].
   int maxBorderProbes = 8;
@@ -98,6 +99,10 @@ struct FusionParams {
   int borderProbeSkip = 3;
   /// Two local minima closer than this are the same minimum [cells].
   double minimumMergeRadius = 3.0;
+  /// Robust: a probe that ends in a new minimum is accepted only if that minimum is at least this
+  /// much closer to the goal than the current one (a trap's back wall is a valley of "new"
+  /// minima side by side; this keeps the manager from walking along it) [cells].
+  double minimumProgress = 5.0;
 };
 FusionParams defaultFusionParams();
 void validate(const FusionParams& params);

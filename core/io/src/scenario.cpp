@@ -79,25 +79,6 @@ OccupancyGrid buildMap(const Context& cx, const json& map, const Resolver& resol
     if (!content) cx.fail("file", "map.file: cannot read '" + path + "'");
     return parseMapFile(*content, path, limits);
   }
-  if (map.contains("rows")) {
-    const json& rows = map["rows"];
-    if (!rows.is_array() || rows.empty()) cx.fail("rows", "map.rows: not a non-empty array of strings");
-    std::string text = "type octile\nheight " + std::to_string(rows.size()) + "\nwidth ";
-    std::string body;
-    std::size_t width = 0;
-    for (std::size_t i = 0; i < rows.size(); ++i) {
-      if (!rows[i].is_string()) cx.fail("rows", "map.rows[" + std::to_string(i) + "]: " + shortDump(rows[i]) + " is not a string");
-      const std::string r = rows[i].get<std::string>();
-      if (i == 0) width = r.size();
-      body += r + "\n";
-    }
-    text += std::to_string(width) + "\nmap\n" + body;
-    try {
-      return parseMovingAiMap(text, cx.source + " (map.rows)", limits);
-    } catch (const ReadError& e) {
-      cx.fail("rows", std::string("map.rows: ") + e.what());
-    }
-  }
   if (map.contains("generator")) {
     const std::string gen = map["generator"].is_string() ? map["generator"].get<std::string>() : "";
     const auto seed = std::uint64_t(map.contains("seed") ? integer(cx, map["seed"], "seed", "map.seed", 0, 1LL << 53) : 1);
@@ -125,6 +106,25 @@ OccupancyGrid buildMap(const Context& cx, const json& map, const Resolver& resol
       return maze(cols, rows, corridor, wall, seed);
     }
     cx.fail("generator", "map.generator: " + shortDump(map["generator"]) + " is not \"random\" or \"maze\"");
+  }
+  if (map.contains("rows")) {
+    const json& rows = map["rows"];
+    if (!rows.is_array() || rows.empty()) cx.fail("rows", "map.rows: not a non-empty array of strings");
+    std::string text = "type octile\nheight " + std::to_string(rows.size()) + "\nwidth ";
+    std::string body;
+    std::size_t width = 0;
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      if (!rows[i].is_string()) cx.fail("rows", "map.rows[" + std::to_string(i) + "]: " + shortDump(rows[i]) + " is not a string");
+      const std::string r = rows[i].get<std::string>();
+      if (i == 0) width = r.size();
+      body += r + "\n";
+    }
+    text += std::to_string(width) + "\nmap\n" + body;
+    try {
+      return parseMovingAiMap(text, cx.source + " (map.rows)", limits);
+    } catch (const ReadError& e) {
+      cx.fail("rows", std::string("map.rows: ") + e.what());
+    }
   }
   const int w = sizeOf("width"), h = sizeOf("height");
   checkCells(w, h);
