@@ -10,7 +10,6 @@
 # Only Debian's apt and the npm registry are used. Caches live outside the
 # work tree, in $(fs_cache_dir). See scripts/lib/README.md.
 
-
 FS_SDL2_VERSION=2.26.5     # Debian bookworm's libsdl2
 FS_IMGUI_VERSION=1.86      # Debian bookworm's imgui
 FS__SDL2_RECIPE=1          # bump to force a rebuild of the cached wasm libSDL2.a
@@ -156,6 +155,10 @@ fs_wasm_env() {
     *:/usr/share/nodejs:*) ;;
     *) export NODE_PATH="/usr/share/nodejs${NODE_PATH:+:$NODE_PATH}" ;;
   esac
+  # /usr/bin/em++ etc. run "${EMSDK_PYTHON:-python3}" from PATH; here that is a pyenv
+  # shim (extra bash + a second Python), which doubles em++'s start-up time. Use
+  # Debian's python3, the one the package is built for.
+  [[ -n "${EMSDK_PYTHON:-}" ]] || export EMSDK_PYTHON=/usr/bin/python3
   # Debian's cache (/usr/share/emscripten/cache) is prebuilt with FROZEN_CACHE=True:
   # em++ never builds into it nor takes its lock, so it works read-only, as root or
   # not, and EM_CACHE needs no setting (checked on emscripten 3.1.6).
@@ -194,14 +197,14 @@ fs_wasm_sdl2() {
       END{print v}' "$srcdir/include/SDL_version.h" 2>/dev/null)
   [[ "$got" == "$FS_SDL2_VERSION" ]] || {
     fs__say "fieldstar: $srcdir is not SDL ${FS_SDL2_VERSION}"; return 1; }
-  fs__say "building SDL2 ${FS_SDL2_VERSION} for wasm (once per machine, ~1-2 min)"
+  fs__say "building SDL2 ${FS_SDL2_VERSION} for wasm (once per machine, ~30-60 s)"
   local log="$cache/sdl2-wasm-build.log" b="$pfx.tmp"
   rm -rf "$b"; mkdir -p "$b/obj" || return 1
   : >"$log"
   # File list: emscripten's own port recipe + thread/generic + whole folders.
   local ports=/usr/share/emscripten/tools/ports/sdl2.py
-  {
-    python3 - "$ports" <<'PY' || exit 1
+  (
+    /usr/bin/python3 - "$ports" <<'PY' || exit 1
 import re, sys
 t = open(sys.argv[1]).read()
 m = re.search(r"srcs\s*=\s*'''(.*?)'''", t, re.S)
@@ -211,7 +214,7 @@ print("\n".join(m.group(1).split()))
 PY
     (cd "$srcdir/src" && ls -1 thread/generic/*.c ./*.c events/*.c video/*.c \
         joystick/*.c render/*.c stdlib/*.c | sed 's|^\./||')
-  } >"$b/list.all" 2>>"$log" || { fs__say "fieldstar: SDL2 file list failed, see $log"; return 1; }
+  ) >"$b/list.all" 2>>"$log" || { fs__say "fieldstar: SDL2 file list failed, see $log"; return 1; }
   local f n=0
   sort -u "$b/list.all" | while read -r f; do
     if [[ -f "$srcdir/src/$f" ]]; then printf '%s\n' "$f"
@@ -267,6 +270,11 @@ fs_node_modules() {
   mkdir -p "$dir" || return 1
   local log; log="$(fs_cache_dir)/npm.log" || return 1
   fs__say "installing: ${missing[*]} (npm, into $dir)"
-  (cd "$dir" && fs__logged "$log" env PLAYWRIGHT_SKIP_BROWSER_DOWNLOAD=1 \
-      npm_config_update_notifier=false npm install --no-audit --no-fund --silent "${missing[@]}") || return 1
+  if ! (cd "$dir" && fs__logged "$log" env PLAYWRIGHT_SKIP_BROWSER_DOWNLOAD=1 \
+      npm_config_update_notifier=false npm install --no-audit --no-fund --silent "${missing[@]}"); then
+    # --silent hides npm's own error text; its debug log has it.
+    local nlog; nlog=$(ls -t "${npm_config_cache:-${HOME:-/root}/.npm}"/_logs/*-debug-*.log 2>/dev/null | head -n 1)
+    [[ -n "$nlog" ]] && { fs__say "npm debug log $nlog:"; grep -E ' (error|verbose stack) ' "$nlog" | tail -n 8 >&2; }
+    return 1
+  fi
 }
