@@ -1,6 +1,8 @@
 // fieldstar: traditional APF (Khatib 1986) and the fusion paper's modified APF (section 2.1).
 #include "fieldstar/apf.hpp"
 
+#include "validate.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -12,11 +14,6 @@ namespace fieldstar {
 namespace {
 constexpr double kPi = 3.14159265358979323846;
 
-void requireRange(double v, double lo, double hi, const char* name) {
-  if (!std::isfinite(v) || v < lo || v > hi)
-    throw std::invalid_argument(std::string("parameter ") + name + ": " + std::to_string(v) + " must be in [" +
-                                std::to_string(lo) + ", " + std::to_string(hi) + "]");
-}
 }  // namespace
 
 ApfParams defaultApfParams() { return ApfParams{}; }
@@ -123,15 +120,10 @@ Status ApfPlannerBase::checkQueryPoints(const Query& query) const {
 }
 
 bool ApfPlannerBase::terminationRequested() {
-  if (termination_.cancel && termination_.cancel()) {
-    finish(Status::Cancelled, "cancelled");
-    return true;
-  }
-  if (std::chrono::steady_clock::now() > termination_.deadline) {
-    finish(Status::Timeout, "deadline passed");
-    return true;
-  }
-  return false;
+  const Status stop = terminationStatus();
+  if (stop == Status::Running) return false;
+  finish(stop, terminationMessage(stop));
+  return true;
 }
 
 bool ApfPlannerBase::descend(Vec2& next) const {

@@ -280,12 +280,8 @@ void AStarPlanner::reset(const Query& query) {
 
 Status AStarPlanner::step(long budget) {
   if (isFinished(result_.status)) return result_.status;
-  if (termination_.cancel && termination_.cancel()) {
-    finish(Status::Cancelled, "cancelled");
-    return result_.status;
-  }
-  if (std::chrono::steady_clock::now() > termination_.deadline) {
-    finish(Status::Timeout, "deadline passed");
+  if (const Status stop = terminationStatus(); stop != Status::Running) {
+    finish(stop, terminationMessage(stop));
     return result_.status;
   }
   const auto t0 = std::chrono::steady_clock::now();

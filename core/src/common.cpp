@@ -80,6 +80,12 @@ Termination Termination::after(double ms) {
   return t;
 }
 
+Status Planner::terminationStatus() const {
+  if (termination_.cancel && termination_.cancel()) return Status::Cancelled;
+  if (std::chrono::steady_clock::now() > termination_.deadline) return Status::Timeout;
+  return Status::Running;
+}
+
 const PlanResult& Planner::plan(const Query& query) {
   reset(query);
   // Each step() call is bounded by its budget; the planners' own iteration bounds end the loop.

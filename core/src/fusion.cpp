@@ -1,6 +1,8 @@
 // fieldstar: the fusion paper's modified A* (section 2.2) and fusion manager (section 2.3).
 #include "fieldstar/fusion.hpp"
 
+#include "validate.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -18,11 +20,6 @@ void octantCell(const Vec2& v, int& cx, int& cy) {
   cy = ay > kTan22_5 * ax ? (v.y() > 0 ? 1 : -1) : 0;
 }
 
-void requireRange(double v, double lo, double hi, const char* name) {
-  if (!std::isfinite(v) || v < lo || v > hi)
-    throw std::invalid_argument(std::string("parameter ") + name + ": " + std::to_string(v) + " must be in [" +
-                                std::to_string(lo) + ", " + std::to_string(hi) + "]");
-}
 }  // namespace
 
 int directionScore(const Vec2& fieldDirection, const Vec2& goalDirection) {
@@ -109,8 +106,9 @@ void ModifiedAStarPlanner::reset(const Query& query) {
 
 Status ModifiedAStarPlanner::step(long budget) {
   if (isFinished(result_.status)) return result_.status;
-  if ((termination_.cancel && termination_.cancel()) || std::chrono::steady_clock::now() > termination_.deadline) {
-    result_.status = termination_.cancel && termination_.cancel() ? Status::Cancelled : Status::Timeout;
+  if (const Status stop = terminationStatus(); stop != Status::Running) {
+    result_.status = stop;
+    result_.message = terminationMessage(stop);
     return result_.status;
   }
   const auto t0 = std::chrono::steady_clock::now();
@@ -418,12 +416,8 @@ Status FusionPlanner::step(long budget) {
   const auto t0 = std::chrono::steady_clock::now();
   long remaining = std::max(budget, 1L);
   while (remaining > 0 && !isFinished(result_.status)) {
-    if (termination_.cancel && termination_.cancel()) {
-      finish(Status::Cancelled, "cancelled");
-      break;
-    }
-    if (std::chrono::steady_clock::now() > termination_.deadline) {
-      finish(Status::Timeout, "deadline passed");
+    if (const Status stop = terminationStatus(); stop != Status::Running) {
+      finish(stop, terminationMessage(stop));
       break;
     }
     Planner* active = phase_ == Phase::AStar ? static_cast<Planner*>(&astar_)

@@ -80,6 +80,10 @@ class Planner {
   const Termination& termination() const { return termination_; }
 
  protected:
+  /// Cancelled or Timeout when the termination condition says stop, else Running.
+  Status terminationStatus() const;
+  static const char* terminationMessage(Status s) { return s == Status::Cancelled ? "cancelled" : "deadline passed"; }
+
   EventSink* sink_ = nullptr;
   Termination termination_;
 };
