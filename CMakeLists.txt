@@ -49,6 +49,9 @@ if(FIELDSTAR_BUILD_TESTS AND NOT EMSCRIPTEN)
   enable_testing()
   add_subdirectory(tests)
 endif()
+if(FIELDSTAR_BUILD_FUZZ AND NOT EMSCRIPTEN)
+  add_subdirectory(tests/fuzz)
+endif()
 
 # Package export: find_package(fieldstar) gives fieldstar::core, fieldstar::io, fieldstar::assets.
 include(GNUInstallDirs)

@@ -152,7 +152,7 @@ void ModifiedAStarPlanner::debugDraw(DebugDraw& draw) const {
 // FusionPlanner
 
 FusionPlanner::FusionPlanner(const OccupancyGrid& grid, const DistanceField& distance, const PlannerConfig& config)
-    : grid_(&grid), distance_(&distance), config_(config),
+    : grid_(&grid), config_(config),
       apf_(grid, distance, config.field, config.apf, config.modifiedApf),
       stretch_(grid, distance, config.field, config.apf, config.modifiedApf),
       astar_(grid, distance, config.field, config.astar, config.modifiedAStar) {

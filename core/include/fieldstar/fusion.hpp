@@ -174,7 +174,6 @@ class FusionPlanner : public Planner {
   std::vector<Event>& probeBuffer() { return buffer_.events; }
 
   const OccupancyGrid* grid_;
-  const DistanceField* distance_;
   PlannerConfig config_;
   ModifiedApfPlanner apf_;      // main descent and the robust mode's border probes
   ModifiedApfPlanner stretch_;  // reduced-gain re-plan border -> local minimum

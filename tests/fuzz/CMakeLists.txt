@@ -1,0 +1,41 @@
+# libFuzzer targets (clang only): the .map, .scen, PGM and scenario readers, and the planners on
+# small maps decoded from the input. Built by scripts/fuzz into build/fuzz. Two ways in:
+#   - from the top level with -DFIELDSTAR_BUILD_FUZZ=ON (the top level adds this folder);
+#   - standalone: cmake -S tests/fuzz -B build/fuzz (builds core and io itself).
+# Everything (core and io included) is compiled with -fsanitize=fuzzer-no-link,address,undefined
+# so libFuzzer sees the coverage of the library code.
+cmake_minimum_required(VERSION 3.21)
+if(CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)  # standalone
+  project(fieldstar_fuzz LANGUAGES CXX)
+  set(CMAKE_CXX_STANDARD 17)
+  set(CMAKE_CXX_STANDARD_REQUIRED ON)
+  set(CMAKE_CXX_EXTENSIONS OFF)
+  if(NOT CMAKE_BUILD_TYPE)
+    set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+  endif()
+  get_filename_component(FIELDSTAR_ROOT "${CMAKE_CURRENT_SOURCE_DIR}/../.." ABSOLUTE)
+  list(APPEND CMAKE_MODULE_PATH "${FIELDSTAR_ROOT}/cmake")
+  include(FieldstarDeps)
+  add_library(fieldstar_warnings INTERFACE)
+  target_compile_options(fieldstar_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow)
+  add_subdirectory("${FIELDSTAR_ROOT}/core" "${CMAKE_BINARY_DIR}/core")
+endif()
+
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "tests/fuzz needs clang (libFuzzer); configure with CXX=clang++-14")
+endif()
+
+set(FIELDSTAR_FUZZ_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+foreach(lib fieldstar_core fieldstar_io)
+  target_compile_options(${lib} PRIVATE ${FIELDSTAR_FUZZ_FLAGS} -fsanitize=fuzzer-no-link)
+endforeach()
+
+foreach(target movingai_map movingai_scen pgm scenario planners)
+  add_executable(fuzz_${target} fuzz_${target}.cpp)
+  target_include_directories(fuzz_${target} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}" "${CMAKE_CURRENT_SOURCE_DIR}/../property")
+  target_compile_options(fuzz_${target} PRIVATE ${FIELDSTAR_FUZZ_FLAGS} -fsanitize=fuzzer)
+  target_link_options(fuzz_${target} PRIVATE ${FIELDSTAR_FUZZ_FLAGS} -fsanitize=fuzzer)
+  target_link_libraries(fuzz_${target} PRIVATE fieldstar::core fieldstar::io)
+  # build/fuzz/fuzz_NAME in both modes (scripts/fuzz runs them from there).
+  set_target_properties(fuzz_${target} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}")
+endforeach()
