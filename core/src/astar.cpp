@@ -53,54 +53,61 @@ Status checkQuery(const OccupancyGrid& grid, const Query& query) {
 // GridSearch
 
 GridSearch::GridSearch(const OccupancyGrid& grid) : grid_(&grid), width_(grid.width()) {
-  const std::size_t n = grid.cellCount();
-  g_.resize(n);
-  parent_.resize(n);
-  stamp_.assign(n, 0);
+  nodes_.assign(grid.cellCount(), Node{0.0, kNoParent, 0});
   heap_.reserve(1024);
 }
 
-bool GridSearch::worse(const HeapItem& a, const HeapItem& b) {
-  // a ranks below b: higher f, then (ties) lower g (prefer deeper nodes), then higher index.
-  if (a.f != b.f) return a.f > b.f;
-  if (a.g != b.g) return a.g < b.g;
-  return a.cell > b.cell;
+namespace {
+// a ranks below b: higher f, then (ties) lower g (prefer deeper nodes), then higher index.
+inline bool worse(double fa, double ga, std::uint32_t ca, double fb, double gb, std::uint32_t cb) {
+  if (fa != fb) return fa > fb;
+  if (ga != gb) return ga < gb;
+  return ca > cb;
 }
+}  // namespace
 
-void GridSearch::push(HeapItem item) {
+void GridSearch::push(const HeapItem& item) {
   heap_.push_back(item);
+  HeapItem* h = heap_.data();
   std::size_t i = heap_.size() - 1;
   while (i > 0) {
     const std::size_t parent = (i - 1) / 2;
-    if (!worse(heap_[parent], item)) break;
-    heap_[i] = heap_[parent];
+    if (!worse(h[parent].f, h[parent].g, h[parent].cell, item.f, item.g, item.cell)) break;
+    h[i] = h[parent];
     i = parent;
   }
-  heap_[i] = item;
+  h[i] = item;
 }
 
 GridSearch::HeapItem GridSearch::pop() {
-  const HeapItem top = heap_.front();
-  const HeapItem last = heap_.back();
+  // Floyd's bottom-up pop: walk the hole down along the better child (one comparison a level),
+  // then sift the last item up from there. Fewer comparisons than the textbook sift-down.
+  HeapItem* h = heap_.data();
+  const HeapItem top = h[0];
+  const HeapItem last = h[heap_.size() - 1];
   heap_.pop_back();
   const std::size_t n = heap_.size();
-  if (n > 0) {
-    std::size_t i = 0;
-    for (;;) {
-      std::size_t child = 2 * i + 1;
-      if (child >= n) break;
-      if (child + 1 < n && worse(heap_[child], heap_[child + 1])) ++child;
-      if (!worse(last, heap_[child])) break;
-      heap_[i] = heap_[child];
-      i = child;
-    }
-    heap_[i] = last;
+  if (n == 0) return top;
+  std::size_t i = 0;
+  for (;;) {
+    std::size_t child = 2 * i + 1;
+    if (child >= n) break;
+    if (child + 1 < n && worse(h[child].f, h[child].g, h[child].cell, h[child + 1].f, h[child + 1].g, h[child + 1].cell))
+      ++child;
+    h[i] = h[child];
+    i = child;
   }
+  while (i > 0) {
+    const std::size_t parent = (i - 1) / 2;
+    if (!worse(h[parent].f, h[parent].g, h[parent].cell, last.f, last.g, last.cell)) break;
+    h[i] = h[parent];
+    i = parent;
+  }
+  h[i] = last;
   return top;
 }
 
-double GridSearch::heuristic(std::uint32_t cell) const {
-  const int x = int(cell % std::uint32_t(width_)), y = int(cell / std::uint32_t(width_));
+double GridSearch::heuristic(int x, int y) const {
   const double dx = std::abs(x - goalX_), dy = std::abs(y - goalY_);
   double h;
   switch (params_.heuristic) {
@@ -118,18 +125,16 @@ bool GridSearch::lineOfSight(std::uint32_t a, std::uint32_t b) const {
 }
 
 void GridSearch::begin(Cell start, Cell goal, const AStarParams& params, bool anyAngle) {
-  if (g_.size() != grid_->cellCount() || width_ != grid_->width()) {
+  if (nodes_.size() != grid_->cellCount() || width_ != grid_->width()) {
     width_ = grid_->width();
-    g_.assign(grid_->cellCount(), 0.0);
-    parent_.assign(grid_->cellCount(), kNoParent);
-    stamp_.assign(grid_->cellCount(), 0);
+    nodes_.assign(grid_->cellCount(), Node{0.0, kNoParent, 0});
     generation_ = 0;
   }
   params_ = params;
   anyAngle_ = anyAngle;
   ++generation_;
   if (generation_ >= 0x7fffffffu) {  // stamps would wrap: clear once every two billion searches
-    std::fill(stamp_.begin(), stamp_.end(), 0u);
+    for (Node& node : nodes_) node.stamp = 0;
     generation_ = 1;
   }
   heap_.clear();
@@ -139,17 +144,17 @@ void GridSearch::begin(Cell start, Cell goal, const AStarParams& params, bool an
   goalY_ = goal.y;
   startCell_ = std::uint32_t(grid_->index(start.x, start.y));
   goalCell_ = std::uint32_t(grid_->index(goal.x, goal.y));
-  g_[startCell_] = 0.0;
-  parent_[startCell_] = startCell_;
-  stamp_[startCell_] = openStamp();
-  push(HeapItem{heuristic(startCell_), 0.0, startCell_});
+  nodes_[startCell_] = Node{0.0, startCell_, openStamp()};
+  push(HeapItem{heuristic(start.x, start.y), 0.0, startCell_});
 }
 
 Status GridSearch::run(long budget, EventSink* sink, Algorithm tag) {
   if (found_) return Status::Reached;
   const bool report = sink != nullptr && sink->wantsHighVolume();
   const std::uint8_t* cells = grid_->cells().data();
+  Node* nodes = nodes_.data();
   const int w = width_, h = grid_->height();
+  const std::uint32_t uw = std::uint32_t(w);
   const std::uint32_t open = openStamp(), closed = closedStamp();
   const bool eight = params_.connectivity == 8;
   for (long done = 0; done < budget; ++done) {
@@ -158,21 +163,23 @@ Status GridSearch::run(long budget, EventSink* sink, Algorithm tag) {
     bool have = false;
     while (!heap_.empty()) {
       item = pop();
-      if (stamp_[item.cell] != closed && item.g <= g_[item.cell]) {
+      const Node& n = nodes[item.cell];
+      if (n.stamp != closed && item.g <= n.g) {
         have = true;
         break;
       }
     }
     if (!have) return Status::NoPath;
     const std::uint32_t cur = item.cell;
-    stamp_[cur] = closed;
+    nodes[cur].stamp = closed;
     ++expansions_;
+    const int cy = int(cur / uw), cx = int(cur - std::uint32_t(cy) * uw);
     if (report) {
       Event e;
       e.type = EventType::NodeExpanded;
       e.algorithm = tag;
       e.iteration = expansions_;
-      e.at = Vec2(double(cur % std::uint32_t(w)), double(cur / std::uint32_t(w)));
+      e.at = Vec2(cx, cy);
       sink->onEvent(e);
     }
     if (cur == goalCell_) {
@@ -180,39 +187,36 @@ Status GridSearch::run(long budget, EventSink* sink, Algorithm tag) {
       return Status::Reached;
     }
     if (expansions_ >= params_.maxExpansions) return Status::IterationLimit;
-    const int cx = int(cur % std::uint32_t(w)), cy = int(cur / std::uint32_t(w));
-    const double gcur = g_[cur];
+    const double gcur = nodes[cur].g;
     const bool left = cx > 0 && !cells[cur - 1], right = cx + 1 < w && !cells[cur + 1];
-    const bool up = cy > 0 && !cells[cur - std::uint32_t(w)], down = cy + 1 < h && !cells[cur + std::uint32_t(w)];
-    const std::uint32_t parentOfCur = parent_[cur];
-    auto relax = [&](std::uint32_t nb, double stepCost) {
-      const std::uint32_t st = stamp_[nb];
+    const bool up = cy > 0 && !cells[cur - uw], down = cy + 1 < h && !cells[cur + uw];
+    const std::uint32_t parentOfCur = nodes[cur].parent;
+    auto relax = [&](std::uint32_t nb, int nx, int ny, double stepCost) {
+      Node& n = nodes[nb];
+      const std::uint32_t st = n.stamp;
       if (st == closed) return;
       double gNew = gcur + stepCost;
       std::uint32_t par = cur;
       if (anyAngle_ && parentOfCur != cur && lineOfSight(parentOfCur, nb)) {
-        const double dx = double(int(parentOfCur % std::uint32_t(w)) - int(nb % std::uint32_t(w)));
-        const double dy = double(int(parentOfCur / std::uint32_t(w)) - int(nb / std::uint32_t(w)));
-        gNew = g_[parentOfCur] + std::sqrt(dx * dx + dy * dy);
+        const double dx = double(int(parentOfCur % uw) - nx);
+        const double dy = double(int(parentOfCur / uw) - ny);
+        gNew = nodes[parentOfCur].g + std::sqrt(dx * dx + dy * dy);
         par = parentOfCur;
       }
-      if (st == open && gNew >= g_[nb]) return;
-      g_[nb] = gNew;
-      parent_[nb] = par;
-      stamp_[nb] = open;
-      push(HeapItem{gNew + heuristic(nb), gNew, nb});
+      if (st == open && gNew >= n.g) return;
+      n = Node{gNew, par, open};
+      push(HeapItem{gNew + heuristic(nx, ny), gNew, nb});
     };
-    const std::uint32_t uw = std::uint32_t(w);
-    if (left) relax(cur - 1, 1.0);
-    if (right) relax(cur + 1, 1.0);
-    if (up) relax(cur - uw, 1.0);
-    if (down) relax(cur + uw, 1.0);
+    if (left) relax(cur - 1, cx - 1, cy, 1.0);
+    if (right) relax(cur + 1, cx + 1, cy, 1.0);
+    if (up) relax(cur - uw, cx, cy - 1, 1.0);
+    if (down) relax(cur + uw, cx, cy + 1, 1.0);
     if (eight) {
       // No corner cutting: a diagonal needs both orthogonal neighbours free.
-      if (left && up && !cells[cur - uw - 1]) relax(cur - uw - 1, kSqrt2);
-      if (right && up && !cells[cur - uw + 1]) relax(cur - uw + 1, kSqrt2);
-      if (left && down && !cells[cur + uw - 1]) relax(cur + uw - 1, kSqrt2);
-      if (right && down && !cells[cur + uw + 1]) relax(cur + uw + 1, kSqrt2);
+      if (left && up && !cells[cur - uw - 1]) relax(cur - uw - 1, cx - 1, cy - 1, kSqrt2);
+      if (right && up && !cells[cur - uw + 1]) relax(cur - uw + 1, cx + 1, cy - 1, kSqrt2);
+      if (left && down && !cells[cur + uw - 1]) relax(cur + uw - 1, cx - 1, cy + 1, kSqrt2);
+      if (right && down && !cells[cur + uw + 1]) relax(cur + uw + 1, cx + 1, cy + 1, kSqrt2);
     }
   }
   return Status::Running;
@@ -224,16 +228,16 @@ std::vector<Cell> GridSearch::route() const {
   const std::uint32_t w = std::uint32_t(width_);
   std::uint32_t c = goalCell_;
   // Bounded by the cell count: parent chains cannot be longer than that.
-  for (std::size_t guard = 0; guard <= g_.size(); ++guard) {
+  for (std::size_t guard = 0; guard <= nodes_.size(); ++guard) {
     out.push_back(Cell{int(c % w), int(c / w)});
     if (c == startCell_) break;
-    c = parent_[c];
+    c = nodes_[c].parent;
   }
   std::reverse(out.begin(), out.end());
   return out;
 }
 
-double GridSearch::routeCost() const { return found_ ? g_[goalCell_] : std::numeric_limits<double>::infinity(); }
+double GridSearch::routeCost() const { return found_ ? nodes_[goalCell_].g : std::numeric_limits<double>::infinity(); }
 
 // ---------------------------------------------------------------------------------------------
 // AStarPlanner

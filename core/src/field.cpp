@@ -35,103 +35,109 @@ void validate(const FieldParams& p) {
 
 void squaredDistanceTransform(const OccupancyGrid& grid, std::vector<float>& out) {
   const int w = grid.width(), h = grid.height();
-  const float inf = std::numeric_limits<float>::infinity();
-  out.assign(grid.cellCount(), inf);
+  const std::size_t uw = static_cast<std::size_t>(w);
+  // "No obstacle in this column": large and finite, so sums stay exact and branch-free.
+  constexpr float kNone = 1e15f;
+  // Every cell is written below: no fill, and no reallocation when the size is unchanged.
+  out.resize(grid.cellCount());
   if (grid.empty()) return;
-  const auto& cells = grid.cells();
-  // Pass 1, along each row: distance to the nearest blocked cell in the same row (two scans).
-  // Kept as a plain distance (not squared) in `out` for now.
+  const std::uint8_t* cells = grid.cells().data();
+  float* d = out.data();
+  // Pass 1, along each column: distance to the nearest blocked cell in the same column, computed
+  // with whole-row sweeps down and up so every access is contiguous.
   for (int y = 0; y < h; ++y) {
-    const std::uint8_t* row = cells.data() + std::size_t(y) * std::size_t(w);
-    float* d = out.data() + std::size_t(y) * std::size_t(w);
-    float run = inf;
-    for (int x = 0; x < w; ++x) {
-      run = row[x] ? 0.0f : run + 1.0f;
-      d[x] = run;
-    }
-    run = inf;
-    for (int x = w - 1; x >= 0; --x) {
-      run = row[x] ? 0.0f : run + 1.0f;
-      d[x] = std::min(d[x], run);
-    }
+    const std::uint8_t* row = cells + std::size_t(y) * uw;
+    float* cur = d + std::size_t(y) * uw;
+    const float* above = y > 0 ? cur - uw : nullptr;
+    for (std::size_t x = 0; x < uw; ++x) cur[x] = row[x] ? 0.0f : (above ? std::min(above[x] + 1.0f, kNone) : kNone);
   }
-  // Pass 2, along each column: the lower envelope of parabolas (Felzenszwalb-Huttenlocher),
-  // f(q) = rowdist(q)^2, D(p) = min_q (p-q)^2 + f(q). Columns are gathered into contiguous buffers.
-  // double: (q^2 + f) reaches 3e7 on a 4096-row map, beyond float's exact integers.
-  const std::size_t rows = static_cast<std::size_t>(h);
-  std::vector<double> f(rows), dcol(rows), z(rows + 1);
-  const double dinf = std::numeric_limits<double>::infinity();
-  std::vector<int> v(rows);
-  for (int x = 0; x < w; ++x) {
-    int finiteCount = 0;
-    for (int y = 0; y < h; ++y) {
-      const float r = out[std::size_t(y) * std::size_t(w) + std::size_t(x)];
-      f[std::size_t(y)] = double(r) * double(r);
-      finiteCount += std::isfinite(r) ? 1 : 0;
-    }
-    if (finiteCount == 0) continue;  // stays +infinity
+  for (int y = h - 2; y >= 0; --y) {
+    float* cur = d + std::size_t(y) * uw;
+    const float* below = cur + uw;
+    for (std::size_t x = 0; x < uw; ++x) cur[x] = std::min(cur[x], below[x] + 1.0f);
+  }
+  // Pass 2, along each row: the lower envelope of parabolas (Felzenszwalb-Huttenlocher),
+  // f(q) = coldist(q)^2, D(p) = min_q (p-q)^2 + f(q). Doubles: (q^2 + f) reaches 3e7 on a
+  // 4096-cell row, beyond float's exact integers.
+  const double inf = std::numeric_limits<double>::infinity();
+  std::vector<double> f(uw), z(uw + 1);
+  std::vector<int> v(uw);
+  for (int y = 0; y < h; ++y) {
+    float* row = d + std::size_t(y) * uw;
     int k = -1;
-    for (int q = 0; q < h; ++q) {
-      const double fq = f[std::size_t(q)];
-      if (!std::isfinite(fq)) continue;
+    for (int q = 0; q < w; ++q) {
+      const float c = row[q];
+      if (c >= kNone) continue;  // no obstacle in this column: contributes nothing
+      const double fq = double(c) * double(c);
+      f[std::size_t(q)] = fq;
       double s = 0.0;
       while (k >= 0) {
         const int vk = v[std::size_t(k)];
         s = ((fq + double(q) * q) - (f[std::size_t(vk)] + double(vk) * vk)) / (2.0 * (q - vk));
-        if (s <= z[std::size_t(k)]) {
-          --k;
-        } else {
-          break;
-        }
+        if (s > z[std::size_t(k)]) break;
+        --k;
       }
       ++k;
       v[std::size_t(k)] = q;
-      z[std::size_t(k)] = k == 0 ? -dinf : s;
-      z[std::size_t(k) + 1] = dinf;
+      z[std::size_t(k)] = k == 0 ? -inf : s;
+      z[std::size_t(k) + 1] = inf;
+    }
+    if (k < 0) {  // no obstacle anywhere that reaches this row
+      for (int q = 0; q < w; ++q) row[q] = std::numeric_limits<float>::infinity();
+      continue;
     }
     int j = 0;
-    for (int q = 0; q < h; ++q) {
+    for (int q = 0; q < w; ++q) {
       while (z[std::size_t(j) + 1] < double(q)) ++j;
       const int vj = v[std::size_t(j)];
       const double dq = double(q - vj);
-      dcol[std::size_t(q)] = dq * dq + f[std::size_t(vj)];
+      row[q] = float(dq * dq + f[std::size_t(vj)]);
     }
-    for (int y = 0; y < h; ++y) out[std::size_t(y) * std::size_t(w) + std::size_t(x)] = float(dcol[std::size_t(y)]);
   }
 }
 
-DistanceField::DistanceField(const OccupancyGrid& grid, bool borderIsObstacle, double minimumDistance)
-    : width_(grid.width()), height_(grid.height()) {
+DistanceField::DistanceField(const OccupancyGrid& grid, bool borderIsObstacle, double minimumDistance) {
+  build(grid, borderIsObstacle, minimumDistance);
+}
+
+void DistanceField::build(const OccupancyGrid& grid, bool borderIsObstacle, double minimumDistance) {
   (void)minimumDistance;  // clamping happens when the potential is evaluated
-  std::vector<float> d2;
-  squaredDistanceTransform(grid, d2);
-  const std::size_t n = grid.cellCount();
-  rho_.resize(n);
+  width_ = grid.width();
+  height_ = grid.height();
+  // The squared transform goes straight into rho_ and is turned into rho in place: no scratch.
+  squaredDistanceTransform(grid, rho_);
+  const std::size_t uw = std::size_t(width_);
   for (int y = 0; y < height_; ++y) {
     const float by = float(std::min(y + 1, height_ - y));
+    float* row = rho_.data() + std::size_t(y) * uw;
     for (int x = 0; x < width_; ++x) {
-      const std::size_t i = index(x, y);
-      float s = d2[i];
+      float s = row[x];
       if (borderIsObstacle) {
         const float b = std::min(by, float(std::min(x + 1, width_ - x)));
         s = std::min(s, b * b);
       }
       // Distance from the cell centre to the nearest obstacle surface (half a cell before its centre).
-      rho_[i] = std::isfinite(s) ? std::sqrt(s) - 0.5f : kFar;
+      row[x] = s < 1e30f ? std::sqrt(s) - 0.5f : kFar;
     }
   }
-  gradX_.resize(n);
-  gradY_.resize(n);
+  gradX_.resize(rho_.size());
+  gradY_.resize(rho_.size());
   for (int y = 0; y < height_; ++y) {
     const int ym = std::max(y - 1, 0), yp = std::min(y + 1, height_ - 1);
     const float sy = yp - ym > 0 ? 1.0f / float(yp - ym) : 0.0f;
-    for (int x = 0; x < width_; ++x) {
-      const int xm = std::max(x - 1, 0), xp = std::min(x + 1, width_ - 1);
-      const float sx = xp - xm > 0 ? 1.0f / float(xp - xm) : 0.0f;
-      const std::size_t i = index(x, y);
-      gradX_[i] = (rho_[index(xp, y)] - rho_[index(xm, y)]) * sx;
-      gradY_[i] = (rho_[index(x, yp)] - rho_[index(x, ym)]) * sy;
+    const float* r = rho_.data() + std::size_t(y) * uw;
+    const float* rUp = rho_.data() + std::size_t(ym) * uw;
+    const float* rDown = rho_.data() + std::size_t(yp) * uw;
+    float* gx = gradX_.data() + std::size_t(y) * uw;
+    float* gy = gradY_.data() + std::size_t(y) * uw;
+    for (int x = 0; x < width_; ++x) gy[x] = (rDown[x] - rUp[x]) * sy;
+    if (width_ == 1) {
+      gx[0] = 0.0f;
+      continue;
     }
+    gx[0] = r[1] - r[0];
+    for (int x = 1; x + 1 < width_; ++x) gx[x] = 0.5f * (r[x + 1] - r[x - 1]);
+    gx[width_ - 1] = r[width_ - 1] - r[width_ - 2];
   }
 }
 

@@ -12,7 +12,7 @@ World::World(OccupancyGrid grid, const FieldParams& field)
 
 void World::rebuild() {
   const auto t0 = std::chrono::steady_clock::now();
-  distance_ = DistanceField(grid_, borderIsObstacle_, minimumDistance_);
+  distance_.build(grid_, borderIsObstacle_, minimumDistance_);
   fieldBuildMs_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 

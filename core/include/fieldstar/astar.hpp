@@ -49,7 +49,7 @@ class GridSearch {
   /// Cost of the found route [cells].
   double routeCost() const;
   /// True when cell index i was expanded in the current search (for drawing the search area).
-  bool expanded(std::size_t i) const { return stamp_[i] == closedStamp(); }
+  bool expanded(std::size_t i) const { return nodes_[i].stamp == closedStamp(); }
   std::size_t expandedCount() const { return std::size_t(expansions_); }
 
  private:
@@ -58,19 +58,22 @@ class GridSearch {
     double g;
     std::uint32_t cell;
   };
-  static bool worse(const HeapItem& a, const HeapItem& b);
-  void push(HeapItem item);
+  /// Per-cell search state in one record, so a relaxation touches one cache line.
+  struct Node {
+    double g;
+    std::uint32_t parent;
+    std::uint32_t stamp;  // 2*generation: open, 2*generation+1: closed, else untouched
+  };
+  void push(const HeapItem& item);
   HeapItem pop();
-  double heuristic(std::uint32_t cell) const;
+  double heuristic(int x, int y) const;
   bool lineOfSight(std::uint32_t a, std::uint32_t b) const;
   std::uint32_t openStamp() const { return generation_ * 2u; }
   std::uint32_t closedStamp() const { return generation_ * 2u + 1u; }
 
   const OccupancyGrid* grid_;
   int width_ = 0;
-  std::vector<double> g_;
-  std::vector<std::uint32_t> parent_;
-  std::vector<std::uint32_t> stamp_;
+  std::vector<Node> nodes_;
   std::vector<HeapItem> heap_;
   std::uint32_t generation_ = 0;
   std::uint32_t startCell_ = 0, goalCell_ = 0;

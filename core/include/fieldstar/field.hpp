@@ -46,8 +46,10 @@ void squaredDistanceTransform(const OccupancyGrid& grid, std::vector<float>& out
 class DistanceField {
  public:
   DistanceField() = default;
-  /// Builds the field; about 10 ns per cell natively.
+  /// Builds the field (see docs/performance.md for the cost per cell).
   DistanceField(const OccupancyGrid& grid, bool borderIsObstacle = true, double minimumDistance = 0.25);
+  /// Rebuilds for `grid`, reusing the buffers (no allocation when the size is unchanged).
+  void build(const OccupancyGrid& grid, bool borderIsObstacle = true, double minimumDistance = 0.25);
 
   int width() const { return width_; }
   int height() const { return height_; }
