@@ -1,0 +1,90 @@
+// Shared body of bench/peers/native_astar.cpp and bench/peers/wasm_astar.cpp: 8-connected A*
+// (octile, no corner cutting: the Moving AI rule) over every query of Moving AI .scen files.
+//
+//   <prog> [--min-seconds S] MAP SCEN [MAP SCEN ...]
+//
+// For each map it runs one warm-up pass over all queries, then repeats whole passes until S
+// seconds (default 0.3) of search time have accumulated. Only AStarPlanner::plan() is timed (the
+// planner and its buffers are made once per map, as a batch run would). Output, one line each:
+//   map <name> queries <n> passes <p> mean_ns <per-query mean> expansions <per pass> status_fail <n>
+//   len <name> <query index> <path length, or -1 when not reached>
+#pragma once
+
+#include "fieldstar/astar.hpp"
+#include "fieldstar/io/movingai.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace fieldstar_peers {
+
+inline std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    std::fprintf(stderr, "cannot read %s\n", path.c_str());
+    std::exit(2);
+  }
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+inline std::string stem(const std::string& path) {
+  std::string s = path.substr(path.find_last_of('/') + 1);
+  const auto dot = s.find('.');
+  return dot == std::string::npos ? s : s.substr(0, dot);
+}
+
+inline int runQueries(int argc, char** argv) {
+  using namespace fieldstar;
+  using Clock = std::chrono::steady_clock;
+  double minSeconds = 0.3;
+  std::vector<std::string> files;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--min-seconds" && i + 1 < argc) minSeconds = std::atof(argv[++i]);
+    else files.push_back(a);
+  }
+  if (files.empty() || files.size() % 2 != 0) {
+    std::fprintf(stderr, "usage: %s [--min-seconds S] MAP SCEN [MAP SCEN ...]\n", argv[0]);
+    return 2;
+  }
+  for (std::size_t f = 0; f < files.size(); f += 2) {
+    const OccupancyGrid grid = io::parseMovingAiMap(slurp(files[f]), files[f]);
+    const std::vector<io::ScenQuery> scen = io::parseMovingAiScen(slurp(files[f + 1]), files[f + 1]);
+    std::vector<Query> queries;
+    queries.reserve(scen.size());
+    for (const auto& q : scen) queries.push_back(Query{centreOf(q.start), centreOf(q.goal)});
+    AStarPlanner planner(grid, defaultAStarParams());  // 8-connected, octile
+    std::vector<double> lengths(queries.size(), -1.0);
+    long expansions = 0, failed = 0;
+    for (std::size_t i = 0; i < queries.size(); ++i) {  // warm-up pass, also records the answers
+      const PlanResult& r = planner.plan(queries[i]);
+      expansions += r.expansions;
+      if (r.status == Status::Reached) lengths[i] = r.length;
+      else ++failed;
+    }
+    double seconds = 0.0;
+    long passes = 0;
+    volatile double sink = 0.0;
+    while (passes == 0 || seconds < minSeconds) {
+      const auto t0 = Clock::now();
+      for (const Query& q : queries) sink = sink + planner.plan(q).length;
+      seconds += std::chrono::duration<double>(Clock::now() - t0).count();
+      ++passes;
+    }
+    const std::string name = stem(files[f]);
+    std::printf("map %s queries %zu passes %ld mean_ns %.1f expansions %ld status_fail %ld\n", name.c_str(),
+                queries.size(), passes, seconds * 1e9 / double(passes) / double(queries.size()), expansions,
+                failed);
+    for (std::size_t i = 0; i < queries.size(); ++i) std::printf("len %s %zu %.6f\n", name.c_str(), i, lengths[i]);
+  }
+  return 0;
+}
+
+}  // namespace fieldstar_peers
