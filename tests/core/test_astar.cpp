@@ -97,7 +97,8 @@ TEST_CASE("A* never cuts a corner", "[astar]") {
   REQUIRE(a.plan(Query{Vec2(0, 0), Vec2(2, 2)}).status == Status::NoPath);
   OccupancyGrid h(3, 2);
   h.setBlocked(1, 0);
-  const PlanResult& r = AStarPlanner(h).plan(Query{Vec2(0, 0), Vec2(2, 1)});
+  AStarPlanner around(h);
+  const PlanResult& r = around.plan(Query{Vec2(0, 0), Vec2(2, 1)});
   REQUIRE(r.status == Status::Reached);
   // The diagonal (0,0)-(1,1) would pass the blocked (1,0): refused, so the path goes round: 3 steps.
   REQUIRE(r.length == Approx(3.0));

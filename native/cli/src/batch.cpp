@@ -1,0 +1,146 @@
+// fieldstar CLI: `fieldstar batch`, every query of a Moving AI scenario file on one map.
+#include "commands.hpp"
+#include "report.hpp"
+
+#include "fieldstar/io/files.hpp"
+#include "fieldstar/io/movingai.hpp"
+
+#include <sys/stat.h>
+
+#include <cmath>
+
+namespace fieldstar::cli {
+
+namespace {
+constexpr double kOptimumTolerance = 1e-3;  // .scen lengths are printed with 5 decimals
+
+bool fileExists(const std::string& path) {
+  struct stat st {};
+  return ::stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode);
+}
+
+std::string endsWithScen(const std::string& path) {
+  const std::string suffix = ".scen";
+  if (path.size() > suffix.size() && path.compare(path.size() - suffix.size(), suffix.size(), suffix) == 0)
+    return path.substr(0, path.size() - suffix.size());
+  return "";
+}
+}  // namespace
+
+int runBatch(const BatchOptions& o) {
+  if (o.format != "json" && o.format != "text") throw UsageError("--format '" + o.format + "': must be json or text");
+  if (o.scen.empty()) throw UsageError("batch needs --scen FILE (a Moving AI .map.scen, version 1)");
+  if (o.limit < -1) throw UsageError("--limit '" + std::to_string(o.limit) + "': must be 0 or more");
+  std::string mapPath = o.map;
+  if (mapPath.empty()) {
+    // Addition: M.map.scen implies M.map when --map is left out.
+    mapPath = endsWithScen(o.scen);
+    if (mapPath.empty() || !fileExists(mapPath)) throw UsageError("batch needs --map FILE (the map of " + o.scen + ")");
+  }
+  const Algorithm algo = parseAlgorithmFlag(o.planner.algo.empty() ? "astar" : o.planner.algo);
+  const PlannerConfig config = applyFlags(defaultPlannerConfig(), o.planner);
+
+  OccupancyGrid grid = io::loadMap(mapPath);
+  const std::vector<io::ScenQuery> queries = io::parseMovingAiScen(io::readFile(o.scen), o.scen);
+  const std::size_t count =
+      o.limit < 0 ? queries.size() : std::min(queries.size(), std::size_t(o.limit));
+  for (std::size_t k = 0; k < count; ++k) {
+    const io::ScenQuery& q = queries[k];
+    const std::string at = o.scen + ":" + std::to_string(q.line) + ": ";
+    if ((q.mapWidth != 0 || q.mapHeight != 0) && (q.mapWidth != grid.width() || q.mapHeight != grid.height()))
+      throw UsageError(at + "query is for a " + std::to_string(q.mapWidth) + "x" + std::to_string(q.mapHeight) +
+                       " map, " + mapPath + " is " + std::to_string(grid.width()) + "x" + std::to_string(grid.height()));
+    try {
+      requireFreeCell(grid, q.start, "start");
+      requireFreeCell(grid, q.goal, "goal");
+    } catch (const UsageError& e) {
+      throw UsageError(at + e.what());
+    }
+  }
+
+  Output output(o.output);
+  std::ostream& out = output.stream();
+  // One world (grid + distance field) and one planner for every query: A* keeps its search buffers.
+  const World world(std::move(grid), config.field);
+  const auto planner = makePlanner(algo, world, config);
+
+  std::size_t reached = 0, offOptimum = 0, aboveOptimum = 0, belowOptimum = 0;
+  double totalMs = 0.0;
+  long long totalExpansions = 0, totalIterations = 0;
+  if (o.format == "text")
+    out << format("%6s %-9s %-9s %-15s %12s %12s %10s %10s\n", "id", "start", "goal", "status", "length", "optimal",
+                  "time_ms", "expansions");
+  Progress progress(count);
+  for (std::size_t k = 0; k < count; ++k) {
+    const io::ScenQuery& q = queries[k];
+    const PlanResult& r = planner->plan(Query{centreOf(q.start), centreOf(q.goal)});
+    const bool ok = r.status == Status::Reached;
+    const bool off = !ok || std::abs(r.length - q.optimalLength) > kOptimumTolerance;
+    reached += ok ? 1 : 0;
+    offOptimum += ok && off ? 1 : 0;
+    aboveOptimum += ok && off && r.length > q.optimalLength ? 1 : 0;  // e.g. APF detours
+    belowOptimum += ok && off && r.length < q.optimalLength ? 1 : 0;  // e.g. any-angle Theta*
+    totalMs += r.elapsedMs;
+    totalExpansions += r.expansions;
+    totalIterations += r.iterations;
+    if (o.format == "json") {
+      Json j;
+      j["id"] = k;
+      j["start"] = cellJson(q.start);
+      j["goal"] = cellJson(q.goal);
+      j["status"] = std::string(statusName(r.status));
+      j["length"] = r.length;
+      j["optimal"] = q.optimalLength;
+      j["time_ms"] = roundTo(r.elapsedMs, 6);
+      j["expansions"] = r.expansions;
+      j["bucket"] = q.bucket;
+      j["off_optimum"] = off;
+      if (r.iterations > 0) j["iterations"] = r.iterations;
+      out << j.dump() << "\n";
+    } else {
+      out << format("%6zu %-9s %-9s %-15s %12.5f %12.5f %10.4f %10ld%s\n", k, cellText(q.start).c_str(),
+                    cellText(q.goal).c_str(), std::string(statusName(r.status)).c_str(), r.length, q.optimalLength,
+                    r.elapsedMs, r.expansions, ok && off ? "  off optimum" : "");
+    }
+    progress.update(k + 1);
+  }
+  progress.clear();
+
+  const double meanMs = count > 0 ? totalMs / double(count) : 0.0;
+  const double nsPerExpansion = totalExpansions > 0 ? totalMs * 1e6 / double(totalExpansions) : 0.0;
+  if (o.format == "json") {
+    Json s;
+    s["summary"] = true;
+    s["queries"] = count;
+    s["reached"] = reached;
+    s["off_optimum"] = offOptimum;
+    s["above_optimum"] = aboveOptimum;
+    s["below_optimum"] = belowOptimum;
+    s["total_ms"] = roundTo(totalMs, 6);
+    s["mean_ms"] = roundTo(meanMs, 6);
+    if (totalExpansions > 0) s["ns_per_expansion"] = roundTo(nsPerExpansion, 3);
+    else s["ns_per_expansion"] = nullptr;
+    s["expansions"] = totalExpansions;
+    s["iterations"] = totalIterations;
+    s["field_ms"] = roundTo(world.fieldBuildMs(), 6);
+    s["algo"] = std::string(algorithmName(algo));
+    s["connectivity"] = config.astar.connectivity;
+    s["heuristic"] = std::string(heuristicName(config.astar.heuristic));
+    s["map"] = mapPath;
+    s["scen"] = o.scen;
+    s["size"] = Json::array({world.grid().width(), world.grid().height()});
+    out << s.dump() << "\n";
+  } else {
+    const std::string nsText = totalExpansions > 0 ? format("%.1f", nsPerExpansion) : std::string("-");
+    out << format("summary: %zu queries, %zu reached, %zu off the optimum by more than %g (%zu longer, %zu shorter); total %.3f ms, mean %.4f ms, "
+                  "%s ns per expansion (%lld expansions); field build %.3f ms; %s, %d-connected %s on %s\n",
+                  count, reached, offOptimum, kOptimumTolerance, aboveOptimum, belowOptimum, totalMs, meanMs,
+                  nsText.c_str(), totalExpansions,
+                  world.fieldBuildMs(), std::string(algorithmName(algo)).c_str(), config.astar.connectivity,
+                  std::string(heuristicName(config.astar.heuristic)).c_str(), mapPath.c_str());
+  }
+  output.finish();
+  return reached == count ? kExitReached : kExitNotReached;
+}
+
+}  // namespace fieldstar::cli

@@ -1,0 +1,47 @@
+// fieldstar CLI: the commands. main.cpp parses the line (CLI11) into these structs; each command
+// returns its exit code and throws UsageError (exit 2) for bad usage or input.
+#pragma once
+
+#include "common.hpp"
+
+#include <string>
+
+namespace fieldstar::cli {
+
+struct PlanOptions {
+  PlannerFlags planner;
+  std::string scenario;  ///< built-in name or a scenario .json file
+  std::string map;       ///< Moving AI .map or PGM
+  std::string start;     ///< "X,Y"
+  std::string goal;
+  std::string format = "json";  ///< json | text | svg
+  std::string output;           ///< -o FILE
+};
+int runPlan(const PlanOptions& options);
+
+struct BatchOptions {
+  PlannerFlags planner;
+  std::string map;
+  std::string scen;
+  long limit = -1;  ///< -1: every query
+  std::string format = "json";  ///< json | text
+  std::string output;
+};
+int runBatch(const BatchOptions& options);
+
+struct BenchOptions {
+  std::string scenario = "all";  ///< case1 | case2 | all (= the paper's two cases) | any built-in
+  int repeat = 5;
+  std::string mode;              ///< robust | paper for the hybrid and modified APF
+  std::string format = "text";   ///< text | json
+  std::string output;
+};
+int runBench(const BenchOptions& options);
+
+struct ScenariosOptions {
+  std::string format = "text";  ///< text | json
+  std::string output;
+};
+int runScenarios(const ScenariosOptions& options);
+
+}  // namespace fieldstar::cli

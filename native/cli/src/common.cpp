@@ -1,0 +1,204 @@
+// fieldstar CLI: shared helpers.
+#include "common.hpp"
+
+#include "fieldstar/io/scenario.hpp"
+
+#include <unistd.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstdarg>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <iostream>
+
+namespace fieldstar::cli {
+
+Algorithm parseAlgorithmFlag(const std::string& value) {
+  for (Algorithm a : {Algorithm::AStar, Algorithm::Apf, Algorithm::ModifiedApf, Algorithm::Hybrid, Algorithm::ThetaStar})
+    if (algorithmName(a) == value) return a;
+  throw UsageError("--algo '" + value + "': unknown algorithm (astar, apf, modified-apf, hybrid, theta)");
+}
+
+namespace {
+bool isTrueFalse(const std::string& v) { return v == "true" || v == "false"; }
+
+// The message of applySetting/setParameter after "FLAG VALUE: ".
+std::string stripPrefix(const std::string& message, const std::string& prefix) {
+  return message.compare(0, prefix.size(), prefix) == 0 ? message.substr(prefix.size()) : message;
+}
+}  // namespace
+
+PlannerConfig applyFlags(PlannerConfig config, const PlannerFlags& flags) {
+  if (!flags.mode.empty()) {
+    if (flags.mode != "robust" && flags.mode != "paper")
+      throw UsageError("--mode '" + flags.mode + "': must be robust or paper");
+    io::applySetting(config, "mode", flags.mode);
+  }
+  if (!flags.connectivity.empty()) {
+    if (flags.connectivity != "4" && flags.connectivity != "8")
+      throw UsageError("--connectivity '" + flags.connectivity + "': must be 4 or 8");
+    io::applySetting(config, "connectivity", flags.connectivity);
+  }
+  if (!flags.heuristic.empty()) {
+    if (flags.heuristic != "manhattan" && flags.heuristic != "octile" && flags.heuristic != "euclidean")
+      throw UsageError("--heuristic '" + flags.heuristic + "': must be manhattan, octile or euclidean");
+    io::applySetting(config, "heuristic", flags.heuristic);
+  }
+  if (!flags.replanStretch.empty()) {
+    if (!isTrueFalse(flags.replanStretch))
+      throw UsageError("--replan-stretch '" + flags.replanStretch + "': must be true or false");
+    io::applySetting(config, "replan-stretch", flags.replanStretch);
+  }
+  if (!flags.borderIsObstacle.empty()) {
+    if (!isTrueFalse(flags.borderIsObstacle))
+      throw UsageError("--border-is-obstacle '" + flags.borderIsObstacle + "': must be true or false");
+    io::applySetting(config, "border-is-obstacle", flags.borderIsObstacle);
+  }
+  const auto& table = parameterTable();
+  for (std::size_t i = 0; i < table.size() && i < flags.values.size(); ++i) {
+    if (i >= flags.given.size() || !flags.given[i]) continue;
+    const std::string flag = "--" + std::string(table[i].name);
+    const std::string& text = flags.values[i];
+    double v = 0.0;
+    if (!parseDouble(text, v)) throw UsageError(flag + " '" + text + "': not a number");
+    try {
+      setParameter(config, table[i].name, v);
+    } catch (const std::invalid_argument& e) {
+      // setParameter says "parameter NAME: VALUE is ..."; keep the part after the name.
+      throw UsageError(flag + " '" + text + "': " +
+                       stripPrefix(e.what(), "parameter " + std::string(table[i].name) + ": "));
+    }
+  }
+  try {
+    validate(config);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("invalid configuration: ") + e.what());
+  }
+  return config;
+}
+
+bool parseDouble(const std::string& text, double& out) {
+  if (text.empty() || std::isspace(static_cast<unsigned char>(text.front()))) return false;
+  const char* begin = text.c_str();
+  char* end = nullptr;
+  errno = 0;
+  const double v = std::strtod(begin, &end);
+  if (end != begin + text.size()) return false;
+  out = v;  // overflow gives +-inf (refused later as not finite), underflow a denormal or 0
+  return true;
+}
+
+Cell parseCellFlag(const std::string& flag, const std::string& value) {
+  const auto comma = value.find(',');
+  auto parseInt = [&](const std::string& part, int& out) {
+    if (part.empty()) return false;
+    std::size_t i = (part[0] == '-' || part[0] == '+') ? 1 : 0;
+    if (i == part.size()) return false;
+    for (std::size_t k = i; k < part.size(); ++k)
+      if (part[k] < '0' || part[k] > '9') return false;
+    errno = 0;
+    const long v = std::strtol(part.c_str(), nullptr, 10);
+    if (errno == ERANGE || v < -1000000000L || v > 1000000000L) return false;
+    out = int(v);
+    return true;
+  };
+  Cell c;
+  if (comma == std::string::npos || !parseInt(value.substr(0, comma), c.x) || !parseInt(value.substr(comma + 1), c.y))
+    throw UsageError(flag + " '" + value + "': expected X,Y with integer cell coordinates (x = column, y = row)");
+  return c;
+}
+
+void requireFreeCell(const OccupancyGrid& grid, Cell c, const std::string& what) {
+  if (!grid.inBounds(c))
+    throw UsageError(what + " " + cellText(c) + " is outside the " + std::to_string(grid.width()) + "x" +
+                     std::to_string(grid.height()) + " map");
+  if (grid.blocked(c)) throw UsageError(what + " " + cellText(c) + " is on an obstacle");
+}
+
+int exitCodeFor(Status s) {
+  switch (s) {
+    case Status::Reached: return kExitReached;
+    case Status::InvalidStart:
+    case Status::InvalidGoal: return kExitBadInput;
+    default: return kExitNotReached;
+  }
+}
+
+std::string segmentAlgoName(Algorithm a) {
+  switch (a) {
+    case Algorithm::Apf:
+    case Algorithm::ModifiedApf: return "apf";
+    case Algorithm::AStar:
+    case Algorithm::ModifiedAStar: return "astar";
+    case Algorithm::ThetaStar: return "theta";
+    case Algorithm::Hybrid: break;
+  }
+  return std::string(algorithmName(a));
+}
+
+std::string modeName(const PlannerConfig& config) { return std::string(fusionModeName(config.fusion.mode)); }
+
+double roundTo(double v, int decimals) {
+  if (!std::isfinite(v)) return v;
+  const double scale = std::pow(10.0, decimals);  // exact for the small powers used here
+  const double r = std::round(v * scale) / scale;  // division: the nearest double to the decimal
+  return std::isfinite(r) ? r : v;
+}
+
+std::string format(const char* fmt, ...) {
+  va_list args;
+  va_start(args, fmt);
+  va_list copy;
+  va_copy(copy, args);
+  const int n = std::vsnprintf(nullptr, 0, fmt, copy);
+  va_end(copy);
+  std::string out(n > 0 ? std::size_t(n) : 0, '\0');
+  if (n > 0) std::vsnprintf(out.data(), out.size() + 1, fmt, args);
+  va_end(args);
+  return out;
+}
+
+std::string cellText(Cell c) { return "(" + std::to_string(c.x) + "," + std::to_string(c.y) + ")"; }
+
+Output::Output(const std::string& path) : path_(path), stdout_(&std::cout) {
+  if (path.empty() || path == "-") return;
+  file_.open(path, std::ios::binary | std::ios::trunc);
+  if (!file_) throw UsageError("-o " + path + ": cannot open for writing: " + std::strerror(errno));
+}
+
+void Output::finish() {
+  stream().flush();
+  if (file_.is_open()) {
+    file_.close();
+    if (file_.fail()) throw UsageError("-o " + path_ + ": write failed");
+  }
+}
+
+Progress::Progress(std::size_t total) : total_(total), enabled_(total > 0 && ::isatty(STDERR_FILENO) == 1) {}
+
+Progress::~Progress() { clear(); }
+
+void Progress::update(std::size_t done) {
+  if (!enabled_) return;
+  const int permille = int(done * 1000 / total_);
+  if (permille == lastPermille_) return;
+  lastPermille_ = permille;
+  constexpr int kWidth = 40;
+  const int filled = permille * kWidth / 1000;
+  std::string bar(std::size_t(filled), '#');
+  bar.append(std::size_t(kWidth - filled), '.');
+  std::fprintf(stderr, "\r[%s] %zu/%zu %5.1f%%", bar.c_str(), done, total_, permille / 10.0);
+  std::fflush(stderr);
+  drawn_ = true;
+}
+
+void Progress::clear() {
+  if (!drawn_) return;
+  std::fprintf(stderr, "\r%*s\r", 72, "");
+  std::fflush(stderr);
+  drawn_ = false;
+}
+
+}  // namespace fieldstar::cli

@@ -1,0 +1,166 @@
+// fieldstar: the command-line tool. Parses the line with CLI11 and runs one command; nothing
+// escapes main: bad usage and bad input print one line on stderr and exit with 2.
+#include "commands.hpp"
+
+#include "fieldstar/io/read_error.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <iostream>
+#include <new>
+
+#ifndef FIELDSTAR_VERSION
+#define FIELDSTAR_VERSION "unknown"
+#endif
+
+namespace fieldstar::cli {
+namespace {
+
+std::string oneLine(std::string s) {
+  for (char& ch : s)
+    if (ch == '\n' || ch == '\r') ch = ' ';
+  while (!s.empty() && s.back() == ' ') s.pop_back();
+  return s;
+}
+
+std::string numberText(double v) { return format("%.10g", v); }
+
+/// The planner flags: --algo, --mode, --connectivity, --heuristic, the two switches of
+/// io::applySetting, and one flag per parameterTable() row (generated, so a new parameter gets
+/// its flag for free). Values stay text; applyFlags validates them.
+std::vector<CLI::Option*> addPlannerFlags(CLI::App& app, PlannerFlags& f, const std::string& defaultAlgo) {
+  app.add_option("--algo", f.algo, "astar | apf | modified-apf | hybrid | theta (hybrid = the fusion manager; default " +
+                                       defaultAlgo + ")")
+      ->type_name("ALGO");
+  app.add_option("--mode", f.mode,
+                 "robust | paper: fusion manager mode (paper = exactly the paper: first border point, no stall test; "
+                 "default robust)")
+      ->type_name("MODE");
+  app.add_option("--connectivity", f.connectivity, "4 | 8: A* neighbourhood (default 8)")->type_name("N");
+  app.add_option("--heuristic", f.heuristic, "manhattan | octile | euclidean: A* heuristic (default octile)")
+      ->type_name("H");
+  app.add_option("--replan-stretch", f.replanStretch,
+                 "true | false: re-plan the A* stretch border -> local minimum with reduced-gain APF (default true)")
+      ->type_name("BOOL")
+      ->group("Planner parameters");
+  app.add_option("--border-is-obstacle", f.borderIsObstacle, "true | false: the map border repels like a wall (default true)")
+      ->type_name("BOOL")
+      ->group("Planner parameters");
+  const PlannerConfig defaults = defaultPlannerConfig();
+  const auto& table = parameterTable();
+  f.values.assign(table.size(), std::string());
+  f.given.assign(table.size(), false);
+  std::vector<CLI::Option*> options;
+  for (std::size_t i = 0; i < table.size(); ++i) {
+    const ParameterInfo& p = table[i];
+    const std::string help = std::string(p.description) + " [" + std::string(p.unit) + "; " +
+                             numberText(p.minimum) + " to " + numberText(p.maximum) +
+                             (p.integer ? ", integer" : "") + "; default " + numberText(p.get(defaults)) + "]";
+    options.push_back(app.add_option("--" + std::string(p.name), f.values[i], help)
+                          ->type_name(p.integer ? "INT" : "NUM")
+                          ->group("Planner parameters"));
+  }
+  return options;
+}
+
+void markGiven(PlannerFlags& f, const std::vector<CLI::Option*>& options) {
+  for (std::size_t i = 0; i < options.size() && i < f.given.size(); ++i) f.given[i] = options[i]->count() > 0;
+}
+
+int run(int argc, char** argv) {
+  CLI::App app{"fieldstar " FIELDSTAR_VERSION
+               ": path planning with an artificial potential field fused with A* (the enhanced hybrid APF / A* "
+               "paper).\nExit codes: 0 goal reached, 1 planned but not reached, 2 bad usage or bad input.",
+               "fieldstar"};
+  app.set_version_flag("--version", "fieldstar " FIELDSTAR_VERSION);
+  app.require_subcommand(1, 1);
+
+  PlanOptions plan;
+  CLI::App* planCmd = app.add_subcommand("plan", "Plan one query (a built-in scenario or a map with start and goal)");
+  planCmd->add_option("--scenario", plan.scenario, "a built-in scenario (see `fieldstar scenarios`) or a scenario .json file")
+      ->type_name("NAME");
+  planCmd->add_option("--map", plan.map, "a Moving AI .map or a PGM image")->type_name("FILE");
+  planCmd->add_option("--start", plan.start, "start cell X,Y (x = column, y = row); overrides the scenario's")
+      ->type_name("X,Y");
+  planCmd->add_option("--goal", plan.goal, "goal cell X,Y; overrides the scenario's")->type_name("X,Y");
+  planCmd->add_option("--format", plan.format, "json | text | svg (default json)")->type_name("FORMAT");
+  planCmd->add_option("-o,--output", plan.output, "write to FILE instead of stdout")->type_name("FILE");
+  const auto planParams = addPlannerFlags(*planCmd, plan.planner, "hybrid");
+
+  BatchOptions batch;
+  CLI::App* batchCmd = app.add_subcommand("batch", "Run every query of a Moving AI scenario file (.map.scen, version 1)");
+  batchCmd->add_option("--map", batch.map, "the Moving AI .map (default: the .scen name without .scen)")->type_name("FILE");
+  batchCmd->add_option("--scen", batch.scen, "the Moving AI .map.scen")->type_name("FILE")->required();
+  batchCmd->add_option("--limit", batch.limit, "run only the first N queries")->type_name("N");
+  batchCmd->add_option("--format", batch.format, "json | text (default json: one line per query, then a summary line)")
+      ->type_name("FORMAT");
+  batchCmd->add_option("-o,--output", batch.output, "write to FILE instead of stdout")->type_name("FILE");
+  const auto batchParams = addPlannerFlags(*batchCmd, batch.planner, "astar");
+
+  BenchOptions bench;
+  CLI::App* benchCmd = app.add_subcommand("bench", "The paper's Table 6 (Case, Algorithm, Time, Distance): ours beside the paper's");
+  benchCmd->add_option("--scenario", bench.scenario, "case1 | case2 | all (the paper's two cases; default all) or any built-in")
+      ->type_name("NAME");
+  benchCmd->add_option("--repeat", bench.repeat, "runs per row; the median time is reported (default 5)")->type_name("N");
+  benchCmd->add_option("--mode", bench.mode, "robust | paper: fusion manager mode (default robust)")->type_name("MODE");
+  benchCmd->add_option("--format", bench.format, "text | json (default text)")->type_name("FORMAT");
+  benchCmd->add_option("-o,--output", bench.output, "write to FILE instead of stdout")->type_name("FILE");
+
+  ScenariosOptions scenarios;
+  CLI::App* scenariosCmd = app.add_subcommand("scenarios", "List the built-in scenarios, one line each");
+  scenariosCmd->add_option("--format", scenarios.format, "text | json (default text)")->type_name("FORMAT");
+  scenariosCmd->add_option("-o,--output", scenarios.output, "write to FILE instead of stdout")->type_name("FILE");
+
+  if (argc > 1 && argv[1][0] != '-') {
+    const std::string command = argv[1];
+    const bool known = command == "plan" || command == "batch" || command == "bench" || command == "scenarios";
+    if (!known) throw UsageError("unknown command '" + command + "' (plan, batch, bench, scenarios; see fieldstar --help)");
+  }
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::Success& e) {  // --help, --version
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::string where = "fieldstar";
+    for (const CLI::App* sub : app.get_subcommands()) where += " " + sub->get_name();
+    std::fprintf(stderr, "%s: %s (see %s --help)\n", where.c_str(), oneLine(e.what()).c_str(), where.c_str());
+    return kExitBadInput;
+  }
+
+  if (*planCmd) {
+    markGiven(plan.planner, planParams);
+    return runPlan(plan);
+  }
+  if (*batchCmd) {
+    markGiven(batch.planner, batchParams);
+    return runBatch(batch);
+  }
+  if (*benchCmd) return runBench(bench);
+  if (*scenariosCmd) return runScenarios(scenarios);
+  std::fprintf(stderr, "fieldstar: no command (see fieldstar --help)\n");
+  return kExitBadInput;
+}
+
+}  // namespace
+}  // namespace fieldstar::cli
+
+int main(int argc, char** argv) {
+  using fieldstar::cli::kExitBadInput;
+  using fieldstar::cli::oneLine;
+  try {
+    return fieldstar::cli::run(argc, argv);
+  } catch (const fieldstar::cli::UsageError& e) {
+    std::fprintf(stderr, "fieldstar: %s\n", oneLine(e.what()).c_str());
+  } catch (const fieldstar::io::ReadError& e) {
+    std::fprintf(stderr, "fieldstar: %s\n", oneLine(e.what()).c_str());
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "fieldstar: out of memory\n");
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "fieldstar: %s\n", oneLine(e.what()).c_str());
+  } catch (...) {
+    std::fprintf(stderr, "fieldstar: unexpected error\n");
+  }
+  std::fflush(stdout);
+  return kExitBadInput;
+}

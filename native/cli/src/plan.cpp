@@ -1,0 +1,126 @@
+// fieldstar CLI: `fieldstar plan`, one query.
+#include "commands.hpp"
+#include "report.hpp"
+#include "svg.hpp"
+
+#include "fieldstar/assets.hpp"
+#include "fieldstar/io/files.hpp"
+
+#include <sys/stat.h>
+
+#include <algorithm>
+
+namespace fieldstar::cli {
+
+namespace {
+
+bool isBuiltIn(const std::string& name) {
+  const auto names = assets::scenarioNames();
+  return std::find(names.begin(), names.end(), name) != names.end();
+}
+
+bool fileExists(const std::string& path) {
+  struct stat st {};
+  return ::stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode);
+}
+
+/// Collects the A* search area (NodeExpanded events) for the SVG.
+class ExpansionCollector : public EventSink {
+ public:
+  explicit ExpansionCollector(const OccupancyGrid& grid) : grid_(grid), cells_(grid.cellCount(), 0) {}
+  void onEvent(const Event& e) override {
+    if (e.type != EventType::NodeExpanded) return;
+    const Cell c = cellOf(e.at);
+    if (grid_.inBounds(c)) cells_[grid_.index(c.x, c.y)] = 1;
+  }
+  bool wantsHighVolume() const override { return true; }
+  std::vector<std::uint8_t>& cells() { return cells_; }
+
+ private:
+  const OccupancyGrid& grid_;
+  std::vector<std::uint8_t> cells_;
+};
+
+}  // namespace
+
+int runPlan(const PlanOptions& o) {
+  if (o.format != "json" && o.format != "text" && o.format != "svg")
+    throw UsageError("--format '" + o.format + "': must be json, text or svg");
+  const Algorithm algo = parseAlgorithmFlag(o.planner.algo.empty() ? "hybrid" : o.planner.algo);
+
+  // Input: a scenario (built-in or file) or a map with start and goal.
+  RunInfo info;
+  info.algorithm = algo;
+  OccupancyGrid grid;
+  PlannerConfig base = defaultPlannerConfig();
+  if (!o.scenario.empty() && !o.map.empty()) throw UsageError("give either --scenario or --map, not both");
+  if (!o.scenario.empty()) {
+    io::Scenario s;
+    if (isBuiltIn(o.scenario) || !fileExists(o.scenario)) s = assets::loadScenario(o.scenario);  // ReadError lists the names
+    else s = io::loadScenarioFile(o.scenario);
+    info.scenario = o.scenario;
+    grid = std::move(s.grid);
+    base = s.config;
+    info.start = s.start;
+    info.goal = s.goal;
+  } else if (!o.map.empty()) {
+    if (o.start.empty() || o.goal.empty()) throw UsageError("--map " + o.map + " needs --start X,Y and --goal X,Y");
+    grid = io::loadMap(o.map);
+    info.map = o.map;
+  } else {
+    throw UsageError("plan needs --scenario NAME or --map FILE --start X,Y --goal X,Y (see fieldstar plan --help)");
+  }
+  if (!o.start.empty()) info.start = parseCellFlag("--start", o.start);
+  if (!o.goal.empty()) info.goal = parseCellFlag("--goal", o.goal);
+  requireFreeCell(grid, info.start, "start");
+  requireFreeCell(grid, info.goal, "goal");
+  info.config = applyFlags(base, o.planner);
+  info.width = grid.width();
+  info.height = grid.height();
+
+  Output output(o.output);  // open before planning: a bad -o is bad usage, whatever the result
+
+  const World world(std::move(grid), info.config.field);
+  info.fieldMs = world.fieldBuildMs();
+  const Query query{centreOf(info.start), centreOf(info.goal)};
+  const auto planner = makePlanner(algo, world, info.config);
+  const PlanResult result = planner->plan(query);  // timed run: no event sink attached
+  if (result.status == Status::InvalidStart || result.status == Status::InvalidGoal)
+    throw UsageError(std::string(statusName(result.status)) + ": " + result.message);
+
+  if (o.format == "json") {
+    output.stream() << planJson(info, result).dump() << "\n";
+  } else if (o.format == "text") {
+    writePlanText(output.stream(), info, result);
+  } else {
+    // Re-run with a sink that wants the high-volume events, for the search area (the planners are
+    // deterministic; the timed result above stays free of the sink's overhead).
+    ExpansionCollector collector(world.grid());
+    const auto drawn = makePlanner(algo, world, info.config);
+    drawn->setEventSink(&collector);
+    drawn->plan(query);
+    SvgScene scene;
+    scene.grid = &world.grid();
+    scene.distance = &world.distance();
+    scene.field = info.config.field;
+    scene.start = query.start;
+    scene.goal = query.goal;
+    scene.result = &result;
+    scene.expanded = std::move(collector.cells());
+    const std::string where = !info.scenario.empty() ? info.scenario : info.map.substr(info.map.find_last_of('/') + 1);
+    scene.title = where + ": " + std::string(algorithmName(algo)) +
+                  (algo == Algorithm::Hybrid ? " (" + modeName(info.config) + " mode)" : std::string()) + ", " +
+                  std::string(statusName(result.status));
+    scene.subtitle = format("length %.1f cells, %d local minima, %ld A* expansions, %ld APF steps, %.2f ms; "
+                            "%dx%d, start (%d,%d), goal (%d,%d), %d-connected %s",
+                            result.length, result.localMinimumCount(), result.expansions, result.iterations,
+                            result.elapsedMs, info.width, info.height, info.start.x, info.start.y, info.goal.x,
+                            info.goal.y, info.config.astar.connectivity,
+                            std::string(heuristicName(info.config.astar.heuristic)).c_str());
+    output.stream() << renderSvg(scene);
+  }
+  output.finish();
+  return exitCodeFor(result.status);
+}
+
+}  // namespace fieldstar::cli

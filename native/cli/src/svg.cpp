@@ -1,0 +1,330 @@
+// fieldstar CLI: SVG figures. Everything is laid out in pixels (the map is scaled so its longer side
+// is 800 px); the heat map and the search area are embedded PNGs, one pixel per cell, so the file
+// stays small whatever the path looks like.
+#include "svg.hpp"
+
+#include "common.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace fieldstar::cli {
+
+namespace {
+
+constexpr double kMapPixels = 800.0;  // longer map side [px]
+constexpr double kMargin = 12.0;
+constexpr double kTitleHeight = 48.0;
+constexpr double kLegendWidth = 132.0;
+constexpr double kFont = 12.0;
+constexpr std::size_t kMaxImageCells = 4'000'000;  // bigger maps are subsampled in the PNGs
+
+// Viridis (the matplotlib colour map) stops, lightened towards white so the paths stay readable.
+constexpr double kViridis[9][3] = {{68, 1, 84},    {71, 44, 122},  {59, 81, 139},  {44, 113, 142}, {33, 144, 141},
+                                   {39, 173, 129}, {92, 200, 99},  {170, 220, 50}, {253, 231, 37}};
+constexpr double kLighten = 0.35;
+
+Color heatColor(double t) {
+  t = std::clamp(std::isfinite(t) ? t : 1.0, 0.0, 1.0);
+  const double f = t * 8.0;
+  const int i = std::min(7, int(f));
+  const double w = f - i;
+  Color c;
+  auto channel = [&](int k) {
+    const double v = kViridis[i][k] * (1.0 - w) + kViridis[i + 1][k] * w;
+    return std::uint8_t(std::lround(v * (1.0 - kLighten) + 255.0 * kLighten));
+  };
+  c.r = channel(0);
+  c.g = channel(1);
+  c.b = channel(2);
+  return c;
+}
+
+std::string hex(Color c) { return format("#%02x%02x%02x", c.r, c.g, c.b); }
+std::string num(double v) { return format("%.2f", v); }
+
+struct Layout {
+  int width = 0, height = 0;  // cells
+  double scale = 1.0;         // px per cell
+  double ox = kMargin, oy = kTitleHeight;
+  double X(double x) const { return ox + (x + 0.5) * scale; }
+  double Y(double y) const { return oy + (y + 0.5) * scale; }
+  double mapW() const { return width * scale; }
+  double mapH() const { return height * scale; }
+};
+
+double textWidth(const std::string& s, double font) { return double(s.size()) * font * 0.56; }
+
+void text(std::ostringstream& out, double x, double y, const std::string& s, double size = kFont,
+          const char* extra = "") {
+  out << "<text x=\"" << num(x) << "\" y=\"" << num(y) << "\" font-size=\"" << num(size) << "\"" << extra << ">"
+      << xmlEscape(s) << "</text>\n";
+}
+
+void circle(std::ostringstream& out, double x, double y, double r, Color fill, const std::string& stroke,
+            double strokeWidth) {
+  out << "<circle cx=\"" << num(x) << "\" cy=\"" << num(y) << "\" r=\"" << num(r) << "\" fill=\"" << hex(fill)
+      << "\" stroke=\"" << stroke << "\" stroke-width=\"" << num(strokeWidth) << "\"/>\n";
+}
+
+void diamond(std::ostringstream& out, double x, double y, double r, Color fill) {
+  out << "<polygon points=\"" << num(x) << "," << num(y - r) << " " << num(x + r) << "," << num(y) << " " << num(x)
+      << "," << num(y + r) << " " << num(x - r) << "," << num(y) << "\" fill=\"" << hex(fill)
+      << "\" stroke=\"#000\" stroke-width=\"1\"/>\n";
+}
+
+void polyline(std::ostringstream& out, const Layout& L, const std::vector<Vec2>& path, int first, int last,
+              const std::string& stroke, double width, double opacity) {
+  if (last <= first) return;
+  out << "<polyline fill=\"none\" stroke=\"" << stroke << "\" stroke-width=\"" << num(width)
+      << "\" stroke-linejoin=\"round\" stroke-linecap=\"round\"";
+  if (opacity < 1.0) out << " stroke-opacity=\"" << num(opacity) << "\"";
+  out << " points=\"";
+  for (int i = first; i <= last; ++i) out << (i == first ? "" : " ") << num(L.X(path[i].x())) << "," << num(L.Y(path[i].y()));
+  out << "\"/>\n";
+}
+
+std::string tickLabel(int k) {
+  static const char* kLabels[] = {"1", "10", "100", "1000"};
+  return k < 4 ? kLabels[k] : "1e" + std::to_string(k);
+}
+
+}  // namespace
+
+std::string xmlEscape(const std::string& s) {
+  std::string out;
+  out.reserve(s.size());
+  for (char ch : s) {
+    switch (ch) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      case '\'': out += "&apos;"; break;
+      default:
+        // Control characters are not allowed in XML 1.0 (tab, newline and CR are).
+        if (static_cast<unsigned char>(ch) < 0x20 && ch != '\t' && ch != '\n' && ch != '\r') out += ' ';
+        else out += ch;
+    }
+  }
+  return out;
+}
+
+std::string renderSvg(const SvgScene& s) {
+  const OccupancyGrid& grid = *s.grid;
+  const PlanResult& r = *s.result;
+  Layout L;
+  L.width = grid.width();
+  L.height = grid.height();
+  L.scale = kMapPixels / double(std::max(L.width, L.height));
+
+  // --- Heat map: log10(1 + U) of the total potential at every free cell centre.
+  const PotentialField field(*s.distance, s.field, s.goal);
+  int sub = 1;
+  while (std::size_t((L.width + sub - 1) / sub) * std::size_t((L.height + sub - 1) / sub) > kMaxImageCells) ++sub;
+  const int iw = (L.width + sub - 1) / sub, ih = (L.height + sub - 1) / sub;
+  std::vector<double> heat(std::size_t(iw) * std::size_t(ih), -1.0);
+  double vmax = 0.0, umax = 0.0;
+  for (int j = 0; j < ih; ++j)
+    for (int i = 0; i < iw; ++i) {
+      const int x = i * sub, y = j * sub;
+      if (grid.blocked(x, y)) continue;
+      const double u = field.attractivePotential(Vec2(x, y)) + field.repulsiveForRho(s.distance->rhoAt(x, y));
+      const double v = std::log10(1.0 + std::max(0.0, u));
+      if (!std::isfinite(v)) continue;
+      heat[std::size_t(j) * std::size_t(iw) + std::size_t(i)] = v;
+      vmax = std::max(vmax, v);
+      umax = std::max(umax, u);
+    }
+  if (vmax <= 0.0) vmax = 1.0;
+  std::vector<std::uint8_t> rgb(std::size_t(iw) * std::size_t(ih) * 3);
+  for (std::size_t k = 0; k < heat.size(); ++k) {
+    const Color c = heat[k] < 0.0 ? palette::obstacle : heatColor(heat[k] / vmax);
+    rgb[3 * k] = c.r;
+    rgb[3 * k + 1] = c.g;
+    rgb[3 * k + 2] = c.b;
+  }
+
+  // --- Search area overlay.
+  std::size_t searched = 0;
+  std::vector<std::uint8_t> rgba;
+  if (s.expanded.size() == grid.cellCount()) {
+    rgba.assign(std::size_t(iw) * std::size_t(ih) * 4, 0);
+    for (int y = 0; y < L.height; ++y)
+      for (int x = 0; x < L.width; ++x) {
+        if (!s.expanded[grid.index(x, y)]) continue;
+        ++searched;
+        const std::size_t k = std::size_t(y / sub) * std::size_t(iw) + std::size_t(x / sub);
+        rgba[4 * k] = palette::searchArea.r;
+        rgba[4 * k + 1] = palette::searchArea.g;
+        rgba[4 * k + 2] = palette::searchArea.b;
+        rgba[4 * k + 3] = palette::searchArea.a;
+      }
+  }
+
+  // --- Key (legend row(s) under the map).
+  struct KeyItem {
+    enum Kind { Line, Square, Dot, Diamond, Ring } kind;
+    Color color;
+    std::string label;
+  };
+  bool hasApf = false, hasAStar = false, hasTheta = false;
+  for (const Segment& seg : r.segments) {
+    const std::string n = segmentAlgoName(seg.algorithm);
+    hasApf |= n == "apf";
+    hasAStar |= n == "astar";
+    hasTheta |= n == "theta";
+  }
+  if (r.segments.empty() && r.path.size() > 1) {
+    const std::string n = segmentAlgoName(r.algorithm);
+    hasApf |= n == "apf";
+    hasAStar |= n == "astar";
+    hasTheta |= n == "theta";
+  }
+  const int minima = r.countEvents(EventType::LocalMinimum);
+  const int borders = r.countEvents(EventType::BorderPoint);
+  const int rejected = r.countEvents(EventType::BorderRejected);
+  std::vector<KeyItem> key;
+  if (hasApf) key.push_back({KeyItem::Line, palette::apfPath, "APF segment"});
+  if (hasAStar) key.push_back({KeyItem::Line, palette::astarPath, "A* segment"});
+  if (hasTheta) key.push_back({KeyItem::Line, palette::thetaPath, "Theta* segment"});
+  if (searched > 0) key.push_back({KeyItem::Square, palette::searchArea, "A* search area (" + std::to_string(searched) + " cells)"});
+  key.push_back({KeyItem::Dot, palette::localMinimum, "local minimum (" + std::to_string(minima) + ")"});
+  key.push_back({KeyItem::Diamond, palette::borderPoint, "border point (" + std::to_string(borders) + ")"});
+  if (rejected > 0) key.push_back({KeyItem::Ring, palette::borderPoint, "rejected border (" + std::to_string(rejected) + ")"});
+  key.push_back({KeyItem::Dot, palette::start, "start"});
+  key.push_back({KeyItem::Dot, palette::goal, "goal"});
+  key.push_back({KeyItem::Square, palette::obstacle, "obstacle"});
+  // Flow the items into rows no wider than the map.
+  const double keyTop = L.oy + L.mapH() + 10.0;
+  const double rowHeight = 20.0;
+  std::vector<std::pair<double, int>> placed;  // x, row
+  {
+    double x = L.ox;
+    int row = 0;
+    for (const KeyItem& item : key) {
+      const double w = 26.0 + textWidth(item.label, kFont) + 18.0;
+      if (x > L.ox && x + w > L.ox + std::max(L.mapW(), 420.0)) {
+        x = L.ox;
+        ++row;
+      }
+      placed.emplace_back(x, row);
+      x += w;
+    }
+  }
+  const int rows = placed.empty() ? 0 : placed.back().second + 1;
+
+  const double legendX = L.ox + std::max(L.mapW(), 0.0) + 18.0;
+  const double barTop = L.oy + 22.0, barHeight = std::min(std::max(L.mapH() * 0.75, 120.0), 420.0), barWidth = 18.0;
+  const double totalW = std::max(legendX + kLegendWidth, L.ox + 420.0 + kMargin);
+  const double totalH = std::max(keyTop + rows * rowHeight + 8.0, barTop + barHeight + 60.0);
+
+  std::ostringstream out;
+  out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+  out << "<svg xmlns=\"http://www.w3.org/2000/svg\" xmlns:xlink=\"http://www.w3.org/1999/xlink\" version=\"1.1\" width=\""
+      << std::lround(totalW) << "\" height=\"" << std::lround(totalH) << "\" viewBox=\"0 0 " << num(totalW) << " "
+      << num(totalH) << "\" font-family=\"DejaVu Sans, Helvetica, Arial, sans-serif\">\n";
+  out << "<title>" << xmlEscape(s.title) << "</title>\n";
+  out << "<desc>" << xmlEscape(s.subtitle) << "</desc>\n";
+  out << "<defs><linearGradient id=\"heat\" x1=\"0\" y1=\"1\" x2=\"0\" y2=\"0\">\n";
+  for (int k = 0; k <= 16; ++k)
+    out << "<stop offset=\"" << num(k / 16.0) << "\" stop-color=\"" << hex(heatColor(k / 16.0)) << "\"/>\n";
+  out << "</linearGradient></defs>\n";
+  out << "<rect x=\"0\" y=\"0\" width=\"" << num(totalW) << "\" height=\"" << num(totalH) << "\" fill=\"#ffffff\"/>\n";
+  text(out, L.ox, 20.0, s.title, 15.0, " font-weight=\"bold\"");
+  text(out, L.ox, 38.0, s.subtitle, kFont);
+
+  // Map: heat map with obstacles, search area, frame.
+  const std::string imageAttrs = "\" preserveAspectRatio=\"none\" image-rendering=\"optimizeSpeed\" style=\"image-rendering:pixelated\"";
+  out << "<g id=\"map\">\n";
+  out << "<image id=\"field\" x=\"" << num(L.ox) << "\" y=\"" << num(L.oy) << "\" width=\"" << num(L.mapW())
+      << "\" height=\"" << num(L.mapH()) << imageAttrs << " xlink:href=\"data:image/png;base64,"
+      << encodePngBase64(iw, ih, 3, rgb) << "\"/>\n";
+  if (searched > 0)
+    out << "<image id=\"search-area\" x=\"" << num(L.ox) << "\" y=\"" << num(L.oy) << "\" width=\"" << num(L.mapW())
+        << "\" height=\"" << num(L.mapH()) << imageAttrs << " xlink:href=\"data:image/png;base64,"
+        << encodePngBase64(iw, ih, 4, rgba) << "\"/>\n";
+  out << "<rect x=\"" << num(L.ox) << "\" y=\"" << num(L.oy) << "\" width=\"" << num(L.mapW()) << "\" height=\""
+      << num(L.mapH()) << "\" fill=\"none\" stroke=\"#444\" stroke-width=\"1\"/>\n";
+  out << "</g>\n";
+
+  // Path: a white halo, then each segment in its algorithm's colour.
+  out << "<g id=\"path\">\n";
+  if (r.path.size() > 1) {
+    polyline(out, L, r.path, 0, int(r.path.size()) - 1, "#ffffff", 5.0, 0.8);
+    if (r.segments.empty()) {
+      polyline(out, L, r.path, 0, int(r.path.size()) - 1, hex(colorFor(r.algorithm)), 2.5, 1.0);
+    } else {
+      for (const Segment& seg : r.segments) {
+        const int first = std::clamp(seg.first, 0, int(r.path.size()) - 1);
+        const int last = std::clamp(seg.last, 0, int(r.path.size()) - 1);
+        polyline(out, L, r.path, first, last, hex(colorFor(seg.algorithm)), 2.5, 1.0);
+      }
+    }
+  }
+  out << "</g>\n";
+
+  // Markers.
+  out << "<g id=\"markers\">\n";
+  for (const Event& e : r.events) {
+    if (e.type == EventType::BorderRejected) {
+      out << "<circle cx=\"" << num(L.X(e.at.x())) << "\" cy=\"" << num(L.Y(e.at.y())) << "\" r=\"4\" fill=\"none\" stroke=\""
+          << hex(palette::borderPoint) << "\" stroke-width=\"1.5\"/>\n";
+    }
+  }
+  for (const Event& e : r.events)
+    if (e.type == EventType::LocalMinimum) circle(out, L.X(e.at.x()), L.Y(e.at.y()), 6.0, palette::localMinimum, "#000", 1.0);
+  for (const Event& e : r.events)
+    if (e.type == EventType::BorderPoint) diamond(out, L.X(e.at.x()), L.Y(e.at.y()), 7.0, palette::borderPoint);
+  circle(out, L.X(s.start.x()), L.Y(s.start.y()), 7.0, palette::start, "#ffffff", 2.0);
+  circle(out, L.X(s.goal.x()), L.Y(s.goal.y()), 7.0, palette::goal, "#ffffff", 2.0);
+  out << "</g>\n";
+
+  // Colour legend: log10(1 + U), ticks at powers of ten.
+  out << "<g id=\"legend\">\n";
+  text(out, legendX, L.oy + 10.0, "total potential U", kFont, " font-weight=\"bold\"");
+  out << "<rect x=\"" << num(legendX) << "\" y=\"" << num(barTop) << "\" width=\"" << num(barWidth) << "\" height=\""
+      << num(barHeight) << "\" fill=\"url(#heat)\" stroke=\"#444\" stroke-width=\"0.8\"/>\n";
+  auto tick = [&](double v, const std::string& label) {
+    const double y = barTop + barHeight * (1.0 - std::clamp(v / vmax, 0.0, 1.0));
+    out << "<line x1=\"" << num(legendX + barWidth) << "\" y1=\"" << num(y) << "\" x2=\"" << num(legendX + barWidth + 5)
+        << "\" y2=\"" << num(y) << "\" stroke=\"#444\" stroke-width=\"1\"/>\n";
+    text(out, legendX + barWidth + 8.0, y + 4.0, label, 11.0);
+  };
+  tick(0.0, "0");
+  for (int k = 0; std::pow(10.0, k) <= umax && k < 40; ++k) tick(std::log10(1.0 + std::pow(10.0, k)), tickLabel(k));
+  text(out, legendX, barTop + barHeight + 18.0, "log scale, 1 + U", 11.0);
+  text(out, legendX, barTop + barHeight + 33.0, format("max %.3g", umax), 11.0);
+  out << "</g>\n";
+
+  // Key.
+  out << "<g id=\"key\">\n";
+  for (std::size_t k = 0; k < key.size(); ++k) {
+    const KeyItem& item = key[k];
+    const double x = placed[k].first, y = keyTop + placed[k].second * rowHeight + 10.0;
+    switch (item.kind) {
+      case KeyItem::Line:
+        out << "<line x1=\"" << num(x) << "\" y1=\"" << num(y) << "\" x2=\"" << num(x + 20) << "\" y2=\"" << num(y)
+            << "\" stroke=\"" << hex(item.color) << "\" stroke-width=\"3\"/>\n";
+        break;
+      case KeyItem::Square:
+        out << "<rect x=\"" << num(x + 3) << "\" y=\"" << num(y - 7) << "\" width=\"14\" height=\"14\" fill=\""
+            << hex(item.color) << "\"" << (item.color.a < 255 ? " fill-opacity=\"" + num(item.color.a / 255.0) + "\"" : "")
+            << " stroke=\"#444\" stroke-width=\"0.5\"/>\n";
+        break;
+      case KeyItem::Dot: circle(out, x + 10, y, 6.0, item.color, "#000", 0.8); break;
+      case KeyItem::Diamond: diamond(out, x + 10, y, 7.0, item.color); break;
+      case KeyItem::Ring:
+        out << "<circle cx=\"" << num(x + 10) << "\" cy=\"" << num(y) << "\" r=\"4\" fill=\"none\" stroke=\""
+            << hex(item.color) << "\" stroke-width=\"1.5\"/>\n";
+        break;
+    }
+    text(out, x + 26.0, y + 4.0, item.label, kFont);
+  }
+  out << "</g>\n";
+  out << "</svg>\n";
+  return out.str();
+}
+
+}  // namespace fieldstar::cli

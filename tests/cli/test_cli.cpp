@@ -1,0 +1,488 @@
+// tests/cli: the `fieldstar` command-line tool, run as a process. Checks the interface of issue 3:
+// exit codes (0 reached, 1 not reached, 2 bad usage or input), the JSON fields, a batch run on a
+// committed Moving AI .scen with zero queries off the optimum, well-formed SVG, flag validation.
+#include <catch2/catch.hpp>
+
+#include "xml_check.hpp"
+
+#include "fieldstar/assets.hpp"
+#include "fieldstar/params.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+using nlohmann::json;
+namespace fs = std::filesystem;
+
+const std::string kCli = FIELDSTAR_CLI_PATH;
+const std::string kAssets = FIELDSTAR_ASSETS_PATH;
+
+/// A scratch folder per test process, removed when the process ends.
+struct ScratchDir {
+  std::string path = std::string(FIELDSTAR_TEST_TMP) + "/" + std::to_string(::getpid());
+  ScratchDir() { fs::create_directories(path); }
+  ~ScratchDir() {
+    std::error_code ignored;
+    fs::remove_all(path, ignored);
+  }
+};
+
+std::string tmpDir() {
+  static const ScratchDir dir;
+  return dir.path;
+}
+
+std::string tmpPath(const std::string& name) {
+  static std::atomic<int> counter{0};
+  return tmpDir() + "/" + std::to_string(counter++) + "-" + name;
+}
+
+std::string quote(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+std::string readText(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+void writeText(const std::string& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+}
+
+struct Run {
+  int code = -1;
+  std::string out;
+  std::string err;
+};
+
+/// Runs `fieldstar ARGS` (ARGS is shell text: quote paths with quote()).
+Run run(const std::string& args) {
+  const std::string errPath = tmpPath("stderr.txt");
+  const std::string command = quote(kCli) + " " + args + " 2>" + quote(errPath) + " </dev/null";
+  Run r;
+  FILE* pipe = ::popen(command.c_str(), "r");
+  REQUIRE(pipe != nullptr);
+  char buffer[65536];
+  std::size_t n;
+  while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) r.out.append(buffer, n);
+  const int status = ::pclose(pipe);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.err = readText(errPath);
+  fs::remove(errPath);
+  return r;
+}
+
+std::vector<std::string> lines(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line))
+    if (!line.empty()) out.push_back(line);
+  return out;
+}
+
+/// Exit code 2 and exactly one line on stderr that mentions every `needle`.
+void requireUsageError(const std::string& args, const std::vector<std::string>& needles) {
+  INFO("fieldstar " << args);
+  const Run r = run(args);
+  INFO("stderr: " << r.err);
+  CHECK(r.code == 2);
+  CHECK(r.out.empty());
+  REQUIRE(!r.err.empty());
+  CHECK(r.err.back() == '\n');
+  CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+  for (const std::string& needle : needles) CHECK(r.err.find(needle) != std::string::npos);
+}
+
+void requirePoint(const json& p) {
+  REQUIRE(p.is_array());
+  REQUIRE(p.size() == 2);
+  CHECK(p[0].is_number());
+  CHECK(p[1].is_number());
+}
+
+/// The `plan` JSON contract: fields, types, segments covering the path.
+void checkPlanJson(const json& j) {
+  for (const char* key : {"algo", "status", "length", "time_ms", "field_ms", "expansions", "path", "segments", "events"})
+    REQUIRE(j.contains(key));
+  CHECK(j["algo"].is_string());
+  CHECK(j["status"].is_string());
+  const std::set<std::string> statuses = {"reached", "local_minimum", "no_path", "iteration_limit"};
+  CHECK(statuses.count(j["status"].get<std::string>()) == 1);
+  CHECK(j["length"].is_number());
+  CHECK(j["time_ms"].is_number());
+  CHECK(j["time_ms"].get<double>() >= 0.0);
+  CHECK(j["field_ms"].is_number());
+  CHECK(j["field_ms"].get<double>() >= 0.0);
+  CHECK(j["expansions"].is_number_integer());
+  REQUIRE(j["path"].is_array());
+  for (const json& p : j["path"]) requirePoint(p);
+  // length is the Euclidean length of the path.
+  double length = 0.0;
+  for (std::size_t k = 1; k < j["path"].size(); ++k) {
+    const double dx = j["path"][k][0].get<double>() - j["path"][k - 1][0].get<double>();
+    const double dy = j["path"][k][1].get<double>() - j["path"][k - 1][1].get<double>();
+    length += std::sqrt(dx * dx + dy * dy);
+  }
+  CHECK(j["length"].get<double>() == Approx(length).margin(0.01));
+  REQUIRE(j["segments"].is_array());
+  int expectedFirst = 0;
+  for (const json& s : j["segments"]) {
+    const std::set<std::string> algos = {"apf", "astar", "theta"};
+    CHECK(algos.count(s["algo"].get<std::string>()) == 1);
+    CHECK(s["first"].get<int>() == expectedFirst);  // consecutive segments share their joint
+    CHECK(s["last"].get<int>() >= s["first"].get<int>());
+    expectedFirst = s["last"].get<int>();
+  }
+  if (!j["segments"].empty()) CHECK(j["segments"].back()["last"].get<int>() == int(j["path"].size()) - 1);
+  REQUIRE(j["events"].is_array());
+  for (const json& e : j["events"]) {
+    CHECK(e["type"].is_string());
+    CHECK(e["type"] != "apf_step");       // high-volume events stay out of the JSON
+    CHECK(e["type"] != "node_expanded");
+    requirePoint(e["at"]);
+    CHECK(e["iteration"].is_number_integer());
+    CHECK(e["value"].is_number());
+  }
+}
+
+json planJson(const std::string& args, int expectedCode) {
+  INFO("fieldstar plan " << args);
+  const Run r = run("plan " + args);
+  INFO("stderr: " << r.err);
+  REQUIRE(r.code == expectedCode);
+  CHECK(lines(r.out).size() == 1);  // one object on one line
+  const json j = json::parse(r.out);
+  checkPlanJson(j);
+  return j;
+}
+
+int countType(const json& events, const std::string& type) {
+  int n = 0;
+  for (const json& e : events) n += e["type"] == type ? 1 : 0;
+  return n;
+}
+
+std::size_t scenQueryCount(const std::string& path) { return lines(readText(path)).size() - 1; }  // minus "version 1"
+
+}  // namespace
+
+TEST_CASE("version and help on every command exit 0", "[cli]") {
+  const Run v = run("--version");
+  CHECK(v.code == 0);
+  CHECK(v.out.find("fieldstar") != std::string::npos);
+  for (const char* command : {"", "plan ", "batch ", "bench ", "scenarios "}) {
+    INFO(command);
+    const Run h = run(std::string(command) + "--help");
+    CHECK(h.code == 0);
+    CHECK(h.out.find("Usage") != std::string::npos);
+  }
+  const Run planHelp = run("plan --help");
+  for (const char* flag : {"--algo", "--mode", "--connectivity", "--heuristic", "--format", "--attractive-gain",
+                           "--repulsive-gain", "--influence", "--step", "--oscillation-angle"})
+    CHECK(planHelp.out.find(flag) != std::string::npos);
+}
+
+TEST_CASE("no command or an unknown command or flag is bad usage", "[cli]") {
+  requireUsageError("", {"subcommand"});
+  requireUsageError("frobnicate", {"frobnicate"});
+  requireUsageError("plan --scenario case1 --bogus 3", {"--bogus"});
+  requireUsageError("plan", {"--scenario"});
+}
+
+TEST_CASE("scenarios lists every built-in scenario on one line each", "[cli]") {
+  const Run r = run("scenarios");
+  REQUIRE(r.code == 0);
+  const auto names = fieldstar::assets::scenarioNames();
+  const auto out = lines(r.out);
+  REQUIRE(out.size() == names.size());
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    INFO(out[k]);
+    CHECK(out[k].rfind(names[k] + " ", 0) == 0);
+    CHECK(out[k].find("start (") != std::string::npos);
+    CHECK(out[k].find("goal (") != std::string::npos);
+  }
+  const auto case1 = std::find_if(out.begin(), out.end(), [](const std::string& l) { return l.rfind("case1 ", 0) == 0; });
+  REQUIRE(case1 != out.end());
+  CHECK(case1->find("460x360") != std::string::npos);
+  CHECK(case1->find("(50,300)") != std::string::npos);
+  CHECK(case1->find("(400,50)") != std::string::npos);
+  const Run j = run("scenarios --format json");
+  REQUIRE(j.code == 0);
+  for (const std::string& l : lines(j.out)) CHECK(json::parse(l).contains("name"));
+}
+
+TEST_CASE("plan case1 with the hybrid keeps the JSON contract and exits 0", "[cli]") {
+  const json j = planJson("--scenario case1", 0);
+  CHECK(j["algo"] == "hybrid");
+  CHECK(j["status"] == "reached");
+  CHECK(j["path"].front() == json::array({50.0, 300.0}));
+  CHECK(j["path"].back() == json::array({400.0, 50.0}));
+  CHECK(j["local_minima"] == 0);
+  CHECK(j["scenario"] == "case1");
+}
+
+TEST_CASE("plan case2 with the hybrid meets local minima and hands off to A-star", "[cli]") {
+  const json j = planJson("--scenario case2", 0);
+  CHECK(j["status"] == "reached");
+  CHECK(j["local_minima"].get<int>() >= 2);
+  CHECK(countType(j["events"], "local_minimum") >= 2);
+  CHECK(countType(j["events"], "handoff") >= 1);
+  CHECK(countType(j["events"], "border") >= 1);
+  std::set<std::string> algos;
+  for (const json& s : j["segments"]) algos.insert(s["algo"].get<std::string>());
+  CHECK(algos == std::set<std::string>{"apf", "astar"});
+  for (const json& e : j["events"])
+    if (e["type"] == "local_minimum" || e["type"] == "handoff" || e["type"] == "border") CHECK(e.contains("iteration"));
+  // paper mode also reaches the goal here
+  const json paper = planJson("--scenario case2 --mode paper", 0);
+  CHECK(paper["mode"] == "paper");
+}
+
+TEST_CASE("plan runs every algorithm by name and exits 1 when the goal is not reached", "[cli]") {
+  for (const char* algo : {"astar", "apf", "modified-apf", "hybrid", "theta"}) {
+    const json j = planJson(std::string("--scenario case1 --algo ") + algo, 0);
+    CHECK(j["algo"] == algo);
+  }
+  const json theta = planJson("--scenario case1 --algo theta", 0);
+  CHECK(theta["segments"][0]["algo"] == "theta");
+  const json astar = planJson("--scenario case1 --algo astar --connectivity 4 --heuristic manhattan", 0);
+  CHECK(astar["segments"][0]["algo"] == "astar");
+  CHECK(astar["connectivity"] == 4);
+  CHECK(astar["expansions"].get<long>() > 0);
+  // Traditional and modified APF stop in Case II's first trap: planned, not reached.
+  const json apf = planJson("--scenario case2 --algo apf", 1);
+  CHECK(apf["status"] == "local_minimum");
+  const json modified = planJson("--scenario case2 --algo modified-apf", 1);
+  CHECK(modified["status"] == "local_minimum");
+  CHECK(countType(modified["events"], "local_minimum") == 1);
+  // The goal in a closed box: no path.
+  const json boxed = planJson("--scenario unreachable --algo astar", 1);
+  CHECK(boxed["status"] == "no_path");
+  // An iteration bound.
+  const json limited = planJson("--scenario case1 --algo apf --max-iterations 10", 1);
+  CHECK(limited["status"] == "iteration_limit");
+}
+
+TEST_CASE("plan --map with start and goal and bad start or goal or map exit 2", "[cli]") {
+  const std::string arena = quote(kAssets + "/maps/arena.map");
+  // The first query of arena.map.scen: (1,11) -> (1,12), optimal length 1.
+  const json j = planJson("--map " + arena + " --start 1,11 --goal 1,12 --algo astar", 0);
+  CHECK(j["length"].get<double>() == Approx(1.0));
+  CHECK(j["map"].is_string());
+  const json longer = planJson("--map " + arena + " --start 1,7 --goal 47,46 --algo astar", 0);
+  CHECK(longer["length"].get<double>() == Approx(62.1543).margin(1e-3));
+  requireUsageError("plan --map " + arena + " --start 0,0 --goal 1,12", {"start", "(0,0)", "obstacle"});
+  requireUsageError("plan --map " + arena + " --start 1,11 --goal 100,12", {"goal", "(100,12)", "outside"});
+  requireUsageError("plan --map " + arena + " --start 1.5,11 --goal 1,12", {"--start", "1.5,11"});
+  requireUsageError("plan --map " + arena + " --start 1,11", {"--goal"});
+  requireUsageError("plan --scenario case1 --start -1,3", {"start", "(-1,3)"});
+  requireUsageError("plan --map " + quote(tmpDir() + "/missing.map") + " --start 1,1 --goal 2,2", {"missing.map"});
+  requireUsageError("plan --scenario nosuchcase", {"nosuchcase", "case1"});
+  // A malformed map: the reader's message names the file and the line.
+  const std::string broken = tmpPath("broken.map");
+  writeText(broken, "type octile\nheight abc\nwidth 4\nmap\n....\n");
+  requireUsageError("plan --map " + quote(broken) + " --start 0,0 --goal 1,0", {"broken.map", ":2"});
+  // An absurd header is refused, not allocated.
+  const std::string huge = tmpPath("huge.map");
+  writeText(huge, "type octile\nheight 2000000000\nwidth 2000000000\nmap\n");
+  requireUsageError("plan --map " + quote(huge) + " --start 0,0 --goal 1,0", {"huge.map"});
+}
+
+TEST_CASE("bad flag values exit 2 with one line naming the flag and the value", "[cli]") {
+  requireUsageError("plan --scenario case1 --repulsive-gain nan", {"--repulsive-gain", "nan"});
+  requireUsageError("plan --scenario case1 --repulsive-gain -5", {"--repulsive-gain", "-5"});
+  requireUsageError("plan --scenario case1 --repulsive-gain=-5", {"--repulsive-gain", "-5"});
+  requireUsageError("plan --scenario case1 --step inf", {"--step", "inf"});
+  requireUsageError("plan --scenario case1 --step 1e999", {"--step", "1e999"});
+  requireUsageError("plan --scenario case1 --step 0", {"--step", "0"});
+  requireUsageError("plan --scenario case1 --step abc", {"--step", "abc"});
+  requireUsageError("plan --scenario case1 --influence -0.5", {"--influence", "-0.5"});
+  requireUsageError("plan --scenario case1 --max-iterations 1.5", {"--max-iterations", "1.5"});
+  requireUsageError("plan --scenario case1 --oscillation-angle 200", {"--oscillation-angle", "200"});
+  requireUsageError("plan --scenario case1 --algo dijkstra", {"--algo", "dijkstra"});
+  requireUsageError("plan --scenario case1 --mode fast", {"--mode", "fast"});
+  requireUsageError("plan --scenario case1 --connectivity 6", {"--connectivity", "6"});
+  requireUsageError("plan --scenario case1 --heuristic chebyshev", {"--heuristic", "chebyshev"});
+  requireUsageError("plan --scenario case1 --format png", {"--format", "png"});
+  requireUsageError("plan --scenario case1 --replan-stretch maybe", {"--replan-stretch", "maybe"});
+  requireUsageError("plan --scenario case1 -o " + quote(tmpDir() + "/no/such/dir/out.json"), {"out.json"});
+  requireUsageError("batch --scen " + quote(kAssets + "/maps/arena.map.scen") + " --step nan", {"--step", "nan"});
+  requireUsageError("bench --repeat 0", {"--repeat", "0"});
+  requireUsageError("bench --scenario case9", {"--scenario", "case9"});
+}
+
+TEST_CASE("every parameter of the table has a validated flag", "[cli]") {
+  const fieldstar::PlannerConfig defaults = fieldstar::defaultPlannerConfig();
+  for (const fieldstar::ParameterInfo& p : fieldstar::parameterTable()) {
+    const std::string flag = "--" + std::string(p.name);
+    INFO(flag);
+    std::ostringstream value;
+    value.precision(17);
+    value << p.get(defaults);
+    const Run ok = run("plan --scenario case1 --algo modified-apf " + flag + " " + value.str());
+    INFO("stderr: " << ok.err);
+    CHECK(ok.code == 0);
+    requireUsageError("plan --scenario case1 " + flag + "=nan", {flag, "nan"});
+    std::ostringstream below;
+    below.precision(17);
+    below << (p.minimum - 1.0);
+    requireUsageError("plan --scenario case1 " + flag + "=" + below.str(), {flag, below.str()});
+  }
+}
+
+TEST_CASE("plan -o writes the file and nothing to stdout and text format works", "[cli]") {
+  const std::string path = tmpPath("case1.json");
+  const Run r = run("plan --scenario case1 -o " + quote(path));
+  CHECK(r.code == 0);
+  CHECK(r.out.empty());
+  checkPlanJson(json::parse(readText(path)));
+  const Run text = run("plan --scenario case2 --format text");
+  CHECK(text.code == 0);
+  CHECK(text.out.find("reached") != std::string::npos);
+  CHECK(text.out.find("local_minimum") != std::string::npos);
+}
+
+TEST_CASE("plan --format svg is well-formed XML with the figure's layers", "[cli]") {
+  for (const char* c : {"case1", "case2"}) {
+    INFO(c);
+    const std::string path = tmpPath(std::string(c) + ".svg");
+    const Run r = run(std::string("plan --scenario ") + c + " --format svg -o " + quote(path));
+    INFO("stderr: " << r.err);
+    REQUIRE(r.code == 0);
+    const std::string svg = readText(path);
+    CHECK(fieldstar::test::xmlWellFormednessError(svg) == "");
+    CHECK(svg.find("<svg") != std::string::npos);
+    CHECK(svg.find("data:image/png;base64,") != std::string::npos);  // heat map
+    CHECK(svg.find("total potential") != std::string::npos);         // its legend
+    CHECK(svg.find("#286ef0") != std::string::npos);                 // an APF segment (palette::apfPath)
+    CHECK(svg.find("id=\"field\"") != std::string::npos);
+    CHECK(svg.size() < 400000);
+  }
+  // Case II: A* segments, the search area, local minima and border points are drawn.
+  const Run r = run("plan --scenario case2 --format svg");
+  REQUIRE(r.code == 0);
+  CHECK(fieldstar::test::xmlWellFormednessError(r.out) == "");
+  CHECK(r.out.find("#eb3c32") != std::string::npos);  // palette::astarPath
+  CHECK(r.out.find("id=\"search-area\"") != std::string::npos);
+  CHECK(r.out.find("#ffc800") != std::string::npos);  // palette::localMinimum
+  CHECK(r.out.find("#14c85a") != std::string::npos);  // palette::borderPoint
+  // A planner that stops early still draws (exit 1), and a plain A* run shows its search area.
+  const Run apf = run("plan --scenario case2 --algo apf --format svg");
+  CHECK(apf.code == 1);
+  CHECK(fieldstar::test::xmlWellFormednessError(apf.out) == "");
+  const Run astar = run("plan --scenario case2 --algo astar --format svg");
+  CHECK(astar.code == 0);
+  CHECK(astar.out.find("id=\"search-area\"") != std::string::npos);
+}
+
+TEST_CASE("the XML checker refuses what is not well-formed", "[cli]") {
+  using fieldstar::test::xmlWellFormednessError;
+  CHECK(xmlWellFormednessError("<?xml version=\"1.0\"?>\n<svg a=\"1\"><g/><text>a &amp; b</text></svg>\n") == "");
+  CHECK(xmlWellFormednessError("<svg><g></svg>") != "");
+  CHECK(xmlWellFormednessError("<svg a=1/>") != "");
+  CHECK(xmlWellFormednessError("<svg a=\"1\" a=\"2\"/>") != "");
+  CHECK(xmlWellFormednessError("<svg>a & b</svg>") != "");
+  CHECK(xmlWellFormednessError("<svg/><svg/>") != "");
+  CHECK(xmlWellFormednessError("") != "");
+}
+
+TEST_CASE("batch on arena.map gives one line per query and zero off the optimum", "[cli]") {
+  const std::string scen = kAssets + "/maps/arena.map.scen";
+  const Run r = run("batch --map " + quote(kAssets + "/maps/arena.map") + " --scen " + quote(scen));
+  INFO("stderr: " << r.err);
+  REQUIRE(r.code == 0);
+  CHECK(r.err.empty());  // no progress bar when stderr is not a terminal
+  const auto out = lines(r.out);
+  const std::size_t queries = scenQueryCount(scen);
+  REQUIRE(queries > 100);
+  REQUIRE(out.size() == queries + 1);
+  for (std::size_t k = 0; k < queries; ++k) {
+    const json q = json::parse(out[k]);
+    for (const char* key : {"id", "start", "goal", "status", "length", "optimal", "time_ms", "expansions"})
+      REQUIRE(q.contains(key));
+    CHECK(q["id"] == k);  // file order
+    CHECK(q["status"] == "reached");
+    CHECK(q["length"].get<double>() == Approx(q["optimal"].get<double>()).margin(1e-3));
+  }
+  const json s = json::parse(out.back());
+  CHECK(s["queries"] == queries);
+  CHECK(s["reached"] == queries);
+  CHECK(s["off_optimum"] == 0);
+  for (const char* key : {"total_ms", "mean_ms", "ns_per_expansion"}) {
+    REQUIRE(s.contains(key));
+    CHECK(s[key].is_number());
+  }
+  CHECK(s["mean_ms"].get<double>() == Approx(s["total_ms"].get<double>() / double(queries)).epsilon(1e-3));
+}
+
+TEST_CASE("batch limit and text format and the map implied by the scen name and bad input", "[cli]") {
+  const std::string scen = quote(kAssets + "/maps/arena.map.scen");
+  const Run limited = run("batch --scen " + scen + " --limit 5");
+  REQUIRE(limited.code == 0);
+  const auto out = lines(limited.out);
+  REQUIRE(out.size() == 6);
+  CHECK(json::parse(out.back())["queries"] == 5);
+  const Run text = run("batch --scen " + scen + " --format text");
+  REQUIRE(text.code == 0);
+  CHECK(text.out.find("0 off the optimum") != std::string::npos);
+  const Run hybrid = run("batch --scen " + scen + " --limit 20 --algo hybrid");
+  CHECK((hybrid.code == 0 || hybrid.code == 1));
+  CHECK(json::parse(lines(hybrid.out).back())["queries"] == 20);
+  // The arena queries on another map: refused, naming the line.
+  requireUsageError("batch --map " + quote(kAssets + "/maps/lak304d.map") + " --scen " + scen, {"arena.map.scen:2"});
+  requireUsageError("batch --scen " + quote(tmpDir() + "/none.map.scen"), {"--map"});
+  requireUsageError("batch --scen " + scen + " --limit -2", {"--limit", "-2"});
+  requireUsageError("batch --scen " + scen + " --format svg", {"--format", "svg"});
+  const std::string garbage = tmpPath("garbage.map.scen");
+  writeText(garbage, "version 1\nnot a query\n");
+  requireUsageError("batch --map " + quote(kAssets + "/maps/arena.map") + " --scen " + quote(garbage), {"garbage.map.scen"});
+}
+
+TEST_CASE("bench prints the paper's Table 6 layout with the paper's figures and the ratios", "[cli]") {
+  const Run r = run("bench --scenario all --repeat 1");
+  INFO("stderr: " << r.err);
+  REQUIRE(r.code == 0);
+  for (const char* needle : {"Case I", "Case II", "A* (4-connected, Manhattan)", "traditional APF", "modified APF",
+                             "hybrid", "Theta*", "1.163 s", "929", "0.032 s", "0.046 s", "669.7", "2.084 s", "951",
+                             "1.621 s", "748.4", "hybrid time / A* time", "hybrid length / A* length",
+                             "hybrid length / Theta* length"})
+    CHECK(r.out.find(needle) != std::string::npos);
+  const Run j = run("bench --scenario case2 --repeat 2 --format json");
+  REQUIRE(j.code == 0);
+  const json b = json::parse(j.out);
+  REQUIRE(b["cases"].size() == 1);
+  const json& c = b["cases"][0];
+  CHECK(c["case"] == "case2");
+  REQUIRE(c["rows"].size() == 6);
+  CHECK(c["rows"][0]["connectivity"] == 4);
+  CHECK(c["rows"][0]["heuristic"] == "manhattan");
+  CHECK(c["rows"][0]["paper_time_s"] == 2.084);
+  CHECK(c["rows"][1]["status"] == "local_minimum");  // traditional APF fails in Case II, as in the paper
+  CHECK(c["rows"][3]["algo"] == "hybrid");
+  CHECK(c["rows"][3]["status"] == "reached");
+  for (const char* key : {"hybrid_time_over_astar_time", "hybrid_length_over_astar_length", "hybrid_length_over_theta_length"})
+    CHECK(c["ratios"][key]["ours"].is_number());
+  // "shorter than A*" holds against the paper's 4-connected A*.
+  CHECK(c["ratios"]["hybrid_length_over_astar_length"]["ours"].get<double>() < 1.0);
+}
