@@ -6,26 +6,28 @@
 namespace fieldstar {
 
 World::World(OccupancyGrid grid, const FieldParams& field)
-    : grid_(std::move(grid)), borderIsObstacle_(field.borderIsObstacle), minimumDistance_(field.minimumDistance) {
-  rebuild();
-}
+    : grid_(std::move(grid)), borderIsObstacle_(field.borderIsObstacle), minimumDistance_(field.minimumDistance) {}
 
-void World::rebuild() {
-  const auto t0 = std::chrono::steady_clock::now();
-  distance_.build(grid_, borderIsObstacle_, minimumDistance_);
-  fieldBuildMs_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+const DistanceField& World::distance() const {
+  if (!built_) {
+    const auto t0 = std::chrono::steady_clock::now();
+    distance_.build(grid_, borderIsObstacle_, minimumDistance_);  // reuses the buffers after an edit
+    fieldBuildMs_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    built_ = true;
+  }
+  return distance_;
 }
 
 void World::setGrid(OccupancyGrid grid) {
   grid_ = std::move(grid);
-  rebuild();
+  invalidate();
 }
 
 void World::setFieldParams(const FieldParams& field) {
   if (field.borderIsObstacle == borderIsObstacle_ && field.minimumDistance == minimumDistance_) return;
   borderIsObstacle_ = field.borderIsObstacle;
   minimumDistance_ = field.minimumDistance;
-  rebuild();
+  invalidate();
 }
 
 std::unique_ptr<Planner> makePlanner(Algorithm algorithm, const World& world, const PlannerConfig& config) {

@@ -9,26 +9,31 @@
 
 namespace fieldstar {
 
-/// Owns the grid and the per-map distance field (built once, reused by every query).
+/// Owns the grid and the per-map distance field, built on first use (A* and Theta* never need it,
+/// which saves 12 bytes per cell) and then reused by every query.
 class World {
  public:
   explicit World(OccupancyGrid grid, const FieldParams& field = defaultFieldParams());
   const OccupancyGrid& grid() const { return grid_; }
-  const DistanceField& distance() const { return distance_; }
+  /// The distance field; builds it the first time it is asked for.
+  const DistanceField& distance() const;
+  bool hasDistanceField() const { return built_; }
   /// Replaces the grid and rebuilds the distance field (the demo's paint brush).
   void setGrid(OccupancyGrid grid);
   /// Rebuilds the distance field if the border / minimum-distance settings changed.
   void setFieldParams(const FieldParams& field);
-  /// Time the last distance-field build took [ms].
+  /// Time the last distance-field build took [ms]; 0 while no field has been needed.
   double fieldBuildMs() const { return fieldBuildMs_; }
 
  private:
-  void rebuild();
+  void invalidate() { built_ = false; }
   OccupancyGrid grid_;
   bool borderIsObstacle_;
   double minimumDistance_;
-  DistanceField distance_;
-  double fieldBuildMs_ = 0.0;
+  // Lazily built cache of a pure function of the members above: mutable by design.
+  mutable DistanceField distance_;
+  mutable bool built_ = false;
+  mutable double fieldBuildMs_ = 0.0;
 };
 
 /// A planner of the given kind on `world` (which must outlive it). Algorithm::ModifiedAStar

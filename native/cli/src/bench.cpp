@@ -132,6 +132,7 @@ CaseResult measureCase(const std::string& name, const BenchOptions& o) {
   c.hybridSearch = std::to_string(config.astar.connectivity) + "-connected, " +
                    std::string(heuristicName(config.astar.heuristic));
   const World world(std::move(s.grid), config.field);
+  world.distance();  // build the field once, outside every timed row
   c.fieldMs = world.fieldBuildMs();
   const Query query{centreOf(c.start), centreOf(c.goal)};
   for (const RowSpec& spec : kRows) {

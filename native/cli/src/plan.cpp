@@ -81,9 +81,9 @@ int runPlan(const PlanOptions& o) {
   Output output(o.output);  // open before planning: a bad -o is bad usage, whatever the result
 
   const World world(std::move(grid), info.config.field);
-  info.fieldMs = world.fieldBuildMs();
   const Query query{centreOf(info.start), centreOf(info.goal)};
-  const auto planner = makePlanner(algo, world, info.config);
+  const auto planner = makePlanner(algo, world, info.config);  // builds the field if the planner needs it
+  info.fieldMs = world.fieldBuildMs();
   const PlanResult result = planner->plan(query);  // timed run: no event sink attached
   if (result.status == Status::InvalidStart || result.status == Status::InvalidGoal)
     throw UsageError(std::string(statusName(result.status)) + ": " + result.message);
