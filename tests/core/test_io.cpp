@@ -107,6 +107,7 @@ TEST_CASE("scenario JSON errors name the file, the line and the value", "[io][sc
   fails("", "s.json: empty file");
   fails("{\n \"map\": {\"width\": 4,\n \"height\": }\n}", "s.json:3: invalid JSON");
   fails("[1,2]", "a scenario is a JSON object");
+  fails("{\"name\":33E33333333333331334}", "number overflow");  // found by fuzz_scenario
   fails(R"({"map":{"width":4,"height":4},"goal":[1,1]})", "missing \"start\"");
   fails("{\"map\":{\"width\":4,\"height\":4},\n\"start\":[9,9],\"goal\":[1,1]}", "s.json:2: start [9,9] is outside");
   fails(R"({"map":{"width":4,"height":4,"obstacles":[{"rect":[0,0,3,3]}]},"start":[1,1],"goal":[2,2]})", "on an obstacle");

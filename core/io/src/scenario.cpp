@@ -224,6 +224,10 @@ Scenario parseScenario(std::string_view text, const std::string& source, const R
     std::string what = e.what();
     const auto pos = what.find("parse error");
     throw ReadError(source, line, "invalid JSON: " + (pos == std::string::npos ? what : what.substr(pos)));
+  } catch (const json::exception& e) {  // e.g. out_of_range 406: a number too large for a double
+    std::string what = e.what();
+    const auto pos = what.find("] ");
+    throw ReadError(source, 0, "invalid JSON: " + (pos == std::string::npos ? what : what.substr(pos + 2)));
   }
   if (!root.is_object()) throw ReadError(source, 1, "a scenario is a JSON object, got " + shortDump(root));
   Scenario s;
