@@ -38,6 +38,20 @@ void BM_FieldBuild(benchmark::State& state) {
 }
 BENCHMARK(BM_FieldBuild)->RangeMultiplier(2)->Range(256, 1024)->Unit(benchmark::kMillisecond);
 
+// The same build into existing buffers (World::setGrid after an edit, or a new map of the same
+// size): no allocation, no first-touch page faults, which a fresh DistanceField pays.
+void BM_FieldRebuild(benchmark::State& state) {
+  const int n = int(state.range(0));
+  const OccupancyGrid grid = randomClutter(n, n, 0.2, 42);
+  DistanceField field(grid);
+  for (auto _ : state) {
+    field.build(grid);
+    benchmark::DoNotOptimize(field.rhoAt(n / 2, n / 2));
+  }
+  state.counters["ns_per_cell"] = benchmark::Counter(double(grid.cellCount()), kPerItem);
+}
+BENCHMARK(BM_FieldRebuild)->RangeMultiplier(2)->Range(256, 1024)->Unit(benchmark::kMillisecond);
+
 void BM_DistanceTransformOnly(benchmark::State& state) {
   const int n = int(state.range(0));
   const OccupancyGrid grid = randomClutter(n, n, 0.2, 42);
