@@ -43,6 +43,7 @@ int main(int argc, char** argv) {
   if (withWorld) {
     const auto t0 = Clock::now();
     world = std::make_unique<World>(std::move(grid));
+    world->distance();  // the World builds its field lazily: force it, as an APF or hybrid run would
     fieldMs = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
     g = &world->grid();
   }
