@@ -1,0 +1,314 @@
+// Browser tests of the fieldstar demo: playwright-core driving Debian's /usr/bin/chromium
+// (software WebGL2 through SwiftShader). Run by tests/browser/run, which builds the page with
+// `scripts/demo --build-only`, serves it on 127.0.0.1 and sets:
+//   FS_DEMO_URL  http://127.0.0.1:PORT/   (the folder holding index.html)
+//   FS_OUT       folder for screenshots and perf.json
+// Prints one "ok"/"not ok" line per check and the measured figures; exits 1 on any failure.
+'use strict';
+
+const fs = require('fs');
+const path = require('path');
+const zlib = require('zlib');
+const { chromium } = require('playwright-core');
+
+const base = process.env.FS_DEMO_URL || 'http://127.0.0.1:8080/';
+const outDir = process.env.FS_OUT || path.resolve('browser-test-out');
+fs.mkdirSync(outDir, { recursive: true });
+
+const launchArgs = ['--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--ignore-gpu-blocklist', '--no-sandbox',
+  '--disable-background-networking', '--disable-component-update', '--disable-sync', '--disable-quic',
+  '--no-first-run'];
+
+// Palette (core/include/fieldstar/events.hpp) and the heat map's colour-map end points.
+const APF_BLUE = [40, 110, 240];
+const ASTAR_RED = [235, 60, 50];
+const VIRIDIS = [[68, 1, 84], [59, 81, 139], [33, 144, 141], [92, 200, 99], [253, 231, 37]];
+const NOTICE_BG = [89, 64, 5];
+
+let failures = 0;
+const figures = {};
+function check(ok, what, detail) {
+  console.log(`${ok ? 'ok' : 'not ok'} - ${what}${detail !== undefined ? ` (${detail})` : ''}`);
+  if (!ok) failures += 1;
+  return ok;
+}
+
+// --- a minimal PNG decoder (8-bit RGB/RGBA, not interlaced: what Chromium writes) ----------------
+function decodePng(buf) {
+  if (buf.readUInt32BE(0) !== 0x89504e47) throw new Error('not a PNG');
+  let pos = 8, width = 0, height = 0, colorType = 0, bitDepth = 0;
+  const idat = [];
+  while (pos < buf.length) {
+    const len = buf.readUInt32BE(pos);
+    const type = buf.toString('ascii', pos + 4, pos + 8);
+    const data = buf.subarray(pos + 8, pos + 8 + len);
+    if (type === 'IHDR') {
+      width = data.readUInt32BE(0); height = data.readUInt32BE(4); bitDepth = data[8]; colorType = data[9];
+      if (data[12] !== 0) throw new Error('interlaced PNG');
+    } else if (type === 'IDAT') idat.push(data);
+    else if (type === 'IEND') break;
+    pos += 12 + len;
+  }
+  if (bitDepth !== 8 || (colorType !== 2 && colorType !== 6)) throw new Error(`PNG type ${colorType}/${bitDepth}`);
+  const bpp = colorType === 6 ? 4 : 3;
+  const raw = zlib.inflateSync(Buffer.concat(idat));
+  const stride = width * bpp;
+  const out = Buffer.alloc(width * height * 4);
+  let prev = Buffer.alloc(stride), cur = Buffer.alloc(stride);
+  for (let y = 0; y < height; ++y) {
+    const f = raw[y * (stride + 1)];
+    const line = raw.subarray(y * (stride + 1) + 1, (y + 1) * (stride + 1));
+    for (let i = 0; i < stride; ++i) {
+      const a = i >= bpp ? cur[i - bpp] : 0, b = prev[i], c = i >= bpp ? prev[i - bpp] : 0;
+      let v = line[i];
+      if (f === 1) v += a;
+      else if (f === 2) v += b;
+      else if (f === 3) v += (a + b) >> 1;
+      else if (f === 4) { const p = a + b - c, pa = Math.abs(p - a), pb = Math.abs(p - b), pc = Math.abs(p - c); v += pa <= pb && pa <= pc ? a : pb <= pc ? b : c; }
+      cur[i] = v & 255;
+    }
+    for (let x = 0; x < width; ++x) {
+      out[(y * width + x) * 4] = cur[x * bpp]; out[(y * width + x) * 4 + 1] = cur[x * bpp + 1];
+      out[(y * width + x) * 4 + 2] = cur[x * bpp + 2]; out[(y * width + x) * 4 + 3] = bpp === 4 ? cur[x * bpp + 3] : 255;
+    }
+    [prev, cur] = [cur, prev];
+  }
+  return { width, height, rgba: out };
+}
+
+function countNear(img, rgb, tol) {
+  let n = 0;
+  for (let i = 0; i < img.rgba.length; i += 4) {
+    if (Math.abs(img.rgba[i] - rgb[0]) <= tol && Math.abs(img.rgba[i + 1] - rgb[1]) <= tol &&
+        Math.abs(img.rgba[i + 2] - rgb[2]) <= tol) n += 1;
+  }
+  return n;
+}
+
+// --- helpers ---------------------------------------------------------------------------------
+function watch(page, label) {
+  const problems = [];
+  page.on('console', (m) => { if (m.type() === 'error') problems.push(`${label}: console error: ${m.text()}`); });
+  page.on('pageerror', (e) => problems.push(`${label}: page error: ${e.message}`));
+  return problems;
+}
+
+async function waitFinished(page, timeoutMs) {
+  const t0 = Date.now();
+  for (;;) {
+    const s = await page.evaluate(() => window.fieldstar.state());
+    if (s.finished) return s;
+    if (Date.now() - t0 > timeoutMs) return s;
+    await page.waitForTimeout(100);
+  }
+}
+
+async function main() {
+  const browser = await chromium.launch({ executablePath: '/usr/bin/chromium', headless: true, args: launchArgs });
+  const allProblems = [];
+  try {
+    const context = await browser.newContext({ viewport: { width: 1280, height: 800 }, deviceScaleFactor: 1 });
+
+    // 1. Case II with the hybrid, played to the end at full speed.
+    {
+      const page = await context.newPage();
+      const problems = watch(page, 'case2');
+      const t0 = Date.now();
+      await page.goto(`${base}?scenario=case2&algo=hybrid&autoplay=1&speed=max`, { waitUntil: 'load' });
+      const ready = await page.evaluate(() => window.fieldstarReady.then((api) => typeof api.plan === 'function' &&
+                                                                              typeof api.state === 'function'));
+      check(ready, 'window.fieldstarReady resolves to an object with plan() and state()');
+      const s = await waitFinished(page, 60000);
+      figures.case2_wall_ms_to_finished = Date.now() - t0;
+      check(s.finished === true, 'state().finished becomes true', `status ${s.status}`);
+      check(s.scenario === 'case2' && s.algo === 'hybrid', 'state() names the scenario and the algorithm', `${s.scenario}/${s.algo}`);
+      check(s.result && s.result.status === 'reached', 'Case II hybrid: goal reached', s.result && s.result.status);
+      check(s.result && s.result.local_minima >= 2, 'Case II hybrid: at least two local minima', s.result && s.result.local_minima);
+      check(s.first_astar_ends_at === 'border', 'Case II hybrid: the first A* stretch ends at a border point', s.first_astar_ends_at);
+      check(Array.isArray(s.result.path) && s.result.path.length > 10, 'state().result has the path', s.result.path.length);
+      check(s.result.segments.some((g) => g.algo === 'apf') && s.result.segments.some((g) => g.algo === 'astar'),
+        'the fused path has APF and A* segments');
+      figures.timing = s.timing;
+      figures.case2_perf = s.perf;
+
+      // plan() answers, with the CLI's plan JSON fields.
+      const r = await page.evaluate(() => window.fieldstar.plan({ scenario: 'case1', algo: 'apf' }));
+      const fields = ['algo', 'status', 'length', 'time_ms', 'expansions', 'path', 'segments', 'events'];
+      check(fields.every((f) => f in r), 'plan() returns algo, status, length, time_ms, expansions, path, segments, events',
+        Object.keys(r).join(','));
+      check(r.algo === 'apf' && typeof r.status === 'string' && r.path.length > 1, 'plan({scenario:"case1", algo:"apf"}) answers',
+        `${r.status}, length ${r.length}`);
+      const h = await page.evaluate(() => window.fieldstar.plan({ scenario: 'case2', algo: 'hybrid' }));
+      check(h.status === 'reached' && h.events.filter((e) => e.type === 'local_minimum').length >= 2,
+        'plan({scenario:"case2", algo:"hybrid"}) reaches the goal through two local minima', `${h.status}, ${h.local_minima}`);
+      check(h.segments.every((g) => g.algo === 'apf' || g.algo === 'astar'), 'segment algo names are "apf" / "astar"');
+      const custom = await page.evaluate(() => window.fieldstar.plan({
+        map: { width: 40, height: 30, obstacles: [{ rect: [18, 0, 21, 22] }] }, start: [3, 3], goal: [36, 3], algo: 'astar' }));
+      check(custom.status === 'reached' && custom.map.width === 40, 'plan() with a map object, start and goal', custom.status);
+      const err = await page.evaluate(() => { try { window.fieldstar.plan({ scenario: 'case1', algo: 'nope' }); return ''; } catch (e) { return e.message; } });
+      check(/algo/.test(err), 'plan() with a bad algo throws a message naming it', err);
+
+      // The screenshot: the field, the path and the timeline.
+      await page.waitForTimeout(300);
+      const shot = path.join(outDir, 'demo-case2.png');
+      await page.screenshot({ path: shot });
+      const img = decodePng(fs.readFileSync(shot));
+      const blue = countNear(img, APF_BLUE, 12), red = countNear(img, ASTAR_RED, 12);
+      const field = VIRIDIS.reduce((n, c) => n + countNear(img, c, 10), 0);
+      figures.screenshot_pixels = { apf_blue: blue, astar_red: red, field_colours: field };
+      check(blue > 200, 'screenshot: APF path pixels (blue) are present', blue);
+      check(red > 50, 'screenshot: A* path pixels (red) are present', red);
+      check(field > 1000, 'screenshot: field heat-map colours are present', field);
+      allProblems.push(...problems);
+      await page.close();
+    }
+
+    // 2. Bad URL values fall back to the defaults, with a visible notice.
+    {
+      const page = await context.newPage();
+      const problems = watch(page, 'bad-params');
+      await page.goto(`${base}?scenario=nope&algo=dijkstra&speed=fast&ui=tiny&layers=total,bogus`, { waitUntil: 'load' });
+      await page.evaluate(() => window.fieldstarReady);
+      await page.waitForTimeout(400);
+      const s = await page.evaluate(() => window.fieldstar.state());
+      check(s.scenario === 'case2' && s.algo === 'hybrid' && s.ui === 'full', 'bad URL values fall back to the defaults',
+        `${s.scenario}/${s.algo}/${s.ui}/speed ${s.speed}`);
+      check(s.notices.length >= 5, 'each bad URL value leaves a notice', s.notices.length);
+      const shot = path.join(outDir, 'bad-params.png');
+      await page.screenshot({ path: shot });
+      const n = countNear(decodePng(fs.readFileSync(shot)), NOTICE_BG, 6);
+      check(n > 500, 'the notice is visible on the page', `${n} notice-coloured pixels`);
+      allProblems.push(...problems);
+      await page.close();
+    }
+
+    // 3. URL parameters: minimal UI, APF on Case I, a layer list.
+    {
+      const page = await context.newPage();
+      const problems = watch(page, 'minimal');
+      await page.goto(`${base}?scenario=case1&algo=apf&ui=minimal&speed=50&layers=repulsive,arrows,path`, { waitUntil: 'load' });
+      await page.evaluate(() => window.fieldstarReady);
+      const s = await waitFinished(page, 30000);
+      check(s.scenario === 'case1' && s.algo === 'apf' && s.ui === 'minimal' && s.layers.startsWith('repulsive') &&
+        s.speed === 50 && s.notices.length === 0, 'URL parameters scenario, algo, ui, speed, layers are applied',
+        `${s.scenario}/${s.algo}/${s.ui}/${s.layers}/${s.speed}`);
+      check(s.finished && s.result.status === 'reached', 'Case I APF reaches the goal', s.result.status);
+      allProblems.push(...problems);
+      await page.close();
+    }
+
+    // 3b. HiDPI (devicePixelRatio 2) and real mouse input: drag the goal, the plan follows.
+    {
+      const hidpi = await browser.newContext({ viewport: { width: 1000, height: 700 }, deviceScaleFactor: 2 });
+      const page = await hidpi.newPage();
+      const problems = watch(page, 'hidpi');
+      await page.goto(`${base}?scenario=case1&algo=astar&speed=max`, { waitUntil: 'load' });
+      await page.evaluate(() => window.fieldstarReady);
+      const s0 = await waitFinished(page, 30000);
+      const size = await page.evaluate(() => { const c = document.getElementById('canvas'); return [c.width, c.height, innerWidth, innerHeight]; });
+      check(size[0] === 2 * size[2] && size[1] === 2 * size[3], 'HiDPI: the canvas has devicePixelRatio x its CSS size', size.join(' x '));
+      const toScreen = (v, c) => [v.origin[0] + (c[0] + 0.5) * v.scale, v.origin[1] + (c[1] + 0.5) * v.scale];
+      const from = toScreen(s0.view, s0.goal);
+      const target = [s0.goal[0] - 40, s0.goal[1] + 30];
+      const to = toScreen(s0.view, target);
+      await page.mouse.move(from[0], from[1]);
+      await page.mouse.down();
+      await page.mouse.move((from[0] + to[0]) / 2, (from[1] + to[1]) / 2, { steps: 4 });
+      await page.mouse.move(to[0], to[1], { steps: 4 });
+      await page.mouse.up();
+      await page.waitForTimeout(200);
+      const s1 = await waitFinished(page, 30000);
+      check(Math.abs(s1.goal[0] - target[0]) <= 1 && Math.abs(s1.goal[1] - target[1]) <= 1,
+        'mouse drag moves the goal (HiDPI coordinates map to cells)', `${s0.goal} -> ${s1.goal}, wanted ${target}`);
+      const end = s1.result.path[s1.result.path.length - 1];
+      check(s1.result.status === 'reached' && Math.abs(end[0] - s1.goal[0]) < 1e-6 && Math.abs(end[1] - s1.goal[1]) < 1e-6,
+        'the plan follows the new goal', s1.result.status);
+      await page.screenshot({ path: path.join(outDir, 'hidpi.png') });
+      allProblems.push(...problems);
+      await hidpi.close();
+    }
+
+    // 4. The embedding example loads and talks to the demo in its iframe.
+    {
+      const page = await context.newPage();
+      const problems = watch(page, 'embed');
+      await page.goto(`${base}embed-example.html`, { waitUntil: 'load' });
+      await page.waitForFunction(() => document.body.dataset.planStatus, null, { timeout: 60000 });
+      const status = await page.evaluate(() => document.body.dataset.planStatus);
+      check(status === 'reached' || status === 'local_minimum', 'embed-example.html: plan() through the iframe answers', status);
+      const inner = await page.evaluate(() => document.getElementById('demo').contentWindow.fieldstar.state());
+      check(inner.ui === 'minimal' && inner.scenario === 'case2', 'embed-example.html: the iframe got its URL parameters',
+        `${inner.ui}/${inner.scenario}`);
+      await page.screenshot({ path: path.join(outDir, 'embed-example.png'), fullPage: true });
+      allProblems.push(...problems);
+      await page.close();
+    }
+
+    // 5. No WebGL2: a clear message instead of a black page.
+    {
+      const page = await context.newPage();
+      await page.addInitScript(() => {
+        const original = HTMLCanvasElement.prototype.getContext;
+        HTMLCanvasElement.prototype.getContext = function (type, ...rest) {
+          return type === 'webgl2' ? null : original.call(this, type, ...rest);
+        };
+      });
+      await page.goto(base, { waitUntil: 'load' });
+      const rejected = await page.evaluate(() => window.fieldstarReady.then(() => '', (e) => e.message));
+      const text = await page.evaluate(() => document.getElementById('message').textContent);
+      const visible = await page.evaluate(() => getComputedStyle(document.getElementById('overlay')).display !== 'none');
+      check(/WebGL 2/.test(text) && visible && /WebGL 2/.test(rejected), 'without WebGL2 the page says so and fieldstarReady rejects', text.slice(0, 60));
+      await page.close();
+    }
+
+    // 6. Figures (measured, not asserted): a 512x512 map with the heat map rebuilt every frame.
+    {
+      const page = await context.newPage();
+      const problems = watch(page, 'bench');
+      await page.goto(`${base}?scenario=map:64room_000&algo=hybrid&autoplay=0&bench=1`, { waitUntil: 'load' });
+      await page.evaluate(() => window.fieldstarReady);
+      await page.waitForTimeout(3000);
+      const s = await page.evaluate(() => window.fieldstar.state());
+      figures.map512 = { map: s.map, perf: s.perf };
+      allProblems.push(...problems);
+      await page.close();
+    }
+    {
+      const page = await context.newPage();
+      const problems = watch(page, 'bench-static');
+      await page.goto(`${base}?scenario=map:64room_000&algo=hybrid&autoplay=0`, { waitUntil: 'load' });
+      await page.evaluate(() => window.fieldstarReady);
+      await page.waitForTimeout(3000);
+      figures.map512_static = (await page.evaluate(() => window.fieldstar.state())).perf;
+      await page.evaluate(() => window.fieldstar.load({ autoplay: true, speed: 'max' }));
+      await page.waitForTimeout(3000);
+      const s2 = await page.evaluate(() => window.fieldstar.state());
+      figures.map512_playing = { status: s2.status, perf: s2.perf, frames: s2.frames };
+      allProblems.push(...problems);
+      await page.close();
+    }
+
+    check(allProblems.length === 0, 'no console errors or page errors', allProblems.join(' | ') || 'none');
+  } finally {
+    await browser.close();
+  }
+  fs.writeFileSync(path.join(outDir, 'perf.json'), JSON.stringify(figures, null, 2));
+  const t = figures.timing || {};
+  const m = figures.map512 && figures.map512.perf;
+  console.log('# figures (measured, not asserted):');
+  console.log(`#   wasm: ${t.wasm_bytes} bytes; download ${fmt(t.wasm_download_ms)} ms; page script at ${fmt(t.script_start_ms)} ms, ` +
+              `wasm compiled at ${fmt(t.wasm_ready_ms)} ms, runtime at ${fmt(t.runtime_ready_ms)} ms, first frame at ${fmt(t.first_frame_ms)} ms ` +
+              `after navigation start (App start-up ${fmt(figures.case2_perf && figures.case2_perf.startup_ms)} ms)`);
+  if (m) console.log(`#   512x512 (64room_000), heat map rebuilt every frame: frame ${fmt(m.frame_avg_ms)} ms mean, ${fmt(m.frame_max_ms)} ms worst; texture + UI ${fmt(m.texture_ui_avg_ms)} ms mean (heat map ${fmt(m.field_image_ms)}, UI ${fmt(m.ui_ms)} last); GL submission ${fmt(m.render_ms)} ms last`);
+  const q = figures.map512_static;
+  if (q) console.log(`#   512x512, field unchanged: frame ${fmt(q.frame_avg_ms)} ms mean; texture + UI ${fmt(q.texture_ui_avg_ms)} ms mean`);
+  const p = figures.map512_playing && figures.map512_playing.perf;
+  if (p) console.log(`#   512x512 planning at max speed: frame ${fmt(p.frame_avg_ms)} ms mean, ${fmt(p.frame_max_ms)} ms worst; CPU ${fmt(p.cpu_avg_ms)} ms mean`);
+  console.log(`#   screenshots and perf.json in ${outDir}`);
+  console.log(failures === 0 ? '# all browser checks passed' : `# ${failures} browser check(s) failed`);
+  process.exit(failures === 0 ? 0 : 1);
+}
+
+function fmt(v) { return typeof v === 'number' ? v.toFixed(2) : String(v); }
+
+main().catch((e) => { console.error(e); process.exit(1); });

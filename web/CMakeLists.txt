@@ -1,0 +1,90 @@
+# web/: the browser build of the demo (Emscripten, WebGL2). Added by the top-level CMakeLists.txt
+# under emcmake. Needs SDL2 built for wasm and the Dear ImGui 1.86 sources, both from Debian's
+# source packages (scripts/lib/deps.sh: fs_wasm_sdl2, fs_imgui_src; scripts/demo passes them):
+#   -DFIELDSTAR_SDL2_WASM_LIB=.../libSDL2.a  -DFIELDSTAR_SDL2_WASM_INCLUDE=.../include/SDL2
+#   -DFIELDSTAR_IMGUI_SRC=.../imgui-1.86+ds
+# (or the environment variables FS_SDL2_WASM_LIB, FS_SDL2_WASM_INCLUDE, FS_IMGUI_SRC).
+# Without them only the wasm libraries are built (the demo is skipped), so a core-only wasm
+# build keeps working. Output: <build>/web/site/{index.html,fieldstar.js,fieldstar.wasm,...}.
+
+foreach(v SDL2_WASM_LIB SDL2_WASM_INCLUDE IMGUI_SRC)
+  if(NOT FIELDSTAR_${v} AND DEFINED ENV{FS_${v}})
+    set(FIELDSTAR_${v} "$ENV{FS_${v}}")
+  endif()
+endforeach()
+if(FIELDSTAR_SDL2_WASM_LIB AND NOT FIELDSTAR_SDL2_WASM_INCLUDE)
+  get_filename_component(_fs_sdl_prefix "${FIELDSTAR_SDL2_WASM_LIB}" DIRECTORY)
+  set(FIELDSTAR_SDL2_WASM_INCLUDE "${_fs_sdl_prefix}/../include/SDL2")
+endif()
+if(NOT FIELDSTAR_SDL2_WASM_LIB OR NOT FIELDSTAR_IMGUI_SRC)
+  message(STATUS "web/: browser demo skipped (set FIELDSTAR_SDL2_WASM_LIB and FIELDSTAR_IMGUI_SRC; scripts/demo does)")
+  return()
+endif()
+foreach(f "${FIELDSTAR_SDL2_WASM_LIB}" "${FIELDSTAR_SDL2_WASM_INCLUDE}/SDL.h" "${FIELDSTAR_IMGUI_SRC}/imgui.cpp"
+          "${FIELDSTAR_IMGUI_SRC}/backends/imgui_impl_sdl.cpp")
+  if(NOT EXISTS "${f}")
+    message(FATAL_ERROR "web/: ${f} does not exist (see scripts/lib/README.md)")
+  endif()
+endforeach()
+set(FIELDSTAR_SDL2_WASM_LIB "${FIELDSTAR_SDL2_WASM_LIB}" CACHE FILEPATH "SDL2 built for wasm (libSDL2.a)")
+set(FIELDSTAR_SDL2_WASM_INCLUDE "${FIELDSTAR_SDL2_WASM_INCLUDE}" CACHE PATH "folder holding SDL.h for wasm")
+set(FIELDSTAR_IMGUI_SRC "${FIELDSTAR_IMGUI_SRC}" CACHE PATH "Dear ImGui 1.86 sources")
+
+# -O2 is what was verified with Debian's emscripten 3.1.6 (emcmake's Release default is -O3).
+set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG")
+set(CMAKE_C_FLAGS_RELEASE "-O2 -DNDEBUG")
+
+# SDL2 (never -sUSE_SDL=2: the port would download from GitHub). The include folder holds SDL.h
+# directly and must come first, else <SDL.h> finds emscripten's built-in SDL 1.3 headers.
+add_library(fieldstar_sdl2_wasm STATIC IMPORTED)
+set_target_properties(fieldstar_sdl2_wasm PROPERTIES
+  IMPORTED_LOCATION "${FIELDSTAR_SDL2_WASM_LIB}"
+  INTERFACE_INCLUDE_DIRECTORIES "${FIELDSTAR_SDL2_WASM_INCLUDE}")
+# JS helpers SDL's audio code calls (a '$' in a link flag gets mangled by make: pass a file).
+file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/sdl2_js_funcs.json" "[\"$autoResumeAudioContext\", \"$dynCall\"]\n")
+
+# Dear ImGui 1.86 with the SDL2 and OpenGL3 (ES3 = WebGL2) backends. 32-bit draw indices: WebGL2
+# has no base-vertex draws, and a long path plus field arrows can pass 64k vertices.
+add_library(fieldstar_imgui_wasm STATIC
+  ${FIELDSTAR_IMGUI_SRC}/imgui.cpp ${FIELDSTAR_IMGUI_SRC}/imgui_draw.cpp
+  ${FIELDSTAR_IMGUI_SRC}/imgui_tables.cpp ${FIELDSTAR_IMGUI_SRC}/imgui_widgets.cpp
+  ${FIELDSTAR_IMGUI_SRC}/backends/imgui_impl_sdl.cpp ${FIELDSTAR_IMGUI_SRC}/backends/imgui_impl_opengl3.cpp)
+target_include_directories(fieldstar_imgui_wasm SYSTEM PUBLIC ${FIELDSTAR_IMGUI_SRC} ${FIELDSTAR_IMGUI_SRC}/backends)
+target_compile_definitions(fieldstar_imgui_wasm PUBLIC IMGUI_IMPL_OPENGL_ES3 "ImDrawIdx=unsigned int")
+target_link_libraries(fieldstar_imgui_wasm PUBLIC fieldstar_sdl2_wasm)
+
+add_library(fieldstar_ui_deps INTERFACE)
+target_link_libraries(fieldstar_ui_deps INTERFACE fieldstar_imgui_wasm fieldstar_sdl2_wasm)
+
+add_subdirectory(app)
+
+# C++ exceptions: the scenario reader and the parameter checks throw and the app catches; the
+# default build of emscripten aborts on throw instead.
+foreach(t fieldstar_app fieldstar_io fieldstar_assets)
+  target_compile_options(${t} PRIVATE -fexceptions)
+endforeach()
+
+add_executable(fieldstar_web main_wasm.cpp)
+target_compile_options(fieldstar_web PRIVATE -fexceptions)
+target_link_libraries(fieldstar_web PRIVATE fieldstar_app)
+set_target_properties(fieldstar_web PROPERTIES OUTPUT_NAME fieldstar
+                      RUNTIME_OUTPUT_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/site")
+target_link_options(fieldstar_web PRIVATE
+  -fexceptions
+  -sMAX_WEBGL_VERSION=2 -sMIN_WEBGL_VERSION=2
+  -sALLOW_MEMORY_GROWTH=1 -sINITIAL_MEMORY=67108864
+  -sENVIRONMENT=web
+  -sEXPORTED_FUNCTIONS=_main,_malloc,_free
+  -sEXPORTED_RUNTIME_METHODS=UTF8ToString,stringToUTF8,lengthBytesUTF8
+  "-sDEFAULT_LIBRARY_FUNCS_TO_INCLUDE=@${CMAKE_CURRENT_BINARY_DIR}/sdl2_js_funcs.json")
+
+# The page and the embedding example next to fieldstar.js / fieldstar.wasm.
+set(_fs_site "${CMAKE_CURRENT_BINARY_DIR}/site")
+add_custom_command(OUTPUT "${_fs_site}/index.html" "${_fs_site}/embed-example.html"
+  COMMAND ${CMAKE_COMMAND} -E make_directory "${_fs_site}"
+  COMMAND ${CMAKE_COMMAND} -E copy_if_different "${CMAKE_CURRENT_SOURCE_DIR}/shell/index.html" "${_fs_site}/index.html"
+  COMMAND ${CMAKE_COMMAND} -E copy_if_different "${PROJECT_SOURCE_DIR}/docs/embed-example.html" "${_fs_site}/embed-example.html"
+  DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/shell/index.html" "${PROJECT_SOURCE_DIR}/docs/embed-example.html"
+  COMMENT "web: copying index.html and embed-example.html")
+add_custom_target(fieldstar_web_site ALL DEPENDS "${_fs_site}/index.html" "${_fs_site}/embed-example.html")
+add_dependencies(fieldstar_web fieldstar_web_site)

@@ -1,0 +1,70 @@
+// fieldstar demo: the potential field as an image, one RGBA pixel per cell: the chosen layer
+// (attractive, repulsive, total) on a log colour scale, obstacles on top, and the A* search area
+// blended in as NodeExpanded events arrive. Pure CPU; the app uploads it as a GL texture.
+#pragma once
+
+#include "options.hpp"
+
+#include "fieldstar/field.hpp"
+#include "fieldstar/world.hpp"
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace fieldstar::app {
+
+/// 256-entry colour map (viridis-like: dark blue -> green -> yellow; no reds or saturated blues,
+/// so path colours stay distinguishable on top of it).
+std::array<Color, 256> makeFieldColorMap();
+
+class FieldImage {
+ public:
+  FieldImage();
+  const std::array<Color, 256>& colorMap() const { return lut_; }
+  /// Recomputes the whole image. `goal` is the query goal (the attractive part's centre).
+  void compute(const World& world, const FieldParams& params, const Vec2& goal, FieldLayer layer);
+  /// Back to the field without the search area.
+  void clearSearch();
+  /// Shows or hides the search area (cells keep being recorded while hidden).
+  void setShowSearch(bool show);
+  /// Blends the search-area colour into cell c (once per cell). Marks the row dirty.
+  void markSearched(Cell c);
+
+  int width() const { return width_; }
+  int height() const { return height_; }
+  bool empty() const { return display_.empty(); }
+  const std::uint8_t* pixels() const { return display_.data(); }
+  FieldLayer layer() const { return layer_; }
+  /// Log-scale range of the shown potential (potential units; lo > 0).
+  double low() const { return lo_; }
+  double high() const { return hi_; }
+  bool hasRange() const { return hi_ > lo_; }
+
+  /// Rows changed since the last takeDirty() (inclusive); false when none.
+  bool takeDirty(int& y0, int& y1);
+  bool fullyDirty() const { return fullDirty_; }
+  void markAllDirty() { fullDirty_ = true; }
+  /// Time the last compute() took [ms].
+  double computeMs() const { return computeMs_; }
+  std::size_t searchedCount() const { return searchedCount_; }
+
+ private:
+  std::array<Color, 256> lut_;
+  int width_ = 0, height_ = 0;
+  FieldLayer layer_ = FieldLayer::Total;
+  std::vector<std::uint8_t> base_;     // field + obstacles
+  std::vector<std::uint8_t> display_;  // base + search area
+  std::vector<std::uint8_t> searched_;
+  std::vector<float> scratch_;
+  std::size_t searchedCount_ = 0;
+  bool showSearch_ = true;
+  void recompose();
+  void blend(std::size_t i);
+  double lo_ = 1.0, hi_ = 1.0;
+  int dirtyY0_ = 1 << 30, dirtyY1_ = -1;
+  bool fullDirty_ = true;
+  double computeMs_ = 0.0;
+};
+
+}  // namespace fieldstar::app

@@ -1,0 +1,70 @@
+// fieldstar demo, browser build: the page (web/shell/index.html) passes its URL query as argv[1];
+// emscripten_set_main_loop_arg drives App::frame() once per animation frame. The JS API
+// (window.fieldstarReady -> {plan, state, load}) calls the exported functions below with the
+// pointer handed to Module.fieldstarAttach after the first frame; each returns a JSON string that
+// stays valid until the next call.
+#include "app.hpp"
+#include "host.hpp"
+
+#include <emscripten.h>
+#include <emscripten/html5.h>
+
+#include <algorithm>
+#include <exception>
+#include <string>
+
+namespace {
+
+struct WebDemo {
+  fieldstar::app::GuiHost host;
+  fieldstar::app::App app;
+  std::string reply;
+  bool attached = false;
+  WebDemo(const fieldstar::app::HostOptions& h, fieldstar::app::AppOptions o) : host(h), app(host.window(), std::move(o)) {}
+};
+
+void frame(void* arg) {
+  auto* demo = static_cast<WebDemo*>(arg);
+  demo->app.frame();
+  if (!demo->attached) {
+    demo->attached = true;
+    EM_ASM({ if (Module.fieldstarAttach) Module.fieldstarAttach($0); }, demo);
+  }
+}
+
+const char* reply(void* arg, std::string text) {
+  auto* demo = static_cast<WebDemo*>(arg);
+  demo->reply = std::move(text);
+  return demo->reply.c_str();
+}
+
+}  // namespace
+
+extern "C" {
+EMSCRIPTEN_KEEPALIVE const char* fs_state(void* demo) { return reply(demo, static_cast<WebDemo*>(demo)->app.stateJson()); }
+EMSCRIPTEN_KEEPALIVE const char* fs_plan(void* demo, const char* options) {
+  return reply(demo, static_cast<WebDemo*>(demo)->app.planJson(options != nullptr ? options : ""));
+}
+EMSCRIPTEN_KEEPALIVE const char* fs_load(void* demo, const char* options) {
+  return reply(demo, static_cast<WebDemo*>(demo)->app.loadJson(options != nullptr ? options : ""));
+}
+}
+
+int main(int argc, char** argv) {
+  const std::string query = argc > 1 ? argv[1] : "";
+  fieldstar::app::AppOptions options = fieldstar::app::parseQuery(query);
+  double cssW = 0, cssH = 0;
+  emscripten_get_element_css_size("#canvas", &cssW, &cssH);
+  fieldstar::app::HostOptions host;
+  host.title = "fieldstar";
+  host.width = std::max(320, int(cssW));
+  host.height = std::max(240, int(cssH));
+  try {
+    auto* demo = new WebDemo(host, std::move(options));  // lives as long as the page
+    emscripten_set_main_loop_arg(frame, demo, 0, 1);
+  } catch (const std::exception& e) {
+    EM_ASM({ if (Module.fieldstarFail) Module.fieldstarFail(UTF8ToString($0)); }, e.what());
+    return 1;
+  }
+  return 0;
+}
