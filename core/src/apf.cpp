@@ -187,6 +187,23 @@ Status ApfPlannerBase::step(long budget) {
   return result_.status;
 }
 
+bool ApfPlannerBase::moveOneStep() {
+  if (reachGoalIfClose()) return false;
+  if (result_.iterations >= apfParams_.maxIterations) {
+    finish(Status::IterationLimit, "iteration bound reached");
+    return false;
+  }
+  Vec2 next;
+  if (!descend(next)) {
+    stopInLocalMinimum("no descent direction (zero force or blocked)");
+    return false;
+  }
+  result_.path.push_back(next);
+  ++result_.iterations;
+  result_.segments.back().last = int(result_.path.size()) - 1;
+  return true;
+}
+
 void ApfPlannerBase::debugDraw(DebugDraw& draw) const { Planner::debugDraw(draw); }
 
 // ---------------------------------------------------------------------------------------------
@@ -198,20 +215,8 @@ TraditionalApfPlanner::TraditionalApfPlanner(const OccupancyGrid& grid, const Di
 void TraditionalApfPlanner::reset(const Query& query) { beginRun(query); }
 
 void TraditionalApfPlanner::advance() {
-  if (reachGoalIfClose()) return;
-  if (result_.iterations >= apfParams_.maxIterations) {
-    finish(Status::IterationLimit, "iteration bound reached");
-    return;
-  }
-  Vec2 next;
-  if (!descend(next)) {
-    stopInLocalMinimum("no descent direction (zero force or blocked)");
-    return;
-  }
-  result_.path.push_back(next);
-  ++result_.iterations;
-  result_.segments.back().last = int(result_.path.size()) - 1;
-  emit(EventType::ApfStep, next, 0.0);
+  if (!moveOneStep()) return;
+  emit(EventType::ApfStep, result_.path.back(), 0.0);
   if (stalled(apfParams_.stallIterations))
     stopInLocalMinimum("potential did not drop for " + std::to_string(apfParams_.stallIterations) + " steps");
 }
@@ -230,19 +235,7 @@ void ModifiedApfPlanner::reset(const Query& query) { beginRun(query); }
 void ModifiedApfPlanner::advance() {
   // Section 2.1, for each point of the path: 1. goal check, 2. oscillation check, 3. local-minimum
   // check. The start point only gets the goal check (there is no triangle and no history yet).
-  if (reachGoalIfClose()) return;
-  if (result_.iterations >= apfParams_.maxIterations) {
-    finish(Status::IterationLimit, "iteration bound reached");
-    return;
-  }
-  Vec2 next;
-  if (!descend(next)) {
-    stopInLocalMinimum("no descent direction (zero force or blocked)");
-    return;
-  }
-  result_.path.push_back(next);
-  ++result_.iterations;
-  result_.segments.back().last = int(result_.path.size()) - 1;
+  if (!moveOneStep()) return;
   // 1. Goal check for the new point.
   if (reachGoalIfClose()) return;
   // 2. Oscillation check (Algorithm 1) on the last three points; on oscillation the newest point

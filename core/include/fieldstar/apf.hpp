@@ -97,6 +97,9 @@ class ApfPlannerBase : public Planner {
   void stopInLocalMinimum(const std::string& why, bool trimToBest = false);
   /// One descent step from the current point; false when it cannot move (blocked or no force).
   bool descend(Vec2& next) const;
+  /// The part both planners share: goal check, iteration bound, one descent step appended to the
+  /// path. False when the run finished instead (Reached, IterationLimit or LocalMinimum).
+  bool moveOneStep();
   void emit(EventType type, const Vec2& at, double value);
   void finish(Status s, std::string message);
   bool terminationRequested();
