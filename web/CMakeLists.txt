@@ -34,7 +34,7 @@ set(FIELDSTAR_IMGUI_SRC "${FIELDSTAR_IMGUI_SRC}" CACHE PATH "Dear ImGui 1.86 sou
 set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG")
 set(CMAKE_C_FLAGS_RELEASE "-O2 -DNDEBUG")
 
-# SDL2 (never -sUSE_SDL=2: the port would download from GitHub). The include folder holds SDL.h
+# SDL2 (never the emscripten SDL2 port flag: it would download from GitHub). The include folder holds SDL.h
 # directly and must come first, else <SDL.h> finds emscripten's built-in SDL 1.3 headers.
 add_library(fieldstar_sdl2_wasm STATIC IMPORTED)
 set_target_properties(fieldstar_sdl2_wasm PROPERTIES
