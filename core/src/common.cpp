@@ -1,4 +1,5 @@
 // fieldstar: names, palette and the Planner base helpers.
+#include "fieldstar/checked.hpp"
 #include "fieldstar/events.hpp"
 #include "fieldstar/planner.hpp"
 #include "fieldstar/types.hpp"
@@ -8,7 +9,8 @@
 namespace fieldstar {
 
 Cell cellOf(const Vec2& p) {
-  return Cell{int(std::floor(p.x() + 0.5)), int(std::floor(p.y() + 0.5))};
+  // Far-away or NaN points land on a cell outside every grid (INT_MIN / INT_MAX), never UB.
+  return Cell{clampToInt(std::floor(p.x() + 0.5)), clampToInt(std::floor(p.y() + 0.5))};
 }
 
 std::string_view statusName(Status s) {

@@ -1,6 +1,8 @@
 // fieldstar: distance transform and Khatib's potential field.
 #include "fieldstar/field.hpp"
 
+#include "fieldstar/checked.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -149,7 +151,7 @@ void DistanceField::sample(const Vec2& p, double& rho, Vec2& gradient) const {
   }
   const double px = std::clamp(p.x(), 0.0, double(width_ - 1));
   const double py = std::clamp(p.y(), 0.0, double(height_ - 1));
-  int x0 = int(std::floor(px)), y0 = int(std::floor(py));
+  int x0 = clampToInt(std::floor(px), 0, width_ - 1), y0 = clampToInt(std::floor(py), 0, height_ - 1);  // NaN: 0
   x0 = std::min(x0, std::max(width_ - 2, 0));
   y0 = std::min(y0, std::max(height_ - 2, 0));
   const int x1 = std::min(x0 + 1, width_ - 1), y1 = std::min(y0 + 1, height_ - 1);

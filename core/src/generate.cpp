@@ -26,12 +26,20 @@ OccupancyGrid randomClutter(int width, int height, double density, std::uint64_t
   return grid;
 }
 
+MazeSize mazeSize(int cols, int rows, int corridor, int wall) {
+  const long long pitch = (long long)corridor + wall;
+  return MazeSize{cols * pitch + wall, rows * pitch + wall};
+}
+
 OccupancyGrid maze(int cols, int rows, int corridor, int wall, std::uint64_t seed) {
   if (cols <= 0 || rows <= 0 || corridor <= 0 || wall <= 0 || cols > 4096 || rows > 4096 || corridor > 256 || wall > 256)
     throw std::invalid_argument("maze size " + std::to_string(cols) + "x" + std::to_string(rows) + " corridor " +
                                 std::to_string(corridor) + " wall " + std::to_string(wall) + " is out of range");
   const int pitch = corridor + wall;
-  OccupancyGrid grid(cols * pitch + wall, rows * pitch + wall);
+  // Each side is at most 4096 * 512 + 256 cells, so it fits an int; callers check it against
+  // their own per-side limit (see mazeSize).
+  const MazeSize size = mazeSize(cols, rows, corridor, wall);
+  OccupancyGrid grid(int(size.width), int(size.height));
   grid.fillRect(0, 0, grid.width() - 1, grid.height() - 1, true);
   auto carveRoom = [&](int cx, int cy) {
     grid.fillRect(wall + cx * pitch, wall + cy * pitch, wall + cx * pitch + corridor - 1,

@@ -1,6 +1,8 @@
 // fieldstar: occupancy grid.
 #include "fieldstar/grid.hpp"
 
+#include "fieldstar/checked.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -33,8 +35,9 @@ void OccupancyGrid::fillRect(int x0, int y0, int x1, int y1, bool isBlocked) {
 void OccupancyGrid::fillCircle(double cx, double cy, double radius, bool isBlocked) {
   ++revision_;
   if (!(radius >= 0.0) || !std::isfinite(cx) || !std::isfinite(cy) || !std::isfinite(radius)) return;
-  const int x0 = std::max(0, int(std::floor(cx - radius))), x1 = std::min(width_ - 1, int(std::ceil(cx + radius)));
-  const int y0 = std::max(0, int(std::floor(cy - radius))), y1 = std::min(height_ - 1, int(std::ceil(cy + radius)));
+  // Bounding box clamped to the grid: a huge radius covers the whole grid, never an undefined cast.
+  const int x0 = clampToInt(std::floor(cx - radius), 0, width_), x1 = clampToInt(std::ceil(cx + radius), -1, width_ - 1);
+  const int y0 = clampToInt(std::floor(cy - radius), 0, height_), y1 = clampToInt(std::ceil(cy + radius), -1, height_ - 1);
   const double r2 = radius * radius;
   for (int y = y0; y <= y1; ++y)
     for (int x = x0; x <= x1; ++x)
@@ -44,10 +47,10 @@ void OccupancyGrid::fillCircle(double cx, double cy, double radius, bool isBlock
 void OccupancyGrid::fillSegment(const Vec2& a, const Vec2& b, double halfWidth, bool isBlocked) {
   ++revision_;
   if (!a.allFinite() || !b.allFinite() || !(halfWidth >= 0.0) || !std::isfinite(halfWidth)) return;
-  const int x0 = std::max(0, int(std::floor(std::min(a.x(), b.x()) - halfWidth)));
-  const int x1 = std::min(width_ - 1, int(std::ceil(std::max(a.x(), b.x()) + halfWidth)));
-  const int y0 = std::max(0, int(std::floor(std::min(a.y(), b.y()) - halfWidth)));
-  const int y1 = std::min(height_ - 1, int(std::ceil(std::max(a.y(), b.y()) + halfWidth)));
+  const int x0 = clampToInt(std::floor(std::min(a.x(), b.x()) - halfWidth), 0, width_);
+  const int x1 = clampToInt(std::ceil(std::max(a.x(), b.x()) + halfWidth), -1, width_ - 1);
+  const int y0 = clampToInt(std::floor(std::min(a.y(), b.y()) - halfWidth), 0, height_);
+  const int y1 = clampToInt(std::ceil(std::max(a.y(), b.y()) + halfWidth), -1, height_ - 1);
   const Vec2 d = b - a;
   const double len2 = d.squaredNorm();
   for (int y = y0; y <= y1; ++y)

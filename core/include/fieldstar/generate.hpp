@@ -25,6 +25,13 @@ class SplitMix64 {
 /// Each cell blocked with probability `density` (0..1).
 OccupancyGrid randomClutter(int width, int height, double density, std::uint64_t seed);
 
+/// The size in cells of maze(cols, rows, corridor, wall), computed without overflow, so a reader
+/// can check it against its limits before anything is allocated.
+struct MazeSize {
+  long long width = 0, height = 0;
+};
+MazeSize mazeSize(int cols, int rows, int corridor, int wall);
+
 /// A perfect maze (recursive backtracker) of `cols` x `rows` rooms, each `corridor` cells wide,
 /// separated by walls `wall` cells thick; the outer wall included. Size:
 /// (cols * (corridor + wall) + wall) x (rows * (corridor + wall) + wall).
