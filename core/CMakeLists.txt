@@ -10,9 +10,9 @@ target_link_libraries(fieldstar_core PUBLIC Eigen3::Eigen PRIVATE $<BUILD_INTERF
 target_compile_features(fieldstar_core PUBLIC cxx_std_17)
 
 # fieldstar::io: readers for Moving AI maps and scenarios, PGM images and scenario JSON files.
-add_library(fieldstar_io STATIC io/src/movingai.cpp io/src/pgm.cpp io/src/scenario.cpp io/src/files.cpp)
+add_library(fieldstar_io STATIC io/src/movingai.cpp io/src/pgm.cpp io/src/scenario.cpp io/src/files.cpp io/src/json.cpp)
 add_library(fieldstar::io ALIAS fieldstar_io)
 set_target_properties(fieldstar_io PROPERTIES EXPORT_NAME io OUTPUT_NAME fieldstar_io POSITION_INDEPENDENT_CODE ON)
 target_include_directories(fieldstar_io PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/io/include> $<INSTALL_INTERFACE:include>)
-target_link_libraries(fieldstar_io PUBLIC fieldstar_core PRIVATE nlohmann_json::nlohmann_json $<BUILD_INTERFACE:fieldstar_warnings>)
+target_link_libraries(fieldstar_io PUBLIC fieldstar_core nlohmann_json::nlohmann_json PRIVATE $<BUILD_INTERFACE:fieldstar_warnings>)

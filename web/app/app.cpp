@@ -4,6 +4,7 @@
 #include "gl.hpp"
 #include "result_json.hpp"
 
+#include "fieldstar/io/json.hpp"
 #include "fieldstar/io/scenario.hpp"
 
 #include <backends/imgui_impl_opengl3.h>
@@ -718,7 +719,7 @@ std::string App::stateJson() const {
 
 std::string App::planJson(std::string_view optionsJson) const {
   try {
-    const json o = optionsJson.empty() ? json::object() : json::parse(optionsJson.begin(), optionsJson.end());
+    const json o = optionsJson.empty() ? json::object() : io::parseJson(optionsJson, "options");
     Request req = resolveRequest(o, &scene_, algorithm_);
     World world(req.scene.grid, req.scene.config.field);
     auto planner = makePlanner(req.algorithm, world, req.scene.config);
@@ -740,7 +741,7 @@ std::string App::planJson(std::string_view optionsJson) const {
 
 std::string App::loadJson(std::string_view optionsJson) {
   try {
-    const json o = optionsJson.empty() ? json::object() : json::parse(optionsJson.begin(), optionsJson.end());
+    const json o = optionsJson.empty() ? json::object() : io::parseJson(optionsJson, "options");
     Request req = resolveRequest(o, &scene_, algorithm_);
     // Validate the display options before changing anything.
     Layers layers = layers_;
