@@ -1,8 +1,10 @@
-// fieldstar::io: Moving AI .map and .map.scen readers.
+// fieldstar::io: Moving AI .map and .map.scen readers. Both stream the text line by line (no
+// vector of lines), and the map reader counts its rows before it allocates the grid.
 #include "fieldstar/io/movingai.hpp"
 
 #include "text.hpp"
 
+#include <array>
 #include <string>
 
 namespace fieldstar::io {
@@ -25,77 +27,79 @@ long dimension(std::string_view value, const char* what, const std::string& sour
 
 OccupancyGrid parseMovingAiMap(std::string_view text, const std::string& source, const ReadLimits& limits) {
   if (text.empty()) throw ReadError(source, 0, "empty file");
-  const auto lines = detail::splitLines(text);
-  std::size_t li = 0;
-  auto header = [&](long lineNo) -> std::pair<std::string_view, std::string_view> {
-    if (li >= lines.size()) throw ReadError(source, lineNo, "file ends inside the header");
-    const auto fields = detail::splitFields(lines[li]);
-    ++li;
-    if (fields.empty()) return {"", ""};
-    return {fields[0], fields.size() > 1 ? fields[1] : std::string_view()};
+  detail::LineReader lines(text);
+  std::string_view line;
+  // A header line: its first two fields ("height" "17").
+  auto header = [&]() -> std::pair<std::string_view, std::string_view> {
+    if (!lines.next(line)) throw ReadError(source, lines.number() + 1, "file ends inside the header");
+    std::array<std::string_view, 2> fields;
+    const std::size_t n = detail::splitFields(line, fields);
+    if (n == 0) return {"", ""};
+    return {fields[0], n > 1 ? fields[1] : std::string_view()};
   };
-  auto [typeKey, typeValue] = header(1);
-  if (typeKey != "type")
-    throw ReadError(source, 1, "expected 'type octile' as the first line, got " + quote(lines[0]));
+  auto [typeKey, typeValue] = header();
+  if (typeKey != "type") throw ReadError(source, 1, "expected 'type octile' as the first line, got " + quote(line));
   (void)typeValue;
   long height = -1, width = -1;
   for (int k = 0; k < 2; ++k) {
-    const long lineNo = long(li) + 1;
-    auto [key, value] = header(lineNo);
+    auto [key, value] = header();
+    const long lineNo = lines.number();
     if (key == "height" && height < 0) height = dimension(value, "height", source, lineNo, limits);
     else if (key == "width" && width < 0) width = dimension(value, "width", source, lineNo, limits);
-    else
-      throw ReadError(source, lineNo, "expected a 'height' or 'width' line, got " + quote(lines[li - 1]));
+    else throw ReadError(source, lineNo, "expected a 'height' or 'width' line, got " + quote(line));
   }
   {
-    const long lineNo = long(li) + 1;
-    auto [key, value] = header(lineNo);
-    if (key != "map") throw ReadError(source, lineNo, "expected 'map', got " + quote(lines[li - 1]));
+    auto [key, value] = header();
+    if (key != "map") throw ReadError(source, lines.number(), "expected 'map', got " + quote(line));
   }
-  if ((long long)width * (long long)height > limits.maxCells)
-    throw ReadError(source, 0, "map of " + std::to_string(width) + "x" + std::to_string(height) + " cells exceeds the limit of " +
-                                   std::to_string(limits.maxCells) + " cells");
-  if (lines.size() - li < std::size_t(height)) {
-    // Count the rows that are there before allocating anything.
-    throw ReadError(source, long(lines.size()) + 1,
-                    "expected " + std::to_string(height) + " map rows, found " + std::to_string(lines.size() - li));
-  }
+  if (const std::string problem = detail::gridSizeProblem(limits, width, height, "map"); !problem.empty())
+    throw ReadError(source, 0, problem);
+  // Count the rows that are there before allocating anything.
+  const std::size_t rowsLeft = lines.remaining();
+  if (rowsLeft < std::size_t(height))
+    throw ReadError(source, lines.number() + long(rowsLeft) + 1,
+                    "expected " + std::to_string(height) + " map rows, found " + std::to_string(rowsLeft));
   OccupancyGrid grid(static_cast<int>(width), static_cast<int>(height));
-  for (long y = 0; y < height; ++y, ++li) {
-    const std::string_view row = lines[li];
-    const long lineNo = long(li) + 1;
-    if (long(row.size()) != width)
-      throw ReadError(source, lineNo, "row " + std::to_string(y) + " has " + std::to_string(row.size()) +
+  for (long y = 0; y < height; ++y) {
+    lines.next(line);
+    const long lineNo = lines.number();
+    if (long(line.size()) != width)
+      throw ReadError(source, lineNo, "row " + std::to_string(y) + " has " + std::to_string(line.size()) +
                                           " characters, width is " + std::to_string(width));
     for (long x = 0; x < width; ++x) {
-      switch (row[std::size_t(x)]) {
+      switch (line[std::size_t(x)]) {
         case '.': case 'G': case 'S': break;
         case '@': case 'O': case 'T': case 'W': grid.setBlocked(int(x), int(y)); break;
         default:
-          throw ReadError(source, lineNo, "unknown terrain " + quote(row.substr(std::size_t(x), 1)) + " at column " +
+          throw ReadError(source, lineNo, "unknown terrain " + quote(line.substr(std::size_t(x), 1)) + " at column " +
                                               std::to_string(x + 1));
       }
     }
   }
-  for (; li < lines.size(); ++li)
-    if (!detail::trim(lines[li]).empty())
-      throw ReadError(source, long(li) + 1, "more rows than the height " + std::to_string(height) + ": " + quote(lines[li]));
+  while (lines.next(line))
+    if (!detail::trim(line).empty())
+      throw ReadError(source, lines.number(), "more rows than the height " + std::to_string(height) + ": " + quote(line));
   return grid;
 }
 
 std::vector<ScenQuery> parseMovingAiScen(std::string_view text, const std::string& source, const ReadLimits& limits) {
   if (text.empty()) throw ReadError(source, 0, "empty file");
-  const auto lines = detail::splitLines(text);
-  const auto first = detail::splitFields(lines[0]);
-  if (first.size() != 2 || first[0] != "version" || !(first[1] == "1" || first[1] == "1.0"))
-    throw ReadError(source, 1, "expected 'version 1', got " + quote(lines[0]));
+  detail::LineReader lines(text);
+  std::string_view line;
+  lines.next(line);
+  {
+    std::array<std::string_view, 2> first;
+    if (detail::splitFields(line, first) != 2 || first[0] != "version" || !(first[1] == "1" || first[1] == "1.0"))
+      throw ReadError(source, 1, "expected 'version 1', got " + quote(line));
+  }
   std::vector<ScenQuery> out;
-  for (std::size_t i = 1; i < lines.size(); ++i) {
-    const long lineNo = long(i) + 1;
-    if (detail::trim(lines[i]).empty()) continue;
-    const auto f = detail::splitFields(lines[i]);
-    if (f.size() != 9)
-      throw ReadError(source, lineNo, "expected 9 fields, found " + std::to_string(f.size()) + ": " + quote(lines[i]));
+  while (lines.next(line)) {
+    const long lineNo = lines.number();
+    if (detail::trim(line).empty()) continue;
+    std::array<std::string_view, 9> f;
+    const std::size_t fieldCount = detail::splitFields(line, f);
+    if (fieldCount != 9)
+      throw ReadError(source, lineNo, "expected 9 fields, found " + std::to_string(fieldCount) + ": " + quote(line));
     ScenQuery q;
     q.line = lineNo;
     q.map = std::string(f[1]);
@@ -121,6 +125,7 @@ std::vector<ScenQuery> parseMovingAiScen(std::string_view text, const std::strin
       throw ReadError(source, lineNo, "more than " + std::to_string(limits.maxScenQueries) + " queries");
     out.push_back(std::move(q));
   }
+  if (out.empty()) throw ReadError(source, 0, "no queries after 'version 1' (one tab-separated query per line)");
   return out;
 }
 

@@ -56,9 +56,8 @@ OccupancyGrid parsePgm(std::string_view bytes, const std::string& source, double
     dims[k] = *v;
   }
   const long long w = dims[0], h = dims[1], maxval = dims[2];
-  if (w * h > limits.maxCells)
-    throw ReadError(source, t.line, "image of " + std::to_string(w) + "x" + std::to_string(h) + " pixels exceeds the limit of " +
-                                        std::to_string(limits.maxCells) + " cells");
+  if (const std::string problem = detail::gridSizeProblem(limits, w, h, "image"); !problem.empty())
+    throw ReadError(source, t.line, problem);
   const double threshold = freeThreshold * double(maxval);
   if (magic == "P5") {
     if (t.pos >= bytes.size()) throw ReadError(source, t.line, "file ends before the pixel data");
@@ -77,6 +76,15 @@ OccupancyGrid parsePgm(std::string_view bytes, const std::string& source, double
       if (double(v) < threshold) grid.setBlocked(int(i % w), int(i / w));
     }
     return grid;
+  }
+  {
+    // P2: count the pixel tokens that are there before allocating (a 22-byte header must not cost
+    // the grid it asks for).
+    Tokens count = t;
+    long long found = 0;
+    while (found < w * h && !count.next().empty()) ++found;
+    if (found < w * h)
+      throw ReadError(source, count.line, "truncated pixel data: " + std::to_string(found) + " of " + std::to_string(w * h) + " pixels");
   }
   OccupancyGrid grid(static_cast<int>(w), static_cast<int>(h));
   for (long long i = 0; i < w * h; ++i) {

@@ -1,13 +1,13 @@
 // fieldstar::io: scenario JSON files.
 #include "fieldstar/io/scenario.hpp"
 
+#include "fieldstar/checked.hpp"
 #include "fieldstar/generate.hpp"
+#include "fieldstar/io/json.hpp"
 #include "fieldstar/io/movingai.hpp"
 #include "fieldstar/io/pgm.hpp"
 #include "fieldstar/params.hpp"
 #include "text.hpp"
-
-#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -32,11 +32,7 @@ struct Context {
   }
 };
 
-std::string shortDump(const json& v) {
-  std::string s = v.dump();
-  if (s.size() > 60) s = s.substr(0, 57) + "...";
-  return s;
-}
+std::string shortDump(const json& v) { return shortJson(v, 60); }
 
 double number(const Context& cx, const json& v, const std::string& key, const std::string& path) {
   if (!v.is_number()) cx.fail(key, path + ": " + shortDump(v) + " is not a number");
@@ -57,25 +53,37 @@ Cell point(const Context& cx, const json& root, const std::string& key) {
   if (!root.contains(key)) cx.fail(key, "missing \"" + key + "\"");
   const json& v = root[key];
   if (!v.is_array() || v.size() != 2) cx.fail(key, key + ": " + shortDump(v) + " is not an [x, y] pair");
-  return Cell{int(integer(cx, v[0], key, key + "[0]", -(1LL << 30), 1LL << 30)),
-              int(integer(cx, v[1], key, key + "[1]", -(1LL << 30), 1LL << 30))};
+  return Cell{clampToInt(double(integer(cx, v[0], key, key + "[0]", -(1LL << 30), 1LL << 30))),
+              clampToInt(double(integer(cx, v[1], key, key + "[1]", -(1LL << 30), 1LL << 30)))};
 }
 
 OccupancyGrid buildMap(const Context& cx, const json& map, const Resolver& resolve, const ReadLimits& limits) {
   if (!map.is_object()) cx.fail("map", "map: " + shortDump(map) + " is not an object");
   auto sizeOf = [&](const char* key) {
     if (!map.contains(key)) cx.fail("map", std::string("map: missing \"") + key + "\"");
-    return int(integer(cx, map[key], key, std::string("map.") + key, 1, limits.maxDimension));
+    return clampToInt(double(integer(cx, map[key], key, std::string("map.") + key, 1, limits.maxDimension)));
   };
+  // Per side, cells and memory budget, before the grid is allocated.
   auto checkCells = [&](long long w, long long h) {
-    if (w * h > limits.maxCells)
-      cx.fail("map", "map of " + std::to_string(w) + "x" + std::to_string(h) + " cells exceeds the limit of " +
-                         std::to_string(limits.maxCells));
+    if (const std::string problem = detail::gridSizeProblem(limits, w, h, "map"); !problem.empty()) cx.fail("map", problem);
+  };
+  // The generators' own range errors (std::invalid_argument) name the file too.
+  auto generated = [&](const char* key, auto&& make) -> OccupancyGrid {
+    try {
+      return make();
+    } catch (const std::invalid_argument& e) {
+      cx.fail(key, std::string("map: ") + e.what());
+    }
   };
   if (map.contains("file")) {
     if (!map["file"].is_string()) cx.fail("file", "map.file: " + shortDump(map["file"]) + " is not a string");
     const std::string path = map["file"].get<std::string>();
-    const auto content = resolve ? resolve(path) : std::nullopt;
+    std::optional<std::string> content;
+    try {
+      if (resolve) content = resolve(path);
+    } catch (const ReadError& e) {  // e.g. "maps/x.map: is a directory"
+      cx.fail("file", std::string("map.file: ") + e.what());
+    }
     if (!content) cx.fail("file", "map.file: cannot read '" + path + "'");
     return parseMapFile(*content, path, limits);
   }
@@ -87,7 +95,7 @@ OccupancyGrid buildMap(const Context& cx, const json& map, const Resolver& resol
       checkCells(w, h);
       const double density = map.contains("density") ? number(cx, map["density"], "density", "map.density") : 0.2;
       if (density < 0 || density > 1) cx.fail("density", "map.density: " + std::to_string(density) + " must be in [0, 1]");
-      OccupancyGrid g = randomClutter(w, h, density, seed);
+      OccupancyGrid g = generated("generator", [&] { return randomClutter(w, h, density, seed); });
       // "clear" areas keep the start and goal surroundings open.
       if (map.contains("clear"))
         for (const json& c : map["clear"]) {
@@ -99,11 +107,12 @@ OccupancyGrid buildMap(const Context& cx, const json& map, const Resolver& resol
     }
     if (gen == "maze") {
       auto get = [&](const char* k, long long def) {
-        return map.contains(k) ? int(integer(cx, map[k], k, std::string("map.") + k, 1, 4096)) : int(def);
+        return clampToInt(double(map.contains(k) ? integer(cx, map[k], k, std::string("map.") + k, 1, 4096) : def));
       };
       const int cols = get("cols", 10), rows = get("rows", 10), corridor = get("corridor", 4), wall = get("wall", 2);
-      checkCells((long long)cols * (corridor + wall) + wall, (long long)rows * (corridor + wall) + wall);
-      return maze(cols, rows, corridor, wall, seed);
+      const MazeSize size = mazeSize(cols, rows, corridor, wall);
+      checkCells(size.width, size.height);
+      return generated("generator", [&] { return maze(cols, rows, corridor, wall, seed); });
     }
     cx.fail("generator", "map.generator: " + shortDump(map["generator"]) + " is not \"random\" or \"maze\"");
   }
@@ -146,7 +155,8 @@ OccupancyGrid buildMap(const Context& cx, const json& map, const Resolver& resol
       const bool clear = o.contains("clear") && o["clear"].is_boolean() && o["clear"].get<bool>();
       if (o.contains("rect")) {
         const auto v = nums("rect", 4);
-        g.fillRect(int(v[0]), int(v[1]), int(v[2]), int(v[3]), !clear);
+        // Corners far outside the map are clamped to just outside it: the same cells, no UB.
+        g.fillRect(clampToInt(v[0], -1, w), clampToInt(v[1], -1, h), clampToInt(v[2], -1, w), clampToInt(v[3], -1, h), !clear);
       } else if (o.contains("circle")) {
         const auto v = nums("circle", 3);
         g.fillCircle(v[0], v[1], v[2], !clear);
@@ -215,20 +225,7 @@ void applySetting(PlannerConfig& config, const std::string& rawName, const std::
 Scenario parseScenario(std::string_view text, const std::string& source, const Resolver& resolve, const ReadLimits& limits) {
   const Context cx{text, source};
   if (detail::trim(text).empty()) throw ReadError(source, 0, "empty file");
-  json root;
-  try {
-    root = json::parse(text.begin(), text.end());
-  } catch (const json::parse_error& e) {
-    const std::size_t at = std::min<std::size_t>(e.byte, text.size());
-    const long line = long(std::count(text.begin(), text.begin() + std::ptrdiff_t(at ? at - 1 : 0), '\n')) + 1;
-    std::string what = e.what();
-    const auto pos = what.find("parse error");
-    throw ReadError(source, line, "invalid JSON: " + (pos == std::string::npos ? what : what.substr(pos)));
-  } catch (const json::exception& e) {  // e.g. out_of_range 406: a number too large for a double
-    std::string what = e.what();
-    const auto pos = what.find("] ");
-    throw ReadError(source, 0, "invalid JSON: " + (pos == std::string::npos ? what : what.substr(pos + 2)));
-  }
+  const json root = parseJson(text, source);  // bounded nesting; every JSON error is a ReadError
   if (!root.is_object()) throw ReadError(source, 1, "a scenario is a JSON object, got " + shortDump(root));
   Scenario s;
   s.source = source;

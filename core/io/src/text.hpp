@@ -1,30 +1,50 @@
 // fieldstar::io internal: line splitting and strict number parsing shared by the readers.
 #pragma once
 
+#include "fieldstar/io/read_error.hpp"
+
+#include <algorithm>
+#include <array>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <optional>
 #include <string>
 #include <string_view>
-#include <vector>
 
 namespace fieldstar::io::detail {
 
-/// Lines without their '\n' or "\r\n"; a missing final newline is fine.
-inline std::vector<std::string_view> splitLines(std::string_view text) {
-  std::vector<std::string_view> lines;
-  std::size_t pos = 0;
-  while (pos < text.size()) {
-    std::size_t end = text.find('\n', pos);
-    if (end == std::string_view::npos) end = text.size();
-    std::string_view line = text.substr(pos, end - pos);
+/// The lines of a text one at a time, without their '\n' or "\r\n" (a missing final newline is
+/// fine). Nothing is allocated: a file of 200 MB of newlines costs no more than its bytes.
+class LineReader {
+ public:
+  explicit LineReader(std::string_view text) : text_(text) {}
+  /// The next line; false at the end of the text.
+  bool next(std::string_view& line) {
+    if (pos_ >= text_.size()) return false;
+    std::size_t end = text_.find('\n', pos_);
+    if (end == std::string_view::npos) end = text_.size();
+    line = text_.substr(pos_, end - pos_);
     if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-    lines.push_back(line);
-    pos = end + 1;
+    pos_ = end + 1;
+    ++number_;
+    return true;
   }
-  return lines;
-}
+  /// 1-based number of the line next() returned last (0 before the first).
+  long number() const { return number_; }
+  /// How many lines next() would still return (counted, not stored).
+  std::size_t remaining() const {
+    if (pos_ >= text_.size()) return 0;
+    const std::string_view rest = text_.substr(pos_);
+    return std::size_t(std::count(rest.begin(), rest.end(), '\n')) + (rest.back() == '\n' ? 0 : 1);
+  }
+
+ private:
+  std::string_view text_;
+  std::size_t pos_ = 0;
+  long number_ = 0;
+};
 
 inline std::string_view trim(std::string_view s) {
   while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
@@ -32,17 +52,42 @@ inline std::string_view trim(std::string_view s) {
   return s;
 }
 
-inline std::vector<std::string_view> splitFields(std::string_view s) {
-  std::vector<std::string_view> out;
-  std::size_t i = 0;
+/// The whitespace-separated fields of a line: the first N are stored in `out`, all are counted
+/// (the return value), so a line of a million fields allocates nothing.
+template <std::size_t N>
+std::size_t splitFields(std::string_view s, std::array<std::string_view, N>& out) {
+  std::size_t count = 0, i = 0;
   while (i < s.size()) {
     while (i < s.size() && (s[i] == ' ' || s[i] == '\t')) ++i;
     std::size_t j = i;
     while (j < s.size() && s[j] != ' ' && s[j] != '\t') ++j;
-    if (j > i) out.push_back(s.substr(i, j - i));
+    if (j > i) {
+      if (count < N) out[count] = s.substr(i, j - i);
+      ++count;
+    }
     i = j;
   }
-  return out;
+  return count;
+}
+
+/// Why a width x height grid cannot be read under `limits` (per side, cells, memory budget), or
+/// empty when it can. Checked before the grid is allocated. `noun`: "map" or "image".
+inline std::string gridSizeProblem(const ReadLimits& limits, long long width, long long height, const char* noun) {
+  const std::string size = std::to_string(width) + "x" + std::to_string(height);
+  if (width > limits.maxDimension || height > limits.maxDimension)
+    return std::string(noun) + " of " + size + " cells: a side exceeds the limit of " + std::to_string(limits.maxDimension);
+  if (width > 0 && height > limits.maxCells / width)
+    return std::string(noun) + " of " + size + " cells exceeds the limit of " + std::to_string(limits.maxCells) + " cells";
+  if (limits.memoryLimitMB > 0.0) {
+    const double needMB = double(width) * double(height) * limits.memoryBytesPerCell / double(1 << 20);
+    if (needMB > limits.memoryLimitMB) {
+      char text[160];
+      std::snprintf(text, sizeof text, " cells needs %.0f MB, limit %g MB (%g bytes per cell)", std::ceil(needMB),
+                    limits.memoryLimitMB, limits.memoryBytesPerCell);
+      return std::string(noun) + " of " + size + text;
+    }
+  }
+  return std::string();
 }
 
 /// The whole string as a base-10 integer, or nullopt (no sign tricks, no trailing junk).

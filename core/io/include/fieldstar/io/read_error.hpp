@@ -26,6 +26,12 @@ struct ReadLimits {
   long long maxCells = 1LL << 28;   ///< 268 M cells (a 16384 x 16384 map)
   long long maxDimension = 1 << 16; ///< per side [cells]
   std::size_t maxScenQueries = 10'000'000;
+  std::size_t maxFileBytes = std::size_t(1) << 31;  ///< loadMap / loadScenarioFile refuse larger files
+  /// Memory budget of the run the map is read for [MB] (0: none), and what that run needs per cell
+  /// [bytes] (fieldstar::memoryBytesPerCell): a header asking for more is refused before the grid
+  /// is allocated, with "needs N MB, limit M MB".
+  double memoryLimitMB = 0.0;
+  double memoryBytesPerCell = 1.0;
 };
 
 }  // namespace fieldstar::io
