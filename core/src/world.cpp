@@ -10,6 +10,10 @@ World::World(OccupancyGrid grid, const FieldParams& field)
 
 const DistanceField& World::distance() const {
   if (!built_) {
+    // The grid and the field alone (makePlanner checks the whole run first).
+    MemoryEstimate need = estimateMemory(Algorithm::Apf, grid_.width(), grid_.height(), PlannerConfig{});
+    need.history = 0;
+    requireMemory(need, memoryLimitMB_, "the distance field of a " + sizeText() + " map");
     const auto t0 = std::chrono::steady_clock::now();
     distance_.build(grid_, borderIsObstacle_, minimumDistance_);  // reuses the buffers after an edit
     fieldBuildMs_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
@@ -30,7 +34,15 @@ void World::setFieldParams(const FieldParams& field) {
   invalidate();
 }
 
+std::string World::sizeText() const { return std::to_string(grid_.width()) + "x" + std::to_string(grid_.height()); }
+
+void World::requireMemoryFor(Algorithm algorithm, const PlannerConfig& config) const {
+  requireMemory(estimateMemory(algorithm, grid_.width(), grid_.height(), config), memoryLimitMB_,
+                std::string(algorithmName(algorithm)) + " on a " + sizeText() + " map");
+}
+
 std::unique_ptr<Planner> makePlanner(Algorithm algorithm, const World& world, const PlannerConfig& config) {
+  world.requireMemoryFor(algorithm, config);
   switch (algorithm) {
     case Algorithm::AStar: return std::make_unique<AStarPlanner>(world.grid(), config.astar);
     case Algorithm::ThetaStar: return std::make_unique<ThetaStarPlanner>(world.grid(), config.astar);

@@ -51,6 +51,8 @@ class GridSearch {
   /// True when cell index i was expanded in the current search (for drawing the search area).
   bool expanded(std::size_t i) const { return nodes_[i].stamp == closedStamp(); }
   std::size_t expandedCount() const { return std::size_t(expansions_); }
+  /// Memory of the per-cell search records [bytes per cell] (the memory budget counts it).
+  static std::size_t bytesPerCell() { return sizeof(Node); }
 
  private:
   struct HeapItem {

@@ -2,12 +2,14 @@
 #pragma once
 
 #include "fieldstar/apf.hpp"
+#include "fieldstar/checked.hpp"
 #include "fieldstar/astar.hpp"
 #include "fieldstar/events.hpp"
 #include "fieldstar/field.hpp"
 #include "fieldstar/fusion.hpp"
 #include "fieldstar/generate.hpp"
 #include "fieldstar/grid.hpp"
+#include "fieldstar/memory.hpp"
 #include "fieldstar/params.hpp"
 #include "fieldstar/path.hpp"
 #include "fieldstar/planner.hpp"

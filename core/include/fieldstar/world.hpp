@@ -2,9 +2,11 @@
 #pragma once
 
 #include "fieldstar/fusion.hpp"
+#include "fieldstar/memory.hpp"
 
 #include <memory>
 #include <optional>
+#include <string>
 #include <string_view>
 
 namespace fieldstar {
@@ -25,11 +27,21 @@ class World {
   /// Time the last distance-field build took [ms]; 0 while no field has been needed.
   double fieldBuildMs() const { return fieldBuildMs_; }
 
+  /// Memory budget of a run on this world [MB] (0: none; default kDefaultMemoryLimitMB).
+  /// makePlanner() and distance() refuse a run whose estimate (memory.hpp) exceeds it with
+  /// MemoryLimitError, before allocating the field or the search.
+  void setMemoryLimitMB(double limitMB) { memoryLimitMB_ = limitMB; }
+  double memoryLimitMB() const { return memoryLimitMB_; }
+  /// Throws MemoryLimitError when `algorithm` with `config` would need more than the budget.
+  void requireMemoryFor(Algorithm algorithm, const PlannerConfig& config) const;
+
  private:
   void invalidate() { built_ = false; }
+  std::string sizeText() const;  // "WxH"
   OccupancyGrid grid_;
   bool borderIsObstacle_;
   double minimumDistance_;
+  double memoryLimitMB_ = kDefaultMemoryLimitMB;
   // Lazily built cache of a pure function of the members above: mutable by design.
   mutable DistanceField distance_;
   mutable bool built_ = false;
@@ -37,7 +49,8 @@ class World {
 };
 
 /// A planner of the given kind on `world` (which must outlive it). Algorithm::ModifiedAStar
-/// needs a field: its goal is set on reset from the query.
+/// needs a field: its goal is set on reset from the query. Throws MemoryLimitError (before
+/// allocating) when the run would exceed the world's memory budget.
 std::unique_ptr<Planner> makePlanner(Algorithm algorithm, const World& world, const PlannerConfig& config);
 
 /// "astar", "apf", "modified-apf", "hybrid", "theta" (and "modified-astar"); nullopt otherwise.

@@ -39,9 +39,12 @@ int runBatch(const BatchOptions& o) {
   }
   const Algorithm algo = parseAlgorithmFlag(o.planner.algo.empty() ? "astar" : o.planner.algo);
   const PlannerConfig config = applyFlags(defaultPlannerConfig(), o.planner);
+  requireMemoryFlag(o.maxMemoryMB);
+  const io::ReadLimits limits = readLimitsFor(algo, o.maxMemoryMB);
 
-  OccupancyGrid grid = io::loadMap(mapPath);
-  const std::vector<io::ScenQuery> queries = io::parseMovingAiScen(io::readFile(o.scen), o.scen);
+  OccupancyGrid grid = io::loadMap(mapPath, limits);
+  const std::vector<io::ScenQuery> queries =
+      io::parseMovingAiScen(io::readFile(o.scen, limits.maxFileBytes), o.scen, limits);
   const std::size_t count =
       o.limit < 0 ? queries.size() : std::min(queries.size(), std::size_t(o.limit));
   for (std::size_t k = 0; k < count; ++k) {
@@ -61,8 +64,9 @@ int runBatch(const BatchOptions& o) {
   Output output(o.output);
   std::ostream& out = output.stream();
   // One world (grid + distance field) and one planner for every query: A* keeps its search buffers.
-  const World world(std::move(grid), config.field);
-  const auto planner = makePlanner(algo, world, config);
+  World world(std::move(grid), config.field);
+  world.setMemoryLimitMB(o.maxMemoryMB);
+  const auto planner = makePlanner(algo, world, config);  // refuses a run over the budget first
 
   std::size_t reached = 0, offOptimum = 0, aboveOptimum = 0, belowOptimum = 0;
   double totalMs = 0.0;

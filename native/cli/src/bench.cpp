@@ -131,7 +131,8 @@ CaseResult measureCase(const std::string& name, const BenchOptions& o) {
   c.mode = modeName(config);
   c.hybridSearch = std::to_string(config.astar.connectivity) + "-connected, " +
                    std::string(heuristicName(config.astar.heuristic));
-  const World world(std::move(s.grid), config.field);
+  World world(std::move(s.grid), config.field);
+  world.setMemoryLimitMB(o.maxMemoryMB);  // makePlanner refuses a row over the budget
   world.distance();  // build the field once, outside every timed row
   c.fieldMs = world.fieldBuildMs();
   const Query query{centreOf(c.start), centreOf(c.goal)};
@@ -264,6 +265,7 @@ Json optionalJson(const std::optional<double>& v) { return v ? Json(*v) : Json(n
 int runBench(const BenchOptions& o) {
   if (o.format != "text" && o.format != "json") throw UsageError("--format '" + o.format + "': must be text or json");
   if (o.repeat < 1 || o.repeat > 100000) throw UsageError("--repeat '" + std::to_string(o.repeat) + "': must be 1 to 100000");
+  requireMemoryFlag(o.maxMemoryMB);
   if (!o.mode.empty() && o.mode != "robust" && o.mode != "paper")
     throw UsageError("--mode '" + o.mode + "': must be robust or paper");
   std::vector<std::string> names;

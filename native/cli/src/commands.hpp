@@ -4,6 +4,9 @@
 
 #include "common.hpp"
 
+#include "fieldstar/io/read_error.hpp"
+#include "fieldstar/memory.hpp"
+
 #include <string>
 
 namespace fieldstar::cli {
@@ -16,6 +19,7 @@ struct PlanOptions {
   std::string goal;
   std::string format = "json";  ///< json | text | svg
   std::string output;           ///< -o FILE
+  double maxMemoryMB = kDefaultMemoryLimitMB;  ///< --max-memory
 };
 int runPlan(const PlanOptions& options);
 
@@ -26,6 +30,7 @@ struct BatchOptions {
   long limit = -1;  ///< -1: every query
   std::string format = "json";  ///< json | text
   std::string output;
+  double maxMemoryMB = kDefaultMemoryLimitMB;  ///< --max-memory
 };
 int runBatch(const BatchOptions& options);
 
@@ -35,8 +40,15 @@ struct BenchOptions {
   std::string mode;              ///< robust | paper for the hybrid and modified APF
   std::string format = "text";   ///< text | json
   std::string output;
+  double maxMemoryMB = kDefaultMemoryLimitMB;  ///< --max-memory
 };
 int runBench(const BenchOptions& options);
+
+/// --max-memory MB of plan, batch and bench: a positive, finite number; throws UsageError.
+void requireMemoryFlag(double maxMemoryMB);
+/// What the readers may allocate for a run of `algorithm` under --max-memory: a map header the
+/// run could not afford, or a file larger than the budget, is refused before it is allocated.
+io::ReadLimits readLimitsFor(Algorithm algorithm, double maxMemoryMB);
 
 struct ScenariosOptions {
   std::string format = "text";  ///< text | json

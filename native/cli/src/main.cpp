@@ -68,6 +68,13 @@ void markGiven(PlannerFlags& f, const std::vector<CLI::Option*>& options) {
   for (std::size_t i = 0; i < options.size() && i < f.given.size(); ++i) f.given[i] = options[i]->count() > 0;
 }
 
+void addMemoryFlag(CLI::App& app, double& maxMemoryMB) {
+  app.add_option("--max-memory", maxMemoryMB,
+                 "memory budget of the run [MB]: a run that would need more (grid, distance field, search, path, APF "
+                 "history) is refused before it allocates, exit 2 (default " + numberText(kDefaultMemoryLimitMB) + ")")
+      ->type_name("MB");
+}
+
 int run(int argc, char** argv) {
   CLI::App app{"fieldstar " FIELDSTAR_VERSION
                ": path planning with an artificial potential field fused with A* (the enhanced hybrid APF / A* "
@@ -86,6 +93,7 @@ int run(int argc, char** argv) {
   planCmd->add_option("--goal", plan.goal, "goal cell X,Y; overrides the scenario's")->type_name("X,Y");
   planCmd->add_option("--format", plan.format, "json | text | svg (default json)")->type_name("FORMAT");
   planCmd->add_option("-o,--output", plan.output, "write to FILE instead of stdout")->type_name("FILE");
+  addMemoryFlag(*planCmd, plan.maxMemoryMB);
   const auto planParams = addPlannerFlags(*planCmd, plan.planner, "hybrid");
 
   BatchOptions batch;
@@ -96,6 +104,7 @@ int run(int argc, char** argv) {
   batchCmd->add_option("--format", batch.format, "json | text (default json: one line per query, then a summary line)")
       ->type_name("FORMAT");
   batchCmd->add_option("-o,--output", batch.output, "write to FILE instead of stdout")->type_name("FILE");
+  addMemoryFlag(*batchCmd, batch.maxMemoryMB);
   const auto batchParams = addPlannerFlags(*batchCmd, batch.planner, "astar");
 
   BenchOptions bench;
@@ -106,6 +115,7 @@ int run(int argc, char** argv) {
   benchCmd->add_option("--mode", bench.mode, "robust | paper: fusion manager mode (default robust)")->type_name("MODE");
   benchCmd->add_option("--format", bench.format, "text | json (default text)")->type_name("FORMAT");
   benchCmd->add_option("-o,--output", bench.output, "write to FILE instead of stdout")->type_name("FILE");
+  addMemoryFlag(*benchCmd, bench.maxMemoryMB);
 
   ScenariosOptions scenarios;
   CLI::App* scenariosCmd = app.add_subcommand("scenarios", "List the built-in scenarios, one line each");

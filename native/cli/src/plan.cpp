@@ -19,9 +19,10 @@ bool isBuiltIn(const std::string& name) {
   return std::find(names.begin(), names.end(), name) != names.end();
 }
 
-bool fileExists(const std::string& path) {
+// Anything at the path (a directory or a FIFO too: the reader then says what is wrong with it).
+bool pathExists(const std::string& path) {
   struct stat st {};
-  return ::stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode);
+  return ::stat(path.c_str(), &st) == 0;
 }
 
 /// Collects the A* search area (NodeExpanded events) for the SVG.
@@ -47,6 +48,8 @@ int runPlan(const PlanOptions& o) {
   if (o.format != "json" && o.format != "text" && o.format != "svg")
     throw UsageError("--format '" + o.format + "': must be json, text or svg");
   const Algorithm algo = parseAlgorithmFlag(o.planner.algo.empty() ? "hybrid" : o.planner.algo);
+  requireMemoryFlag(o.maxMemoryMB);
+  const io::ReadLimits limits = readLimitsFor(algo, o.maxMemoryMB);
 
   // Input: a scenario (built-in or file) or a map with start and goal.
   RunInfo info;
@@ -56,8 +59,8 @@ int runPlan(const PlanOptions& o) {
   if (!o.scenario.empty() && !o.map.empty()) throw UsageError("give either --scenario or --map, not both");
   if (!o.scenario.empty()) {
     io::Scenario s;
-    if (isBuiltIn(o.scenario) || !fileExists(o.scenario)) s = assets::loadScenario(o.scenario);  // ReadError lists the names
-    else s = io::loadScenarioFile(o.scenario);
+    if (isBuiltIn(o.scenario) || !pathExists(o.scenario)) s = assets::loadScenario(o.scenario);  // ReadError lists the names
+    else s = io::loadScenarioFile(o.scenario, limits);
     info.scenario = o.scenario;
     grid = std::move(s.grid);
     base = s.config;
@@ -65,7 +68,7 @@ int runPlan(const PlanOptions& o) {
     info.goal = s.goal;
   } else if (!o.map.empty()) {
     if (o.start.empty() || o.goal.empty()) throw UsageError("--map " + o.map + " needs --start X,Y and --goal X,Y");
-    grid = io::loadMap(o.map);
+    grid = io::loadMap(o.map, limits);
     info.map = o.map;
   } else {
     throw UsageError("plan needs --scenario NAME or --map FILE --start X,Y --goal X,Y (see fieldstar plan --help)");
@@ -80,9 +83,11 @@ int runPlan(const PlanOptions& o) {
 
   Output output(o.output);  // open before planning: a bad -o is bad usage, whatever the result
 
-  const World world(std::move(grid), info.config.field);
+  World world(std::move(grid), info.config.field);
+  world.setMemoryLimitMB(o.maxMemoryMB);
   const Query query{centreOf(info.start), centreOf(info.goal)};
-  const auto planner = makePlanner(algo, world, info.config);  // builds the field if the planner needs it
+  // Refuses a run over the budget before allocating; builds the field if the planner needs it.
+  const auto planner = makePlanner(algo, world, info.config);
   info.fieldMs = world.fieldBuildMs();
   const PlanResult result = planner->plan(query);  // timed run: no event sink attached
   if (result.status == Status::InvalidStart || result.status == Status::InvalidGoal)
