@@ -46,11 +46,57 @@ fs__apt_env() {
     apt-get -q -o DPkg::Lock::Timeout=900 -o Dpkg::Use-Pty=0 "$@"
 }
 
+# fs__apt_locked CMD...: runs CMD holding the machine-wide fieldstar apt lock, so two set-up runs
+# at once (scripts/demo while scripts/test runs) take turns instead of one failing on apt's locks.
+# Re-entrant within a shell; waits at most an hour.
+FS__APT_LOCK_HELD=${FS__APT_LOCK_HELD:-}
+fs__apt_locked() {
+  [[ -n "$FS__APT_LOCK_HELD" ]] && { "$@"; return; }
+  local lock=/var/lock/fieldstar-apt.lock fd rc=0
+  # /var/lock is world-writable on Debian; elsewhere fall back to the per-user cache.
+  [[ -e "$lock" ]] || (umask 000 && : >>"$lock") 2>/dev/null || lock="$(fs_cache_dir)/apt.lock"
+  # (The braces keep exec's 2>/dev/null from redirecting the shell's own stderr.)
+  { exec {fd}<>"$lock"; } 2>/dev/null || { exec {fd}<"$lock"; } 2>/dev/null ||
+    { fs__say "fieldstar: cannot open $lock"; return 1; }
+  if ! flock -n "$fd"; then
+    fs__say "waiting for another fieldstar set-up run (apt lock $lock)"
+    flock -w 3600 "$fd" || { exec {fd}>&-; fs__say "fieldstar: $lock still held after an hour"; return 1; }
+  fi
+  FS__APT_LOCK_HELD=1
+  "$@" || rc=$?
+  FS__APT_LOCK_HELD=
+  exec {fd}>&-
+  return "$rc"
+}
+
+# fs__apt_run LOG ARGS...: apt-get ARGS, logged; while another apt (not ours) holds apt's own locks,
+# retry every 5 s for up to 15 min: apt-get update does not honour DPkg::Lock::Timeout for
+# /var/lib/apt/lists/lock (checked with apt 2.6.1), it fails at once with "Could not get lock".
+fs__apt_run() {
+  local log=$1; shift
+  local attempt out rc
+  out=$(mktemp) || return 1
+  for ((attempt = 1; attempt <= 180; attempt++)); do
+    rc=0
+    fs__logged "$out" fs__apt_env "$@" 2>/dev/null || rc=$?
+    cat "$out" >>"$log"
+    if ((rc == 0)); then rm -f "$out"; return 0; fi
+    grep -qE 'Could not get lock|Unable to lock|Unable to acquire the dpkg frontend lock' "$out" || break
+    ((attempt == 1)) && fs__say "waiting for apt's lock (held by another program)"
+    : >"$out"
+    sleep 5
+  done
+  fs__say "fieldstar: failed (rc=$rc): apt-get $*  -- last lines of $log:"
+  tail -n 25 "$log" >&2
+  rm -f "$out"
+  return "$rc"
+}
+
 # apt-get update, at most once per shell (FORCE=1 after a sources change).
 fs__apt_update() {
   [[ -n "$FS__APT_UPDATED" && "${1:-}" != force ]] && return 0
   local log; log="$(fs_cache_dir)/apt.log" || return 1
-  fs__logged "$log" fs__apt_env update || return 1
+  fs__apt_locked fs__apt_run "$log" update || return 1
   FS__APT_UPDATED=1
 }
 
@@ -63,10 +109,18 @@ fs_apt_ensure() {
   local p missing=()
   for p in "$@"; do fs__pkg_installed "$p" || missing+=("$p"); done
   [[ ${#missing[@]} -eq 0 ]] && return 0
+  fs__apt_locked fs__apt_install "${missing[@]}"
+}
+
+# Under the lock: what is still missing (another run may have installed it meanwhile).
+fs__apt_install() {
+  local p missing=()
+  for p in "$@"; do fs__pkg_installed "$p" || missing+=("$p"); done
+  [[ ${#missing[@]} -eq 0 ]] && return 0
   local log; log="$(fs_cache_dir)/apt.log" || return 1
   fs__say "installing: ${missing[*]}"
   fs__apt_update || return 1
-  fs__logged "$log" fs__apt_env install -y "${missing[@]}" || return 1
+  fs__apt_run "$log" install -y "${missing[@]}" || return 1
   for p in "${missing[@]}"; do
     fs__pkg_installed "$p" || { fs__say "fieldstar: $p still not installed, see $log"; return 1; }
   done
@@ -75,8 +129,14 @@ fs_apt_ensure() {
 # Make sure apt has a deb-src entry for Debian (mirrors the deb entries of
 # /etc/apt/sources.list.d/debian.sources) and source indexes for PKG.
 fs__apt_src_ready() {
-  local pkg=$1
   fs_apt_ensure dpkg-dev || return 1
+  if apt-cache showsrc "$1" 2>/dev/null | grep -q '^Package:'; then return 0; fi
+  fs__apt_locked fs__apt_src_add "$1"
+}
+
+# Under the lock: the deb-src entry and the source indexes.
+fs__apt_src_add() {
+  local pkg=$1
   if apt-cache showsrc "$pkg" 2>/dev/null | grep -q '^Package:'; then return 0; fi
   local have=0 f src=
   for f in /etc/apt/sources.list /etc/apt/sources.list.d/*.list; do
