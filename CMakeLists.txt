@@ -15,6 +15,7 @@ option(FIELDSTAR_BUILD_DEMO "Build the SDL2 + ImGui demo (native or wasm)" OFF)
 option(FIELDSTAR_BUILD_BENCH "Build the Google Benchmark targets" OFF)
 option(FIELDSTAR_BUILD_FUZZ "Build libFuzzer targets (clang only)" OFF)
 option(FIELDSTAR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(FIELDSTAR_SANITIZE_UNDEFINED "Build with the whole UndefinedBehaviorSanitizer, float-cast-overflow included (clang)" OFF)
 option(FIELDSTAR_WARNINGS_AS_ERRORS "Treat warnings as errors" OFF)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
@@ -23,6 +24,12 @@ include(FieldstarDeps)
 if(FIELDSTAR_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(FIELDSTAR_SANITIZE_UNDEFINED)
+  # float-cast-overflow (a double outside int's range cast to int) is named: GCC's -fsanitize=undefined
+  # leaves it out, and it is the class of bug user numbers cause.
+  add_compile_options(-fsanitize=undefined,float-cast-overflow -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=undefined,float-cast-overflow)
 endif()
 
 add_library(fieldstar_warnings INTERFACE)

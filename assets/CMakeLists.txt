@@ -33,6 +33,10 @@ file(WRITE "${generated}.tmp" "${body}")
 configure_file("${generated}.tmp" "${generated}" COPYONLY)  # touch only when changed
 
 add_library(fieldstar_assets STATIC src/assets.cpp "${generated}")
+if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  # The embedded files are long string literals by design (clang's -Wpedantic flags those > 64 KiB).
+  set_source_files_properties("${generated}" PROPERTIES COMPILE_OPTIONS "-Wno-overlength-strings")
+endif()
 add_library(fieldstar::assets ALIAS fieldstar_assets)
 set_target_properties(fieldstar_assets PROPERTIES EXPORT_NAME assets OUTPUT_NAME fieldstar_assets POSITION_INDEPENDENT_CODE ON)
 target_include_directories(fieldstar_assets PUBLIC

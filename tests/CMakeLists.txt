@@ -1,14 +1,24 @@
 # tests/: Catch2 2 (Debian's single header) run by ctest. Each folder is its own executable.
 find_package(Catch2 2 REQUIRED)
 include(Catch)
-foreach(dir core cli ui property)
+foreach(dir core cli ui property robustness)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt")
     add_subdirectory(${dir})
   endif()
 endforeach()
 
+# The fuzz targets' committed corpora (tests/fuzz/corpus/NAME) replayed through the same entry
+# points by every build: a finding of scripts/fuzz becomes a corpus file and so a regression test.
+foreach(target movingai_map movingai_scen pgm scenario planners)
+  add_executable(fieldstar_fuzz_replay_${target} fuzz/fuzz_${target}.cpp fuzz/replay_main.cpp)
+  target_include_directories(fieldstar_fuzz_replay_${target} PRIVATE fuzz property)
+  target_link_libraries(fieldstar_fuzz_replay_${target} PRIVATE fieldstar::core fieldstar::io fieldstar_warnings)
+  add_test(NAME "fuzz corpus: ${target}"
+           COMMAND fieldstar_fuzz_replay_${target} "${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/${target}")
+endforeach()
+
 # The installed package works for a downstream project (find_package(fieldstar)).
-if(NOT FIELDSTAR_SANITIZE)
+if(NOT FIELDSTAR_SANITIZE AND NOT FIELDSTAR_SANITIZE_UNDEFINED)
   add_test(NAME "package: find_package(fieldstar) consumer"
            COMMAND "${CMAKE_COMMAND}" -DBUILD=${CMAKE_BINARY_DIR} -DSRC=${CMAKE_CURRENT_SOURCE_DIR}/consumer
                    -DWORK=${CMAKE_CURRENT_BINARY_DIR}/consumer-work -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)

@@ -84,7 +84,11 @@ Termination Termination::after(double ms) {
 
 Status Planner::terminationStatus() const {
   if (termination_.cancel && termination_.cancel()) return Status::Cancelled;
-  if (std::chrono::steady_clock::now() > termination_.deadline) return Status::Timeout;
+  // No clock read without a deadline: a run with none never depends on the time (which also keeps
+  // the fuzzers' comparison feedback free of clock values, so fixed-run fuzzing repeats exactly).
+  if (termination_.deadline != std::chrono::steady_clock::time_point::max() &&
+      std::chrono::steady_clock::now() > termination_.deadline)
+    return Status::Timeout;
   return Status::Running;
 }
 

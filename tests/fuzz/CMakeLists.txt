@@ -2,8 +2,11 @@
 # small maps decoded from the input. Built by scripts/fuzz into build/fuzz. Two ways in:
 #   - from the top level with -DFIELDSTAR_BUILD_FUZZ=ON (the top level adds this folder);
 #   - standalone: cmake -S tests/fuzz -B build/fuzz (builds core and io itself).
-# Everything (core and io included) is compiled with -fsanitize=fuzzer-no-link,address,undefined
-# so libFuzzer sees the coverage of the library code.
+# Everything (core and io included) is compiled with -fsanitize=fuzzer-no-link and ASan plus
+# clang's whole UBSan, float-cast-overflow named explicitly (a double outside int's range cast to
+# int: GCC's UBSan does not see it), so libFuzzer sees the coverage of the library code.
+# The regular builds replay the committed corpora through the same entry points (replay_main.cpp,
+# tests/CMakeLists.txt: ctest "fuzz corpus: NAME").
 cmake_minimum_required(VERSION 3.21)
 if(CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)  # standalone
   project(fieldstar_fuzz LANGUAGES CXX)
@@ -25,7 +28,8 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "tests/fuzz needs clang (libFuzzer); configure with CXX=clang++-14")
 endif()
 
-set(FIELDSTAR_FUZZ_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+set(FIELDSTAR_FUZZ_FLAGS -fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all
+    -fno-omit-frame-pointer)
 foreach(lib fieldstar_core fieldstar_io)
   target_compile_options(${lib} PRIVATE ${FIELDSTAR_FUZZ_FLAGS} -fsanitize=fuzzer-no-link)
 endforeach()
