@@ -3,6 +3,7 @@
 // committed Moving AI .scen with zero queries off the optimum, well-formed SVG, flag validation.
 #include <catch2/catch.hpp>
 
+#include "cli_run.hpp"
 #include "xml_check.hpp"
 
 #include "fieldstar/assets.hpp"
@@ -27,70 +28,9 @@ namespace {
 
 using nlohmann::json;
 namespace fs = std::filesystem;
+using namespace fscli;
 
-const std::string kCli = FIELDSTAR_CLI_PATH;
 const std::string kAssets = FIELDSTAR_ASSETS_PATH;
-
-/// A scratch folder per test process, removed when the process ends.
-struct ScratchDir {
-  std::string path = std::string(FIELDSTAR_TEST_TMP) + "/" + std::to_string(::getpid());
-  ScratchDir() { fs::create_directories(path); }
-  ~ScratchDir() {
-    std::error_code ignored;
-    fs::remove_all(path, ignored);
-  }
-};
-
-std::string tmpDir() {
-  static const ScratchDir dir;
-  return dir.path;
-}
-
-std::string tmpPath(const std::string& name) {
-  static std::atomic<int> counter{0};
-  return tmpDir() + "/" + std::to_string(counter++) + "-" + name;
-}
-
-std::string quote(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
-
-std::string readText(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-void writeText(const std::string& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-}
-
-struct Run {
-  int code = -1;
-  std::string out;
-  std::string err;
-};
-
-/// Runs `fieldstar ARGS` (ARGS is shell text: quote paths with quote()).
-Run run(const std::string& args) {
-  const std::string errPath = tmpPath("stderr.txt");
-  const std::string command = quote(kCli) + " " + args + " 2>" + quote(errPath) + " </dev/null";
-  Run r;
-  FILE* pipe = ::popen(command.c_str(), "r");
-  REQUIRE(pipe != nullptr);
-  char buffer[65536];
-  std::size_t n;
-  while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) r.out.append(buffer, n);
-  const int status = ::pclose(pipe);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.err = readText(errPath);
-  fs::remove(errPath);
-  return r;
-}
 
 std::vector<std::string> lines(const std::string& text) {
   std::vector<std::string> out;
@@ -99,19 +39,6 @@ std::vector<std::string> lines(const std::string& text) {
   while (std::getline(in, line))
     if (!line.empty()) out.push_back(line);
   return out;
-}
-
-/// Exit code 2 and exactly one line on stderr that mentions every `needle`.
-void requireUsageError(const std::string& args, const std::vector<std::string>& needles) {
-  INFO("fieldstar " << args);
-  const Run r = run(args);
-  INFO("stderr: " << r.err);
-  CHECK(r.code == 2);
-  CHECK(r.out.empty());
-  REQUIRE(!r.err.empty());
-  CHECK(r.err.back() == '\n');
-  CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
-  for (const std::string& needle : needles) CHECK(r.err.find(needle) != std::string::npos);
 }
 
 void requirePoint(const json& p) {

@@ -329,6 +329,10 @@ TEST_CASE("the JSON API answers natively: plan() and load()", "[ui][api]") {
   CHECK(h.app().scene().id == "case2");  // plan() leaves the view alone
   const auto bad = nlohmann::json::parse(h.app().planJson(R"({"algo":"nope"})"));
   CHECK(bad.contains("error"));
+  // Options nested 100000 deep are refused by the bounded parser (no stack overflow), for both calls.
+  const std::string deep = std::string(100000, '[') + std::string(100000, ']');
+  for (const std::string& answer : {h.app().planJson(deep), h.app().loadJson(deep)})
+    CHECK(nlohmann::json::parse(answer)["error"].get<std::string>().find("nested deeper than 64") != std::string::npos);
   const auto onScreen = nlohmann::json::parse(h.app().planJson(R"({"algo":"astar"})"));  // the map on screen
   CHECK(onScreen["scenario"] == "case2");
   CHECK(onScreen["status"] == "reached");

@@ -1,0 +1,124 @@
+// The memory budget (World, makePlanner, the readers) and the APF iteration bound.
+#include "alloc_meter.hpp"
+
+#include "fieldstar/assets.hpp"
+#include "fieldstar/fieldstar.hpp"
+#include "fieldstar/io/movingai.hpp"
+#include "fieldstar/io/scenario.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <string>
+
+using namespace fieldstar;
+using fsrobust::AllocationMeter;
+
+namespace {
+constexpr std::size_t kMiB = std::size_t(1) << 20;
+
+io::ReadLimits budgetFor(Algorithm a, double limitMB) {
+  io::ReadLimits limits;
+  limits.memoryLimitMB = limitMB;
+  limits.memoryBytesPerCell = memoryBytesPerCell(a);
+  return limits;
+}
+}  // namespace
+
+TEST_CASE("the estimate counts grid, field, search, path and APF history by algorithm", "[robustness][budget]") {
+  const PlannerConfig c = defaultPlannerConfig();
+  const long long cells = 1000LL * 500;
+  const MemoryEstimate astar = estimateMemory(Algorithm::AStar, 1000, 500, c);
+  CHECK(astar.grid == std::uint64_t(cells));
+  CHECK(astar.field == 0);  // A* never builds the distance field
+  CHECK(astar.search == std::uint64_t(cells) * GridSearch::bytesPerCell());
+  CHECK(astar.path > 0);
+  CHECK(astar.history == 0);
+  const MemoryEstimate apf = estimateMemory(Algorithm::Apf, 1000, 500, c);
+  CHECK(apf.field == std::uint64_t(cells) * 12);
+  CHECK(apf.search == 0);
+  CHECK(apf.history == std::uint64_t(c.apf.maxIterations + 2) * sizeof(Vec2));
+  const MemoryEstimate hybrid = estimateMemory(Algorithm::Hybrid, 1000, 500, c);
+  CHECK(hybrid.total() > astar.total());
+  CHECK(hybrid.history > apf.history);
+  // The per-cell part the readers use is the estimate's per-cell part.
+  CHECK(memoryBytesPerCell(Algorithm::Hybrid) * double(cells) ==
+        Approx(double(hybrid.grid + hybrid.field + hybrid.search + hybrid.path)).epsilon(1e-9));
+  // No overflow for absurd sizes: saturates.
+  CHECK(estimateMemory(Algorithm::Hybrid, 1LL << 40, 1LL << 40, c).total() == UINT64_MAX);
+}
+
+TEST_CASE("the estimate covers what a run really allocates", "[robustness][budget]") {
+  // Measured through operator new: the grid, the field, the search, the path and the history are
+  // all counted, so the estimate must be at least what the run allocated.
+  for (const char* name : {"case2", "maze", "utrap"}) {
+    for (Algorithm a : {Algorithm::AStar, Algorithm::Apf, Algorithm::ModifiedApf, Algorithm::Hybrid, Algorithm::ThetaStar}) {
+      INFO(name << " " << algorithmName(a));
+      io::Scenario s = assets::loadScenario(name);
+      const MemoryEstimate e = estimateMemory(a, s.grid.width(), s.grid.height(), s.config);
+      const AllocationMeter meter;
+      {
+        World world(s.grid, s.config.field);
+        const auto planner = makePlanner(a, world, s.config);
+        planner->plan(Query{centreOf(s.start), centreOf(s.goal)});
+      }
+      CHECK(meter.peakBytes() <= e.total());
+    }
+  }
+}
+
+TEST_CASE("a 16384x16384 run over the budget is refused before the grid is allocated", "[robustness][budget]") {
+  // 7.6 GB for a hybrid run of this size, and no guard, before.
+  const std::string header = "type octile\nheight 16384\nwidth 16384\nmap\n";
+  const AllocationMeter meter;
+  REQUIRE_THROWS_WITH(io::parseMovingAiMap(header, "big.map", budgetFor(Algorithm::Hybrid, 2048)),
+                      Catch::Contains("big.map: map of 16384x16384 cells needs") && Catch::Contains("MB, limit 2048 MB"));
+  CHECK(meter.peakBytes() < kMiB);
+  // A budget that allows it leads to the next check: the rows are not there.
+  REQUIRE_THROWS_WITH(io::parseMovingAiMap(header, "big.map", budgetFor(Algorithm::AStar, 1e6)),
+                      Catch::Contains("expected 16384 map rows, found 0"));
+  CHECK(meter.peakBytes() < kMiB);
+  // Scenario maps (inline, generators) go through the same check.
+  const std::string inline16k = R"({"map":{"width":16384,"height":16384},"start":[0,0],"goal":[1,1]})";
+  REQUIRE_THROWS_WITH(io::parseScenario(inline16k, "s.json", nullptr, budgetFor(Algorithm::Hybrid, 2048)),
+                      Catch::Contains("s.json:1: map of 16384x16384 cells needs") && Catch::Contains("limit 2048 MB"));
+  CHECK(meter.peakBytes() < kMiB);
+}
+
+TEST_CASE("World and makePlanner refuse a run over the budget with needs N MB, limit M MB", "[robustness][budget]") {
+  io::Scenario s = assets::loadScenario("case2");
+  World world(s.grid, s.config.field);
+  REQUIRE(world.memoryLimitMB() == kDefaultMemoryLimitMB);
+  world.setMemoryLimitMB(1.0);
+  const MemoryEstimate need = estimateMemory(Algorithm::Hybrid, s.grid.width(), s.grid.height(), s.config);
+  const std::string expected = "hybrid on a " + std::to_string(s.grid.width()) + "x" + std::to_string(s.grid.height()) +
+                               " map needs " + std::to_string(megabytesRoundedUp(need.total())) + " MB, limit 1 MB";
+  REQUIRE_THROWS_WITH(makePlanner(Algorithm::Hybrid, world, s.config), Catch::StartsWith(expected));
+  REQUIRE_THROWS_AS(makePlanner(Algorithm::Hybrid, world, s.config), MemoryLimitError);
+  REQUIRE_FALSE(world.hasDistanceField());  // refused before the field was built
+  // The distance field alone is checked too when it is asked for directly.
+  world.setMemoryLimitMB(1e-3);
+  REQUIRE_THROWS_WITH(world.distance(), Catch::Contains("the distance field of a") && Catch::Contains("limit 0.001 MB"));
+  world.setMemoryLimitMB(0);  // no limit
+  REQUIRE(makePlanner(Algorithm::Hybrid, world, s.config)->plan(Query{centreOf(s.start), centreOf(s.goal)}).status ==
+          Status::Reached);
+}
+
+TEST_CASE("APF with a billion iterations and no stall test is refused, a smaller bound ends the run", "[robustness][apf]") {
+  // --stall-iterations 1e9 --max-iterations 1e9 grew 70 MB/s before (path history unbounded in practice).
+  io::Scenario s = assets::loadScenario("utrap");
+  PlannerConfig c = s.config;
+  setParameter(c, "stall-iterations", 1e9);
+  setParameter(c, "max-iterations", 1e9);
+  World world(s.grid, c.field);
+  REQUIRE_THROWS_WITH(makePlanner(Algorithm::Apf, world, c),
+                      Catch::Contains("apf on a") && Catch::Contains("limit 2048 MB") && Catch::Contains("APF history"));
+  for (Algorithm a : {Algorithm::ModifiedApf, Algorithm::Hybrid})
+    REQUIRE_THROWS_AS(makePlanner(a, world, c), MemoryLimitError);
+  // Within the budget the history is bounded by max-iterations: the run ends there.
+  setParameter(c, "max-iterations", 5000);
+  const auto apf = makePlanner(Algorithm::Apf, world, c);
+  const PlanResult& r = apf->plan(Query{centreOf(s.start), centreOf(s.goal)});
+  CHECK(r.status == Status::IterationLimit);
+  CHECK(r.iterations == 5000);
+  CHECK(r.path.size() == 5001);
+}
