@@ -1,12 +1,8 @@
 // fieldstar: traditional APF (Khatib 1986) and the fusion paper's modified APF (section 2.1).
 #include "fieldstar/apf.hpp"
 
-#include "validate.hpp"
-
 #include <algorithm>
-#include <chrono>
 #include <cmath>
-#include <stdexcept>
 #include <string>
 
 namespace fieldstar {
@@ -15,25 +11,6 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 
 }  // namespace
-
-ApfParams defaultApfParams() { return ApfParams{}; }
-ModifiedApfParams defaultModifiedApfParams() { return ModifiedApfParams{}; }
-
-void validate(const ApfParams& p) {
-  requireRange(p.stepLength, 1e-3, 100.0, "step");
-  requireRange(double(p.maxIterations), 1.0, 1e9, "max-iterations");
-  requireRange(p.goalTolerance, 1e-6, 1e6, "goal-tolerance");
-  requireRange(double(p.stallIterations), 1.0, 1e9, "stall-iterations");
-  requireRange(p.forceEpsilon, 0.0, 1.0, "force-epsilon");
-  requireRange(double(p.maxStepHalvings), 0.0, 30.0, "max-step-halvings");
-}
-
-void validate(const ModifiedApfParams& p) {
-  requireRange(p.oscillationAngleDeg, 0.0, 180.0, "oscillation-angle");
-  requireRange(p.localMinimumProbeRadius, 1e-3, 100.0, "local-minimum-radius");
-  requireRange(p.localMinimumRatio, 0.0, 1.0, "local-minimum-ratio");
-  requireRange(double(p.stallIterations), 0.0, 1e9, "modified-stall-iterations");
-}
 
 double oscillationAngleDeg(const Vec2& p1, const Vec2& p2, const Vec2& p3) {
   // Algorithm 1: a = |p3 - p1| (opposite the middle point), b = |p2 - p1|, c = |p3 - p2|,
@@ -69,61 +46,19 @@ double forceCancellationRatio(const PotentialField& field, const Vec2& p, double
 
 ApfPlannerBase::ApfPlannerBase(const OccupancyGrid& grid, const DistanceField& distance, const FieldParams& field,
                                const ApfParams& apf, Algorithm tag)
-    : grid_(&grid), distance_(&distance), fieldParams_(field), apfParams_(apf), tag_(tag),
+    : Planner(grid, tag), distance_(&distance), fieldParams_(field), apfParams_(apf),
       field_(distance, field, Vec2::Zero()) {
   validate(fieldParams_);
   validate(apfParams_);
-  result_.algorithm = tag_;
 }
 
-void ApfPlannerBase::emit(EventType type, const Vec2& at, double value) {
-  Event e;
-  e.type = type;
-  e.algorithm = tag_;
-  e.iteration = result_.iterations;
-  e.at = at;
-  e.value = value;
-  if (!isHighVolume(type)) result_.events.push_back(e);
-  if (sink_ != nullptr && (!isHighVolume(type) || sink_->wantsHighVolume())) sink_->onEvent(e);
-}
-
-void ApfPlannerBase::finish(Status s, std::string message) {
-  result_.status = s;
-  result_.message = std::move(message);
-  result_.length = pathLength(result_.path);
-  if (!result_.path.empty()) result_.segments = {Segment{tag_, 0, int(result_.path.size()) - 1}};
-  emit(EventType::Finished, result_.path.empty() ? query_.start : result_.path.back(), double(int(s)));
-}
-
-void ApfPlannerBase::beginRun(const Query& query) {
-  query_ = query;
-  result_ = PlanResult{};
-  result_.algorithm = tag_;
+void ApfPlannerBase::start(const Query& query) {
   field_ = PotentialField(*distance_, fieldParams_, query.goal);
-  const Status check = checkQueryPoints(query);
-  if (check != Status::Running) {
-    finish(check, check == Status::InvalidStart ? "start is outside the map or on an obstacle"
-                                                : "goal is outside the map or on an obstacle");
-    return;
-  }
   result_.path.push_back(query.start);
-  result_.segments = {Segment{tag_, 0, 0}};
+  result_.segments = {Segment{algorithm(), 0, 0}};
   bestPotential_ = field_.potential(query.start);
   bestIteration_ = 0;
   bestIndex_ = 0;
-}
-
-Status ApfPlannerBase::checkQueryPoints(const Query& query) const {
-  if (!query.start.allFinite() || !grid_->pointIsFree(query.start)) return Status::InvalidStart;
-  if (!query.goal.allFinite() || !grid_->pointIsFree(query.goal)) return Status::InvalidGoal;
-  return Status::Running;
-}
-
-bool ApfPlannerBase::terminationRequested() {
-  const Status stop = terminationStatus();
-  if (stop == Status::Running) return false;
-  finish(stop, terminationMessage(stop));
-  return true;
 }
 
 bool ApfPlannerBase::descend(Vec2& next) const {
@@ -150,12 +85,13 @@ bool ApfPlannerBase::reachGoalIfClose() {
   if ((p - query_.goal).norm() > 0.0) {
     if (!grid_->segmentIsFree(p, query_.goal)) return false;
     result_.path.push_back(query_.goal);
+    pathChanged();
   }
   finish(Status::Reached, "goal reached");
   return true;
 }
 
-bool ApfPlannerBase::stalled(long limit) {
+bool ApfPlannerBase::stalled(std::int64_t limit) {
   const double u = field_.potential(result_.path.back());
   if (u < bestPotential_ - 1e-12 * std::max(1.0, std::abs(bestPotential_))) {
     bestPotential_ = u;
@@ -167,24 +103,20 @@ bool ApfPlannerBase::stalled(long limit) {
 }
 
 void ApfPlannerBase::stopInLocalMinimum(const std::string& why, bool trimToBest) {
-  if (trimToBest && bestIndex_ + 1 < result_.path.size()) result_.path.resize(bestIndex_ + 1);
+  if (trimToBest && bestIndex_ + 1 < result_.path.size()) {
+    result_.path.resize(bestIndex_ + 1);
+    pathChanged();
+  }
   const Vec2 p = result_.path.back();
-  emit(EventType::LocalMinimum, p,
-       forceCancellationRatio(field_, p, 1.0));
+  emit(EventType::LocalMinimum, p, forceCancellationRatio(field_, p, 1.0));
   finish(Status::LocalMinimum, why);
 }
 
-Status ApfPlannerBase::step(long budget) {
-  if (isFinished(result_.status)) return result_.status;
-  if (terminationRequested()) return result_.status;
-  const auto t0 = std::chrono::steady_clock::now();
-  budget = std::max(budget, 1L);
-  for (long done = 0; done < budget && !isFinished(result_.status); ++done) {
-    if ((done & 1023) == 1023 && terminationRequested()) break;
-    advance();
+void ApfPlannerBase::advance(std::int64_t budget) {
+  for (std::int64_t done = 0; done < budget && !isFinished(result_.status); ++done) {
+    if ((done & 1023) == 1023 && stopRequested()) break;
+    advancePoint();
   }
-  result_.elapsedMs += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  return result_.status;
 }
 
 bool ApfPlannerBase::moveOneStep() {
@@ -200,11 +132,9 @@ bool ApfPlannerBase::moveOneStep() {
   }
   result_.path.push_back(next);
   ++result_.iterations;
-  result_.segments.back().last = int(result_.path.size()) - 1;
+  pathChanged();
   return true;
 }
-
-void ApfPlannerBase::debugDraw(DebugDraw& draw) const { Planner::debugDraw(draw); }
 
 // ---------------------------------------------------------------------------------------------
 
@@ -212,11 +142,9 @@ TraditionalApfPlanner::TraditionalApfPlanner(const OccupancyGrid& grid, const Di
                                              const FieldParams& field, const ApfParams& apf)
     : ApfPlannerBase(grid, distance, field, apf, Algorithm::Apf) {}
 
-void TraditionalApfPlanner::reset(const Query& query) { beginRun(query); }
-
-void TraditionalApfPlanner::advance() {
+void TraditionalApfPlanner::advancePoint() {
   if (!moveOneStep()) return;
-  emit(EventType::ApfStep, result_.path.back(), 0.0);
+  emit(EventType::ApfStep, result_.path.back());
   if (stalled(apfParams_.stallIterations))
     stopInLocalMinimum("potential did not drop for " + std::to_string(apfParams_.stallIterations) + " steps");
 }
@@ -230,9 +158,7 @@ ModifiedApfPlanner::ModifiedApfPlanner(const OccupancyGrid& grid, const Distance
   validate(modified_);
 }
 
-void ModifiedApfPlanner::reset(const Query& query) { beginRun(query); }
-
-void ModifiedApfPlanner::advance() {
+void ModifiedApfPlanner::advancePoint() {
   // Section 2.1, for each point of the path: 1. goal check, 2. oscillation check, 3. local-minimum
   // check. The start point only gets the goal check (there is no triangle and no history yet).
   if (!moveOneStep()) return;
@@ -248,7 +174,7 @@ void ModifiedApfPlanner::advance() {
       emit(EventType::Oscillation, result_.path[n - 1], angle);
     }
   }
-  emit(EventType::ApfStep, result_.path.back(), 0.0);
+  emit(EventType::ApfStep, result_.path.back());
   // 3. Local-minimum check on the 8 surrounding points (Fig. 3b).
   const Vec2 p = result_.path.back();
   const double ratio = forceCancellationRatio(field_, p, modified_.localMinimumProbeRadius);

@@ -2,11 +2,8 @@
 #include "fieldstar/astar.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <limits>
-#include <stdexcept>
-#include <string>
 
 namespace fieldstar {
 
@@ -14,40 +11,6 @@ namespace {
 constexpr double kSqrt2 = 1.4142135623730951;
 constexpr std::uint32_t kNoParent = std::numeric_limits<std::uint32_t>::max();
 }  // namespace
-
-std::string_view heuristicName(Heuristic h) {
-  switch (h) {
-    case Heuristic::Manhattan: return "manhattan";
-    case Heuristic::Octile: return "octile";
-    case Heuristic::Euclidean: return "euclidean";
-  }
-  return "unknown";
-}
-
-AStarParams defaultAStarParams() { return AStarParams{}; }
-
-AStarParams paperAStarParams() {
-  AStarParams p;
-  p.connectivity = 4;
-  p.heuristic = Heuristic::Manhattan;
-  return p;
-}
-
-void validate(const AStarParams& p) {
-  if (p.connectivity != 4 && p.connectivity != 8)
-    throw std::invalid_argument("parameter connectivity: " + std::to_string(p.connectivity) + " must be 4 or 8");
-  if (!std::isfinite(p.heuristicWeight) || p.heuristicWeight < 1.0 || p.heuristicWeight > 100.0)
-    throw std::invalid_argument("parameter heuristic-weight: " + std::to_string(p.heuristicWeight) +
-                                " must be in [1, 100]");
-  if (p.maxExpansions <= 0)
-    throw std::invalid_argument("parameter max-expansions: " + std::to_string(p.maxExpansions) + " must be > 0");
-}
-
-Status checkQuery(const OccupancyGrid& grid, const Query& query) {
-  if (!query.start.allFinite() || !grid.pointIsFree(query.start)) return Status::InvalidStart;
-  if (!query.goal.allFinite() || !grid.pointIsFree(query.goal)) return Status::InvalidGoal;
-  return Status::Running;
-}
 
 // ---------------------------------------------------------------------------------------------
 // GridSearch
@@ -144,11 +107,12 @@ void GridSearch::begin(Cell start, Cell goal, const AStarParams& params, bool an
   goalY_ = goal.y;
   startCell_ = std::uint32_t(grid_->index(start.x, start.y));
   goalCell_ = std::uint32_t(grid_->index(goal.x, goal.y));
+  reachedCell_ = goalCell_;
   nodes_[startCell_] = Node{0.0, startCell_, openStamp()};
   push(HeapItem{heuristic(start.x, start.y), 0.0, startCell_});
 }
 
-Status GridSearch::run(long budget, EventSink* sink, Algorithm tag) {
+Status GridSearch::run(std::int64_t budget, EventSink* sink, Algorithm tag, ExpansionTest* stopAt) {
   if (found_) return Status::Reached;
   const bool report = sink != nullptr && sink->wantsHighVolume();
   const std::uint8_t* cells = grid_->cells().data();
@@ -157,7 +121,7 @@ Status GridSearch::run(long budget, EventSink* sink, Algorithm tag) {
   const std::uint32_t uw = std::uint32_t(w);
   const std::uint32_t open = openStamp(), closed = closedStamp();
   const bool eight = params_.connectivity == 8;
-  for (long done = 0; done < budget; ++done) {
+  for (std::int64_t done = 0; done < budget; ++done) {
     // Pop the best node that is not closed yet (lazy deletion of stale heap entries).
     HeapItem item{};
     bool have = false;
@@ -182,8 +146,9 @@ Status GridSearch::run(long budget, EventSink* sink, Algorithm tag) {
       e.at = Vec2(cx, cy);
       sink->onEvent(e);
     }
-    if (cur == goalCell_) {
+    if (cur == goalCell_ || (stopAt != nullptr && stopAt->stopAt(cur))) {
       found_ = true;
+      reachedCell_ = cur;
       return Status::Reached;
     }
     if (expansions_ >= params_.maxExpansions) return Status::IterationLimit;
@@ -226,7 +191,7 @@ std::vector<Cell> GridSearch::route() const {
   std::vector<Cell> out;
   if (!found_) return out;
   const std::uint32_t w = std::uint32_t(width_);
-  std::uint32_t c = goalCell_;
+  std::uint32_t c = reachedCell_;
   // Bounded by the cell count: parent chains cannot be longer than that.
   for (std::size_t guard = 0; guard <= nodes_.size(); ++guard) {
     out.push_back(Cell{int(c % w), int(c / w)});
@@ -237,7 +202,7 @@ std::vector<Cell> GridSearch::route() const {
   return out;
 }
 
-double GridSearch::routeCost() const { return found_ ? nodes_[goalCell_].g : std::numeric_limits<double>::infinity(); }
+double GridSearch::routeCost() const { return found_ ? nodes_[reachedCell_].g : std::numeric_limits<double>::infinity(); }
 
 // ---------------------------------------------------------------------------------------------
 // AStarPlanner
@@ -246,62 +211,29 @@ AStarPlanner::AStarPlanner(const OccupancyGrid& grid, const AStarParams& params)
     : AStarPlanner(grid, params, Algorithm::AStar, false) {}
 
 AStarPlanner::AStarPlanner(const OccupancyGrid& grid, const AStarParams& params, Algorithm tag, bool anyAngle)
-    : grid_(&grid), params_(params), tag_(tag), anyAngle_(anyAngle), search_(grid) {
+    : Planner(grid, tag), params_(params), anyAngle_(anyAngle), search_(grid) {
   validate(params_);
-  result_.algorithm = tag_;
-  result_.status = Status::Running;
 }
 
 ThetaStarPlanner::ThetaStarPlanner(const OccupancyGrid& grid, const AStarParams& params)
     : AStarPlanner(grid, params, Algorithm::ThetaStar, true) {}
 
-void AStarPlanner::finish(Status s, std::string message) {
-  result_.status = s;
-  result_.message = std::move(message);
-  result_.length = pathLength(result_.path);
-  Event e;
-  e.type = EventType::Finished;
-  e.algorithm = tag_;
-  e.iteration = result_.expansions;
-  e.at = result_.path.empty() ? Vec2::Zero() : result_.path.back();
-  e.value = double(int(s));
-  result_.events.push_back(e);
-  if (sink_ != nullptr) sink_->onEvent(e);
+void AStarPlanner::start(const Query& query) {
+  search_.begin(cellOf(query.start), cellOf(query.goal), params_, anyAngle_);
 }
 
-void AStarPlanner::reset(const Query& query) {
-  result_ = PlanResult{};
-  result_.algorithm = tag_;
-  const Status check = checkQuery(*grid_, query);
-  if (check != Status::Running) {
-    finish(check, check == Status::InvalidStart ? "start is outside the map or on an obstacle"
-                                                : "goal is outside the map or on an obstacle");
-    return;
-  }
-  const Cell s = cellOf(query.start), g = cellOf(query.goal);
-  search_.begin(s, g, params_, anyAngle_);
-}
-
-Status AStarPlanner::step(long budget) {
-  if (isFinished(result_.status)) return result_.status;
-  if (const Status stop = terminationStatus(); stop != Status::Running) {
-    finish(stop, terminationMessage(stop));
-    return result_.status;
-  }
-  const auto t0 = std::chrono::steady_clock::now();
-  const Status s = search_.run(std::max(budget, 1L), sink_, tag_);
+void AStarPlanner::advance(std::int64_t budget) {
+  const Status s = search_.run(budget, sink_, algorithm());
   result_.expansions = search_.expansions();
   if (s == Status::Reached) {
     for (const Cell& c : search_.route()) result_.path.push_back(centreOf(c));
-    result_.segments = {Segment{tag_, 0, int(result_.path.size()) - 1}};
+    result_.segments = {Segment{algorithm(), 0, int(result_.path.size()) - 1}};
+    finish(s, "goal reached");
+  } else if (s == Status::NoPath) {
+    finish(s, "the goal is not reachable from the start");
+  } else if (s == Status::IterationLimit) {
+    finish(s, "expansion bound reached");
   }
-  result_.elapsedMs += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  if (s == Status::Reached) finish(s, "goal reached");
-  else if (s == Status::NoPath) finish(s, "the goal is not reachable from the start");
-  else if (s == Status::IterationLimit) finish(s, "expansion bound reached");
-  return result_.status;
 }
-
-void AStarPlanner::debugDraw(DebugDraw& draw) const { Planner::debugDraw(draw); }
 
 }  // namespace fieldstar

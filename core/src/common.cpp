@@ -1,8 +1,10 @@
 // fieldstar: names, palette and the Planner base helpers.
+#include "fieldstar/debug_draw.hpp"
 #include "fieldstar/events.hpp"
 #include "fieldstar/planner.hpp"
 #include "fieldstar/types.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace fieldstar {
@@ -36,6 +38,16 @@ std::string_view algorithmName(Algorithm a) {
     case Algorithm::ThetaStar: return "theta";
   }
   return "unknown";
+}
+
+std::string_view segmentName(Algorithm a) {
+  switch (a) {
+    case Algorithm::Apf:
+    case Algorithm::ModifiedApf: return "apf";
+    case Algorithm::AStar:
+    case Algorithm::ModifiedAStar: return "astar";
+    default: return algorithmName(a);
+  }
 }
 
 std::string_view eventName(EventType t) {
@@ -80,16 +92,80 @@ Termination Termination::after(double ms) {
   return t;
 }
 
-Status Planner::terminationStatus() const {
-  if (termination_.cancel && termination_.cancel()) return Status::Cancelled;
-  if (std::chrono::steady_clock::now() > termination_.deadline) return Status::Timeout;
+Status checkQuery(const OccupancyGrid& grid, const Query& query) {
+  if (!query.start.allFinite() || !grid.pointIsFree(query.start)) return Status::InvalidStart;
+  if (!query.goal.allFinite() || !grid.pointIsFree(query.goal)) return Status::InvalidGoal;
   return Status::Running;
+}
+
+std::string invalidQueryMessage(Status s) {
+  return s == Status::InvalidStart ? "start is outside the map or on an obstacle"
+                                   : "goal is outside the map or on an obstacle";
+}
+
+Planner::Planner(const OccupancyGrid& grid, Algorithm algorithm) : grid_(&grid), algorithm_(algorithm) {
+  result_.algorithm = algorithm;
+}
+
+void Planner::reset(const Query& query) {
+  query_ = query;
+  result_ = PlanResult{};
+  result_.algorithm = algorithm_;
+  const Status check = checkQuery(*grid_, query);
+  if (check != Status::Running) {
+    finish(check, invalidQueryMessage(check));
+    return;
+  }
+  start(query);
+}
+
+Status Planner::step(std::int64_t budget) {
+  if (isFinished(result_.status)) return result_.status;
+  if (stopRequested()) return result_.status;
+  const auto t0 = std::chrono::steady_clock::now();
+  advance(std::max<std::int64_t>(budget, 1));
+  result_.elapsedMs += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  return result_.status;
+}
+
+bool Planner::stopRequested() {
+  Status stop = Status::Running;
+  if (termination_.cancel && termination_.cancel()) stop = Status::Cancelled;
+  else if (std::chrono::steady_clock::now() > termination_.deadline) stop = Status::Timeout;
+  if (stop == Status::Running) return false;
+  finish(stop, stop == Status::Cancelled ? "cancelled" : "deadline passed");
+  return true;
+}
+
+void Planner::emit(const Event& e) {
+  const bool high = isHighVolume(e.type);
+  if (!high) result_.events.push_back(e);
+  if (sink_ != nullptr && (!high || sink_->wantsHighVolume())) sink_->onEvent(e);
+}
+
+void Planner::emit(EventType type, const Vec2& at, double value, const Vec2& to) {
+  if (isHighVolume(type) && !sinkWantsHighVolume()) return;
+  Event e;
+  e.type = type;
+  e.algorithm = algorithm_;
+  e.iteration = result_.iterations + result_.expansions;
+  e.at = at;
+  e.value = value;
+  e.to = to;
+  emit(e);
+}
+
+void Planner::finish(Status s, std::string message) {
+  result_.status = s;
+  result_.message = std::move(message);
+  result_.length = pathLength(result_.path);
+  emit(EventType::Finished, result_.path.empty() ? query_.start : result_.path.back(), double(int(s)));
 }
 
 const PlanResult& Planner::plan(const Query& query) {
   reset(query);
   // Each step() call is bounded by its budget; the planners' own iteration bounds end the loop.
-  while (!isFinished(step(1L << 20))) {
+  while (!isFinished(step(std::int64_t(1) << 20))) {
   }
   return result();
 }

@@ -4,34 +4,13 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <stdexcept>
-#include <string>
 
 namespace fieldstar {
 
-FieldParams defaultFieldParams() { return FieldParams{}; }
-
 namespace {
-void requireFinitePositive(double v, const char* name, bool allowZero = false) {
-  if (!std::isfinite(v) || v < 0.0 || (!allowZero && v == 0.0))
-    throw std::invalid_argument(std::string("parameter ") + name + ": " + std::to_string(v) +
-                                (allowZero ? " must be finite and >= 0" : " must be finite and > 0"));
-}
-
 // Rho stored for a cell without any obstacle in reach: large but finite so differences stay 0.
 constexpr float kFar = 1.0e9f;
 }  // namespace
-
-void validate(const FieldParams& p) {
-  requireFinitePositive(p.attractiveGain, "attractive-gain");
-  requireFinitePositive(p.attractiveDistance, "attractive-distance");
-  requireFinitePositive(p.repulsiveGain, "repulsive-gain", true);
-  requireFinitePositive(p.influenceDistance, "influence");
-  requireFinitePositive(p.minimumDistance, "minimum-distance");
-  if (p.minimumDistance >= p.influenceDistance)
-    throw std::invalid_argument("parameter minimum-distance: " + std::to_string(p.minimumDistance) +
-                                " must be below influence " + std::to_string(p.influenceDistance));
-}
 
 void squaredDistanceTransform(const OccupancyGrid& grid, std::vector<float>& out) {
   const int w = grid.width(), h = grid.height();

@@ -1,93 +1,289 @@
-// fieldstar: the parameter table.
+// fieldstar: the parameter table, and the validation and defaults derived from it.
 #include "fieldstar/params.hpp"
 
+#include <algorithm>
 #include <cmath>
-#include <sstream>
+#include <cstdio>
+#include <cstdlib>
 #include <stdexcept>
 #include <string>
 
 namespace fieldstar {
 
+std::string_view heuristicName(Heuristic h) {
+  switch (h) {
+    case Heuristic::Manhattan: return "manhattan";
+    case Heuristic::Octile: return "octile";
+    case Heuristic::Euclidean: return "euclidean";
+  }
+  return "unknown";
+}
+
+std::string_view fusionModeName(FusionMode m) { return m == FusionMode::Paper ? "paper" : "robust"; }
+
+std::string_view parameterKindName(ParameterKind kind) {
+  switch (kind) {
+    case ParameterKind::Number: return "number";
+    case ParameterKind::Integer: return "integer";
+    case ParameterKind::Bool: return "bool";
+    case ParameterKind::Choice: return "choice";
+  }
+  return "unknown";
+}
+
+PlannerConfig defaultPlannerConfig() { return PlannerConfig{}; }
+
+void applyPaperMode(PlannerConfig& config) {
+  config.fusion.mode = FusionMode::Paper;
+  config.modifiedApf.stallIterations = 0;
+}
+
+PlannerConfig paperPlannerConfig() {
+  PlannerConfig c;
+  applyPaperMode(c);
+  return c;
+}
+
+AStarParams paperAStarParams() {
+  AStarParams p;
+  p.connectivity = 4;
+  p.heuristic = Heuristic::Manhattan;
+  return p;
+}
+
 namespace {
-#define FS_PARAM(NAME, DESC, UNIT, LO, HI, INT, FIELD)                                   \
-  ParameterInfo {                                                                        \
-    NAME, DESC, UNIT, LO, HI, INT, [](const PlannerConfig& c) { return double(c.FIELD); }, \
-        [](PlannerConfig& c, double v) { c.FIELD = static_cast<decltype(c.FIELD)>(v); }  \
+using K = ParameterKind;
+using G = ParameterGroup;
+
+// A numeric row: FIELD is a member path of PlannerConfig (e.g. field.attractiveGain).
+#define FS_NUMBER(NAME, DESC, UNIT, KIND, GROUP, LO, HI, FIELD)                                        \
+  ParameterInfo {                                                                                     \
+    NAME, DESC, UNIT, KIND, GROUP, LO, HI, {}, [](const PlannerConfig& c) { return double(c.FIELD); }, \
+        [](PlannerConfig& c, double v) { c.FIELD = static_cast<decltype(c.FIELD)>(v); }                \
+  }
+#define FS_BOOL(NAME, DESC, GROUP, FIELD)                                                                  \
+  ParameterInfo {                                                                                         \
+    NAME, DESC, "bool", K::Bool, G::GROUP, 0, 1, {"false", "true"},                                       \
+        [](const PlannerConfig& c) { return c.FIELD ? 1.0 : 0.0; }, [](PlannerConfig& c, double v) { c.FIELD = v != 0.0; } \
   }
 
-std::string formatNumber(double v) {
-  std::ostringstream out;
-  out.precision(10);
-  out << v;
-  return out.str();
+std::string numberText(double v) {
+  char buffer[40];
+  std::snprintf(buffer, sizeof buffer, "%.10g", v);
+  return buffer;
+}
+
+std::string canonicalName(std::string_view name) {
+  std::string key(name);
+  std::replace(key.begin(), key.end(), '_', '-');
+  return key;
+}
+
+[[noreturn]] void refuse(const ParameterInfo& p, const std::string& shown, const std::string& why) {
+  throw std::invalid_argument("parameter " + std::string(p.name) + ": " + shown + " " + why);
+}
+
+std::string choiceList(const ParameterInfo& p) {
+  std::string out;
+  for (std::size_t i = 0; i < p.choices.size(); ++i) {
+    if (i > 0) out += i + 1 == p.choices.size() ? " or " : ", ";
+    out += std::string(p.choices[i]);
+  }
+  return out;
+}
+
+// The range check shared by setParameter and validateGroup; `shown` is the value as the user wrote it.
+void check(const ParameterInfo& p, double v, const std::string& shown) {
+  if (!std::isfinite(v)) refuse(p, shown, "is not a finite number");
+  if (p.kind == K::Choice) {
+    if (v != std::floor(v) || v < p.minimum || v > p.maximum) refuse(p, shown, "must be " + choiceList(p));
+    return;
+  }
+  if (p.kind == K::Bool) {
+    if (v != 0.0 && v != 1.0) refuse(p, shown, "must be true or false");
+    return;
+  }
+  if (v < p.minimum || v > p.maximum)
+    refuse(p, shown, "is outside [" + numberText(p.minimum) + ", " + numberText(p.maximum) + "]");
+  if (p.kind == K::Integer && v != std::floor(v)) refuse(p, shown, "must be an integer");
 }
 }  // namespace
 
 const std::vector<ParameterInfo>& parameterTable() {
   static const std::vector<ParameterInfo> table = {
-      FS_PARAM("attractive-gain", "attractive gain xi", "1/cell^2", 1e-9, 1e9, false, field.attractiveGain),
-      FS_PARAM("attractive-distance", "d*: attractive potential quadratic within, conic beyond", "cells", 1e-6, 1e9,
-               false, field.attractiveDistance),
-      FS_PARAM("repulsive-gain", "repulsive gain eta", "cell^2", 0.0, 1e12, false, field.repulsiveGain),
-      FS_PARAM("influence", "rho0: obstacles further away do not repel", "cells", 1e-3, 1e6, false,
-               field.influenceDistance),
-      FS_PARAM("minimum-distance", "rho is clamped to at least this", "cells", 1e-6, 1e3, false, field.minimumDistance),
-      FS_PARAM("step", "APF step length", "cells", 1e-3, 100.0, false, apf.stepLength),
-      FS_PARAM("max-iterations", "APF iteration bound per run", "steps", 1, 1e9, true, apf.maxIterations),
-      FS_PARAM("goal-tolerance", "APF reaches the goal within this distance", "cells", 1e-6, 1e6, false,
-               apf.goalTolerance),
-      FS_PARAM("stall-iterations", "traditional APF: steps without a new best potential = local minimum", "steps", 1,
-               1e9, true, apf.stallIterations),
-      FS_PARAM("oscillation-angle", "Algorithm 1: angles below this are oscillation", "deg", 0.0, 180.0, false,
-               modifiedApf.oscillationAngleDeg),
-      FS_PARAM("local-minimum-radius", "distance of the 8 probe points of the local-minimum test", "cells", 1e-3,
-               100.0, false, modifiedApf.localMinimumProbeRadius),
-      FS_PARAM("local-minimum-ratio", "force cancellation ratio below which a point is a local minimum", "1", 0.0,
-               1.0, false, modifiedApf.localMinimumRatio),
-      FS_PARAM("modified-stall-iterations", "modified APF (robust): steps without progress = local minimum; 0 off",
-               "steps", 0, 1e9, true, modifiedApf.stallIterations),
-      FS_PARAM("max-expansions", "A* expansion bound", "expansions", 1, 4e9, true, astar.maxExpansions),
-      FS_PARAM("heuristic-weight", "A* heuristic weight (1 = optimal)", "1", 1.0, 100.0, false, astar.heuristicWeight),
-      FS_PARAM("border-score", "Algorithm 2: direction-matrix score that counts as toward the goal (2 or 3)", "1", 2,
-               3, true, modifiedAStar.borderMinScore),
-      FS_PARAM("border-min-distance", "route points closer to the minimum are never border points", "cells", 0.0,
-               1e6, false, modifiedAStar.minBorderDistance),
-      FS_PARAM("repulsive-gain-factor", "repulsive gain multiplier while re-planning a stretch", "1", 1e-6, 1.0, false,
-               fusion.repulsiveGainFactor),
-      FS_PARAM("max-handoffs", "fusion manager: bound on APF -> A* handoffs", "handoffs", 1, 1e6, true,
-               fusion.maxHandoffs),
-      FS_PARAM("max-border-probes", "robust: border candidates tried per minimum", "probes", 1, 1e6, true,
-               fusion.maxBorderProbes),
-      FS_PARAM("border-probe-skip", "robust: route points skipped after a rejected candidate", "points", 0, 1e6, true,
-               fusion.borderProbeSkip),
-      FS_PARAM("minimum-merge-radius", "two local minima closer than this are the same", "cells", 0.0, 1e6, false,
-               fusion.minimumMergeRadius),
-      FS_PARAM("minimum-progress", "robust: a new minimum must be this much closer to the goal", "cells", 0.0, 1e6,
-               false, fusion.minimumProgress),
+      // Fusion mode first: "paper" also switches off the robust additions (applyPaperMode).
+      ParameterInfo{"mode", "fusion manager: robust, or paper = exactly the paper (first border point, no stall test)",
+                    "choice", K::Choice, G::Fusion, 0, 1, {"robust", "paper"},
+                    [](const PlannerConfig& c) { return double(int(c.fusion.mode)); },
+                    [](PlannerConfig& c, double v) {
+                      if (v == 1.0) applyPaperMode(c);
+                      else c.fusion.mode = FusionMode::Robust;
+                    }},
+      ParameterInfo{"connectivity", "A* neighbourhood: 4 or 8 cells", "choice", K::Choice, G::AStar, 0, 1, {"4", "8"},
+                    [](const PlannerConfig& c) { return c.astar.connectivity == 4 ? 0.0 : 1.0; },
+                    [](PlannerConfig& c, double v) { c.astar.connectivity = v == 0.0 ? 4 : 8; }},
+      ParameterInfo{"heuristic", "A* heuristic", "choice", K::Choice, G::AStar, 0, 2, {"manhattan", "octile", "euclidean"},
+                    [](const PlannerConfig& c) { return double(int(c.astar.heuristic)); },
+                    [](PlannerConfig& c, double v) { c.astar.heuristic = Heuristic(int(v)); }},
+      FS_NUMBER("heuristic-weight", "A* heuristic weight (1 = optimal)", "1", K::Number, G::AStar, 1.0, 100.0,
+                astar.heuristicWeight),
+      FS_NUMBER("max-expansions", "A* expansion bound", "expansions", K::Integer, G::AStar, 1, 4e9, astar.maxExpansions),
+      FS_NUMBER("attractive-gain", "attractive gain xi", "1/cell^2", K::Number, G::Field, 1e-9, 1e9, field.attractiveGain),
+      FS_NUMBER("attractive-distance", "d*: attractive potential quadratic within, conic beyond", "cells", K::Number,
+                G::Field, 1e-6, 1e9, field.attractiveDistance),
+      FS_NUMBER("repulsive-gain", "repulsive gain eta", "cell^2", K::Number, G::Field, 0.0, 1e12, field.repulsiveGain),
+      FS_NUMBER("influence", "rho0: obstacles further away do not repel", "cells", K::Number, G::Field, 1e-3, 1e6,
+                field.influenceDistance),
+      FS_NUMBER("minimum-distance", "rho is clamped to at least this (must be below influence)", "cells", K::Number,
+                G::Field, 1e-6, 1e3, field.minimumDistance),
+      FS_BOOL("border-is-obstacle", "the map border repels like a wall", Field, field.borderIsObstacle),
+      FS_NUMBER("step", "APF step length", "cells", K::Number, G::Apf, 1e-3, 100.0, apf.stepLength),
+      FS_NUMBER("max-iterations", "APF iteration bound per run", "steps", K::Integer, G::Apf, 1, 1e9, apf.maxIterations),
+      FS_NUMBER("goal-tolerance", "APF reaches the goal within this distance", "cells", K::Number, G::Apf, 1e-6, 1e6,
+                apf.goalTolerance),
+      FS_NUMBER("stall-iterations", "traditional APF: steps without a new best potential = local minimum", "steps",
+                K::Integer, G::Apf, 1, 1e9, apf.stallIterations),
+      FS_NUMBER("force-epsilon", "APF: a force below this fraction of xi*d* is no force", "1", K::Number, G::Apf, 0.0, 1.0,
+                apf.forceEpsilon),
+      FS_NUMBER("max-step-halvings", "APF: a blocked step is retried at half length this many times", "halvings",
+                K::Integer, G::Apf, 0, 30, apf.maxStepHalvings),
+      FS_NUMBER("oscillation-angle", "Algorithm 1: angles below this are oscillation", "deg", K::Number, G::ModifiedApf,
+                0.0, 180.0, modifiedApf.oscillationAngleDeg),
+      FS_NUMBER("local-minimum-radius", "distance of the 8 probe points of the local-minimum test", "cells", K::Number,
+                G::ModifiedApf, 1e-3, 100.0, modifiedApf.localMinimumProbeRadius),
+      FS_NUMBER("local-minimum-ratio", "force cancellation ratio below which a point is a local minimum", "1", K::Number,
+                G::ModifiedApf, 0.0, 1.0, modifiedApf.localMinimumRatio),
+      FS_BOOL("discrete-minimum-test", "local-minimum test: also a minimum when none of the 8 points is lower",
+              ModifiedApf, modifiedApf.discreteMinimumTest),
+      FS_NUMBER("modified-stall-iterations", "modified APF (robust): steps without progress = local minimum; 0 off",
+                "steps", K::Integer, G::ModifiedApf, 0, 1e9, modifiedApf.stallIterations),
+      FS_NUMBER("border-score", "Algorithm 2: direction-matrix score that counts as toward the goal (2 or 3)", "1",
+                K::Integer, G::ModifiedAStar, 2, 3, modifiedAStar.borderMinScore),
+      FS_NUMBER("border-min-distance", "route points closer to the minimum are never border points", "cells", K::Number,
+                G::ModifiedAStar, 0.0, 1e6, modifiedAStar.minBorderDistance),
+      FS_NUMBER("repulsive-gain-factor", "repulsive gain multiplier while re-planning a stretch", "1", K::Number,
+                G::Fusion, 1e-6, 1.0, fusion.repulsiveGainFactor),
+      FS_BOOL("replan-stretch", "re-plan the A* stretch border -> local minimum with reduced-gain APF", Fusion,
+              fusion.replanStretch),
+      FS_NUMBER("max-handoffs", "fusion manager: bound on APF -> A* handoffs", "handoffs", K::Integer, G::Fusion, 1, 1e6,
+                fusion.maxHandoffs),
+      FS_NUMBER("max-border-probes", "robust: border candidates tried per minimum", "probes", K::Integer, G::Fusion, 1,
+                1e6, fusion.maxBorderProbes),
+      FS_NUMBER("border-probe-skip", "robust: route points skipped after a rejected candidate", "points", K::Integer,
+                G::Fusion, 0, 1e6, fusion.borderProbeSkip),
+      FS_NUMBER("minimum-merge-radius", "two local minima closer than this are the same", "cells", K::Number, G::Fusion,
+                0.0, 1e6, fusion.minimumMergeRadius),
+      FS_NUMBER("minimum-progress", "robust: a new minimum must be this much closer to the goal", "cells", K::Number,
+                G::Fusion, 0.0, 1e6, fusion.minimumProgress),
   };
   return table;
 }
-#undef FS_PARAM
+#undef FS_NUMBER
+#undef FS_BOOL
+
+double ParameterInfo::defaultValue() const { return get(defaultPlannerConfig()); }
+
+std::string ParameterInfo::format(double value) const {
+  if ((kind == K::Choice || kind == K::Bool) && value >= 0.0 && value < double(choices.size()) &&
+      value == std::floor(value))
+    return std::string(choices[std::size_t(value)]);
+  return numberText(value);
+}
+
+std::string ParameterInfo::text(const PlannerConfig& config) const { return format(get(config)); }
+
+std::string ParameterInfo::summary() const {
+  std::string range;
+  switch (kind) {
+    case K::Choice: range = choiceList(*this); break;
+    case K::Bool: range = "true or false"; break;
+    default:
+      range = std::string(unit) + "; " + numberText(minimum) + " to " + numberText(maximum) +
+              (kind == K::Integer ? ", integer" : "");
+  }
+  return "[" + range + "; default " + format(defaultValue()) + "]";
+}
 
 const ParameterInfo* findParameter(std::string_view name) {
-  std::string key(name);
-  for (char& ch : key)
-    if (ch == '_') ch = '-';
+  const std::string key = canonicalName(name);
   for (const ParameterInfo& p : parameterTable())
     if (p.name == key) return &p;
   return nullptr;
 }
 
-void setParameter(PlannerConfig& config, std::string_view name, double value) {
+namespace {
+const ParameterInfo& lookup(std::string_view name) {
   const ParameterInfo* p = findParameter(name);
   if (p == nullptr) throw std::invalid_argument("unknown parameter '" + std::string(name) + "'");
-  const std::string label = "parameter " + std::string(p->name) + ": " + formatNumber(value);
-  if (!std::isfinite(value)) throw std::invalid_argument(label + " is not a finite number");
-  if (value < p->minimum || value > p->maximum)
-    throw std::invalid_argument(label + " is outside [" + formatNumber(p->minimum) + ", " + formatNumber(p->maximum) +
-                                "]");
-  if (p->integer && value != std::floor(value)) throw std::invalid_argument(label + " must be an integer");
-  p->set(config, value);
+  return *p;
+}
+}  // namespace
+
+void setParameter(PlannerConfig& config, std::string_view name, double value) {
+  const ParameterInfo& p = lookup(name);
+  check(p, value, numberText(value));
+  p.set(config, value);
+}
+
+void setParameterText(PlannerConfig& config, std::string_view name, std::string_view text) {
+  const ParameterInfo& p = lookup(name);
+  // Names are quoted in messages, numbers are not: "parameter mode: 'sideways' must be ...".
+  const bool named = p.kind == K::Choice || p.kind == K::Bool;
+  const std::string shown = named ? "'" + std::string(text) + "'" : std::string(text);
+  double value = 0.0;
+  if (p.kind == K::Choice || p.kind == K::Bool) {
+    const auto it = std::find(p.choices.begin(), p.choices.end(), text);
+    if (it != p.choices.end()) value = double(it - p.choices.begin());
+    else if (p.kind == K::Bool && (text == "1" || text == "0")) value = text == "1" ? 1.0 : 0.0;
+    else refuse(p, shown, p.kind == K::Bool ? "must be true or false" : "must be " + choiceList(p));
+  } else {
+    const std::string s(text);
+    char* end = nullptr;
+    value = s.empty() || std::isspace(static_cast<unsigned char>(s.front())) ? 0.0 : std::strtod(s.c_str(), &end);
+    if (s.empty() || end != s.c_str() + s.size()) refuse(p, shown, "is not a number");
+  }
+  check(p, value, shown);
+  p.set(config, value);
+}
+
+void setParametersText(PlannerConfig& config, const std::vector<std::pair<std::string, std::string>>& settings) {
+  for (const auto& [name, text] : settings) lookup(name);  // unknown names first, whatever the order
+  for (const ParameterInfo& p : parameterTable())
+    for (const auto& [name, text] : settings)
+      if (canonicalName(name) == p.name) setParameterText(config, p.name, text);
+}
+
+void validateGroup(const PlannerConfig& config, ParameterGroup group) {
+  // The one value a Choice getter cannot map to an index: a connectivity set directly in the struct.
+  if (group == G::AStar && config.astar.connectivity != 4 && config.astar.connectivity != 8)
+    throw std::invalid_argument("parameter connectivity: " + std::to_string(config.astar.connectivity) +
+                                " must be 4 or 8");
+  for (const ParameterInfo& p : parameterTable())
+    if (p.group == group) check(p, p.get(config), p.text(config));
+  if (group == G::Field && !(config.field.minimumDistance < config.field.influenceDistance))
+    throw std::invalid_argument("parameter minimum-distance: " + numberText(config.field.minimumDistance) +
+                                " must be below influence " + numberText(config.field.influenceDistance));
+}
+
+namespace {
+template <typename Params>
+void validateOne(const Params& params, Params PlannerConfig::*member, ParameterGroup group) {
+  PlannerConfig c;
+  c.*member = params;
+  validateGroup(c, group);
+}
+}  // namespace
+
+void validate(const FieldParams& p) { validateOne(p, &PlannerConfig::field, G::Field); }
+void validate(const AStarParams& p) { validateOne(p, &PlannerConfig::astar, G::AStar); }
+void validate(const ApfParams& p) { validateOne(p, &PlannerConfig::apf, G::Apf); }
+void validate(const ModifiedApfParams& p) { validateOne(p, &PlannerConfig::modifiedApf, G::ModifiedApf); }
+void validate(const ModifiedAStarParams& p) { validateOne(p, &PlannerConfig::modifiedAStar, G::ModifiedAStar); }
+void validate(const FusionParams& p) { validateOne(p, &PlannerConfig::fusion, G::Fusion); }
+
+void validate(const PlannerConfig& config) {
+  for (ParameterGroup g : {G::Fusion, G::AStar, G::Field, G::Apf, G::ModifiedApf, G::ModifiedAStar})
+    validateGroup(config, g);
 }
 
 }  // namespace fieldstar

@@ -1,6 +1,11 @@
 // fieldstar: World and the planner factory.
 #include "fieldstar/world.hpp"
 
+#include "fieldstar/apf.hpp"
+#include "fieldstar/astar.hpp"
+#include "fieldstar/fusion.hpp"
+#include "fieldstar/modified_astar.hpp"
+
 #include <chrono>
 
 namespace fieldstar {

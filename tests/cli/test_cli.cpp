@@ -337,17 +337,18 @@ TEST_CASE("every parameter of the table has a validated flag", "[cli]") {
   for (const fieldstar::ParameterInfo& p : fieldstar::parameterTable()) {
     const std::string flag = "--" + std::string(p.name);
     INFO(flag);
-    std::ostringstream value;
-    value.precision(17);
-    value << p.get(defaults);
-    const Run ok = run("plan --scenario case1 --algo modified-apf " + flag + " " + value.str());
+    const Run ok = run("plan --scenario case1 --algo modified-apf " + flag + " " + p.text(defaults));
     INFO("stderr: " << ok.err);
     CHECK(ok.code == 0);
     requireUsageError("plan --scenario case1 " + flag + "=nan", {flag, "nan"});
-    std::ostringstream below;
-    below.precision(17);
-    below << (p.minimum - 1.0);
-    requireUsageError("plan --scenario case1 " + flag + "=" + below.str(), {flag, below.str()});
+    if (p.kind == fieldstar::ParameterKind::Number || p.kind == fieldstar::ParameterKind::Integer) {
+      std::ostringstream below;
+      below.precision(17);
+      below << (p.minimum - 1.0);
+      requireUsageError("plan --scenario case1 " + flag + "=" + below.str(), {flag, below.str()});
+    } else {
+      requireUsageError("plan --scenario case1 " + flag + "=sideways", {flag, "sideways", "must be"});
+    }
   }
 }
 

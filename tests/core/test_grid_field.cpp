@@ -138,6 +138,68 @@ TEST_CASE("parameter table: every name is found, bad values are refused with nam
   REQUIRE(c.modifiedApf.oscillationAngleDeg == 20.0);
 }
 
+TEST_CASE("parameter table: kinds parse their text forms and print them back", "[params]") {
+  PlannerConfig c;
+  for (const ParameterInfo& info : parameterTable()) {
+    INFO(info.name);
+    CHECK(info.defaultValue() == info.get(defaultPlannerConfig()));
+    PlannerConfig copy = c;
+    REQUIRE_NOTHROW(setParameterText(copy, info.name, info.text(c)));  // text() round-trips
+    CHECK(info.get(copy) == info.get(c));
+    CHECK(info.summary().find("default " + info.text(defaultPlannerConfig())) != std::string::npos);
+    if (info.kind == ParameterKind::Choice) CHECK(info.choices.size() == std::size_t(info.maximum) + 1);
+  }
+  setParameterText(c, "connectivity", "4");
+  CHECK(c.astar.connectivity == 4);
+  setParameterText(c, "heuristic", "manhattan");
+  CHECK(c.astar.heuristic == Heuristic::Manhattan);
+  setParameterText(c, "replan_stretch", "false");
+  CHECK_FALSE(c.fusion.replanStretch);
+  setParameterText(c, "border-is-obstacle", "0");
+  CHECK_FALSE(c.field.borderIsObstacle);
+  setParameterText(c, "max-expansions", "4000000000");  // beyond 32 bits: counters are 64-bit
+  CHECK(c.astar.maxExpansions == 4000000000LL);
+  REQUIRE_THROWS_WITH(setParameterText(c, "connectivity", "6"), Catch::Contains("connectivity: '6' must be 4 or 8"));
+  REQUIRE_THROWS_WITH(setParameterText(c, "mode", "fast"), Catch::Contains("must be robust or paper"));
+  REQUIRE_THROWS_WITH(setParameterText(c, "replan-stretch", "yes"), Catch::Contains("true or false"));
+  REQUIRE_THROWS_WITH(setParameterText(c, "step", "1cell"), Catch::Contains("step: 1cell is not a number"));
+  REQUIRE_THROWS_WITH(setParameterText(c, "step", ""), Catch::Contains("not a number"));
+}
+
+TEST_CASE("parameter table: mode is applied first, so a later setting overrides what paper mode sets", "[params]") {
+  PlannerConfig c;
+  setParametersText(c, {{"modified-stall-iterations", "25"}, {"mode", "paper"}});
+  CHECK(c.fusion.mode == FusionMode::Paper);
+  CHECK(c.modifiedApf.stallIterations == 25);
+  PlannerConfig d;
+  setParametersText(d, {{"mode", "paper"}});
+  CHECK(d.modifiedApf.stallIterations == 0);  // paper mode: no stall test
+  REQUIRE_THROWS_WITH(setParametersText(d, {{"step", "2"}, {"bogus", "1"}}), Catch::Contains("unknown parameter 'bogus'"));
+}
+
+TEST_CASE("validate() checks every definition struct against the table's ranges", "[params]") {
+  ApfParams apf;
+  apf.stepLength = 0.0;
+  REQUIRE_THROWS_WITH(validate(apf), Catch::Contains("parameter step: 0"));
+  AStarParams astar;
+  astar.connectivity = 6;
+  REQUIRE_THROWS_WITH(validate(astar), Catch::Contains("connectivity: 6 must be 4 or 8"));
+  astar = AStarParams{};
+  astar.heuristicWeight = 0.5;
+  REQUIRE_THROWS_WITH(validate(astar), Catch::Contains("heuristic-weight"));
+  FusionParams fusion;
+  fusion.maxHandoffs = 0;
+  REQUIRE_THROWS_WITH(validate(fusion), Catch::Contains("max-handoffs"));
+  ModifiedAStarParams border;
+  border.borderMinScore = 1;
+  REQUIRE_THROWS_WITH(validate(border), Catch::Contains("border-score"));
+  FieldParams field;
+  field.minimumDistance = field.influenceDistance;
+  REQUIRE_THROWS_WITH(validate(field), Catch::Contains("must be below influence"));
+  REQUIRE_NOTHROW(validate(defaultPlannerConfig()));
+  REQUIRE_NOTHROW(validate(paperPlannerConfig()));
+}
+
 TEST_CASE("generators are deterministic and mazes are connected", "[generate]") {
   REQUIRE(randomClutter(50, 40, 0.3, 9) == randomClutter(50, 40, 0.3, 9));
   REQUIRE_FALSE(randomClutter(50, 40, 0.3, 9) == randomClutter(50, 40, 0.3, 10));

@@ -69,7 +69,7 @@ App::App(SDL_Window* window, AppOptions options) : window_(window), options_(std
   }
   if (!options_.mode.empty()) {
     try {
-      io::applySetting(scene.config, "mode", options_.mode);
+      setParameterText(scene.config, "mode", options_.mode);
     } catch (const std::exception& e) {
       notice(e.what());
     }
@@ -114,7 +114,7 @@ void App::loadSceneById(const std::string& id) {
   try {
     const bool keepPaper = algorithm_ == Algorithm::Hybrid && scene_.config.fusion.mode == FusionMode::Paper;
     Scene s = loadScene(id);
-    if (keepPaper) io::applySetting(s.config, "mode", "paper");
+    if (keepPaper) setParameterText(s.config, "mode", "paper");
     const bool wasCompare = compareActive_;
     setScene(std::move(s));
     playing_ = true;
@@ -161,7 +161,7 @@ std::string App::algorithmId() const {
 void App::selectAlgorithm(const std::string& id) {
   if (id == "hybrid-paper") {
     algorithm_ = Algorithm::Hybrid;
-    io::applySetting(scene_.config, "mode", "paper");
+    setParameterText(scene_.config, "mode", "paper");
   } else {
     const auto a = parseAlgorithm(id);
     if (!a) return;
@@ -295,7 +295,7 @@ void App::startCompare() {
   robust.fusion.mode = FusionMode::Robust;
   if (robust.modifiedApf.stallIterations == 0) robust.modifiedApf.stallIterations = defaultModifiedApfParams().stallIterations;
   PlannerConfig paper = scene_.config;
-  io::applySetting(paper, "mode", "paper");
+  setParameterText(paper, "mode", "paper");
   PlannerConfig paperAStar = scene_.config;
   paperAStar.astar = paperAStarParams();
   add("astar", "A* (8-conn., octile)", Algorithm::AStar, scene_.config, palette::astarPath);

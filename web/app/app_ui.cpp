@@ -299,7 +299,7 @@ void App::drawControls() {
     ImGui::TextDisabled("phase: %s", phases[std::min<int>(int(f->phase()), 4)]);
   }
   ImGui::Text("length %.1f cells, %d local minima", r.length, r.localMinimumCount());
-  ImGui::Text("%ld APF steps, %ld expansions", r.iterations, r.expansions);
+  ImGui::Text("%lld APF steps, %lld expansions", (long long)r.iterations, (long long)r.expansions);
   ImGui::Text("planner time %.2f ms (field %.2f ms)", r.elapsedMs, world_->fieldBuildMs());
   if (!r.message.empty() && r.status != Status::Running) ImGui::TextWrapped("%s", r.message.c_str());
 
@@ -400,21 +400,33 @@ void App::drawParameters() {
   const PlannerConfig before = c;
   bool changed = false;
   ImGui::PushID("params");
-  int conn = c.astar.connectivity == 4 ? 0 : 1;
-  if (ImGui::Combo("connectivity", &conn, "4\0" "8\0")) {
-    c.astar.connectivity = conn == 0 ? 4 : 8;
-    changed = true;
-  }
-  int heur = int(c.astar.heuristic);
-  if (ImGui::Combo("heuristic", &heur, "manhattan\0octile\0euclidean\0")) {
-    c.astar.heuristic = Heuristic(heur);
-    changed = true;
-  }
-  if (ImGui::Checkbox("re-plan stretch", &c.fusion.replanStretch)) changed = true;
-  if (ImGui::Checkbox("border is obstacle", &c.field.borderIsObstacle)) changed = true;
   const PlannerConfig defaults = defaultPlannerConfig();
   for (const ParameterInfo& p : parameterTable()) {
+    if (p.name == "mode") continue;  // chosen with the algorithm ("hybrid (paper)")
     double v = p.get(c);
+    if (p.kind == ParameterKind::Choice || p.kind == ParameterKind::Bool) {
+      const std::string name(p.name);
+      bool edit = false;
+      double edited = v;
+      if (p.kind == ParameterKind::Bool) {
+        bool on = v != 0.0;
+        edit = ImGui::Checkbox(name.c_str(), &on);
+        edited = on ? 1.0 : 0.0;
+      } else {
+        int index = int(v);
+        std::string items;
+        for (std::string_view choice : p.choices) items.append(choice).push_back('\0');
+        edit = ImGui::Combo(name.c_str(), &index, items.c_str());
+        edited = double(index);
+      }
+      if (edit) {
+        setParameter(c, p.name, edited);
+        changed = true;
+      }
+      track("param:" + name);
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", std::string(p.description).c_str());
+      continue;
+    }
     const double d = p.get(defaults);
     double lo = p.minimum, hi = p.maximum;
     if (hi - lo > 1e4) {
@@ -427,9 +439,9 @@ void App::drawParameters() {
     const bool logarithmic = lo >= 0.0 && hi / std::max(lo, 1e-9) > 50.0;
     const std::string name(p.name);
     double edited = v;
-    if (ImGui::SliderScalar(name.c_str(), ImGuiDataType_Double, &edited, &lo, &hi, p.integer ? "%.0f" : "%.4g",
+    if (ImGui::SliderScalar(name.c_str(), ImGuiDataType_Double, &edited, &lo, &hi, p.kind == ParameterKind::Integer ? "%.0f" : "%.4g",
                             logarithmic ? ImGuiSliderFlags_Logarithmic : ImGuiSliderFlags_None)) {
-      if (p.integer) edited = std::round(edited);
+      if (p.kind == ParameterKind::Integer) edited = std::round(edited);
       try {
         setParameter(c, p.name, edited);
         changed = true;
@@ -503,7 +515,7 @@ void App::drawTimelineBody() {
   const bool stripClicked = ImGui::IsItemClicked();
   ImDrawList* dl = ImGui::GetWindowDrawList();
   dl->AddRectFilled(p0, ImVec2(p0.x + stripW, p0.y + stripH), IM_COL32(40, 40, 46, 255), 3.0f);
-  double total = double(std::max(1L, r.iterations + r.expansions));
+  double total = double(std::max<std::int64_t>(1, r.iterations + r.expansions));
   for (const Event& e : events) total = std::max(total, double(e.iteration));
   const float progress = float(double(r.iterations + r.expansions) / total);
   dl->AddRectFilled(ImVec2(p0.x, p0.y + stripH - 4), ImVec2(p0.x + stripW * progress, p0.y + stripH), IM_COL32(120, 120, 140, 255));
@@ -523,7 +535,7 @@ void App::drawTimelineBody() {
   }
   if (hovered >= 0) {
     const Event& e = events[std::size_t(hovered)];
-    ImGui::SetTooltip("#%d %s at (%.1f, %.1f), iteration %ld", hovered, eventLabel(e).c_str(), e.at.x(), e.at.y(), e.iteration);
+    ImGui::SetTooltip("#%d %s at (%.1f, %.1f), iteration %lld", hovered, eventLabel(e).c_str(), e.at.x(), e.at.y(), (long long)e.iteration);
     if (stripClicked) {
       selectedEvent_ = hovered;
       centreOn(e.at);
@@ -558,7 +570,7 @@ void App::drawTimelineBody() {
         }
         track(std::string("event:") + id);
         ImGui::TableNextColumn();
-        ImGui::Text("%ld", e.iteration);
+        ImGui::Text("%lld", (long long)e.iteration);
         ImGui::TableNextColumn();
         if (std::size_t(i) < eventTimesMs_.size()) ImGui::Text("%.2f", eventTimesMs_[std::size_t(i)]);
         else ImGui::TextDisabled("-");
@@ -625,9 +637,9 @@ void App::drawCompareBody() {
       if (r.path.empty()) ImGui::TextDisabled("-");
       else ImGui::Text("%.1f", r.length);
       ImGui::TableNextColumn();
-      ImGui::Text("%ld", r.expansions);
+      ImGui::Text("%lld", (long long)r.expansions);
       ImGui::TableNextColumn();
-      ImGui::Text("%ld", r.iterations);
+      ImGui::Text("%lld", (long long)r.iterations);
       ImGui::TableNextColumn();
       ImGui::Text("%d", r.localMinimumCount());
     }
@@ -648,8 +660,8 @@ void App::drawStatusOverlay() {
   const PlanResult& r = result();
   ImGui::Text("%s  |  %s  |  %s", scenarioLabel(scene_.id).c_str(), algoLabel(algorithmId()),
               std::string(statusName(r.status)).c_str());
-  ImGui::Text("length %.1f  |  %d local minima  |  %ld expansions  |  %.2f ms", r.length, r.localMinimumCount(),
-              r.expansions, r.elapsedMs);
+  ImGui::Text("length %.1f  |  %d local minima  |  %lld expansions  |  %.2f ms", r.length, r.localMinimumCount(),
+              (long long)r.expansions, r.elapsedMs);
   if (minimalUi_) {
     if (ImGui::SmallButton(playing_ ? "Pause" : "Play")) togglePlay();
     track("play");

@@ -5,6 +5,7 @@
 
 #include "options.hpp"
 
+#include "fieldstar/debug_draw.hpp"
 #include "fieldstar/field.hpp"
 #include "fieldstar/world.hpp"
 

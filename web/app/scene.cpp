@@ -116,7 +116,7 @@ Scene loadScene(const std::string& rawId) {
 
 void applySettings(PlannerConfig& config, const json& parameters) {
   if (!parameters.is_object()) throw std::invalid_argument("parameters: " + parameters.dump() + " is not an object");
-  for (auto it = parameters.begin(); it != parameters.end(); ++it) io::applySetting(config, it.key(), settingValue(*it));
+  for (auto it = parameters.begin(); it != parameters.end(); ++it) setParameterText(config, it.key(), settingValue(*it));
 }
 
 Request resolveRequest(const json& o, const Scene* current, Algorithm currentAlgorithm) {
@@ -172,7 +172,7 @@ Request resolveRequest(const json& o, const Scene* current, Algorithm currentAlg
     std::string name = a.is_string() ? a.get<std::string>() : std::string();
     if (name == "hybrid-paper") {
       name = "hybrid";
-      io::applySetting(r.scene.config, "mode", "paper");
+      setParameterText(r.scene.config, "mode", "paper");
     }
     const auto alg = parseAlgorithm(name);
     if (!alg) throw std::invalid_argument("algo: " + a.dump() + " is not astar, theta, apf, modified-apf or hybrid");
@@ -181,7 +181,7 @@ Request resolveRequest(const json& o, const Scene* current, Algorithm currentAlg
   }
   if (o.contains("mode")) {
     if (!o["mode"].is_string()) throw std::invalid_argument("mode: " + o["mode"].dump() + " is not robust or paper");
-    io::applySetting(r.scene.config, "mode", o["mode"].get<std::string>());
+    setParameterText(r.scene.config, "mode", o["mode"].get<std::string>());
   }
   if (o.contains("parameters")) applySettings(r.scene.config, o["parameters"]);
   validate(r.scene.config);

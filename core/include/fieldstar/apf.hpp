@@ -12,6 +12,7 @@
 // It returns the path to the goal, or the local minimum and the path to it.
 #pragma once
 
+#include "fieldstar/config.hpp"
 #include "fieldstar/field.hpp"
 #include "fieldstar/grid.hpp"
 #include "fieldstar/planner.hpp"
@@ -19,41 +20,6 @@
 #include <string>
 
 namespace fieldstar {
-
-struct ApfParams {
-  double stepLength = 1.0;      ///< length of one descent step [cells]
-  long maxIterations = 20000;   ///< iteration bound [steps]
-  double goalTolerance = 1.0;   ///< the goal counts as reached within this distance [cells]
-  /// Traditional APF declares a local minimum when the best potential seen has not dropped for
-  /// this many steps (fixed-length descent bounces forever around a minimum) [steps].
-  long stallIterations = 60;
-  /// A force smaller than this fraction of the conic attractive force xi*d* is "no force" [1].
-  double forceEpsilon = 1e-9;
-  /// A step into an obstacle is retried at half length this many times before giving up.
-  int maxStepHalvings = 6;
-};
-ApfParams defaultApfParams();
-void validate(const ApfParams& params);
-
-struct ModifiedApfParams {
-  /// Algorithm 1: an angle at the middle of the last three points below this is oscillation [deg].
-  double oscillationAngleDeg = 35.0;
-  /// Distance of the 8 probe points of the local-minimum test from the current point [cells].
-  double localMinimumProbeRadius = 1.0;
-  /// Local-minimum test: the cancellation ratio |mean of the 8 forces| / mean of their magnitudes
-  /// (1 = all forces parallel, 0 = they cancel, see docs/algorithm.md) must be below this [1].
-  double localMinimumRatio = 0.25;
-  /// Local-minimum test, second reading of Fig. 3b: the point is a minimum when none of the 8
-  /// surrounding points has a lower potential (catches the valley along a concave corner's
-  /// bisector, where the forces flip rather than cancel).
-  bool discreteMinimumTest = true;
-  /// Robust addition: a local minimum is also declared after this many steps without a new best
-  /// potential (catches limit cycles the angle test misses); the path is then cut back to the
-  /// best point, which is reported as the minimum. 0 disables (paper mode) [steps].
-  long stallIterations = 40;
-};
-ModifiedApfParams defaultModifiedApfParams();
-void validate(const ModifiedApfParams& params);
 
 /// The local-minimum test of section 2.1 (Fig. 3b): the cancellation ratio of the forces at the
 /// 8 points at distance `radius` around p, in [0, 1].
@@ -69,8 +35,6 @@ double oscillationAngleDeg(const Vec2& p1, const Vec2& p2, const Vec2& p3);
 /// Shared machinery of both APF planners (one copy of the descent step).
 class ApfPlannerBase : public Planner {
  public:
-  const PlanResult& result() const override { return result_; }
-  void debugDraw(DebugDraw& draw) const override;
   /// Changes the field gains for the next reset() (the fusion manager lowers the repulsive gain).
   void setFieldParams(const FieldParams& params) { fieldParams_ = params; }
   const FieldParams& fieldParams() const { return fieldParams_; }
@@ -79,20 +43,19 @@ class ApfPlannerBase : public Planner {
   const PotentialField& field() const { return field_; }
   /// Where the run is now.
   const Vec2& current() const { return result_.path.back(); }
-  /// Runs advance() up to `budget` times (shared by both planners).
-  Status step(long budget) override;
 
  protected:
   ApfPlannerBase(const OccupancyGrid& grid, const DistanceField& distance, const FieldParams& field,
                  const ApfParams& apf, Algorithm tag);
-  void beginRun(const Query& query);
-  Status checkQueryPoints(const Query& query) const;
+  void start(const Query& query) override;
+  /// Runs advancePoint() up to `budget` times, checking the termination condition now and then.
+  void advance(std::int64_t budget) override;
   /// One point of the planner's loop: the part that differs between the planners.
-  virtual void advance() = 0;
+  virtual void advancePoint() = 0;
   /// Appends the goal and finishes Reached when within goalTolerance and visible.
   bool reachGoalIfClose();
   /// Tracks the best potential; true when it has not dropped for `limit` steps (0: never).
-  bool stalled(long limit);
+  bool stalled(std::int64_t limit);
   /// Emits LocalMinimum and finishes; `trimToBest` first cuts the path back to the best point.
   void stopInLocalMinimum(const std::string& why, bool trimToBest = false);
   /// One descent step from the current point; false when it cannot move (blocked or no force).
@@ -100,21 +63,15 @@ class ApfPlannerBase : public Planner {
   /// The part both planners share: goal check, iteration bound, one descent step appended to the
   /// path. False when the run finished instead (Reached, IterationLimit or LocalMinimum).
   bool moveOneStep();
-  void emit(EventType type, const Vec2& at, double value);
-  void finish(Status s, std::string message);
-  bool terminationRequested();
-  void trackBest(double potential);
+  /// Keeps the single segment covering the whole path.
+  void pathChanged() { result_.segments.back().last = int(result_.path.size()) - 1; }
 
-  const OccupancyGrid* grid_;
   const DistanceField* distance_;
   FieldParams fieldParams_;
   ApfParams apfParams_;
-  Algorithm tag_;
-  Query query_;
   PotentialField field_;
-  PlanResult result_;
   double bestPotential_ = 0.0;
-  long bestIteration_ = 0;
+  std::int64_t bestIteration_ = 0;
   std::size_t bestIndex_ = 0;  // path index of the best potential
 };
 
@@ -123,11 +80,9 @@ class TraditionalApfPlanner : public ApfPlannerBase {
   TraditionalApfPlanner(const OccupancyGrid& grid, const DistanceField& distance,
                         const FieldParams& field = defaultFieldParams(),
                         const ApfParams& apf = defaultApfParams());
-  Algorithm algorithm() const override { return Algorithm::Apf; }
-  void reset(const Query& query) override;
 
  protected:
-  void advance() override;
+  void advancePoint() override;
 };
 
 class ModifiedApfPlanner : public ApfPlannerBase {
@@ -136,14 +91,12 @@ class ModifiedApfPlanner : public ApfPlannerBase {
                      const FieldParams& field = defaultFieldParams(),
                      const ApfParams& apf = defaultApfParams(),
                      const ModifiedApfParams& modified = defaultModifiedApfParams());
-  Algorithm algorithm() const override { return Algorithm::ModifiedApf; }
-  void reset(const Query& query) override;
   const ModifiedApfParams& modifiedParams() const { return modified_; }
   /// After LocalMinimum: where it is (the last path point).
   Vec2 localMinimum() const { return result_.path.back(); }
 
  protected:
-  void advance() override;
+  void advancePoint() override;
 
  private:
   ModifiedApfParams modified_;

@@ -9,28 +9,22 @@
 // then lower cell index).
 #pragma once
 
+#include "fieldstar/config.hpp"
 #include "fieldstar/grid.hpp"
 #include "fieldstar/planner.hpp"
 
 #include <cstdint>
-#include <string_view>
 #include <vector>
 
 namespace fieldstar {
 
-enum class Heuristic : std::uint8_t { Manhattan, Octile, Euclidean };
-std::string_view heuristicName(Heuristic h);
-
-struct AStarParams {
-  int connectivity = 8;                   ///< 4 or 8
-  Heuristic heuristic = Heuristic::Octile;
-  double heuristicWeight = 1.0;           ///< >1 gives weighted A* (not optimal) [1]
-  long maxExpansions = 100'000'000;       ///< iteration bound [expansions]
+/// Asked once per expanded cell (row-major index): true ends the search there, with Reached,
+/// as if that cell were the goal (the hybrid's escape search stops at a basin border this way).
+class ExpansionTest {
+ public:
+  virtual ~ExpansionTest() = default;
+  virtual bool stopAt(std::uint32_t cellIndex) = 0;
 };
-AStarParams defaultAStarParams();
-/// The paper's A*: 4-connected, Manhattan heuristic (section 2.2, "Manhattan Distance which was tested").
-AStarParams paperAStarParams();
-void validate(const AStarParams& params);
 
 /// Reusable best-first search over grid cells; the engine under A*, modified A* and Theta*.
 /// Buffers are sized once per grid and reused across queries.
@@ -41,11 +35,14 @@ class GridSearch {
   const OccupancyGrid& grid() const { return *grid_; }
   /// Starts a search; start and goal must be free cells.
   void begin(Cell start, Cell goal, const AStarParams& params, bool anyAngle);
-  /// Expands up to `budget` nodes. Returns Running, Reached or NoPath.
-  Status run(long budget, EventSink* sink, Algorithm tag);
-  long expansions() const { return expansions_; }
-  /// Cells from start to goal (after Reached).
+  /// Expands up to `budget` nodes. Returns Running, Reached, NoPath or IterationLimit. With
+  /// `stopAt`, the search also ends (Reached) at the first expanded cell it accepts.
+  Status run(std::int64_t budget, EventSink* sink, Algorithm tag, ExpansionTest* stopAt = nullptr);
+  std::int64_t expansions() const { return expansions_; }
+  /// Cells from the start to the cell the search ended at (after Reached).
   std::vector<Cell> route() const;
+  /// The cell the search ended at: the goal, or the cell `stopAt` accepted.
+  Cell reachedCell() const { return Cell{int(reachedCell_ % std::uint32_t(width_)), int(reachedCell_ / std::uint32_t(width_))}; }
   /// Cost of the found route [cells].
   double routeCost() const;
   /// True when cell index i was expanded in the current search (for drawing the search area).
@@ -76,37 +73,30 @@ class GridSearch {
   std::vector<Node> nodes_;
   std::vector<HeapItem> heap_;
   std::uint32_t generation_ = 0;
-  std::uint32_t startCell_ = 0, goalCell_ = 0;
+  std::uint32_t startCell_ = 0, goalCell_ = 0, reachedCell_ = 0;
   int goalX_ = 0, goalY_ = 0;
   AStarParams params_;
   bool anyAngle_ = false;
   bool found_ = false;
-  long expansions_ = 0;
+  std::int64_t expansions_ = 0;
 };
 
 /// Traditional A* as a Planner.
 class AStarPlanner : public Planner {
  public:
   AStarPlanner(const OccupancyGrid& grid, const AStarParams& params = defaultAStarParams());
-  Algorithm algorithm() const override { return Algorithm::AStar; }
-  void reset(const Query& query) override;
-  Status step(long budget) override;
-  const PlanResult& result() const override { return result_; }
-  void debugDraw(DebugDraw& draw) const override;
   const GridSearch& search() const { return search_; }
   const AStarParams& params() const { return params_; }
 
  protected:
   AStarPlanner(const OccupancyGrid& grid, const AStarParams& params, Algorithm tag, bool anyAngle);
+  void start(const Query& query) override;
+  void advance(std::int64_t budget) override;
 
  private:
-  void finish(Status s, std::string message);
-  const OccupancyGrid* grid_;
   AStarParams params_;
-  Algorithm tag_;
   bool anyAngle_;
   GridSearch search_;
-  PlanResult result_;
 };
 
 /// Theta* (A. Nash, K. Daniel, S. Koenig, A. Felner, "Theta*: Any-Angle Path Planning on Grids",
@@ -115,10 +105,6 @@ class AStarPlanner : public Planner {
 class ThetaStarPlanner : public AStarPlanner {
  public:
   explicit ThetaStarPlanner(const OccupancyGrid& grid, const AStarParams& params = defaultAStarParams());
-  Algorithm algorithm() const override { return Algorithm::ThetaStar; }
 };
-
-/// Checks a grid query: InvalidStart / InvalidGoal when a point is outside or blocked, else Running.
-Status checkQuery(const OccupancyGrid& grid, const Query& query);
 
 }  // namespace fieldstar

@@ -10,30 +10,13 @@
 // Theory of Computing 8, 2012), linear in the number of cells.
 #pragma once
 
+#include "fieldstar/config.hpp"
 #include "fieldstar/grid.hpp"
 #include "fieldstar/types.hpp"
 
 #include <vector>
 
 namespace fieldstar {
-
-/// Field parameters. Units: cells for distances; gains are in potential units per cell^2
-/// (attractive) and potential units * cell^2 (repulsive). Only the ratio of the forces matters to
-/// the planners (APF steps along the force direction with a fixed step length).
-struct FieldParams {
-  double attractiveGain = 1.0;       ///< xi: attractive gain
-  double attractiveDistance = 20.0;  ///< d*: quadratic within, conic beyond [cells]
-  double repulsiveGain = 2000.0;     ///< eta: repulsive gain
-  double influenceDistance = 8.0;    ///< rho0: obstacles further than this do not repel [cells]
-  double minimumDistance = 0.25;     ///< rho is clamped to at least this, so U stays finite [cells]
-  bool borderIsObstacle = true;      ///< the map border repels like a wall
-};
-
-/// The field parameters used when nothing else is said (Box2D-style default definition).
-FieldParams defaultFieldParams();
-
-/// Throws std::invalid_argument naming the parameter when a value is NaN, infinite or out of range.
-void validate(const FieldParams& params);
 
 /// Exact squared Euclidean distance transform (Felzenszwalb-Huttenlocher). For each cell, the
 /// squared distance in cells from its centre to the nearest blocked cell centre; blocked cells get

@@ -1,12 +1,17 @@
 // fieldstar: the planner interface (after OMPL's ompl::base::Planner): every planner runs to
 // completion with plan() or in budgeted slices with step(budget); slicing gives exactly the
 // one-shot result, so the demo animates the code the tests check.
+//
+// The base holds what every planner shares: the query check, the result, the timing, the
+// termination condition and the event plumbing. A planner supplies start() and advance().
 #pragma once
 
 #include "fieldstar/events.hpp"
+#include "fieldstar/grid.hpp"
 #include "fieldstar/types.hpp"
 
 #include <chrono>
+#include <cstdint>
 #include <functional>
 #include <string>
 #include <vector>
@@ -29,8 +34,8 @@ struct PlanResult {
   std::vector<Vec2> path;          ///< sub-cell points, start first [cells]
   std::vector<Segment> segments;   ///< cover the path; consecutive segments share their joint
   double length = 0.0;             ///< Euclidean length of `path` [cells]
-  long iterations = 0;             ///< APF steps (all phases, for the hybrid)
-  long expansions = 0;             ///< A* / Theta* node expansions (all phases)
+  std::int64_t iterations = 0;     ///< APF steps (all phases, for the hybrid)
+  std::int64_t expansions = 0;     ///< A* / Theta* node expansions (all phases)
   double elapsedMs = 0.0;          ///< time spent inside plan()/step() [ms]
   std::vector<Event> events;       ///< the low-volume events, in order
   std::string message;             ///< why it stopped, for people
@@ -53,26 +58,34 @@ struct Query {
   Vec2 goal = Vec2::Zero();
 };
 
+/// InvalidStart / InvalidGoal when a point is not finite, outside the grid or in a blocked cell,
+/// else Running.
+Status checkQuery(const OccupancyGrid& grid, const Query& query);
+/// The message of an invalid query ("start is outside the map or on an obstacle").
+std::string invalidQueryMessage(Status s);
+
 class Planner {
  public:
   virtual ~Planner() = default;
-  virtual Algorithm algorithm() const = 0;
+  Algorithm algorithm() const { return algorithm_; }
 
   /// Starts a new run (clears the previous result). Validates start and goal; an invalid query
   /// finishes at once with InvalidStart / InvalidGoal.
-  virtual void reset(const Query& query) = 0;
+  void reset(const Query& query);
   /// Does at most `budget` units of work (APF steps or node expansions; at least 1) and returns
   /// the status: Running until the run ends.
-  virtual Status step(long budget) = 0;
+  Status step(std::int64_t budget);
   /// The result so far (final once step() returned something other than Running).
-  virtual const PlanResult& result() const = 0;
+  const PlanResult& result() const { return result_; }
   /// Draws the current state: path so far, markers (search areas come through events).
   virtual void debugDraw(DebugDraw& draw) const;
 
   /// reset() then step() until done.
   const PlanResult& plan(const Query& query);
-  Status status() const { return result().status; }
-  bool finished() const { return isFinished(status()); }
+  Status status() const { return result_.status; }
+  bool finished() const { return isFinished(result_.status); }
+  const Query& query() const { return query_; }
+  const OccupancyGrid& grid() const { return *grid_; }
 
   void setEventSink(EventSink* sink) { sink_ = sink; }
   EventSink* eventSink() const { return sink_; }
@@ -80,12 +93,34 @@ class Planner {
   const Termination& termination() const { return termination_; }
 
  protected:
-  /// Cancelled or Timeout when the termination condition says stop, else Running.
-  Status terminationStatus() const;
-  static const char* terminationMessage(Status s) { return s == Status::Cancelled ? "cancelled" : "deadline passed"; }
+  Planner(const OccupancyGrid& grid, Algorithm algorithm);
+  Planner(const Planner&) = delete;
+  Planner& operator=(const Planner&) = delete;
 
+  /// Sets up a run for a valid query (query_ and an empty result_ are in place).
+  virtual void start(const Query& query) = 0;
+  /// Does at most `budget` (>= 1) units of work; ends the run with finish().
+  virtual void advance(std::int64_t budget) = 0;
+
+  /// Ends the run: status, message, length, and the Finished event.
+  void finish(Status s, std::string message);
+  /// Records a low-volume event in the result and passes it to the sink; high-volume events go
+  /// only to a sink that wants them. `iteration` is the result's steps + expansions.
+  void emit(EventType type, const Vec2& at, double value = 0.0, const Vec2& to = Vec2::Zero());
+  /// The same for a ready event (a sub-planner's, or one made in another planner's name).
+  void emit(const Event& event);
+  /// True (and the run finished Cancelled / Timeout) when the termination condition says stop.
+  bool stopRequested();
+  bool sinkWantsHighVolume() const { return sink_ != nullptr && sink_->wantsHighVolume(); }
+
+  const OccupancyGrid* grid_;
+  Query query_;
+  PlanResult result_;
   EventSink* sink_ = nullptr;
   Termination termination_;
+
+ private:
+  Algorithm algorithm_;
 };
 
 /// Sum of the segment lengths of a polyline [cells].

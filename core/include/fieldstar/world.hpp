@@ -1,7 +1,10 @@
 // fieldstar: a map with its distance field, and a factory for every planner on it.
 #pragma once
 
-#include "fieldstar/fusion.hpp"
+#include "fieldstar/config.hpp"
+#include "fieldstar/field.hpp"
+#include "fieldstar/grid.hpp"
+#include "fieldstar/planner.hpp"
 
 #include <memory>
 #include <optional>

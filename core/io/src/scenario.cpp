@@ -176,42 +176,6 @@ OccupancyGrid parseMapFile(std::string_view content, const std::string& source, 
   return parseMovingAiMap(content, source, limits);
 }
 
-void applySetting(PlannerConfig& config, const std::string& rawName, const std::string& value) {
-  std::string name = rawName;
-  std::replace(name.begin(), name.end(), '_', '-');
-  if (name == "connectivity") {
-    if (value != "4" && value != "8") throw std::invalid_argument("connectivity: '" + value + "' must be 4 or 8");
-    config.astar.connectivity = value == "4" ? 4 : 8;
-  } else if (name == "heuristic") {
-    if (value == "manhattan") config.astar.heuristic = Heuristic::Manhattan;
-    else if (value == "octile") config.astar.heuristic = Heuristic::Octile;
-    else if (value == "euclidean") config.astar.heuristic = Heuristic::Euclidean;
-    else throw std::invalid_argument("heuristic: '" + value + "' must be manhattan, octile or euclidean");
-  } else if (name == "mode") {
-    if (value == "paper") config = [&] {
-      PlannerConfig c = config;
-      c.fusion.mode = FusionMode::Paper;
-      c.modifiedApf.stallIterations = 0;
-      return c;
-    }();
-    else if (value == "robust") config.fusion.mode = FusionMode::Robust;
-    else throw std::invalid_argument("mode: '" + value + "' must be robust or paper");
-  } else if (name == "replan-stretch") {
-    if (value != "true" && value != "false") throw std::invalid_argument("replan-stretch: '" + value + "' must be true or false");
-    config.fusion.replanStretch = value == "true";
-  } else if (name == "border-is-obstacle") {
-    if (value != "true" && value != "false") throw std::invalid_argument("border-is-obstacle: '" + value + "' must be true or false");
-    config.field.borderIsObstacle = value == "true";
-  } else {
-    const auto v = detail::parseNumber(value);
-    if (!v) {
-      if (findParameter(name) == nullptr) throw std::invalid_argument("unknown parameter '" + rawName + "'");
-      throw std::invalid_argument("parameter " + name + ": '" + value + "' is not a finite number");
-    }
-    setParameter(config, name, *v);
-  }
-}
-
 Scenario parseScenario(std::string_view text, const std::string& source, const Resolver& resolve, const ReadLimits& limits) {
   const Context cx{text, source};
   if (detail::trim(text).empty()) throw ReadError(source, 0, "empty file");
@@ -245,10 +209,17 @@ Scenario parseScenario(std::string_view text, const std::string& source, const R
   if (root.contains("parameters")) {
     const json& p = root["parameters"];
     if (!p.is_object()) cx.fail("parameters", "parameters: not an object");
+    // Applied in the parameter table's order (mode first), whatever the order in the file.
+    std::vector<std::pair<std::size_t, json::const_iterator>> settings;
     for (auto it = p.begin(); it != p.end(); ++it) {
-      std::string value = it->is_string() ? it->get<std::string>() : it->dump();
+      const ParameterInfo* info = findParameter(it.key());
+      if (info == nullptr) cx.fail(it.key(), "unknown parameter '" + it.key() + "'");
+      settings.emplace_back(std::size_t(info - parameterTable().data()), it);
+    }
+    std::stable_sort(settings.begin(), settings.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    for (const auto& [index, it] : settings) {
       try {
-        applySetting(s.config, it.key(), value);
+        setParameterText(s.config, it.key(), it->is_string() ? it->get<std::string>() : it->dump());
       } catch (const std::invalid_argument& e) {
         cx.fail(it.key(), e.what());
       }

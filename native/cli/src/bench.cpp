@@ -90,7 +90,7 @@ struct Measured {
   Status status = Status::Running;
   double medianMs = 0.0, minMs = 0.0, maxMs = 0.0;
   double length = 0.0;
-  long expansions = 0, iterations = 0;
+  std::int64_t expansions = 0, iterations = 0;
   int localMinima = 0;
   bool deterministic = true;
   PaperFigure paper;
@@ -120,7 +120,7 @@ double median(std::vector<double> v) {
 CaseResult measureCase(const std::string& name, const BenchOptions& o) {
   io::Scenario s = assets::loadScenario(name);
   PlannerFlags flags;
-  flags.mode = o.mode;
+  if (!o.mode.empty()) flags.give("mode", o.mode);
   const PlannerConfig config = applyFlags(s.config, flags);
   CaseResult c;
   c.name = name;
@@ -141,7 +141,7 @@ CaseResult measureCase(const std::string& name, const BenchOptions& o) {
     m.spec = spec;
     switch (spec.kind) {
       case RowKind::AStar4: {
-        const long bound = rc.astar.maxExpansions;
+        const std::int64_t bound = rc.astar.maxExpansions;
         rc.astar = paperAStarParams();  // 4-connected, Manhattan: the A* the paper tested
         rc.astar.maxExpansions = bound;
         m.algo = Algorithm::AStar;
@@ -149,7 +149,7 @@ CaseResult measureCase(const std::string& name, const BenchOptions& o) {
       }
       case RowKind::AStar8:
       case RowKind::Theta: {
-        const long bound = rc.astar.maxExpansions;
+        const std::int64_t bound = rc.astar.maxExpansions;
         rc.astar = defaultAStarParams();  // 8-connected, octile
         rc.astar.maxExpansions = bound;
         m.algo = spec.kind == RowKind::Theta ? Algorithm::ThetaStar : Algorithm::AStar;

@@ -1,8 +1,6 @@
 // fieldstar CLI: shared helpers.
 #include "common.hpp"
 
-#include "fieldstar/io/scenario.hpp"
-
 #include <unistd.h>
 
 #include <cerrno>
@@ -21,54 +19,31 @@ Algorithm parseAlgorithmFlag(const std::string& value) {
   throw UsageError("--algo '" + value + "': unknown algorithm (astar, apf, modified-apf, hybrid, theta)");
 }
 
-namespace {
-bool isTrueFalse(const std::string& v) { return v == "true" || v == "false"; }
-
-// The message of applySetting/setParameter after "FLAG VALUE: ".
-std::string stripPrefix(const std::string& message, const std::string& prefix) {
-  return message.compare(0, prefix.size(), prefix) == 0 ? message.substr(prefix.size()) : message;
+void PlannerFlags::give(std::string_view name, std::string text) {
+  const auto& table = parameterTable();
+  const ParameterInfo* p = findParameter(name);
+  if (p == nullptr) return;
+  const std::size_t i = std::size_t(p - table.data());
+  values.resize(table.size());
+  given.resize(table.size(), false);
+  values[i] = std::move(text);
+  given[i] = true;
 }
-}  // namespace
 
 PlannerConfig applyFlags(PlannerConfig config, const PlannerFlags& flags) {
-  if (!flags.mode.empty()) {
-    if (flags.mode != "robust" && flags.mode != "paper")
-      throw UsageError("--mode '" + flags.mode + "': must be robust or paper");
-    io::applySetting(config, "mode", flags.mode);
-  }
-  if (!flags.connectivity.empty()) {
-    if (flags.connectivity != "4" && flags.connectivity != "8")
-      throw UsageError("--connectivity '" + flags.connectivity + "': must be 4 or 8");
-    io::applySetting(config, "connectivity", flags.connectivity);
-  }
-  if (!flags.heuristic.empty()) {
-    if (flags.heuristic != "manhattan" && flags.heuristic != "octile" && flags.heuristic != "euclidean")
-      throw UsageError("--heuristic '" + flags.heuristic + "': must be manhattan, octile or euclidean");
-    io::applySetting(config, "heuristic", flags.heuristic);
-  }
-  if (!flags.replanStretch.empty()) {
-    if (!isTrueFalse(flags.replanStretch))
-      throw UsageError("--replan-stretch '" + flags.replanStretch + "': must be true or false");
-    io::applySetting(config, "replan-stretch", flags.replanStretch);
-  }
-  if (!flags.borderIsObstacle.empty()) {
-    if (!isTrueFalse(flags.borderIsObstacle))
-      throw UsageError("--border-is-obstacle '" + flags.borderIsObstacle + "': must be true or false");
-    io::applySetting(config, "border-is-obstacle", flags.borderIsObstacle);
-  }
   const auto& table = parameterTable();
   for (std::size_t i = 0; i < table.size() && i < flags.values.size(); ++i) {
     if (i >= flags.given.size() || !flags.given[i]) continue;
-    const std::string flag = "--" + std::string(table[i].name);
+    const std::string name(table[i].name);
     const std::string& text = flags.values[i];
-    double v = 0.0;
-    if (!parseDouble(text, v)) throw UsageError(flag + " '" + text + "': not a number");
     try {
-      setParameter(config, table[i].name, v);
+      setParameterText(config, name, text);
     } catch (const std::invalid_argument& e) {
-      // setParameter says "parameter NAME: VALUE is ..."; keep the part after the name.
-      throw UsageError(flag + " '" + text + "': " +
-                       stripPrefix(e.what(), "parameter " + std::string(table[i].name) + ": "));
+      // setParameterText says "parameter NAME: TEXT why" (names quoted); keep the why.
+      std::string why = e.what();
+      for (const std::string& prefix : {"parameter " + name + ": '" + text + "' ", "parameter " + name + ": " + text + " "})
+        if (why.compare(0, prefix.size(), prefix) == 0) why = why.substr(prefix.size());
+      throw UsageError("--" + name + " '" + text + "': " + why);
     }
   }
   try {
@@ -124,18 +99,6 @@ int exitCodeFor(Status s) {
     case Status::InvalidGoal: return kExitBadInput;
     default: return kExitNotReached;
   }
-}
-
-std::string segmentAlgoName(Algorithm a) {
-  switch (a) {
-    case Algorithm::Apf:
-    case Algorithm::ModifiedApf: return "apf";
-    case Algorithm::AStar:
-    case Algorithm::ModifiedAStar: return "astar";
-    case Algorithm::ThetaStar: return "theta";
-    case Algorithm::Hybrid: break;
-  }
-  return std::string(algorithmName(a));
 }
 
 std::string modeName(const PlannerConfig& config) { return std::string(fusionModeName(config.fusion.mode)); }

@@ -24,24 +24,21 @@ class UsageError : public std::runtime_error {
 /// The planner flags of `plan` and `batch`, kept as text until every flag is parsed so that each
 /// message can name the flag and the value exactly as typed.
 struct PlannerFlags {
-  std::string algo;              ///< empty: the command's default
-  std::string mode;              ///< robust | paper
-  std::string connectivity;      ///< 4 | 8
-  std::string heuristic;         ///< manhattan | octile | euclidean
-  std::string replanStretch;     ///< true | false
-  std::string borderIsObstacle;  ///< true | false
+  std::string algo;  ///< empty: the command's default
   /// One entry per fieldstar::parameterTable() row, same order; `given` says which were on the line.
   std::vector<std::string> values;
   std::vector<bool> given;
+  /// Marks the flag of table parameter `name` as given with `text` (for commands with own flags).
+  void give(std::string_view name, std::string text);
 };
 
 /// The five algorithms of the contract: astar, apf, modified-apf, hybrid, theta.
 Algorithm parseAlgorithmFlag(const std::string& value);
-/// `base` with the flags applied in a fixed order (mode, connectivity, heuristic, booleans, then
-/// every table parameter through setParameter), then validated. Throws UsageError.
+/// `base` with the given flags applied in table order (setParameterText), then validated.
+/// Throws UsageError naming the flag and the value as typed.
 PlannerConfig applyFlags(PlannerConfig base, const PlannerFlags& flags);
 
-/// A decimal number, the whole string (NaN and infinities parse, setParameter refuses them).
+/// A decimal number, the whole string (NaN and infinities parse; the caller refuses them).
 bool parseDouble(const std::string& text, double& out);
 /// "X,Y" with integer X and Y; throws UsageError naming `flag`.
 Cell parseCellFlag(const std::string& flag, const std::string& value);
@@ -50,9 +47,6 @@ void requireFreeCell(const OccupancyGrid& grid, Cell c, const std::string& what)
 
 /// Exit code for a finished run.
 int exitCodeFor(Status s);
-/// Segment names in the JSON: Apf and ModifiedApf -> "apf", AStar and ModifiedAStar -> "astar",
-/// ThetaStar -> "theta".
-std::string segmentAlgoName(Algorithm a);
 /// "fusion manager (robust)" style label of the configuration used.
 std::string modeName(const PlannerConfig& config);
 

@@ -24,41 +24,25 @@ std::string oneLine(std::string s) {
   return s;
 }
 
-std::string numberText(double v) { return format("%.10g", v); }
-
-/// The planner flags: --algo, --mode, --connectivity, --heuristic, the two switches of
-/// io::applySetting, and one flag per parameterTable() row (generated, so a new parameter gets
-/// its flag for free). Values stay text; applyFlags validates them.
+/// The planner flags: --algo and one flag per parameterTable() row (generated, so a new
+/// parameter gets its flag for free). Values stay text; applyFlags validates them.
 std::vector<CLI::Option*> addPlannerFlags(CLI::App& app, PlannerFlags& f, const std::string& defaultAlgo) {
   app.add_option("--algo", f.algo, "astar | apf | modified-apf | hybrid | theta (hybrid = the fusion manager; default " +
                                        defaultAlgo + ")")
       ->type_name("ALGO");
-  app.add_option("--mode", f.mode,
-                 "robust | paper: fusion manager mode (paper = exactly the paper: first border point, no stall test; "
-                 "default robust)")
-      ->type_name("MODE");
-  app.add_option("--connectivity", f.connectivity, "4 | 8: A* neighbourhood (default 8)")->type_name("N");
-  app.add_option("--heuristic", f.heuristic, "manhattan | octile | euclidean: A* heuristic (default octile)")
-      ->type_name("H");
-  app.add_option("--replan-stretch", f.replanStretch,
-                 "true | false: re-plan the A* stretch border -> local minimum with reduced-gain APF (default true)")
-      ->type_name("BOOL")
-      ->group("Planner parameters");
-  app.add_option("--border-is-obstacle", f.borderIsObstacle, "true | false: the map border repels like a wall (default true)")
-      ->type_name("BOOL")
-      ->group("Planner parameters");
-  const PlannerConfig defaults = defaultPlannerConfig();
   const auto& table = parameterTable();
   f.values.assign(table.size(), std::string());
   f.given.assign(table.size(), false);
   std::vector<CLI::Option*> options;
   for (std::size_t i = 0; i < table.size(); ++i) {
     const ParameterInfo& p = table[i];
-    const std::string help = std::string(p.description) + " [" + std::string(p.unit) + "; " +
-                             numberText(p.minimum) + " to " + numberText(p.maximum) +
-                             (p.integer ? ", integer" : "") + "; default " + numberText(p.get(defaults)) + "]";
-    options.push_back(app.add_option("--" + std::string(p.name), f.values[i], help)
-                          ->type_name(p.integer ? "INT" : "NUM")
+    const char* type = p.kind == ParameterKind::Integer ? "INT"
+                       : p.kind == ParameterKind::Bool  ? "BOOL"
+                       : p.kind == ParameterKind::Choice ? "NAME"
+                                                          : "NUM";
+    options.push_back(app.add_option("--" + std::string(p.name), f.values[i],
+                                     std::string(p.description) + " " + p.summary())
+                          ->type_name(type)
                           ->group("Planner parameters"));
   }
   return options;

@@ -111,9 +111,9 @@ int runPlan(const PlanOptions& o) {
     scene.title = where + ": " + std::string(algorithmName(algo)) +
                   (algo == Algorithm::Hybrid ? " (" + modeName(info.config) + " mode)" : std::string()) + ", " +
                   std::string(statusName(result.status));
-    scene.subtitle = format("length %.1f cells, %d local minima, %ld A* expansions, %ld APF steps, %.2f ms; "
+    scene.subtitle = format("length %.1f cells, %d local minima, %lld A* expansions, %lld APF steps, %.2f ms; "
                             "%dx%d, start (%d,%d), goal (%d,%d), %d-connected %s",
-                            result.length, result.localMinimumCount(), result.expansions, result.iterations,
+                            result.length, result.localMinimumCount(), (long long)result.expansions, (long long)result.iterations,
                             result.elapsedMs, info.width, info.height, info.start.x, info.start.y, info.goal.x,
                             info.goal.y, info.config.astar.connectivity,
                             std::string(heuristicName(info.config.astar.heuristic)).c_str());

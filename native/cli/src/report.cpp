@@ -35,7 +35,7 @@ Json eventJson(const Event& e) {
 
 Json segmentJson(const Segment& s) {
   Json j;
-  j["algo"] = segmentAlgoName(s.algorithm);
+  j["algo"] = std::string(segmentName(s.algorithm));
   j["first"] = s.first;
   j["last"] = s.last;
   return j;
@@ -84,12 +84,12 @@ void writePlanText(std::ostream& out, const RunInfo& info, const PlanResult& r) 
   if (!r.message.empty()) out << "  message       " << r.message << "\n";
   out << format("  length        %.3f cells (%zu points)\n", r.length, r.path.size());
   out << format("  time          %.3f ms planning, %.3f ms field build\n", r.elapsedMs, info.fieldMs);
-  out << format("  iterations    %ld APF steps\n", r.iterations);
-  out << format("  expansions    %ld\n", r.expansions);
+  out << format("  iterations    %lld APF steps\n", (long long)r.iterations);
+  out << format("  expansions    %lld\n", (long long)r.expansions);
   out << format("  local minima  %d\n", r.localMinimumCount());
   out << "  segments     ";
   if (r.segments.empty()) out << " none";
-  for (const Segment& s : r.segments) out << " " << segmentAlgoName(s.algorithm) << "[" << s.first << ".." << s.last << "]";
+  for (const Segment& s : r.segments) out << " " << std::string(segmentName(s.algorithm)) << "[" << s.first << ".." << s.last << "]";
   out << "\n";
   int shown = 0;
   for (const Event& e : r.events) {
@@ -99,8 +99,8 @@ void writePlanText(std::ostream& out, const RunInfo& info, const PlanResult& r) 
       out << "    ... (" << r.events.size() << " events in all; --format json lists them)\n";
       break;
     }
-    out << format("    %-16s at (%.2f, %.2f)  iteration %ld  value %.4g\n", std::string(eventName(e.type)).c_str(),
-                  e.at.x(), e.at.y(), e.iteration, e.value);
+    out << format("    %-16s at (%.2f, %.2f)  iteration %lld  value %.4g\n", std::string(eventName(e.type)).c_str(),
+                  e.at.x(), e.at.y(), (long long)e.iteration, e.value);
   }
 }
 

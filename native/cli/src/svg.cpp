@@ -171,13 +171,13 @@ std::string renderSvg(const SvgScene& s) {
   };
   bool hasApf = false, hasAStar = false, hasTheta = false;
   for (const Segment& seg : r.segments) {
-    const std::string n = segmentAlgoName(seg.algorithm);
+    const std::string n = std::string(segmentName(seg.algorithm));
     hasApf |= n == "apf";
     hasAStar |= n == "astar";
     hasTheta |= n == "theta";
   }
   if (r.segments.empty() && r.path.size() > 1) {
-    const std::string n = segmentAlgoName(r.algorithm);
+    const std::string n = std::string(segmentName(r.algorithm));
     hasApf |= n == "apf";
     hasAStar |= n == "astar";
     hasTheta |= n == "theta";

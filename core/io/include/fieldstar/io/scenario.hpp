@@ -16,7 +16,7 @@
 // }
 #pragma once
 
-#include "fieldstar/fusion.hpp"
+#include "fieldstar/config.hpp"
 #include "fieldstar/grid.hpp"
 #include "fieldstar/io/read_error.hpp"
 
@@ -51,10 +51,6 @@ using Resolver = std::function<std::optional<std::string>(const std::string& pat
 /// the JSON line where possible and the offending value.
 Scenario parseScenario(std::string_view json, const std::string& source, const Resolver& resolve,
                        const ReadLimits& limits = {});
-
-/// Applies "parameters" style settings (names from the parameter table plus "connectivity",
-/// "heuristic", "mode", "replan-stretch") to `config`. Throws std::invalid_argument.
-void applySetting(PlannerConfig& config, const std::string& name, const std::string& value);
 
 /// Parses a map file by its extension (.map, .pgm); throws ReadError.
 OccupancyGrid parseMapFile(std::string_view content, const std::string& source, const ReadLimits& limits = {});

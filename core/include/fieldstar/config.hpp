@@ -1,0 +1,143 @@
+// fieldstar: the definition structs of every planner (Box2D style: plain structs with defaults)
+// and PlannerConfig, which holds one of each. The ranges, kinds and names of the fields are in
+// one place, the parameter table (params.hpp); validate() checks against it.
+#pragma once
+
+#include <cstdint>
+#include <string_view>
+
+namespace fieldstar {
+
+/// Field parameters. Units: cells for distances; gains are in potential units per cell^2
+/// (attractive) and potential units * cell^2 (repulsive). Only the ratio of the forces matters to
+/// the planners (APF steps along the force direction with a fixed step length).
+struct FieldParams {
+  double attractiveGain = 1.0;       ///< xi: attractive gain
+  double attractiveDistance = 20.0;  ///< d*: quadratic within, conic beyond [cells]
+  double repulsiveGain = 2000.0;     ///< eta: repulsive gain
+  double influenceDistance = 8.0;    ///< rho0: obstacles further than this do not repel [cells]
+  double minimumDistance = 0.25;     ///< rho is clamped to at least this, so U stays finite [cells]
+  bool borderIsObstacle = true;      ///< the map border repels like a wall
+};
+
+enum class Heuristic : std::uint8_t { Manhattan, Octile, Euclidean };
+/// "manhattan", "octile", "euclidean".
+std::string_view heuristicName(Heuristic h);
+
+struct AStarParams {
+  int connectivity = 8;                    ///< 4 or 8
+  Heuristic heuristic = Heuristic::Octile;
+  double heuristicWeight = 1.0;            ///< >1 gives weighted A* (not optimal) [1]
+  std::int64_t maxExpansions = 100'000'000;  ///< iteration bound [expansions]
+};
+
+struct ApfParams {
+  double stepLength = 1.0;             ///< length of one descent step [cells]
+  std::int64_t maxIterations = 20000;  ///< iteration bound [steps]
+  double goalTolerance = 1.0;          ///< the goal counts as reached within this distance [cells]
+  /// Traditional APF declares a local minimum when the best potential seen has not dropped for
+  /// this many steps (fixed-length descent bounces forever around a minimum) [steps].
+  std::int64_t stallIterations = 60;
+  /// A force smaller than this fraction of the conic attractive force xi*d* is "no force" [1].
+  double forceEpsilon = 1e-9;
+  /// A step into an obstacle is retried at half length this many times before giving up.
+  int maxStepHalvings = 6;
+};
+
+struct ModifiedApfParams {
+  /// Algorithm 1: an angle at the middle of the last three points below this is oscillation [deg].
+  double oscillationAngleDeg = 35.0;
+  /// Distance of the 8 probe points of the local-minimum test from the current point [cells].
+  double localMinimumProbeRadius = 1.0;
+  /// Local-minimum test: the cancellation ratio |mean of the 8 forces| / mean of their magnitudes
+  /// (1 = all forces parallel, 0 = they cancel, see docs/algorithm.md) must be below this [1].
+  double localMinimumRatio = 0.25;
+  /// Local-minimum test, second reading of Fig. 3b: the point is a minimum when none of the 8
+  /// surrounding points has a lower potential (catches the valley along a concave corner's
+  /// bisector, where the forces flip rather than cancel).
+  bool discreteMinimumTest = true;
+  /// Robust addition: a local minimum is also declared after this many steps without a new best
+  /// potential (catches limit cycles the angle test misses); the path is then cut back to the
+  /// best point, which is reported as the minimum. 0 disables (paper mode) [steps].
+  std::int64_t stallIterations = 40;
+};
+
+struct ModifiedAStarParams {
+  /// A route point is outside the local-minimum area when directionScore(force, goal - p) is at
+  /// least this: 2 = toward the goal along x, y or both (our reading of "== goal direction"),
+  /// 3 = the same compass sector only [2..3].
+  int borderMinScore = 2;
+  /// Route points closer than this to the local minimum are never border points: the force is
+  /// near zero there and its direction is noise [cells].
+  double minBorderDistance = 2.0;
+};
+
+enum class FusionMode : std::uint8_t {
+  /// Robust default: a border point is accepted only if modified APF from it does not descend
+  /// into a minimum already met; a minimum met twice is left with A* all the way to the goal.
+  Robust,
+  /// Exactly the paper: the first border point is taken; can loop (bounded by maxHandoffs).
+  Paper,
+};
+/// "robust", "paper".
+std::string_view fusionModeName(FusionMode m);
+
+struct FusionParams {
+  FusionMode mode = FusionMode::Robust;
+  /// "the Fusion Manager will reduce the repulsive force": the repulsive gain is multiplied by
+  /// this while the stretch border -> local minimum is re-planned [1, in (0, 1]].
+  double repulsiveGainFactor = 0.5;
+  /// Re-plan the A* stretch with reduced-gain APF (section 2.3); off keeps the A* stretch.
+  bool replanStretch = true;
+  /// Bound on APF -> A* handoffs. Past it, robust mode goes A* all the way from the current
+  /// minimum; paper mode ends with IterationLimit [handoffs].
+  int maxHandoffs = 16;
+  /// Robust: border candidates tried per local minimum before going A* all the way [probes].
+  int maxBorderProbes = 8;
+  /// Robust: after a rejected candidate, skip this many route points [points].
+  int borderProbeSkip = 3;
+  /// Two local minima closer than this are the same minimum [cells].
+  double minimumMergeRadius = 3.0;
+  /// Robust: a probe that ends in a new minimum is accepted only if that minimum is at least this
+  /// much closer to the goal than the current one (a trap's back wall is a valley of "new"
+  /// minima side by side; this keeps the manager from walking along it) [cells].
+  double minimumProgress = 5.0;
+};
+
+/// Every parameter of every planner, as one definition.
+struct PlannerConfig {
+  FieldParams field;
+  AStarParams astar;
+  ApfParams apf;
+  ModifiedApfParams modifiedApf;
+  ModifiedAStarParams modifiedAStar;
+  FusionParams fusion;
+};
+
+/// The defaults (the values written above).
+PlannerConfig defaultPlannerConfig();
+/// The paper-faithful configuration: FusionMode::Paper and no robust additions (no stall test).
+PlannerConfig paperPlannerConfig();
+/// Turns `config` into paper mode (what "mode": "paper" means everywhere).
+void applyPaperMode(PlannerConfig& config);
+
+inline FieldParams defaultFieldParams() { return FieldParams{}; }
+inline AStarParams defaultAStarParams() { return AStarParams{}; }
+/// The paper's A*: 4-connected, Manhattan heuristic (section 2.2, "Manhattan Distance which was tested").
+AStarParams paperAStarParams();
+inline ApfParams defaultApfParams() { return ApfParams{}; }
+inline ModifiedApfParams defaultModifiedApfParams() { return ModifiedApfParams{}; }
+inline ModifiedAStarParams defaultModifiedAStarParams() { return ModifiedAStarParams{}; }
+inline FusionParams defaultFusionParams() { return FusionParams{}; }
+
+/// Each throws std::invalid_argument("parameter NAME: VALUE ...") naming the first value that is
+/// outside its range in the parameter table (or breaks a rule between two parameters).
+void validate(const FieldParams& params);
+void validate(const AStarParams& params);
+void validate(const ApfParams& params);
+void validate(const ModifiedApfParams& params);
+void validate(const ModifiedAStarParams& params);
+void validate(const FusionParams& params);
+void validate(const PlannerConfig& config);
+
+}  // namespace fieldstar

@@ -1,0 +1,53 @@
+// fieldstar: the fusion paper's modified A* (section 2.2, Algorithm 2; docs/algorithm.md quotes
+// it next to each reading made here): A* from a local minimum toward the goal; after the search
+// and before building the route it walks the route and returns the first point that is outside
+// the local-minimum area (the field direction agrees with the goal direction), or the goal.
+#pragma once
+
+#include "fieldstar/astar.hpp"
+#include "fieldstar/config.hpp"
+#include "fieldstar/field.hpp"
+
+#include <vector>
+
+namespace fieldstar {
+
+/// Algorithm 2's direction matrix, generalised to any goal direction: 3 when the field direction
+/// falls in the same of the 8 compass sectors as the goal direction, 2 in a neighbouring sector
+/// (the axis cells "leading to the goal" next to the goal cell), 1 for no direction (the centre),
+/// 0 otherwise.
+int directionScore(const Vec2& fieldDirection, const Vec2& goalDirection);
+
+class ModifiedAStarPlanner : public Planner {
+ public:
+  /// The field (with the query goal) supplies the force directions of the border test.
+  ModifiedAStarPlanner(const OccupancyGrid& grid, const DistanceField& distance,
+                       const FieldParams& field = defaultFieldParams(),
+                       const AStarParams& astar = defaultAStarParams(),
+                       const ModifiedAStarParams& params = defaultModifiedAStarParams());
+  void setFieldParams(const FieldParams& field) { fieldParams_ = field; }
+  void debugDraw(DebugDraw& draw) const override;
+
+  /// After Reached: the whole route local minimum -> goal, and the indices of every route point
+  /// that passes the border test, in route order. result().path ends at the first candidate (or
+  /// the goal when there is none).
+  const std::vector<Vec2>& route() const { return route_; }
+  const std::vector<int>& borderCandidates() const { return candidates_; }
+  bool endsAtBorder() const { return !candidates_.empty(); }
+  const GridSearch& search() const { return search_; }
+
+ protected:
+  void start(const Query& query) override;
+  void advance(std::int64_t budget) override;
+
+ private:
+  const DistanceField* distance_;
+  FieldParams fieldParams_;
+  AStarParams astar_;
+  ModifiedAStarParams params_;
+  GridSearch search_;
+  std::vector<Vec2> route_;
+  std::vector<int> candidates_;
+};
+
+}  // namespace fieldstar
