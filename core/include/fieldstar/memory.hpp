@@ -4,7 +4,8 @@
 // docs/robustness.md ("Memory budget").
 #pragma once
 
-#include "fieldstar/fusion.hpp"
+#include "fieldstar/config.hpp"
+#include "fieldstar/types.hpp"
 
 #include <cstdint>
 #include <stdexcept>
