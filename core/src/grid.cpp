@@ -78,7 +78,7 @@ bool OccupancyGrid::segmentIsFree(const Vec2& a, const Vec2& b) const {
   const double ulo = std::min(ua, ub), uhi = std::max(ua, ub);
   if (ulo < 0.0 || uhi > double(width_) || std::min(va, vb) < 0.0 || std::max(va, vb) > double(height_)) return false;
   const double du = ub - ua, dv = vb - va;
-  const int c0 = int(std::ceil(ulo)) - 1, c1 = int(std::floor(uhi));
+  const int c0 = clampToInt(std::ceil(ulo)) - 1, c1 = clampToInt(std::floor(uhi));  // in [0, width] here
   for (int c = c0; c <= c1; ++c) {
     double vlo, vhi;
     if (du == 0.0) {
@@ -89,7 +89,7 @@ bool OccupancyGrid::segmentIsFree(const Vec2& a, const Vec2& b) const {
       const double w0 = va + (s0 - ua) / du * dv, w1 = va + (s1 - ua) / du * dv;
       vlo = std::min(w0, w1), vhi = std::max(w0, w1);
     }
-    const int r0 = int(std::ceil(vlo)) - 1, r1 = int(std::floor(vhi));
+    const int r0 = clampToInt(std::ceil(vlo)) - 1, r1 = clampToInt(std::floor(vhi));
     for (int r = r0; r <= r1; ++r) {
       if (c < 0 || r < 0 || c >= width_ || r >= height_) continue;  // touching the outer edge only
       if (cells_[index(c, r)] != 0) return false;

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <charconv>
+#include <climits>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -74,8 +75,10 @@ std::size_t splitFields(std::string_view s, std::array<std::string_view, N>& out
 /// empty when it can. Checked before the grid is allocated. `noun`: "map" or "image".
 inline std::string gridSizeProblem(const ReadLimits& limits, long long width, long long height, const char* noun) {
   const std::string size = std::to_string(width) + "x" + std::to_string(height);
-  if (width > limits.maxDimension || height > limits.maxDimension)
-    return std::string(noun) + " of " + size + " cells: a side exceeds the limit of " + std::to_string(limits.maxDimension);
+  // A grid side is an int, whatever limits.maxDimension says.
+  const long long maxSide = std::min<long long>(limits.maxDimension, INT_MAX);
+  if (width > maxSide || height > maxSide)
+    return std::string(noun) + " of " + size + " cells: a side exceeds the limit of " + std::to_string(maxSide);
   if (width > 0 && height > limits.maxCells / width)
     return std::string(noun) + " of " + size + " cells exceeds the limit of " + std::to_string(limits.maxCells) + " cells";
   if (limits.memoryLimitMB > 0.0) {
