@@ -113,23 +113,30 @@ void FusionPlanner::absorbCounters(const PlanResult& sub) {
 
 void FusionPlanner::handleApfResult(const PlanResult& r) {
   append(r.path, Algorithm::Apf);
+  const bool robust = config_.fusion.mode == FusionMode::Robust;
+  // Robust: an APF run that spent its whole iteration bound without reaching the goal or a
+  // minimum (fuzz_planners found one creeping up a two-cell corridor, oscillating across it, each
+  // step a new best potential) is left with A* all the way from where it stands.
+  const bool exhausted = robust && r.status == Status::IterationLimit;
   switch (r.status) {
     case Status::Reached: finish(Status::Reached, "goal reached"); return;
     case Status::LocalMinimum: break;
-    default: finish(r.status, r.message); return;
+    default:
+      if (exhausted) break;
+      finish(r.status, r.message);
+      return;
   }
   const Vec2 m = r.path.back();
-  const bool robust = config_.fusion.mode == FusionMode::Robust;
   const bool bounded = handoffs_ >= config_.fusion.maxHandoffs;
   if (bounded && !robust) {
     finish(Status::IterationLimit, "handoff bound (" + std::to_string(config_.fusion.maxHandoffs) + ") reached");
     return;
   }
   ++handoffs_;
-  const bool known = isKnownMinimum(m);
-  if (!known) minima_.push_back(m);
+  const bool known = !exhausted && isKnownMinimum(m);
+  if (!known && !exhausted) minima_.push_back(m);
   // Robust: a minimum met twice, or one past the handoff bound, is left with A* all the way.
-  const bool allTheWay = robust && (known || bounded);
+  const bool allTheWay = robust && (known || bounded || exhausted);
   emitAs(EventType::HandoffToAStar, Algorithm::Hybrid, m, allTheWay ? 1.0 : 0.0, query_.goal);
   startAStar(m, allTheWay);
 }
@@ -143,7 +150,7 @@ void FusionPlanner::onAStarFinished() {
   const auto& route = astar_.route();
   if (astarAllTheWay_ || !astar_.endsAtBorder()) {
     append(route, Algorithm::AStar);
-    finish(Status::Reached, astarAllTheWay_ ? "goal reached (A* all the way from a minimum met twice)" : "goal reached");
+    finish(Status::Reached, astarAllTheWay_ ? "goal reached (A* all the way from where APF stopped)" : "goal reached");
     return;
   }
   candidateCursor_ = 0;

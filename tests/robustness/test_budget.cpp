@@ -5,6 +5,7 @@
 #include "fieldstar/fieldstar.hpp"
 #include "fieldstar/io/movingai.hpp"
 #include "fieldstar/io/scenario.hpp"
+#include "fieldstar/path.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -121,4 +122,34 @@ TEST_CASE("APF with a billion iterations and no stall test is refused, a smaller
   CHECK(r.status == Status::IterationLimit);
   CHECK(r.iterations == 5000);
   CHECK(r.path.size() == 5001);
+}
+
+TEST_CASE("robust hybrid reaches where APF creeps up a two-cell corridor for its whole bound", "[robustness][fusion]") {
+  // Found by the 10-minute soak of fuzz_planners (corpus: regression-corridor-creep.bin): modified
+  // APF oscillates across the corridor, each step a slightly better potential (no stall, no
+  // minimum), and used all 20000 iterations; the robust hybrid then ended iteration_limit where
+  // A* reached.
+  const char* rows[] = {"G..@....@..@.@@.", "@..@.@@.@..@.@@.", "@..@.@@.@..@.@@.", "@..@.@@.@..@.@@.",
+                        "@..@.@@.@..@.@@.", "@..@.@@.@..@.@@.", "@..@.@@.@..@.@@.", "@..@.@@.@..@.@@.",
+                        "@..@.@@.@..@.@@.", "@..@.@@.@..@.@@.", "@..@.@@.@..@.@@.", "@..@.@@.@..@.@@.",
+                        "@..@.@@.@..@.@@.", "@..@.@@.@..@.@@.", "@..@.@@.@..@.@@.", "@.S@.@@.@..@.@@."};
+  OccupancyGrid grid(16, 16);
+  for (int y = 0; y < 16; ++y)
+    for (int x = 0; x < 16; ++x) grid.setBlocked(x, y, rows[y][x] == '@');
+  const Query q{Vec2(2.3, 14.8), Vec2(-0.25, 0.4)};
+  PlannerConfig config = defaultPlannerConfig();
+  config.astar.connectivity = 4;
+  config.astar.heuristic = Heuristic::Manhattan;
+  World world(grid, config.field);
+  REQUIRE(makePlanner(Algorithm::AStar, world, config)->plan(q).status == Status::Reached);
+  const PlanResult apf = makePlanner(Algorithm::ModifiedApf, world, config)->plan(q);
+  CHECK(apf.status == Status::IterationLimit);  // the creep itself
+  CHECK(apf.iterations == config.apf.maxIterations);
+  const auto hybrid = makePlanner(Algorithm::Hybrid, world, config);
+  const PlanResult& r = hybrid->plan(q);
+  REQUIRE(r.status == Status::Reached);
+  CHECK(r.countEvents(EventType::HandoffToAStar) == 1);
+  const PathCheck check = validatePath(world.grid(), r.path, q.start, q.goal, 0.7072);
+  INFO(check.problem);
+  CHECK(check.valid);
 }
