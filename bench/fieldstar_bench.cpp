@@ -1,4 +1,4 @@
-// fieldstar Google Benchmark targets (issue 5). Build with -DFIELDSTAR_BUILD_BENCH=ON, run
+// fieldstar Google Benchmark targets. Build with -DFIELDSTAR_BUILD_BENCH=ON, run
 //   build-bench/bench/fieldstar_bench
 // Counters: ns_per_cell / ns_per_exp / ns_per_query are seconds per item (kInvert), shown with an
 // SI prefix ("12.3n" = 12.3 ns).

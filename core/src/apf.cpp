@@ -9,6 +9,7 @@ namespace fieldstar {
 
 namespace {
 constexpr double kPi = 3.14159265358979323846;
+constexpr double kStallMargin = 1e-4;  // relative improvement that counts as progress [1]
 
 }  // namespace
 
@@ -93,7 +94,9 @@ bool ApfPlannerBase::reachGoalIfClose() {
 
 bool ApfPlannerBase::stalled(std::int64_t limit) {
   const double u = field_.potential(result_.path.back());
-  if (u < bestPotential_ - 1e-12 * std::max(1.0, std::abs(bestPotential_))) {
+  // A new best must be better by a relative margin: an oscillation that converges on a point
+  // improves by ever smaller amounts and would otherwise never count as stalled.
+  if (u < bestPotential_ - kStallMargin * std::max(1.0, std::abs(bestPotential_))) {
     bestPotential_ = u;
     bestIteration_ = result_.iterations;
     bestIndex_ = result_.path.size() - 1;

@@ -102,6 +102,7 @@ void GridSearch::begin(Cell start, Cell goal, const AStarParams& params, bool an
   }
   heap_.clear();
   found_ = false;
+  lastF_ = 0.0;
   expansions_ = 0;
   goalX_ = goal.x;
   goalY_ = goal.y;
@@ -137,6 +138,7 @@ Status GridSearch::run(std::int64_t budget, EventSink* sink, Algorithm tag, Expa
     const std::uint32_t cur = item.cell;
     nodes[cur].stamp = closed;
     ++expansions_;
+    lastF_ = item.f;
     const int cy = int(cur / uw), cx = int(cur - std::uint32_t(cy) * uw);
     if (report) {
       Event e;

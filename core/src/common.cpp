@@ -62,6 +62,9 @@ std::string_view eventName(EventType t) {
     case EventType::BorderRejected: return "border_rejected";
     case EventType::RepulsiveGainChanged: return "repulsion";
     case EventType::SegmentJoined: return "segment";
+    case EventType::HedgeWon: return "hedge";
+    case EventType::Descent: return "descent";
+    case EventType::Shortened: return "shortened";
     case EventType::Finished: return "finished";
   }
   return "unknown";
@@ -159,6 +162,7 @@ void Planner::finish(Status s, std::string message) {
   result_.status = s;
   result_.message = std::move(message);
   result_.length = pathLength(result_.path);
+  if (!(result_.rawLength > result_.length)) result_.rawLength = result_.length;  // set above only when shortened
   emit(EventType::Finished, result_.path.empty() ? query_.start : result_.path.back(), double(int(s)));
 }
 

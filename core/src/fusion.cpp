@@ -1,38 +1,59 @@
-// fieldstar: the fusion paper's fusion manager (section 2.3).
+// fieldstar: the fusion paper's fusion manager (section 2.3), paper and robust modes.
 #include "fieldstar/fusion.hpp"
 
 #include "fieldstar/debug_draw.hpp"
+#include "fieldstar/path.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <string>
 
 namespace fieldstar {
 
-// ---------------------------------------------------------------------------------------------
-// FusionPlanner
+namespace {
+// The path and its segments after shortcutPath(): each new edge kept[k] -> kept[k+1] belongs to
+// the segment its first original edge was in; runs of edges of one segment become that segment
+// again, so segments still cover the path.
+void applyShortcuts(const std::vector<int>& kept, std::vector<Vec2>& path, std::vector<Segment>& segments) {
+  std::vector<int> segmentOfEdge(path.size(), 0);
+  for (std::size_t s = 0; s < segments.size(); ++s)
+    for (int i = segments[s].first; i < segments[s].last; ++i) segmentOfEdge[std::size_t(i)] = int(s);
+  std::vector<Vec2> newPath;
+  std::vector<Segment> newSegments;
+  newPath.reserve(kept.size());
+  for (std::size_t k = 0; k < kept.size(); ++k) {
+    newPath.push_back(path[std::size_t(kept[k])]);
+    if (k + 1 == kept.size()) break;
+    const Segment& from = segments[std::size_t(segmentOfEdge[std::size_t(kept[k])])];
+    if (newSegments.empty() || newSegments.back().algorithm != from.algorithm)
+      newSegments.push_back(Segment{from.algorithm, int(k), int(k) + 1});
+    else
+      newSegments.back().last = int(k) + 1;
+  }
+  path = std::move(newPath);
+  segments = std::move(newSegments);
+}
+}  // namespace
 
 FusionPlanner::FusionPlanner(const OccupancyGrid& grid, const DistanceField& distance, const PlannerConfig& config)
-    : Planner(grid, Algorithm::Hybrid), config_(config),
+    : Planner(grid, Algorithm::Hybrid), config_(config), distance_(&distance),
       apf_(grid, distance, config.field, config.apf, config.modifiedApf),
       stretch_(grid, distance, config.field, config.apf, config.modifiedApf),
-      astar_(grid, distance, config.field, config.astar, config.modifiedAStar) {
+      astar_(grid, distance, config.field, config.astar, config.modifiedAStar), basins_(grid), hedge_(grid) {
   validate(config_);
   forward_.owner = this;
-  buffer_.owner = this;
   stepsOnly_.owner = this;
+  escape_.owner = this;
+  certify_.owner = this;
 }
 
-// Sinks the sub-planners report to. `Forward` records and passes events on live; `Buffer` keeps a
-// probe's events until the probe is accepted; `StepsOnly` passes only the high-volume ones (the
-// stretch re-plan's own minima are not minima of the fused run).
+// Sinks the sub-planners report to. `Forward` records and passes events on live; `StepsOnly`
+// passes only the high-volume ones (the stretch re-plan's own minima are not minima of the run).
 void FusionPlanner::Forward::onEvent(const Event& e) {
   if (e.type != EventType::Finished) owner->emit(e);
 }
 bool FusionPlanner::Forward::wantsHighVolume() const { return owner->sinkWantsHighVolume(); }
-void FusionPlanner::Buffer::onEvent(const Event& e) {
-  if (e.type != EventType::Finished && !isHighVolume(e.type)) events.push_back(e);
-}
 void FusionPlanner::StepsOnly::onEvent(const Event& e) {
   if (isHighVolume(e.type) && owner->sink_ != nullptr) owner->sink_->onEvent(e);
 }
@@ -66,10 +87,15 @@ void FusionPlanner::append(const std::vector<Vec2>& points, Algorithm algo) {
 
 void FusionPlanner::start(const Query& query) {
   minima_.clear();
+  knownSinks_.clear();
   handoffs_ = 0;
-  continuation_.reset();
+  fromBorder_ = false;
+  basinsReady_ = false;
+  currentSink_ = goalSink_ = BasinMap::kNone;
   doneIterations_ = 0;
   doneExpansions_ = 0;
+  escapeExpansions_ = 0;
+  hedgeStarted_ = hedgeWon_ = false;
   for (Planner* p : std::initializer_list<Planner*>{&apf_, &stretch_, &astar_}) p->setTermination(termination_);
   startApf(query.start);
 }
@@ -81,11 +107,22 @@ void FusionPlanner::startApf(const Vec2& from) {
   phase_ = Phase::Apf;
 }
 
-void FusionPlanner::startAStar(const Vec2& from, bool allTheWay) {
-  astarAllTheWay_ = allTheWay;
+void FusionPlanner::startAStar(const Vec2& from, Search search) {
+  // The hedge moves first: an A* that answers within its first two attempts (an enclosed start)
+  // leaves the escape nothing to add.
+  if (robust() && advanceHedge(escapeExpansions_)) {
+    takeHedge();
+    return;
+  }
+  search_ = search;
   currentMinimum_ = from;
   astar_.setFieldParams(config_.field);
   astar_.setEventSink(&forward_);
+  escape_.lookForBorder = search == Search::Escape;
+  astar_.setStopRule(robust() ? &escape_ : nullptr);
+  AStarParams params = config_.astar;
+  if (robust() && search == Search::Escape) params.heuristicWeight *= config_.fusion.escapeWeight;
+  astar_.setAStarParams(params);
   astar_.reset(Query{from, query_.goal});
   phase_ = Phase::AStar;
 }
@@ -96,13 +133,17 @@ bool FusionPlanner::isKnownMinimum(const Vec2& p) const {
   return false;
 }
 
+bool FusionPlanner::isKnownSink(std::uint32_t sink) const {
+  if (std::find(knownSinks_.begin(), knownSinks_.end(), sink) != knownSinks_.end()) return true;
+  return isKnownMinimum(centreOf(basins_.cellAt(sink)));
+}
+
 const Planner* FusionPlanner::activePlanner() const {
   switch (phase()) {
-    case Phase::Apf:
-    case Phase::Probe: return &apf_;
+    case Phase::Apf: return &apf_;
     case Phase::AStar: return &astar_;
     case Phase::Stretch: return &stretch_;
-    default: return nullptr;
+    default: return nullptr;  // the hedge is a GridSearch, not a planner
   }
 }
 
@@ -111,87 +152,236 @@ void FusionPlanner::absorbCounters(const PlanResult& sub) {
   doneExpansions_ += sub.expansions;
 }
 
+void FusionPlanner::complete(const std::string& message, bool certify) {
+  if (robust() && config_.fusion.shortenPath) shorten();
+  // The certificate needs an admissible hedge (weight 1); a bound of 1e6 or more is "off".
+  certify = certify && robust() && config_.fusion.hedgeRatio > 0.0 && config_.astar.heuristicWeight == 1.0 &&
+            config_.fusion.lengthBound < 1e6;
+  if (certify) {
+    // The straight line is a lower bound of every route: most open-map paths are proved at once.
+    const double lowerBound = std::max((query_.goal - query_.start).norm(), hedgeStarted_ ? hedge_.lastExpandedF() : 0.0);
+    if (result_.length > config_.fusion.lengthBound * lowerBound) {
+      message_ = message;
+      if (!hedgeStarted_) {
+        hedge_.begin(cellOf(query_.start), cellOf(query_.goal), config_.astar, false);
+        hedgeStarted_ = true;
+      }
+      phase_ = Phase::Certify;
+      return;
+    }
+  }
+  finish(Status::Reached, message);
+}
+
+bool FusionPlanner::Certify::stopAt(std::uint32_t) {
+  const FusionPlanner& f = *owner;
+  return f.result_.length <= f.config_.fusion.lengthBound * f.hedge_.lastExpandedF();
+}
+
+void FusionPlanner::onCertified() {
+  if (!hedge_.found() || hedge_.reachedCell() != cellOf(query_.goal)) {
+    // Certified (or the hedge ended without an answer): the hybrid's path stands.
+    finish(Status::Reached, message_);
+    return;
+  }
+  // The hedge reached the goal first: A*'s optimum, shortened like the hybrid's path; the shorter wins.
+  std::vector<Vec2> path = hedgeRoute();
+  std::vector<Segment> segments = {Segment{Algorithm::AStar, 0, int(path.size()) - 1}};
+  const double raw = pathLength(path);
+  if (config_.fusion.shortenPath) applyShortcuts(shortcutPath(*grid_, *distance_, path, config_.fusion.shortcutClearance), path, segments);
+  if (pathLength(path) >= result_.length) {
+    finish(Status::Reached, message_);
+    return;
+  }
+  emitAs(EventType::HedgeWon, Algorithm::AStar, query_.start, double(hedge_.expansions()), query_.goal);
+  result_.path = std::move(path);
+  result_.segments = std::move(segments);
+  result_.rawLength = raw;
+  finish(Status::Reached, "goal reached (by the A* from the start: it proved the hybrid's path too long)");
+}
+
+std::vector<Vec2> FusionPlanner::hedgeRoute() const {
+  std::vector<Vec2> route;
+  for (const Cell& c : hedge_.route()) route.push_back(centreOf(c));
+  if (route.empty() || route.front() != query_.start) route.insert(route.begin(), query_.start);
+  if (route.back() != query_.goal) route.push_back(query_.goal);
+  return route;
+}
+
+void FusionPlanner::shorten() {
+  const std::vector<int> kept = shortcutPath(*grid_, *distance_, result_.path, config_.fusion.shortcutClearance);
+  if (kept.size() == result_.path.size()) return;
+  const double raw = pathLength(result_.path);
+  applyShortcuts(kept, result_.path, result_.segments);
+  result_.rawLength = raw;
+  result_.length = pathLength(result_.path);
+  emitAs(EventType::Shortened, Algorithm::Hybrid, result_.path.front(), raw - result_.length, result_.path.back());
+}
+
 void FusionPlanner::handleApfResult(const PlanResult& r) {
+  // Robust: APF from a border point that slides back into a minimum already met disagrees with
+  // the basin labels the border was chosen by (they are taken at cell centres, APF steps between
+  // them); the labels' own descent from the border is used instead.
+  if (robust() && fromBorder_ && r.status == Status::LocalMinimum && isKnownMinimum(r.path.back())) {
+    fromBorder_ = false;
+    descendFrom(border_);
+    return;
+  }
+  fromBorder_ = false;
   append(r.path, Algorithm::Apf);
   switch (r.status) {
-    case Status::Reached: finish(Status::Reached, "goal reached"); return;
-    case Status::LocalMinimum: break;
+    case Status::Reached: complete("goal reached"); return;
+    case Status::LocalMinimum: onLocalMinimum(r.path.back()); return;
     default: finish(r.status, r.message); return;
   }
-  const Vec2 m = r.path.back();
-  const bool robust = config_.fusion.mode == FusionMode::Robust;
+}
+
+void FusionPlanner::descendFrom(const Vec2& from) {
+  const std::vector<Cell> cells = basins_.descent(cellOf(from));
+  std::vector<Vec2> points;
+  points.reserve(cells.size() + 1);
+  points.push_back(from);
+  bool atGoal = false;
+  for (const Cell& c : cells) {
+    points.push_back(centreOf(c));
+    // The goal within APF's reach ends the descent there (the goal's sink can lie past it).
+    if ((points.back() - query_.goal).norm() <= config_.apf.goalTolerance &&
+        grid_->segmentIsFree(points.back(), query_.goal)) {
+      points.push_back(query_.goal);
+      atGoal = true;
+      break;
+    }
+  }
+  const Vec2 end = points.back();
+  emitAs(EventType::Descent, Algorithm::Hybrid, from, double(points.size() - 1), end);
+  append(points, Algorithm::Apf);
+  if (atGoal) {
+    complete("goal reached");
+    return;
+  }
+  emitAs(EventType::LocalMinimum, Algorithm::Hybrid, end, 0.0);
+  onLocalMinimum(end);
+}
+
+void FusionPlanner::onLocalMinimum(const Vec2& m) {
   const bool bounded = handoffs_ >= config_.fusion.maxHandoffs;
-  if (bounded && !robust) {
+  if (bounded && !robust()) {
     finish(Status::IterationLimit, "handoff bound (" + std::to_string(config_.fusion.maxHandoffs) + ") reached");
     return;
   }
   ++handoffs_;
   const bool known = isKnownMinimum(m);
   if (!known) minima_.push_back(m);
-  // Robust: a minimum met twice, or one past the handoff bound, is left with A* all the way.
-  const bool allTheWay = robust && (known || bounded);
+  if (robust()) {
+    if (!basinsReady_) {
+      basins_.reset(PotentialField(*distance_, config_.field, query_.goal));
+      goalSink_ = basins_.sinkOf(cellOf(query_.goal));
+      basinsReady_ = true;
+    }
+    currentSink_ = basins_.sinkOf(cellOf(m));
+    knownSinks_.push_back(currentSink_);
+    // A minimum in the goal's own basin: APF stalled between cell centres (a door, a gap) where
+    // the labels still lead down to the goal; follow them.
+    if (currentSink_ == goalSink_ && !known && cellOf(m) != basins_.cellAt(goalSink_)) {
+      descendFrom(m);
+      return;
+    }
+  }
+  // Robust: a minimum met twice or one past the handoff bound means the field keeps leading the
+  // robot astray: the A* from the start finishes the plan (within the work bound, and optimal).
+  // Without the hedge, and at the goal's sink itself (the goal is then beyond APF's reach, e.g. in
+  // a pocket), A* goes on from the minimum.
+  if (robust() && (known || bounded) && config_.fusion.hedgeRatio > 0.0) {
+    finishWithHedge();
+    return;
+  }
+  const bool allTheWay = robust() && (known || bounded || currentSink_ == goalSink_);
   emitAs(EventType::HandoffToAStar, Algorithm::Hybrid, m, allTheWay ? 1.0 : 0.0, query_.goal);
-  startAStar(m, allTheWay);
+  startAStar(m, allTheWay ? Search::ToGoal : Search::Escape);
+}
+
+bool FusionPlanner::advanceHedge(std::int64_t escapeExpansions) {
+  const double ratio = config_.fusion.hedgeRatio;
+  if (!(ratio > 0.0)) return false;
+  if (!hedgeStarted_) {
+    hedge_.begin(cellOf(query_.start), cellOf(query_.goal), config_.astar, false);
+    hedgeStarted_ = true;
+  }
+  // Before the escapes' expansion k + 1 the hedge has had 2 + ratio * k attempts. It answers
+  // after E expansions (Reached), or E + 1 attempts when the last finds the open list empty
+  // (NoPath), so the escapes have spent at most ceil((E - 1) / ratio) then: with ratio 2 the run
+  // expands at most 1.5 E cells (docs/algorithm.md, "work bound").
+  const double allowed = std::min(2.0 + ratio * double(escapeExpansions), 4e18);
+  const std::int64_t owed = std::int64_t(allowed) - hedge_.expansions();
+  if (owed <= 0) return false;
+  const Status s = hedge_.run(owed, sink_, Algorithm::AStar);
+  if (s == Status::Running) return false;
+  // Reached, or NoPath / IterationLimit: the hedge has the answer A* gives either way.
+  hedgeWon_ = true;
+  return true;
+}
+
+bool FusionPlanner::Escape::stopAt(std::uint32_t cell) {
+  FusionPlanner& f = *owner;
+  if (f.advanceHedge(++f.escapeExpansions_)) return true;  // ends the escape; onAStarFinished() takes the hedge
+  if (!lookForBorder) return false;
+  const Cell c = f.basins_.cellAt(cell);
+  const Vec2 p = centreOf(c);
+  if ((p - f.currentMinimum_).norm() < f.config_.modifiedAStar.minBorderDistance) return false;
+  const std::uint32_t sink = f.basins_.sinkOf(cell);
+  if (sink != f.goalSink_) {
+    if (f.isKnownSink(sink)) return false;
+    const double progress = (f.currentMinimum_ - f.query_.goal).norm() -
+                            (centreOf(f.basins_.cellAt(sink)) - f.query_.goal).norm();
+    if (progress < f.config_.fusion.minimumProgress) return false;
+  }
+  // Algorithm 2's direction test, as in the paper: the field leads toward the goal here.
+  const Vec2 force = PotentialField(*f.distance_, f.config_.field, f.query_.goal).force(p);
+  return directionScore(force, f.query_.goal - p) >= f.config_.modifiedAStar.borderMinScore;
+}
+
+void FusionPlanner::finishWithHedge() {
+  if (!hedgeStarted_) advanceHedge(0);  // begins it (one expansion)
+  if (hedgeWon_) {
+    takeHedge();
+    return;
+  }
+  phase_ = Phase::Hedge;
+}
+
+void FusionPlanner::takeHedge() {
+  const double hedgeExpansions = double(hedge_.expansions());
+  if (!hedge_.found()) {
+    const Status s = hedge_.expansions() >= config_.astar.maxExpansions ? Status::IterationLimit : Status::NoPath;
+    finish(s, s == Status::NoPath ? "the goal is not reachable from the start" : "expansion bound reached");
+    return;
+  }
+  result_.path.clear();
+  result_.segments.clear();
+  emitAs(EventType::HedgeWon, Algorithm::AStar, query_.start, hedgeExpansions, query_.goal);
+  append(hedgeRoute(), Algorithm::AStar);
+  complete("goal reached (by the A* from the start, which ran alongside the escapes and got there first)", false);
 }
 
 void FusionPlanner::onAStarFinished() {
   const PlanResult& r = astar_.result();
+  if (hedgeWon_) {
+    takeHedge();
+    return;
+  }
   if (r.status != Status::Reached) {
     finish(r.status, r.message);
     return;
   }
   const auto& route = astar_.route();
-  if (astarAllTheWay_ || !astar_.endsAtBorder()) {
+  if (search_ != Search::Escape || !astar_.endsAtBorder()) {
     append(route, Algorithm::AStar);
-    finish(Status::Reached, astarAllTheWay_ ? "goal reached (A* all the way from a minimum met twice)" : "goal reached");
+    complete(search_ == Search::ToGoal ? "goal reached (A* all the way from a minimum met twice, past the handoff "
+                                         "bound or in the goal's own basin)"
+                                       : "goal reached");
     return;
   }
-  candidateCursor_ = 0;
-  probes_ = 0;
-  if (config_.fusion.mode == FusionMode::Paper) {
-    acceptBorder(astar_.borderCandidates().front());
-    return;
-  }
-  tryNextCandidate();
-}
-
-void FusionPlanner::tryNextCandidate() {
-  const auto& candidates = astar_.borderCandidates();
-  if (candidateCursor_ < candidates.size() && probes_ < config_.fusion.maxBorderProbes) {
-    const int index = candidates[candidateCursor_];
-    ++probes_;
-    probeBuffer().clear();
-    apf_.setFieldParams(config_.field);
-    apf_.setEventSink(&buffer_);
-    apf_.reset(Query{astar_.route()[std::size_t(index)], query_.goal});
-    phase_ = Phase::Probe;
-    return;
-  }
-  // No acceptable border: A* all the way to the goal.
-  append(astar_.route(), Algorithm::AStar);
-  finish(Status::Reached, "goal reached (A* all the way: no border point leaves the minimum)");
-}
-
-void FusionPlanner::onProbeFinished() {
-  const PlanResult& r = apf_.result();
-  const auto& candidates = astar_.borderCandidates();
-  const int index = candidates[candidateCursor_];
-  const Vec2 end = r.path.empty() ? Vec2::Zero() : r.path.back();
-  const double progress = (currentMinimum_ - query_.goal).norm() - (end - query_.goal).norm();
-  const bool accepted = r.status == Status::Reached ||
-                        (r.status == Status::LocalMinimum && !isKnownMinimum(end) &&
-                         (end - currentMinimum_).norm() > config_.fusion.minimumMergeRadius &&
-                         progress >= config_.fusion.minimumProgress);
-  if (accepted) {
-    continuation_ = r;
-    continuation_->events = probeBuffer();
-    acceptBorder(index);
-    return;
-  }
-  emitAs(EventType::BorderRejected, Algorithm::Hybrid, astar_.route()[std::size_t(index)], double(index), end);
-  const int skipTo = index + config_.fusion.borderProbeSkip;
-  while (candidateCursor_ < candidates.size() && candidates[candidateCursor_] <= skipTo) ++candidateCursor_;
-  tryNextCandidate();
+  acceptBorder(astar_.borderCandidates().front());
 }
 
 void FusionPlanner::acceptBorder(int routeIndex) {
@@ -223,8 +413,7 @@ void FusionPlanner::onStretchFinished() {
   const PlanResult& r = stretch_.result();
   const auto& route = astar_.route();
   const double astarLength = pathLength(std::vector<Vec2>(route.begin(), route.begin() + borderIndex_ + 1));
-  const bool useApf = r.status == Status::Reached &&
-                      (config_.fusion.mode == FusionMode::Paper || r.length < astarLength);
+  const bool useApf = r.status == Status::Reached && (!robust() || r.length < astarLength);
   if (useApf) {
     std::vector<Vec2> reversed(r.path.rbegin(), r.path.rend());
     append(reversed, Algorithm::Apf);
@@ -237,21 +426,30 @@ void FusionPlanner::onStretchFinished() {
 
 void FusionPlanner::continueAfterBorder() {
   emitAs(EventType::HandoffToApf, Algorithm::Hybrid, border_, 0.0, query_.goal);
-  if (continuation_) {
-    // Robust mode already ran APF from the border (the accepted probe): reuse it.
-    PlanResult r = std::move(*continuation_);
-    continuation_.reset();
-    for (const Event& e : r.events) emit(e);
-    handleApfResult(r);
-    return;
-  }
   startApf(border_);
+  fromBorder_ = true;
 }
 
 void FusionPlanner::advance(std::int64_t budget) {
   std::int64_t remaining = budget;
   while (remaining > 0 && !finished()) {
     if (stopRequested()) break;
+    if (phase_ == Phase::Certify) {
+      const std::int64_t before = hedge_.expansions();
+      const Status s = hedge_.run(remaining, sink_, Algorithm::AStar, &certify_);
+      remaining -= std::max<std::int64_t>(hedge_.expansions() - before, 1);
+      result_.expansions = doneExpansions_ + hedgeExpansions();
+      if (s != Status::Running) onCertified();
+      continue;
+    }
+    if (phase_ == Phase::Hedge) {
+      const std::int64_t before = hedge_.expansions();
+      const Status s = hedge_.run(remaining, sink_, Algorithm::AStar);
+      remaining -= std::max<std::int64_t>(hedge_.expansions() - before, 1);
+      result_.expansions = doneExpansions_ + hedgeExpansions();
+      if (s != Status::Running) takeHedge();
+      continue;
+    }
     Planner* active = phase_ == Phase::AStar ? static_cast<Planner*>(&astar_)
                       : phase_ == Phase::Stretch ? static_cast<Planner*>(&stretch_)
                                                  : static_cast<Planner*>(&apf_);
@@ -260,19 +458,33 @@ void FusionPlanner::advance(std::int64_t budget) {
     const std::int64_t used = active->result().iterations + active->result().expansions - before;
     remaining -= std::max<std::int64_t>(used, 1);  // phase changes cost one unit, so the loop always ends
     result_.iterations = doneIterations_ + (phase_ == Phase::AStar ? 0 : active->result().iterations);
-    result_.expansions = doneExpansions_ + (phase_ == Phase::AStar ? active->result().expansions : 0);
+    result_.expansions = doneExpansions_ + (phase_ == Phase::AStar ? active->result().expansions : 0) + hedgeExpansions();
     if (!isFinished(s)) continue;
     absorbCounters(active->result());
     result_.iterations = doneIterations_;
-    result_.expansions = doneExpansions_;
+    result_.expansions = doneExpansions_ + hedgeExpansions();
     switch (phase_) {
       case Phase::Apf: handleApfResult(apf_.result()); break;
       case Phase::AStar: onAStarFinished(); break;
-      case Phase::Probe: onProbeFinished(); break;
       case Phase::Stretch: onStretchFinished(); break;
+      case Phase::Hedge:
+      case Phase::Certify:
       case Phase::Done: break;
     }
   }
+}
+
+std::string_view firstAStarEnd(const PlanResult& r) {
+  bool inAStar = false;
+  for (const Event& e : r.events) {
+    if (e.type == EventType::HandoffToAStar) {
+      if (inAStar) return "";
+      inAStar = true;
+    } else if (inAStar && e.type == EventType::BorderPoint) {
+      return "border";
+    }
+  }
+  return inAStar && r.status == Status::Reached ? "goal" : "";
 }
 
 void FusionPlanner::debugDraw(DebugDraw& draw) const {

@@ -50,23 +50,29 @@ void ModifiedAStarPlanner::start(const Query& query) {
 }
 
 void ModifiedAStarPlanner::advance(std::int64_t budget) {
-  const Status s = search_.run(budget, sink_, Algorithm::ModifiedAStar);
+  const Status s = search_.run(budget, sink_, Algorithm::ModifiedAStar, stopRule_);
   result_.expansions = search_.expansions();
   if (s == Status::NoPath) return finish(s, "the goal is not reachable from the local minimum");
   if (s == Status::IterationLimit) return finish(s, "expansion bound reached");
   if (s != Status::Reached) return;
-  // The route from the (sub-cell) local minimum through cell centres to the (sub-cell) goal.
+  // The route from the (sub-cell) local minimum through cell centres to the (sub-cell) goal, or
+  // to the cell the stop rule accepted.
   const std::vector<Cell> cells = search_.route();
+  const bool atGoal = search_.reachedCell() == cellOf(query_.goal);
   if (centreOf(cells.front()) != query_.start) route_.push_back(query_.start);
   for (const Cell& c : cells) route_.push_back(centreOf(c));
-  if (route_.back() != query_.goal) route_.push_back(query_.goal);
-  // Algorithm 2 on each route point, before the route is used: the first point outside the
-  // local-minimum area (the field direction agrees with the goal direction) is the border.
-  const PotentialField field(*distance_, fieldParams_, query_.goal);
-  for (int i = 1; i + 1 < int(route_.size()); ++i) {
-    const Vec2& p = route_[std::size_t(i)];
-    if ((p - query_.start).norm() < params_.minBorderDistance) continue;
-    if (directionScore(field.force(p), query_.goal - p) >= params_.borderMinScore) candidates_.push_back(i);
+  if (atGoal && route_.back() != query_.goal) route_.push_back(query_.goal);
+  if (stopRule_ != nullptr) {
+    if (!atGoal) candidates_.push_back(int(route_.size()) - 1);
+  } else {
+    // Algorithm 2 on each route point, before the route is used: the first point outside the
+    // local-minimum area (the field direction agrees with the goal direction) is the border.
+    const PotentialField field(*distance_, fieldParams_, query_.goal);
+    for (int i = 1; i + 1 < int(route_.size()); ++i) {
+      const Vec2& p = route_[std::size_t(i)];
+      if ((p - query_.start).norm() < params_.minBorderDistance) continue;
+      if (directionScore(field.force(p), query_.goal - p) >= params_.borderMinScore) candidates_.push_back(i);
+    }
   }
   const int last = candidates_.empty() ? int(route_.size()) - 1 : candidates_.front();
   result_.path.assign(route_.begin(), route_.begin() + last + 1);

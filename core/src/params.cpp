@@ -36,6 +36,7 @@ PlannerConfig defaultPlannerConfig() { return PlannerConfig{}; }
 void applyPaperMode(PlannerConfig& config) {
   config.fusion.mode = FusionMode::Paper;
   config.modifiedApf.stallIterations = 0;
+  config.fusion.shortenPath = false;
 }
 
 PlannerConfig paperPlannerConfig() {
@@ -167,14 +168,23 @@ const std::vector<ParameterInfo>& parameterTable() {
               fusion.replanStretch),
       FS_NUMBER("max-handoffs", "fusion manager: bound on APF -> A* handoffs", "handoffs", K::Integer, G::Fusion, 1, 1e6,
                 fusion.maxHandoffs),
-      FS_NUMBER("max-border-probes", "robust: border candidates tried per minimum", "probes", K::Integer, G::Fusion, 1,
-                1e6, fusion.maxBorderProbes),
-      FS_NUMBER("border-probe-skip", "robust: route points skipped after a rejected candidate", "points", K::Integer,
-                G::Fusion, 0, 1e6, fusion.borderProbeSkip),
+      FS_NUMBER("max-border-probes", "no effect (robust escapes stop at the basin border); kept for compatibility",
+                "probes", K::Integer, G::Fusion, 1, 1e6, fusion.maxBorderProbes),
+      FS_NUMBER("border-probe-skip", "no effect (robust escapes stop at the basin border); kept for compatibility",
+                "points", K::Integer, G::Fusion, 0, 1e6, fusion.borderProbeSkip),
       FS_NUMBER("minimum-merge-radius", "two local minima closer than this are the same", "cells", K::Number, G::Fusion,
                 0.0, 1e6, fusion.minimumMergeRadius),
-      FS_NUMBER("minimum-progress", "robust: a new minimum must be this much closer to the goal", "cells", K::Number,
-                G::Fusion, 0.0, 1e6, fusion.minimumProgress),
+      FS_NUMBER("minimum-progress", "robust: an escape ends only where descent leads to the goal or to a minimum this much closer",
+                "cells", K::Number, G::Fusion, 0.0, 1e6, fusion.minimumProgress),
+      FS_NUMBER("escape-weight", "robust: heuristic weight of the escape searches (times heuristic-weight)", "1",
+                K::Number, G::Fusion, 1.0, 100.0, fusion.escapeWeight),
+      FS_NUMBER("hedge-ratio", "robust: A* from the start runs this many expansions per escape expansion; 0 off",
+                "1", K::Number, G::Fusion, 0.0, 1e6, fusion.hedgeRatio),
+      FS_NUMBER("length-bound", "robust: the path is proved within this factor of A*'s optimum (hedge A* runs on)",
+                "1", K::Number, G::Fusion, 1.0, 1e6, fusion.lengthBound),
+      FS_BOOL("shorten", "robust: shorten the joined path with line-of-sight shortcuts", Fusion, fusion.shortenPath),
+      FS_NUMBER("shortcut-clearance", "a shortcut keeps at least min(this, the replaced points' clearance) from obstacles",
+                "cells", K::Number, G::Fusion, 0.0, 1e3, fusion.shortcutClearance),
   };
   return table;
 }

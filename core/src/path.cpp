@@ -1,6 +1,8 @@
 // fieldstar: path validation.
 #include "fieldstar/path.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <sstream>
 
 namespace fieldstar {
@@ -33,6 +35,83 @@ PathCheck validatePath(const OccupancyGrid& grid, const std::vector<Vec2>& path,
                                   " crosses an obstacle");
   }
   return check;
+}
+
+}  // namespace fieldstar
+
+namespace fieldstar {
+
+double segmentClearance(const DistanceField& distance, const Vec2& a, const Vec2& b) {
+  const double length = (b - a).norm();
+  const int samples = std::max(1, int(std::ceil(length * 4.0)));
+  double lowest = distance.rho(a);
+  for (int k = 1; k <= samples; ++k) lowest = std::min(lowest, distance.rho(a + (b - a) * (double(k) / samples)));
+  return lowest;
+}
+
+namespace {
+// segmentClearance(a, b) >= required, sampled every half cell and stopping at the first miss.
+bool keepsClearance(const DistanceField& distance, const Vec2& a, const Vec2& b, double required) {
+  const int samples = std::max(1, int(std::ceil((b - a).norm() * 2.0)));
+  for (int k = 1; k < samples; ++k)
+    if (distance.rho(a + (b - a) * (double(k) / samples)) < required) return false;
+  return true;
+}
+}  // namespace
+
+std::vector<int> shortcutPath(const OccupancyGrid& grid, const DistanceField& distance, const std::vector<Vec2>& path,
+                              double clearance) {
+  std::vector<int> kept;
+  const int n = int(path.size());
+  if (n == 0) return kept;
+  // rho at every path point, and the clearance a shortcut anchor -> j must keep: the smallest rho
+  // of the points it replaces, capped by the parameter.
+  std::vector<double> rho(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) rho[std::size_t(i)] = distance.rho(path[std::size_t(i)]);
+  auto sees = [&](int anchor, int j, double replaced) {
+    const Vec2& a = path[std::size_t(anchor)];
+    const Vec2& b = path[std::size_t(j)];
+    if (!grid.segmentIsFree(a, b)) return false;
+    const double required = std::min(replaced, clearance);
+    return required <= 0.0 || keepsClearance(distance, a, b, required);
+  };
+  // Visibility along a path is nearly monotone (once a corner hides the path it stays hidden), so
+  // the farthest visible point is found by doubling the reach, then halving the gap; a short
+  // linear look beyond catches points that hide only briefly (a wiggle toward a wall).
+  constexpr int kLookahead = 6;
+  std::vector<double> prefixMin;  // prefixMin[k] = min rho over path[anchor .. anchor + k]
+  int anchor = 0;
+  kept.push_back(0);
+  // Each round keeps one point strictly after the anchor: at most n rounds.
+  while (anchor < n - 1) {
+    prefixMin.assign(1, rho[std::size_t(anchor)]);
+    auto replacedUpTo = [&](int j) {
+      while (int(prefixMin.size()) <= j - anchor)
+        prefixMin.push_back(std::min(prefixMin.back(), rho[std::size_t(anchor) + prefixMin.size()]));
+      return prefixMin[std::size_t(j - anchor)];
+    };
+    int best = anchor + 1;  // the path's own edge is always allowed
+    int step = 1, hi = n;   // hi: first index known not to be seen (or n)
+    while (best + step < n) {
+      const int j = best + step;
+      if (!sees(anchor, j, replacedUpTo(j))) {
+        hi = j;
+        break;
+      }
+      best = j;
+      step *= 2;
+    }
+    for (int lo = best; hi - lo > 1;) {
+      const int mid = lo + (hi - lo) / 2;
+      if (sees(anchor, mid, replacedUpTo(mid))) lo = best = mid;
+      else hi = mid;
+    }
+    for (int j = best + 1; j < n && j <= best + kLookahead; ++j)
+      if (sees(anchor, j, replacedUpTo(j))) best = j;
+    kept.push_back(best);
+    anchor = best;
+  }
+  return kept;
 }
 
 }  // namespace fieldstar

@@ -1,4 +1,4 @@
-# native/cli: the `fieldstar` command-line tool (plan, batch, bench, scenarios). Issue 3 is its
+# native/cli: the `fieldstar` command-line tool (plan, batch, bench, scenarios). Its
 # contract: command names, JSON fields and exit codes are kept stable.
 find_package(CLI11 CONFIG QUIET)
 if(NOT TARGET CLI11::CLI11)
@@ -10,7 +10,7 @@ endif()
 find_path(FIELDSTAR_STB_DIR stb/stb_image_write.h PATHS /usr/include REQUIRED)
 
 add_executable(fieldstar_cli
-  src/main.cpp src/common.cpp src/report.cpp src/plan.cpp src/batch.cpp src/bench.cpp
+  src/main.cpp src/common.cpp src/report.cpp src/plan.cpp src/batch.cpp src/bench.cpp src/bench_suite.cpp
   src/scenarios.cpp src/svg.cpp src/png.cpp)
 set_target_properties(fieldstar_cli PROPERTIES OUTPUT_NAME fieldstar)
 target_include_directories(fieldstar_cli PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/src" "${FIELDSTAR_STB_DIR}")

@@ -1,4 +1,4 @@
-# tests/cli: runs the built `fieldstar` binary (popen) and checks the contract of issue 3: exit
+# tests/cli: runs the built `fieldstar` binary (popen) and checks its documented contract: exit
 # codes, JSON fields, batch on a committed .scen, SVG well-formedness, flag validation.
 if(NOT TARGET fieldstar_cli)
   message(STATUS "tests/cli: the CLI is not built (FIELDSTAR_BUILD_CLI=OFF): skipped")

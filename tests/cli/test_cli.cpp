@@ -1,4 +1,4 @@
-// tests/cli: the `fieldstar` command-line tool, run as a process. Checks the interface of issue 3:
+// tests/cli: the `fieldstar` command-line tool, run as a process. Checks its documented interface:
 // exit codes (0 reached, 1 not reached, 2 bad usage or input), the JSON fields, a batch run on a
 // committed Moving AI .scen with zero queries off the optimum, well-formed SVG, flag validation.
 #include <catch2/catch.hpp>
@@ -486,4 +486,42 @@ TEST_CASE("bench prints the paper's Table 6 layout with the paper's figures and 
     CHECK(c["ratios"][key]["ours"].is_number());
   // "shorter than A*" holds against the paper's 4-connected A*.
   CHECK(c["ratios"]["hybrid_length_over_astar_length"]["ours"].get<double>() < 1.0);
+}
+
+TEST_CASE("plan JSON has raw_length: the hybrid's length before shortening", "[cli]") {
+  const json robust = planJson("--scenario case2", 0);
+  REQUIRE(robust.contains("raw_length"));
+  CHECK(robust["raw_length"].get<double>() > robust["length"].get<double>());
+  CHECK(countType(robust["events"], "shortened") == 1);
+  const json paper = planJson("--scenario case2 --mode paper", 0);
+  CHECK(paper["raw_length"].get<double>() == paper["length"].get<double>());  // paper mode does not shorten
+  CHECK(countType(paper["events"], "shortened") == 0);
+  const json off = planJson("--scenario case2 --shorten false --length-bound 1000000", 0);
+  CHECK(off["length"].get<double>() == Approx(robust["raw_length"].get<double>()));
+}
+
+TEST_CASE("bench --suite movingai: per map queries, reached, time and length ratios", "[cli]") {
+  const Run r = run("bench --suite movingai --queries 2 --repeat 1 --format json");
+  INFO("stderr: " << r.err);
+  REQUIRE(r.code == 0);
+  const json b = json::parse(r.out);
+  CHECK(b["suite"] == "movingai");
+  std::set<std::string> maps;
+  for (const json& m : b["maps"]) {
+    maps.insert(m["map"].get<std::string>());
+    CHECK(m["queries"].get<int>() == 2);
+    CHECK(m["hybrid_reached"] == m["astar_reached"]);
+    for (const char* key : {"astar_ms", "hybrid_ms", "time_ratio", "expansion_ratio", "mean_length_ratio",
+                            "worst_length_ratio", "field_ms", "seeded_queries"})
+      CHECK(m.contains(key));
+    // The hybrid's work bound (hedge ratio 2) and length bound (1.15) hold on every query.
+    CHECK(m["worst_expansion_ratio"].get<double>() <= 1.5);
+    CHECK(m["worst_length_ratio"].get<double>() <= 1.15 + 1e-6);
+  }
+  CHECK(maps.count("64room_000") == 1);  // a map with a .scen
+  CHECK(maps.count("maze-128-128-10") == 1);  // a map with seeded queries
+  CHECK(b["total"]["queries"].get<int>() == 2 * int(b["maps"].size()));
+  requireUsageError("bench --suite moving", {"--suite", "moving"});
+  requireUsageError("bench --suite movingai --maps /nonexistent-folder", {"--maps", "/nonexistent-folder"});
+  requireUsageError("bench --suite movingai --no-bundled", {"no maps"});
 }

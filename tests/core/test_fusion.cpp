@@ -22,12 +22,27 @@ TEST_CASE("Case I: APF and the hybrid reach the goal on the same path", "[fusion
   const auto s = scenario("case1");
   World w(s.grid, s.config.field);
   const PlanResult apf = TraditionalApfPlanner(w.grid(), w.distance(), s.config.field, s.config.apf).plan(queryOf(s));
-  const PlanResult hybrid = runHybrid(s, s.config);
   REQUIRE(apf.status == Status::Reached);
+  // Paper mode, and robust mode without shortening: exactly APF's path.
+  PlannerConfig unshortened = s.config, paper = s.config;
+  unshortened.fusion.shortenPath = false;
+  applyPaperMode(paper);
+  for (const PlannerConfig& c : {paper, unshortened}) {
+    const PlanResult hybrid = runHybrid(s, c);
+    REQUIRE(hybrid.status == Status::Reached);
+    REQUIRE(hybrid.localMinimumCount() == 0);
+    REQUIRE(hybrid.path == apf.path);
+    REQUIRE(hybrid.length == Approx(apf.length));
+    REQUIRE(hybrid.rawLength == hybrid.length);
+    REQUIRE(hybrid.segments.size() == 1);
+    requireValid(s.grid, hybrid, queryOf(s));
+  }
+  // Robust default: the same path shortened; raw_length is APF's length.
+  const PlanResult hybrid = runHybrid(s, s.config);
   REQUIRE(hybrid.status == Status::Reached);
-  REQUIRE(hybrid.localMinimumCount() == 0);
-  REQUIRE(hybrid.path == apf.path);
-  REQUIRE(hybrid.length == Approx(apf.length));
+  REQUIRE(hybrid.rawLength == Approx(apf.length));
+  REQUIRE(hybrid.length < apf.length);
+  REQUIRE(hybrid.countEvents(EventType::Shortened) == 1);
   REQUIRE(hybrid.segments.size() == 1);
   requireValid(s.grid, hybrid, queryOf(s));
 }
@@ -89,6 +104,8 @@ TEST_CASE("every built-in scenario meets its stated expectations", "[fusion][sce
       if (r.status == Status::Reached) requireValid(s.grid, r, queryOf(s));
       if (*algo == Algorithm::Hybrid && s.expected.hybridMinLocalMinima >= 0)
         CHECK(r.localMinimumCount() >= s.expected.hybridMinLocalMinima);
+      if (*algo == Algorithm::Hybrid && !s.expected.hybridFirstAStarEndsAt.empty())
+        CHECK(firstAStarEnd(r) == s.expected.hybridFirstAStarEndsAt);
     }
   }
 }

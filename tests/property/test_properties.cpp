@@ -1,6 +1,8 @@
 // Property tests on >= 1000 seeded random maps with traps (U-cups, walls with gaps, clutter;
 // 30..80 cells a side). For each map, with start and goal on free cells:
-//   - robust hybrid (default config) reaches the goal exactly when A* does, else ends NoPath;
+//   - robust hybrid (default config) reaches the goal exactly when A* does, else ends NoPath; it
+//     expands at most 1.5x the cells of one plain A* from the start (the hedge, docs/algorithm.md
+//     "work bound"), and its path is at most length-bound (1.15) times A*'s;
 //   - every path returned as Reached is valid (validatePath);
 //   - A* 8- and 4-connected lengths equal a reference Dijkstra's;
 //   - Theta* length <= A* length;
@@ -56,7 +58,8 @@ TEST_CASE("random trap maps: planners agree with Dijkstra and with each other", 
   int astarReached = 0, hybridReached = 0, paperReached = 0, apfReached = 0, mapfReached = 0;
   long hybridMinima = 0;
   int maxHandoffs = 0, maxPaperHandoffs = 0;
-  double maxThetaRatio = 0.0;
+  double maxThetaRatio = 0.0, maxWorkRatio = 0.0, maxLengthRatio = 0.0, lengthRatioSum = 0.0;
+  int hedgeWins = 0;
   const PlannerConfig robust = defaultPlannerConfig();
   const PlannerConfig paper = paperPlannerConfig();
   AStarParams four = defaultAStarParams();
@@ -112,6 +115,19 @@ TEST_CASE("random trap maps: planners agree with Dijkstra and with each other", 
       else CHECK(h.status == Status::NoPath);
     }
     checkReachedValid(g, h, q, "robust hybrid");
+    {
+      // The work bound: every expansion of every search the hybrid ran, against one A*.
+      INFO("robust hybrid expansions " << h.expansions << ", A* " << a8.expansions);
+      CHECK(double(h.expansions) <= 1.5 * double(a8.expansions));
+      if (a8.expansions > 0) maxWorkRatio = std::max(maxWorkRatio, double(h.expansions) / double(a8.expansions));
+    }
+    if (h.status == Status::Reached && a8.status == Status::Reached && a8.length > 0) {
+      INFO("robust hybrid length " << h.length << ", A* " << a8.length);
+      CHECK(h.length <= robust.fusion.lengthBound * a8.length + 1e-9);
+      maxLengthRatio = std::max(maxLengthRatio, h.length / a8.length);
+      lengthRatioSum += h.length / a8.length;
+    }
+    hedgeWins += h.countEvents(EventType::HedgeWon);
     if (h.status == Status::Reached) ++hybridReached;
     hybridMinima += h.localMinimumCount();
     maxHandoffs = std::max(maxHandoffs, h.countEvents(EventType::HandoffToAStar));
@@ -146,7 +162,9 @@ TEST_CASE("random trap maps: planners agree with Dijkstra and with each other", 
     << hybridReached << ", paper hybrid reached " << paperReached << ", APF reached " << apfReached
     << ", modified APF reached " << mapfReached << ", robust hybrid mean local minima "
     << double(hybridMinima) / maps << ", max handoffs robust " << maxHandoffs << " / paper " << maxPaperHandoffs
-    << ", max Theta*/A* length ratio " << maxThetaRatio;
+    << ", max Theta*/A* length ratio " << maxThetaRatio << "; robust hybrid / A*: expansions at most "
+    << maxWorkRatio << ", length mean " << lengthRatioSum / std::max(1, astarReached) << " max " << maxLengthRatio
+    << ", A* hedge won " << hedgeWins << " runs";
   WARN(o.str());
   CHECK(hybridReached == astarReached);
 }

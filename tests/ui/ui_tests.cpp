@@ -217,14 +217,17 @@ TEST_CASE("a paint stroke changes the map and the plan", "[ui][edit]") {
   REQUIRE(h.runToEnd());
   const std::vector<Vec2> before = h.app().result().path;
   const std::size_t blockedBefore = h.app().world().grid().blockedCount();
-  REQUIRE(before.size() > 20);
+  REQUIRE(before.size() >= 2);
 
   h.click("tool:paint");
-  // A stroke across the path, a third of the way along it.
-  const std::size_t i = before.size() / 3;
-  const Vec2 p = before[i];
-  Vec2 d = before[i + 3] - before[i - 3];
+  // A stroke across the path, a third of the way along it (by length: the shortened path has
+  // few points).
+  double toGo = fieldstar::pathLength(before) / 3.0;
+  std::size_t i = 1;
+  while (i + 1 < before.size() && (before[i] - before[i - 1]).norm() < toGo) toGo -= (before[i] - before[i - 1]).norm(), ++i;
+  Vec2 d = before[i] - before[i - 1];
   d.normalize();
+  const Vec2 p = before[i - 1] + d * toGo;
   const Vec2 n(-d.y(), d.x());
   std::vector<ImVec2> stroke;
   for (int k = -6; k <= 6; ++k) stroke.push_back(h.app().view().toScreen(p + n * (2.5 * k)));

@@ -260,19 +260,7 @@ void App::onEvent(const Event& e) {
   eventTimesMs_.push_back(runPlannerMs_ + (inStep_ ? msSince(stepStart_) : 0.0));
 }
 
-std::string App::firstAStarEnd() const {
-  const PlanResult& r = result();
-  for (const Segment& s : r.segments) {
-    if (s.algorithm != Algorithm::AStar && s.algorithm != Algorithm::ModifiedAStar) continue;
-    if (s.last < 0 || s.last >= int(r.path.size())) return "";
-    const Vec2 end = r.path[std::size_t(s.last)];
-    for (const Event& e : r.events)
-      if (e.type == EventType::BorderPoint && (e.at - end).norm() < 1e-6) return "border";
-    if ((end - query().goal).norm() < 1e-6) return "goal";
-    return "other";
-  }
-  return "";
-}
+std::string App::firstAStarEnd() const { return std::string(fieldstar::firstAStarEnd(result())); }
 
 // ---------------------------------------------------------------------------------------------
 // compare mode

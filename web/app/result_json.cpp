@@ -89,6 +89,7 @@ json resultJson(const PlanResult& r, bool withPath, bool withEvents) {
   json j = {{"algo", std::string(algorithmName(r.algorithm))},
             {"status", std::string(statusName(r.status))},
             {"length", round4(r.length)},
+            {"raw_length", round4(r.rawLength)},
             {"time_ms", round4(r.elapsedMs)},
             {"expansions", r.expansions},
             {"iterations", r.iterations},

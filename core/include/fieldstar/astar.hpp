@@ -39,6 +39,11 @@ class GridSearch {
   /// `stopAt`, the search also ends (Reached) at the first expanded cell it accepts.
   Status run(std::int64_t budget, EventSink* sink, Algorithm tag, ExpansionTest* stopAt = nullptr);
   std::int64_t expansions() const { return expansions_; }
+  /// True once run() returned Reached.
+  bool found() const { return found_; }
+  /// g + weight * h of the cell expanded last: with weight 1 and a consistent heuristic, a lower
+  /// bound on the cost of any route to the goal not found yet [cells].
+  double lastExpandedF() const { return lastF_; }
   /// Cells from the start to the cell the search ended at (after Reached).
   std::vector<Cell> route() const;
   /// The cell the search ended at: the goal, or the cell `stopAt` accepted.
@@ -78,6 +83,7 @@ class GridSearch {
   AStarParams params_;
   bool anyAngle_ = false;
   bool found_ = false;
+  double lastF_ = 0.0;
   std::int64_t expansions_ = 0;
 };
 

@@ -92,16 +92,36 @@ struct FusionParams {
   /// Bound on APF -> A* handoffs. Past it, robust mode goes A* all the way from the current
   /// minimum; paper mode ends with IterationLimit [handoffs].
   int maxHandoffs = 16;
-  /// Robust: border candidates tried per local minimum before going A* all the way [probes].
+  /// No effect since robust escapes stop at the basin border (accepted so that existing command
+  /// lines and scenario files keep working) [probes].
   int maxBorderProbes = 8;
-  /// Robust: after a rejected candidate, skip this many route points [points].
+  /// No effect since robust escapes stop at the basin border (kept for compatibility) [points].
   int borderProbeSkip = 3;
   /// Two local minima closer than this are the same minimum [cells].
   double minimumMergeRadius = 3.0;
-  /// Robust: a probe that ends in a new minimum is accepted only if that minimum is at least this
-  /// much closer to the goal than the current one (a trap's back wall is a valley of "new"
-  /// minima side by side; this keeps the manager from walking along it) [cells].
+  /// Robust: the escape from a minimum stops only at a cell that drains to the goal's basin or to
+  /// a new minimum at least this much closer to the goal than the current one (a trap's back
+  /// wall is a valley of "new" minima side by side; this keeps the manager from walking along
+  /// it) [cells].
   double minimumProgress = 5.0;
+  /// Robust: the heuristic weight of the escape searches (times A*'s own): an escape looks for the
+  /// nearest way out of a basin, not for an optimal route, so it may be greedy [1].
+  double escapeWeight = 3.0;
+  /// Robust: a plain A* from the start runs alongside the escapes, this many expansions for each
+  /// escape expansion, and wins if it reaches the goal first; with 2 or more the hybrid never
+  /// expands more than (1 + 1/ratio) times the cells of that A* (docs/algorithm.md, "work
+  /// bound"). 0 switches it off [1].
+  double hedgeRatio = 2.0;
+  /// Robust: the path is at most this many times the optimum of the hedge's A* (A*'s own
+  /// connectivity): once the hybrid has a path, the hedge runs on until its smallest f proves the
+  /// bound, or it finds the optimum, whichever comes first; within the work bound either way.
+  /// Needs the hedge (hedge-ratio > 0) and heuristic-weight 1; large values switch it off [1].
+  double lengthBound = 1.15;
+  /// Robust: the joined path is shortened with line-of-sight shortcuts (shortcutPath()).
+  bool shortenPath = true;
+  /// A shortcut keeps at least min(this, the clearance of the points it replaces) from every
+  /// obstacle [cells].
+  double shortcutClearance = 0.5;
 };
 
 /// Every parameter of every planner, as one definition.

@@ -19,11 +19,17 @@ enum class EventType : std::uint8_t {
   BorderRejected,        ///< robust mode: a border candidate leads back into a known minimum
   RepulsiveGainChanged,  ///< value = the new repulsive gain
   SegmentJoined,         ///< a segment was appended to the fused path (value = its first index)
+  HedgeWon,              ///< robust hybrid: the A* from the start reached the goal before the escapes did
+                         ///< (value = its expansions); its path is the result
+  Descent,               ///< robust hybrid: APF slid back into a known minimum; the path follows the field's
+                         ///< discrete descent from the border instead (at = border, to = the sink reached)
+  Shortened,             ///< robust hybrid: line-of-sight shortcuts (value = length saved [cells])
   Finished,              ///< the run ended (value = the Status as a number)
 };
 
 /// "apf_step", "node_expanded", "oscillation", "local_minimum", "handoff", "handoff",
-/// "border", "border_rejected", "repulsion", "segment", "finished" (the CLI JSON names).
+/// "border", "border_rejected", "repulsion", "segment", "hedge", "descent", "shortened",
+/// "finished" (the CLI JSON names).
 std::string_view eventName(EventType t);
 /// ApfStep and NodeExpanded: emitted only to sinks that ask for them (there can be millions).
 inline bool isHighVolume(EventType t) { return t == EventType::ApfStep || t == EventType::NodeExpanded; }

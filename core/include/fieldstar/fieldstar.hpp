@@ -3,6 +3,7 @@
 
 #include "fieldstar/apf.hpp"
 #include "fieldstar/astar.hpp"
+#include "fieldstar/basins.hpp"
 #include "fieldstar/config.hpp"
 #include "fieldstar/debug_draw.hpp"
 #include "fieldstar/events.hpp"

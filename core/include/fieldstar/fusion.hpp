@@ -5,13 +5,21 @@
 // minimum, modified A* from it; joins the segments; on a border point lowers the repulsive gain,
 // re-plans the stretch border -> local minimum with APF, restores the gain and continues with APF
 // from the border point to the goal; repeats for each new local minimum.
+//
+// Robust mode (the default) goes further where the paper's rules misfire or cost too much: the
+// escape search stops at the first cell outside the minimum's basin (BasinMap); a plain A* from
+// the start runs alongside the escapes and wins when they cost too much (a bound on the total
+// work); APF that slides back into a known minimum is replaced by the field's discrete descent;
+// the joined path is shortened (shortcutPath).
 #pragma once
 
 #include "fieldstar/apf.hpp"
+#include "fieldstar/basins.hpp"
 #include "fieldstar/config.hpp"
 #include "fieldstar/modified_astar.hpp"
 
 #include <optional>
+#include <string_view>
 #include <vector>
 
 namespace fieldstar {
@@ -22,11 +30,22 @@ class FusionPlanner : public Planner {
                 const PlannerConfig& config = defaultPlannerConfig());
   void debugDraw(DebugDraw& draw) const override;
 
-  enum class Phase : std::uint8_t { Apf, AStar, Probe, Stretch, Done };
+  /// Hedge: robust mode lets the A* from the start finish (after a minimum met twice or the
+  /// handoff bound).
+  /// Certify: robust mode has a path and lets the hedge prove it within length-bound.
+  enum class Phase : std::uint8_t { Apf, AStar, Stretch, Hedge, Certify, Done };
   Phase phase() const { return finished() ? Phase::Done : phase_; }
   /// The planner working in the current phase (for drawing its live state).
   const Planner* activePlanner() const;
   const std::vector<Vec2>& knownMinima() const { return minima_; }
+  /// Robust mode: the basins of the run's field (labels are filled in as escapes ask for them).
+  BasinMap& basins() { return basins_; }
+  /// Robust mode: the sink of the local minimum being escaped from, BasinMap::kNone otherwise.
+  std::uint32_t currentSink() const { return phase() == Phase::AStar ? currentSink_ : BasinMap::kNone; }
+  /// Robust mode: the A* from the start that runs alongside the escapes (docs/algorithm.md).
+  const GridSearch& hedge() const { return hedge_; }
+  /// Robust mode: expansions of the hedge in the current run (part of result().expansions).
+  std::int64_t hedgeExpansions() const { return hedgeStarted_ ? hedge_.expansions() : 0; }
 
  protected:
   void start(const Query& query) override;
@@ -38,53 +57,93 @@ class FusionPlanner : public Planner {
     void onEvent(const Event& e) override;
     bool wantsHighVolume() const override;
   };
-  struct Buffer : EventSink {
-    FusionPlanner* owner = nullptr;
-    std::vector<Event> events;
-    void onEvent(const Event& e) override;
-  };
   struct StepsOnly : EventSink {
     FusionPlanner* owner = nullptr;
     void onEvent(const Event& e) override;
     bool wantsHighVolume() const override;
   };
+  /// Robust mode's escape rule: ends the modified A* at the first expanded cell outside the
+  /// current basin (docs/algorithm.md, "escape search").
+  struct Escape : ExpansionTest {
+    FusionPlanner* owner = nullptr;
+    bool lookForBorder = true;  // false: only the hedge can stop the search
+    bool stopAt(std::uint32_t cell) override;
+  };
+  /// Ends the hedge once its smallest f proves the path found within length-bound.
+  struct Certify : ExpansionTest {
+    FusionPlanner* owner = nullptr;
+    bool stopAt(std::uint32_t cell) override;
+  };
 
+  bool robust() const { return config_.fusion.mode == FusionMode::Robust; }
   /// Planner::emit() with the algorithm that made the event (the hybrid or a sub-planner).
   void emitAs(EventType type, Algorithm algo, const Vec2& at, double value, const Vec2& to = Vec2::Zero());
   void append(const std::vector<Vec2>& points, Algorithm algo);
   void startApf(const Vec2& from);
-  void startAStar(const Vec2& from, bool allTheWay);
+  /// What a modified A* run is for: an escape that stops at the basin border, or A* all the way
+  /// to the goal (robust: both advance the hedge).
+  enum class Search : std::uint8_t { Escape, ToGoal };
+  void startAStar(const Vec2& from, Search search);
+  /// Robust: gives the hedge its share for `escapeExpansions`; true when it reached the goal.
+  bool advanceHedge(std::int64_t escapeExpansions);
+  /// Robust: the hedge's route replaces the path.
+  void takeHedge();
+  /// Robust: the hedge's run is the rest of the plan (Phase::Hedge).
+  void finishWithHedge();
+  /// The hedge's route start -> goal (after it reached the goal).
+  std::vector<Vec2> hedgeRoute() const;
   void handleApfResult(const PlanResult& r);
+  void onLocalMinimum(const Vec2& m);
   void onAStarFinished();
-  void tryNextCandidate();
-  void onProbeFinished();
   void acceptBorder(int routeIndex);
   void appendAStarStretch();
   void onStretchFinished();
   void continueAfterBorder();
+  /// Robust: follows the field's discrete descent (BasinMap::descent) from `from` to its sink, in
+  /// place of an APF run that disagrees with the labels.
+  void descendFrom(const Vec2& from);
+  /// Ends a run that reached the goal: shortens the path and has it certified (robust), finishes.
+  void complete(const std::string& message, bool certify = true);
+  /// Robust: the hedge's last word on a path found: shorter, or proved within the bound.
+  void onCertified();
+  void shorten();
   bool isKnownMinimum(const Vec2& p) const;
+  bool isKnownSink(std::uint32_t sink) const;
   void absorbCounters(const PlanResult& sub);
-  std::vector<Event>& probeBuffer() { return buffer_.events; }
 
   PlannerConfig config_;
-  ModifiedApfPlanner apf_;      // main descent and the robust mode's border probes
+  const DistanceField* distance_;
+  ModifiedApfPlanner apf_;      // main descent
   ModifiedApfPlanner stretch_;  // reduced-gain re-plan border -> local minimum
   ModifiedAStarPlanner astar_;
+  BasinMap basins_;
   Forward forward_;
-  Buffer buffer_;
   StepsOnly stepsOnly_;
+  Escape escape_;
+  Certify certify_;
+  std::string message_;  // the message of a run waiting for its certificate
   Phase phase_ = Phase::Done;
   std::vector<Vec2> minima_;
+  std::vector<std::uint32_t> knownSinks_;  // robust: the sinks of the minima met
   Vec2 currentMinimum_ = Vec2::Zero();
+  std::uint32_t currentSink_ = BasinMap::kNone;
+  std::uint32_t goalSink_ = BasinMap::kNone;
+  bool basinsReady_ = false;
   Vec2 border_ = Vec2::Zero();
   int borderIndex_ = 0;
-  std::size_t candidateCursor_ = 0;
-  int probes_ = 0;
+  bool fromBorder_ = false;  // the APF run in progress started at border_
   int handoffs_ = 0;
-  bool astarAllTheWay_ = false;
-  std::optional<PlanResult> continuation_;  // robust: the accepted probe, reused as the next APF run
+  Search search_ = Search::Escape;
+  GridSearch hedge_;  // robust: A* from the start, advanced by the escapes
+  bool hedgeStarted_ = false;
+  bool hedgeWon_ = false;
+  std::int64_t escapeExpansions_ = 0;  // all escape and to-goal expansions of the run
   std::int64_t doneIterations_ = 0;
   std::int64_t doneExpansions_ = 0;
 };
+
+/// How the first A* stretch of a hybrid run ended, from its events: "border" (a border point
+/// handed back to APF), "goal" (A* reached the goal), "" (no A* stretch, or the run failed).
+std::string_view firstAStarEnd(const PlanResult& hybridResult);
 
 }  // namespace fieldstar

@@ -2,6 +2,9 @@
 // it next to each reading made here): A* from a local minimum toward the goal; after the search
 // and before building the route it walks the route and returns the first point that is outside
 // the local-minimum area (the field direction agrees with the goal direction), or the goal.
+//
+// With a stop rule (the robust hybrid's escape, docs/algorithm.md "escape search") the search
+// itself ends at the first expanded cell the rule accepts, and the route ends there.
 #pragma once
 
 #include "fieldstar/astar.hpp"
@@ -26,6 +29,11 @@ class ModifiedAStarPlanner : public Planner {
                        const AStarParams& astar = defaultAStarParams(),
                        const ModifiedAStarParams& params = defaultModifiedAStarParams());
   void setFieldParams(const FieldParams& field) { fieldParams_ = field; }
+  /// The search parameters for the next reset() (the robust escape searches greedier than A*).
+  void setAStarParams(const AStarParams& astar) { astar_ = astar; }
+  /// The rule that ends the search at a border cell (not owned; nullptr: the paper's search to
+  /// the goal and route walk). Takes effect at the next reset().
+  void setStopRule(ExpansionTest* rule) { stopRule_ = rule; }
   void debugDraw(DebugDraw& draw) const override;
 
   /// After Reached: the whole route local minimum -> goal, and the indices of every route point
@@ -46,6 +54,7 @@ class ModifiedAStarPlanner : public Planner {
   AStarParams astar_;
   ModifiedAStarParams params_;
   GridSearch search_;
+  ExpansionTest* stopRule_ = nullptr;
   std::vector<Vec2> route_;
   std::vector<int> candidates_;
 };

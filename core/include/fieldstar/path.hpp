@@ -1,6 +1,7 @@
 // fieldstar: checks that a path is something a robot could drive.
 #pragma once
 
+#include "fieldstar/field.hpp"
 #include "fieldstar/grid.hpp"
 
 #include <string>
@@ -19,5 +20,18 @@ struct PathCheck {
 /// points touches no blocked cell (OccupancyGrid::segmentIsFree).
 PathCheck validatePath(const OccupancyGrid& grid, const std::vector<Vec2>& path, const Vec2& start,
                        const Vec2& goal, double tolerance = 1e-6);
+
+/// The clearance of the straight segment a-b: the smallest obstacle distance rho of the distance
+/// field sampled every quarter cell along it, ends included [cells].
+double segmentClearance(const DistanceField& distance, const Vec2& a, const Vec2& b);
+
+/// Removes detours from a collision-free path with line-of-sight shortcuts (greedy string
+/// pulling): from each kept point, the farthest later point it sees is kept next. A shortcut is
+/// taken only when it touches no blocked cell and keeps a clearance of at least
+/// min(clearance of the points it replaces, `clearance`) [cells], so it never passes closer to an
+/// obstacle than both the path it replaces and the parameter. Returns the indices of the kept
+/// points (first and last always kept); the shortened path is path[kept[0]], path[kept[1]], ...
+std::vector<int> shortcutPath(const OccupancyGrid& grid, const DistanceField& distance, const std::vector<Vec2>& path,
+                              double clearance);
 
 }  // namespace fieldstar

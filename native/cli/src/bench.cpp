@@ -119,9 +119,7 @@ double median(std::vector<double> v) {
 
 CaseResult measureCase(const std::string& name, const BenchOptions& o) {
   io::Scenario s = assets::loadScenario(name);
-  PlannerFlags flags;
-  if (!o.mode.empty()) flags.give("mode", o.mode);
-  const PlannerConfig config = applyFlags(s.config, flags);
+  const PlannerConfig config = applyFlags(s.config, o.planner);
   CaseResult c;
   c.name = name;
   c.width = s.grid.width();
@@ -264,8 +262,7 @@ Json optionalJson(const std::optional<double>& v) { return v ? Json(*v) : Json(n
 int runBench(const BenchOptions& o) {
   if (o.format != "text" && o.format != "json") throw UsageError("--format '" + o.format + "': must be text or json");
   if (o.repeat < 1 || o.repeat > 100000) throw UsageError("--repeat '" + std::to_string(o.repeat) + "': must be 1 to 100000");
-  if (!o.mode.empty() && o.mode != "robust" && o.mode != "paper")
-    throw UsageError("--mode '" + o.mode + "': must be robust or paper");
+  if (!o.suite.empty()) return runBenchSuite(o);
   std::vector<std::string> names;
   if (o.scenario == "all") {
     names = {"case1", "case2"};  // the paper's two cases

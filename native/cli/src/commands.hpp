@@ -5,6 +5,7 @@
 #include "common.hpp"
 
 #include <string>
+#include <vector>
 
 namespace fieldstar::cli {
 
@@ -30,13 +31,19 @@ struct BatchOptions {
 int runBatch(const BatchOptions& options);
 
 struct BenchOptions {
-  std::string scenario = "all";  ///< case1 | case2 | all (= the paper's two cases) | any built-in
+  PlannerFlags planner;           ///< on top of each case's or map's own configuration
+  std::string scenario = "all";   ///< case1 | case2 | all (= the paper's two cases) | any built-in
+  std::string suite;              ///< "movingai": hybrid vs 8-connected A* on every map (bench_suite.cpp)
+  std::vector<std::string> maps;  ///< suite: extra folders of .map files (with .map.scen where there is one)
+  bool bundled = true;            ///< suite: include the maps bundled in assets/maps
+  int queries = 200;              ///< suite: at most this many queries per map (0 = every query of a .scen)
   int repeat = 5;
-  std::string mode;              ///< robust | paper for the hybrid and modified APF
-  std::string format = "text";   ///< text | json
+  std::string format = "text";    ///< text | json
   std::string output;
 };
 int runBench(const BenchOptions& options);
+/// `bench --suite movingai` (called by runBench).
+int runBenchSuite(const BenchOptions& options);
 
 struct ScenariosOptions {
   std::string format = "text";  ///< text | json

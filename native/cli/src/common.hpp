@@ -12,7 +12,7 @@
 
 namespace fieldstar::cli {
 
-/// Exit codes (issue 3): 0 goal reached, 1 planned but not reached, 2 bad usage or bad input.
+/// Exit codes (README, docs/reproduction.md): 0 goal reached, 1 planned but not reached, 2 bad usage or bad input.
 enum ExitCode : int { kExitReached = 0, kExitNotReached = 1, kExitBadInput = 2 };
 
 /// Bad usage or bad input. main() prints what() as one line on stderr and exits with 2.

@@ -26,10 +26,12 @@ std::string oneLine(std::string s) {
 
 /// The planner flags: --algo and one flag per parameterTable() row (generated, so a new
 /// parameter gets its flag for free). Values stay text; applyFlags validates them.
+/// Without `defaultAlgo` there is no --algo (bench runs every algorithm).
 std::vector<CLI::Option*> addPlannerFlags(CLI::App& app, PlannerFlags& f, const std::string& defaultAlgo) {
-  app.add_option("--algo", f.algo, "astar | apf | modified-apf | hybrid | theta (hybrid = the fusion manager; default " +
-                                       defaultAlgo + ")")
-      ->type_name("ALGO");
+  if (!defaultAlgo.empty())
+    app.add_option("--algo", f.algo,
+                   "astar | apf | modified-apf | hybrid | theta (hybrid = the fusion manager; default " + defaultAlgo + ")")
+        ->type_name("ALGO");
   const auto& table = parameterTable();
   f.values.assign(table.size(), std::string());
   f.given.assign(table.size(), false);
@@ -86,10 +88,22 @@ int run(int argc, char** argv) {
   CLI::App* benchCmd = app.add_subcommand("bench", "The paper's Table 6 (Case, Algorithm, Time, Distance): ours beside the paper's");
   benchCmd->add_option("--scenario", bench.scenario, "case1 | case2 | all (the paper's two cases; default all) or any built-in")
       ->type_name("NAME");
-  benchCmd->add_option("--repeat", bench.repeat, "runs per row; the median time is reported (default 5)")->type_name("N");
-  benchCmd->add_option("--mode", bench.mode, "robust | paper: fusion manager mode (default robust)")->type_name("MODE");
+  benchCmd->add_option("--suite", bench.suite,
+                       "movingai: the hybrid against 8-connected A* on every bundled Moving AI map (and --maps): "
+                       "queries, reached, time ratio, length / optimal")
+      ->type_name("NAME");
+  benchCmd->add_option("--maps", bench.maps, "suite: also every .map in DIR (its .map.scen where there is one)")
+      ->type_name("DIR");
+  benchCmd->add_flag("!--no-bundled", bench.bundled, "suite: leave out the bundled maps");
+  benchCmd->add_option("--queries", bench.queries,
+                       "suite: at most N queries per map, spread over the .scen (0 = all; default 200)")
+      ->type_name("N");
+  benchCmd->add_option("--repeat", bench.repeat,
+                       "runs per row; the median time is reported (suite: the minimum per query; default 5)")
+      ->type_name("N");
   benchCmd->add_option("--format", bench.format, "text | json (default text)")->type_name("FORMAT");
   benchCmd->add_option("-o,--output", bench.output, "write to FILE instead of stdout")->type_name("FILE");
+  const auto benchParams = addPlannerFlags(*benchCmd, bench.planner, "");
 
   ScenariosOptions scenarios;
   CLI::App* scenariosCmd = app.add_subcommand("scenarios", "List the built-in scenarios, one line each");
@@ -120,7 +134,10 @@ int run(int argc, char** argv) {
     markGiven(batch.planner, batchParams);
     return runBatch(batch);
   }
-  if (*benchCmd) return runBench(bench);
+  if (*benchCmd) {
+    markGiven(bench.planner, benchParams);
+    return runBench(bench);
+  }
   if (*scenariosCmd) return runScenarios(scenarios);
   std::fprintf(stderr, "fieldstar: no command (see fieldstar --help)\n");
   return kExitBadInput;

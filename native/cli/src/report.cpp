@@ -46,6 +46,7 @@ Json planJson(const RunInfo& info, const PlanResult& r) {
   j["algo"] = std::string(algorithmName(info.algorithm));
   j["status"] = std::string(statusName(r.status));
   j["length"] = r.length;
+  j["raw_length"] = r.rawLength;
   j["time_ms"] = roundTo(r.elapsedMs, kTimeDecimals);
   j["field_ms"] = roundTo(info.fieldMs, kTimeDecimals);
   j["expansions"] = r.expansions;
@@ -59,7 +60,7 @@ Json planJson(const RunInfo& info, const PlanResult& r) {
   for (const Event& e : r.events)
     if (!isHighVolume(e.type)) events.push_back(eventJson(e));
   j["events"] = std::move(events);
-  // Additions (issue 3 allows more fields).
+  // Additions beyond the documented fields (more fields are allowed).
   j["iterations"] = r.iterations;
   j["local_minima"] = r.localMinimumCount();
   j["message"] = r.message;

@@ -1,4 +1,4 @@
-// fieldstar CLI: a run as JSON (the contract of issue 3) or as text.
+// fieldstar CLI: a run as JSON (the documented contract: README, docs/embedding.md) or as text.
 #pragma once
 
 #include "fieldstar/fieldstar.hpp"

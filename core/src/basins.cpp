@@ -1,0 +1,115 @@
+// fieldstar: memoised steepest-descent basins of the potential field.
+#include "fieldstar/basins.hpp"
+
+#include <cmath>
+
+namespace fieldstar {
+
+namespace {
+constexpr double kInvSqrt2 = 0.70710678118654752;
+}  // namespace
+
+BasinMap::BasinMap(const OccupancyGrid& grid) : grid_(&grid), width_(grid.width()) {}
+
+void BasinMap::reset(const PotentialField& field) {
+  distance_ = &field.distance();
+  params_ = field.params();
+  goal_ = field.goal();
+  if (sink_.size() != grid_->cellCount() || width_ != grid_->width()) {
+    width_ = grid_->width();
+    sink_.assign(grid_->cellCount(), kNone);
+    stamp_.assign(grid_->cellCount(), 0);
+    generation_ = 0;
+  }
+  if (++generation_ == 0) {  // wrapped after four billion resets: clear once
+    std::fill(stamp_.begin(), stamp_.end(), 0u);
+    generation_ = 1;
+  }
+  labelled_ = 0;
+}
+
+double BasinMap::potentialAt(std::uint32_t cell) const {
+  const int x = int(cell % std::uint32_t(width_)), y = int(cell / std::uint32_t(width_));
+  // The field's own formulas at the cell centre (PotentialField without the bilinear sample).
+  const double dx = double(x) - goal_.x(), dy = double(y) - goal_.y();
+  const double d = std::sqrt(dx * dx + dy * dy);
+  const double xi = params_.attractiveGain, ds = params_.attractiveDistance;
+  const double attractive = d <= ds ? 0.5 * xi * d * d : ds * xi * d - 0.5 * xi * ds * ds;
+  const double rho = std::max(double(distance_->rhoAt(x, y)), params_.minimumDistance);
+  double repulsive = 0.0;
+  if (rho < params_.influenceDistance) {
+    const double t = 1.0 / rho - 1.0 / params_.influenceDistance;
+    repulsive = 0.5 * params_.repulsiveGain * t * t;
+  }
+  return attractive + repulsive;
+}
+
+std::uint32_t BasinMap::downhill(std::uint32_t cell) const {
+  const std::uint8_t* cells = grid_->cells().data();
+  const int w = width_, h = grid_->height();
+  const std::uint32_t uw = std::uint32_t(w);
+  const int x = int(cell % uw), y = int(cell / uw);
+  const double u = potentialAt(cell);
+  std::uint32_t best = cell;
+  double bestSlope = 0.0;  // only strictly lower neighbours count
+  auto consider = [&](std::uint32_t n, double inverseLength) {
+    const double slope = (u - potentialAt(n)) * inverseLength;
+    if (slope > bestSlope) {
+      bestSlope = slope;
+      best = n;
+    }
+  };
+  const bool left = x > 0 && !cells[cell - 1], right = x + 1 < w && !cells[cell + 1];
+  const bool up = y > 0 && !cells[cell - uw], down = y + 1 < h && !cells[cell + uw];
+  if (left) consider(cell - 1, 1.0);
+  if (right) consider(cell + 1, 1.0);
+  if (up) consider(cell - uw, 1.0);
+  if (down) consider(cell + uw, 1.0);
+  if (left && up && !cells[cell - uw - 1]) consider(cell - uw - 1, kInvSqrt2);
+  if (right && up && !cells[cell - uw + 1]) consider(cell - uw + 1, kInvSqrt2);
+  if (left && down && !cells[cell + uw - 1]) consider(cell + uw - 1, kInvSqrt2);
+  if (right && down && !cells[cell + uw + 1]) consider(cell + uw + 1, kInvSqrt2);
+  return best;
+}
+
+std::uint32_t BasinMap::sinkOf(std::uint32_t cell) {
+  if (distance_ == nullptr || cell >= sink_.size() || grid_->cells()[cell] != 0) return kNone;
+  walk_.clear();
+  std::uint32_t c = cell;
+  std::uint32_t sink = kNone;
+  // Each step goes strictly down, so a walk never revisits a cell: at most cellCount() steps.
+  for (std::size_t guard = 0; guard <= sink_.size(); ++guard) {
+    if (stamp_[c] == generation_) {
+      sink = sink_[c];
+      break;
+    }
+    walk_.push_back(c);
+    const std::uint32_t next = downhill(c);
+    if (next == c) {
+      sink = c;
+      break;
+    }
+    c = next;
+  }
+  for (std::uint32_t w : walk_) {
+    sink_[w] = sink;
+    stamp_[w] = generation_;
+  }
+  labelled_ += walk_.size();
+  return sink;
+}
+
+std::vector<Cell> BasinMap::descent(Cell from) {
+  std::vector<Cell> out;
+  if (!grid_->inBounds(from) || grid_->blocked(from) || distance_ == nullptr) return out;
+  std::uint32_t c = index(from);
+  for (std::size_t guard = 0; guard <= sink_.size(); ++guard) {
+    out.push_back(cellAt(c));
+    const std::uint32_t next = downhill(c);
+    if (next == c) break;
+    c = next;
+  }
+  return out;
+}
+
+}  // namespace fieldstar

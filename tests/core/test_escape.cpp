@@ -1,0 +1,217 @@
+// The robust hybrid's machinery: basin labels, the escape that stops at the basin border, the A*
+// hedge (work bound), the length certificate and the line-of-sight shortening.
+#include "helpers.hpp"
+
+#include <algorithm>
+#include <set>
+
+using namespace fstest;
+
+namespace {
+
+struct Recorder : EventSink {
+  std::vector<Event> events;
+  bool highVolume = true;
+  void onEvent(const Event& e) override { events.push_back(e); }
+  bool wantsHighVolume() const override { return highVolume; }
+};
+
+// The first escape of a run: the cells its modified A* expanded, up to the border event.
+std::vector<Vec2> firstEscapeCells(const std::vector<Event>& events) {
+  std::vector<Vec2> cells;
+  bool inEscape = false;
+  for (const Event& e : events) {
+    if (e.type == EventType::HandoffToAStar) inEscape = true;
+    else if (inEscape && e.type == EventType::NodeExpanded && e.algorithm == Algorithm::ModifiedAStar) cells.push_back(e.at);
+    else if (inEscape && e.type == EventType::BorderPoint) break;
+  }
+  return cells;
+}
+
+}  // namespace
+
+TEST_CASE("basin labels: every free cell drains down to one sink, memoised", "[basins]") {
+  const auto s = scenario("utrap");
+  World w(s.grid, s.config.field);
+  const PotentialField field(w.distance(), s.config.field, centreOf(s.goal));
+  BasinMap basins(w.grid());
+  basins.reset(field);
+  const OccupancyGrid& g = w.grid();
+  std::set<std::uint32_t> sinks;
+  for (int y = 0; y < g.height(); y += 3)
+    for (int x = 0; x < g.width(); x += 3) {
+      const Cell c{x, y};
+      if (g.blocked(c)) {
+        CHECK(basins.sinkOf(c) == BasinMap::kNone);
+        continue;
+      }
+      const std::uint32_t sink = basins.sinkOf(c);
+      REQUIRE(sink != BasinMap::kNone);
+      sinks.insert(sink);
+      // The descent ends in that sink, goes strictly down and moves between free 8-neighbours.
+      const std::vector<Cell> walk = basins.descent(c);
+      REQUIRE_FALSE(walk.empty());
+      CHECK(basins.index(walk.back()) == sink);
+      for (std::size_t i = 1; i < walk.size(); ++i) {
+        CHECK(basins.potentialAt(basins.index(walk[i])) < basins.potentialAt(basins.index(walk[i - 1])));
+        CHECK(std::max(std::abs(walk[i].x - walk[i - 1].x), std::abs(walk[i].y - walk[i - 1].y)) == 1);
+        CHECK(g.segmentIsFree(centreOf(walk[i - 1]), centreOf(walk[i])));
+      }
+      CHECK(basins.sinkOf(sink) == sink);  // a sink is its own
+    }
+  // The cup is a basin of its own: its bottom does not drain to the goal's sink.
+  const std::uint32_t goalSink = basins.sinkOf(s.goal);
+  CHECK(basins.sinkOf(Cell{130, 75}) != goalSink);
+  CHECK(basins.sinkOf(Cell{150, 10}) == goalSink);  // the open field past the cup drains to the goal
+  CHECK(basins.sinkOf(Cell{170, 140}) == goalSink);
+  CHECK(sinks.size() >= 2);
+  // Memoised: asking again labels nothing new; a reset forgets.
+  const std::size_t labelled = basins.labelledCount();
+  basins.sinkOf(Cell{130, 75});
+  CHECK(basins.labelledCount() == labelled);
+  basins.reset(field.withGoal(Vec2(20, 20)));
+  CHECK(basins.labelledCount() == 0);
+  CHECK(basins.sinkOf(Cell{20, 21}) == basins.sinkOf(Cell{20, 20}));
+  CHECK(basins.sinkOf(Cell{150, 10}) != goalSink);  // a new goal, new basins
+}
+
+TEST_CASE("the robust escape stops at the first expanded cell outside the basin; paper mode walks to the goal",
+          "[fusion][escape]") {
+  const auto s = scenario("utrap");
+  World w(s.grid, s.config.field);
+  PlannerConfig robust = s.config;
+  robust.fusion.hedgeRatio = 0.0;  // the escape alone
+  FusionPlanner hybrid(w.grid(), w.distance(), robust);
+  Recorder rec;
+  hybrid.setEventSink(&rec);
+  const PlanResult& r = hybrid.plan(queryOf(s));
+  REQUIRE(r.status == Status::Reached);
+  requireValid(s.grid, r, queryOf(s));
+  REQUIRE(r.countEvents(EventType::BorderPoint) >= 1);
+  const std::vector<Vec2> escape = firstEscapeCells(rec.events);
+  REQUIRE(escape.size() >= 2);
+  // The labels the escape used: all but the last expanded cell drain back into the cup.
+  const Vec2 minimum = r.events[std::size_t(std::find_if(r.events.begin(), r.events.end(), [](const Event& e) {
+                                                return e.type == EventType::HandoffToAStar;
+                                              }) - r.events.begin())].at;
+  BasinMap basins(w.grid());
+  basins.reset(PotentialField(w.distance(), robust.field, centreOf(s.goal)));
+  const std::uint32_t cup = basins.sinkOf(cellOf(minimum));
+  const Vec2 border = std::find_if(r.events.begin(), r.events.end(), [](const Event& e) {
+                        return e.type == EventType::BorderPoint;
+                      })->at;
+  CHECK((escape.back() - border).norm() < 1e-9);
+  CHECK(basins.sinkOf(cellOf(border)) != cup);
+  for (std::size_t i = 0; i + 1 < escape.size(); ++i) {
+    const std::uint32_t sink = basins.sinkOf(cellOf(escape[i]));
+    const bool farEnough = (escape[i] - minimum).norm() >= robust.modifiedAStar.minBorderDistance;
+    const bool progress = sink == basins.sinkOf(s.goal) ||
+                          (minimum - centreOf(s.goal)).norm() - (centreOf(basins.cellAt(sink)) - centreOf(s.goal)).norm() >=
+                              robust.fusion.minimumProgress;
+    const bool directed = directionScore(PotentialField(w.distance(), robust.field, centreOf(s.goal)).force(escape[i]),
+                                         centreOf(s.goal) - escape[i]) >= robust.modifiedAStar.borderMinScore;
+    // Every cell before the border failed one of the stop rule's tests.
+    CHECK_FALSE((farEnough && sink != cup && progress && directed));
+  }
+  // Paper mode's modified A* searches from the minimum all the way to the goal first.
+  PlannerConfig paper = s.config;
+  applyPaperMode(paper);
+  ModifiedAStarPlanner walk(w.grid(), w.distance(), paper.field, paper.astar, paper.modifiedAStar);
+  const PlanResult& full = walk.plan(Query{minimum, centreOf(s.goal)});
+  REQUIRE(full.status == Status::Reached);
+  AStarPlanner astar(w.grid());
+  CHECK(full.expansions == astar.plan(Query{centreOf(cellOf(minimum)), centreOf(s.goal)}).expansions);
+  CHECK(escape.size() < std::size_t(full.expansions));
+}
+
+TEST_CASE("the A* hedge bounds the work and the certificate bounds the length", "[fusion][hedge]") {
+  // A maze: APF is lost in it, so the escapes cost more than half an A* and the hedge wins.
+  const OccupancyGrid m = maze(12, 12, 3, 1, 11);
+  World w(m);
+  const Query q{Vec2(1, 1), Vec2(m.width() - 2, m.height() - 2)};
+  AStarPlanner astar(w.grid());
+  const PlanResult a = astar.plan(q);
+  REQUIRE(a.status == Status::Reached);
+  FusionPlanner hybrid(w.grid(), w.distance());
+  const PlanResult& h = hybrid.plan(q);
+  REQUIRE(h.status == Status::Reached);
+  requireValid(m, h, q);
+  CHECK(h.countEvents(EventType::HedgeWon) == 1);
+  CHECK(double(h.expansions) <= 1.5 * double(a.expansions));
+  CHECK(h.length <= a.length + 1e-9);  // the hedge's optimum, shortened
+  CHECK(hybrid.hedgeExpansions() <= a.expansions);
+  // Without the hedge the escapes go on alone (and may cost more than A*), still reaching.
+  PlannerConfig alone;
+  alone.fusion.hedgeRatio = 0.0;
+  FusionPlanner unbounded(w.grid(), w.distance(), alone);
+  const PlanResult& u = unbounded.plan(q);
+  CHECK(u.status == Status::Reached);
+  CHECK(u.countEvents(EventType::HedgeWon) == 0);
+
+  // The certificate: every reached robust run is within length-bound of A*'s optimum.
+  for (const char* name : {"case2", "utrap", "two_traps", "narrow_passage", "random_clutter"}) {
+    INFO(name);
+    const auto s = scenario(name);
+    World ws(s.grid, s.config.field);
+    const PlanResult opt = AStarPlanner(ws.grid(), s.config.astar).plan(queryOf(s));
+    FusionPlanner f(ws.grid(), ws.distance(), s.config);
+    const PlanResult& r = f.plan(queryOf(s));
+    if (opt.status != Status::Reached) continue;
+    REQUIRE(r.status == Status::Reached);
+    CHECK(r.length <= s.config.fusion.lengthBound * opt.length + 1e-9);
+    CHECK(r.rawLength >= r.length);
+  }
+}
+
+TEST_CASE("line-of-sight shortening keeps the path valid and the clearance rule", "[path][shorten]") {
+  for (std::uint64_t seed = 1; seed <= 40; ++seed) {
+    const fsref::TrapMap t = fsref::trapMap(seed);
+    World w(t.grid);
+    const Query q{centreOf(t.start), centreOf(t.goal)};
+    AStarPlanner astar(w.grid());
+    const PlanResult& a = astar.plan(q);
+    if (a.status != Status::Reached) continue;
+    INFO("seed " << seed);
+    for (double clearance : {0.0, 0.5, 2.0}) {
+      const std::vector<int> kept = shortcutPath(w.grid(), w.distance(), a.path, clearance);
+      REQUIRE(kept.front() == 0);
+      REQUIRE(kept.back() == int(a.path.size()) - 1);
+      std::vector<Vec2> shortened;
+      for (std::size_t k = 0; k < kept.size(); ++k) {
+        if (k > 0) REQUIRE(kept[k] > kept[k - 1]);
+        shortened.push_back(a.path[std::size_t(kept[k])]);
+      }
+      const PathCheck c = validatePath(w.grid(), shortened, q.start, q.goal);
+      INFO(c.problem);
+      CHECK(c.valid);
+      CHECK(pathLength(shortened) <= a.length + 1e-9);
+      for (std::size_t k = 1; k < kept.size(); ++k) {
+        if (kept[k] == kept[k - 1] + 1) continue;  // an edge of the original path
+        double replaced = std::numeric_limits<double>::infinity();
+        for (int i = kept[k - 1]; i <= kept[k]; ++i) replaced = std::min(replaced, w.distance().rho(a.path[std::size_t(i)]));
+        // Sampled every half cell by the shortener, every quarter cell here: allow the difference.
+        CHECK(segmentClearance(w.distance(), shortened[k - 1], shortened[k]) >= std::min(replaced, clearance) - 0.25);
+      }
+    }
+  }
+}
+
+TEST_CASE("robust results: raw_length before shortening, shortened and certified events", "[fusion][shorten]") {
+  const auto s = scenario("case2");
+  World w(s.grid, s.config.field);
+  FusionPlanner hybrid(w.grid(), w.distance(), s.config);
+  const PlanResult& r = hybrid.plan(queryOf(s));
+  REQUIRE(r.status == Status::Reached);
+  CHECK(r.countEvents(EventType::Shortened) == 1);
+  CHECK(r.rawLength > r.length);
+  requireSegmentsCover(r);
+  requireValid(s.grid, r, queryOf(s));
+  PlannerConfig off = s.config;
+  off.fusion.shortenPath = false;
+  off.fusion.lengthBound = 1e6;  // no certificate: the hedge could replace the long raw path
+  FusionPlanner plain(w.grid(), w.distance(), off);
+  const PlanResult& p = plain.plan(queryOf(s));
+  CHECK(p.countEvents(EventType::Shortened) == 0);
+  CHECK(p.rawLength == p.length);
+  CHECK(p.length == Approx(r.rawLength));
+}
