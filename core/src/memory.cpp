@@ -20,17 +20,27 @@ constexpr double kCellBytes = sizeof(Cell);
 // about every other cell of the map (a serpentine of one-cell corridors and walls).
 constexpr double kPathCellsPerCell = 0.5;
 
+// The hybrid's basin labels (BasinMap: sink and stamp per cell, and a walk scratch that can hold
+// every cell of one descent).
+constexpr double kBasinBytes = 3 * 4.0;
+
 bool needsField(Algorithm a) { return a != Algorithm::AStar && a != Algorithm::ThetaStar; }
 bool needsSearch(Algorithm a) { return a != Algorithm::Apf && a != Algorithm::ModifiedApf; }
+// The hybrid runs two searches over the grid: the escapes (modified A*) and the A* hedge.
+double searchesOf(Algorithm a) { return a == Algorithm::Hybrid ? 2.0 : needsSearch(a) ? 1.0 : 0.0; }
+double searchBytesPerCell(Algorithm a) {
+  return searchesOf(a) * double(GridSearch::bytesPerCell()) + (a == Algorithm::Hybrid ? kBasinBytes : 0.0);
+}
 
 // Bytes kept per route point: A*/Theta*: the cell route and the path; modified A*: also its own
-// route copy and border candidates; the hybrid: also the manager's path.
+// route copy and border candidates; the hybrid: also the manager's path, the hedge's route (cells
+// and points) and the shortened copy.
 double bytesPerRoutePoint(Algorithm a) {
   switch (a) {
     case Algorithm::AStar:
     case Algorithm::ThetaStar: return kCellBytes + kPointBytes;
     case Algorithm::ModifiedAStar: return kCellBytes + 2 * kPointBytes + sizeof(int);
-    case Algorithm::Hybrid: return kCellBytes + 3 * kPointBytes + sizeof(int);
+    case Algorithm::Hybrid: return 2 * kCellBytes + 5 * kPointBytes + sizeof(int);
     default: return 0.0;
   }
 }
@@ -53,7 +63,7 @@ std::uint64_t megabytesRoundedUp(std::uint64_t bytes) {
 double memoryBytesPerCell(Algorithm a) {
   double b = kGridBytes;
   if (needsField(a)) b += kFieldBytes;
-  if (needsSearch(a)) b += double(GridSearch::bytesPerCell()) + kPathCellsPerCell * bytesPerRoutePoint(a);
+  if (needsSearch(a)) b += searchBytesPerCell(a) + kPathCellsPerCell * bytesPerRoutePoint(a);
   return b;
 }
 
@@ -63,7 +73,7 @@ MemoryEstimate estimateMemory(Algorithm a, long long width, long long height, co
   e.grid = saturate(cells * kGridBytes);
   if (needsField(a)) e.field = saturate(cells * kFieldBytes);
   if (needsSearch(a)) {
-    e.search = saturate(cells * double(GridSearch::bytesPerCell()));
+    e.search = saturate(cells * searchBytesPerCell(a));
     e.path = saturate(cells * kPathCellsPerCell * bytesPerRoutePoint(a));
   }
   // APF history: one point per step; modified APF also keeps an oscillation event per step.

@@ -119,9 +119,7 @@ double median(std::vector<double> v) {
 
 CaseResult measureCase(const std::string& name, const BenchOptions& o) {
   io::Scenario s = assets::loadScenario(name);
-  PlannerFlags flags;
-  if (!o.mode.empty()) flags.give("mode", o.mode);
-  const PlannerConfig config = applyFlags(s.config, flags);
+  const PlannerConfig config = applyFlags(s.config, o.planner);
   CaseResult c;
   c.name = name;
   c.width = s.grid.width();
@@ -268,6 +266,7 @@ int runBench(const BenchOptions& o) {
   requireMemoryFlag(o.maxMemoryMB);
   if (!o.mode.empty() && o.mode != "robust" && o.mode != "paper")
     throw UsageError("--mode '" + o.mode + "': must be robust or paper");
+  if (!o.suite.empty()) return runBenchSuite(o);
   std::vector<std::string> names;
   if (o.scenario == "all") {
     names = {"case1", "case2"};  // the paper's two cases
