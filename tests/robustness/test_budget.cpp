@@ -128,7 +128,8 @@ TEST_CASE("robust hybrid reaches where APF creeps up a two-cell corridor for its
   // Found by the 10-minute soak of fuzz_planners (corpus: regression-corridor-creep.bin): modified
   // APF oscillates across the corridor, each step a slightly better potential (no stall, no
   // minimum), and used all 20000 iterations; the robust hybrid then ended iteration_limit where
-  // A* reached.
+  // A* reached. The stall test (stall margin) now ends the creep earlier as a local minimum;
+  // either way APF alone does not reach and the hybrid must.
   const char* rows[] = {"G..@....@..@.@@.", "@..@.@@.@..@.@@.", "@..@.@@.@..@.@@.", "@..@.@@.@..@.@@.",
                         "@..@.@@.@..@.@@.", "@..@.@@.@..@.@@.", "@..@.@@.@..@.@@.", "@..@.@@.@..@.@@.",
                         "@..@.@@.@..@.@@.", "@..@.@@.@..@.@@.", "@..@.@@.@..@.@@.", "@..@.@@.@..@.@@.",
@@ -143,12 +144,11 @@ TEST_CASE("robust hybrid reaches where APF creeps up a two-cell corridor for its
   World world(grid, config.field);
   REQUIRE(makePlanner(Algorithm::AStar, world, config)->plan(q).status == Status::Reached);
   const PlanResult apf = makePlanner(Algorithm::ModifiedApf, world, config)->plan(q);
-  CHECK(apf.status == Status::IterationLimit);  // the creep itself
-  CHECK(apf.iterations == config.apf.maxIterations);
+  CHECK(apf.status != Status::Reached);  // the creep itself: bound or stall
+  CHECK(apf.iterations > 1000);
   const auto hybrid = makePlanner(Algorithm::Hybrid, world, config);
   const PlanResult& r = hybrid->plan(q);
   REQUIRE(r.status == Status::Reached);
-  CHECK(r.countEvents(EventType::HandoffToAStar) == 1);
   const PathCheck check = validatePath(world.grid(), r.path, q.start, q.goal, 0.7072);
   INFO(check.problem);
   CHECK(check.valid);

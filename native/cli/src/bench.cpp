@@ -264,8 +264,6 @@ int runBench(const BenchOptions& o) {
   if (o.format != "text" && o.format != "json") throw UsageError("--format '" + o.format + "': must be text or json");
   if (o.repeat < 1 || o.repeat > 100000) throw UsageError("--repeat '" + std::to_string(o.repeat) + "': must be 1 to 100000");
   requireMemoryFlag(o.maxMemoryMB);
-  if (!o.mode.empty() && o.mode != "robust" && o.mode != "paper")
-    throw UsageError("--mode '" + o.mode + "': must be robust or paper");
   if (!o.suite.empty()) return runBenchSuite(o);
   std::vector<std::string> names;
   if (o.scenario == "all") {
