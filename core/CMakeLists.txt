@@ -1,6 +1,6 @@
 # fieldstar::core: grid, field and planners. No SDL, ImGui, GL or file-system dependency.
 add_library(fieldstar_core STATIC
-  src/common.cpp src/grid.cpp src/field.cpp src/astar.cpp src/apf.cpp src/fusion.cpp
+  src/common.cpp src/grid.cpp src/field.cpp src/astar.cpp src/jps.cpp src/apf.cpp src/fusion.cpp
   src/params.cpp src/path.cpp src/world.cpp src/generate.cpp)
 add_library(fieldstar::core ALIAS fieldstar_core)
 set_target_properties(fieldstar_core PROPERTIES EXPORT_NAME core OUTPUT_NAME fieldstar_core POSITION_INDEPENDENT_CODE ON)

@@ -7,6 +7,7 @@
 // seconds (default 0.3) of search time have accumulated. Only AStarPlanner::plan() is timed (the
 // planner and its buffers are made once per map, as a batch run would). Output, one line each:
 //   map <name> queries <n> passes <p> mean_ns <per-query mean> expansions <per pass> status_fail <n>
+//       cpu_ns <per-query mean of the thread's CPU time>
 //   len <name> <query index> <path length, or -1 when not reached>
 #pragma once
 
@@ -14,6 +15,7 @@
 #include "fieldstar/io/movingai.hpp"
 
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -38,6 +40,14 @@ inline std::string stem(const std::string& path) {
   std::string s = path.substr(path.find_last_of('/') + 1);
   const auto dot = s.find('.');
   return dot == std::string::npos ? s : s.substr(0, dot);
+}
+
+/// CPU time of this thread [s]: unlike the wall clock it leaves out the time other processes on a
+/// shared machine take from us (the table reports the wall clock, like the peers).
+inline double threadCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
 }
 
 inline int runQueries(int argc, char** argv) {
@@ -69,19 +79,21 @@ inline int runQueries(int argc, char** argv) {
       if (r.status == Status::Reached) lengths[i] = r.length;
       else ++failed;
     }
-    double seconds = 0.0;
+    double seconds = 0.0, cpuSeconds = 0.0;
     long passes = 0;
     volatile double sink = 0.0;
     while (passes == 0 || seconds < minSeconds) {
+      const double c0 = threadCpuSeconds();
       const auto t0 = Clock::now();
       for (const Query& q : queries) sink = sink + planner.plan(q).length;
       seconds += std::chrono::duration<double>(Clock::now() - t0).count();
+      cpuSeconds += threadCpuSeconds() - c0;
       ++passes;
     }
     const std::string name = stem(files[f]);
-    std::printf("map %s queries %zu passes %ld mean_ns %.1f expansions %ld status_fail %ld\n", name.c_str(),
-                queries.size(), passes, seconds * 1e9 / double(passes) / double(queries.size()), expansions,
-                failed);
+    const double perQuery = 1e9 / double(passes) / double(queries.size());
+    std::printf("map %s queries %zu passes %ld mean_ns %.1f expansions %ld status_fail %ld cpu_ns %.1f\n", name.c_str(),
+                queries.size(), passes, seconds * perQuery, expansions, failed, cpuSeconds * perQuery);
     for (std::size_t i = 0; i < queries.size(); ++i) std::printf("len %s %zu %.6f\n", name.c_str(), i, lengths[i]);
   }
   return 0;

@@ -1,5 +1,8 @@
-// fieldstar: A* and Theta* on the occupancy grid (Hart, Nilsson, Raphael 1968; Nash et al. 2007).
+// fieldstar: A* and Lazy Theta* on the occupancy grid (Hart, Nilsson, Raphael 1968; Nash, Koenig,
+// Tovey 2010), and the GridSearch engine they share with JPS (jps.cpp).
 #include "fieldstar/astar.hpp"
+
+#include "grid_search_impl.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -9,11 +12,6 @@
 #include <string>
 
 namespace fieldstar {
-
-namespace {
-constexpr double kSqrt2 = 1.4142135623730951;
-constexpr std::uint32_t kNoParent = std::numeric_limits<std::uint32_t>::max();
-}  // namespace
 
 std::string_view heuristicName(Heuristic h) {
   switch (h) {
@@ -52,70 +50,47 @@ Status checkQuery(const OccupancyGrid& grid, const Query& query) {
 // ---------------------------------------------------------------------------------------------
 // GridSearch
 
-GridSearch::GridSearch(const OccupancyGrid& grid) : grid_(&grid), width_(grid.width()) {
-  nodes_.assign(grid.cellCount(), Node{0.0, kNoParent, 0});
-  heap_.reserve(1024);
-}
+using namespace search_detail;
 
-namespace {
-// a ranks below b: higher f, then (ties) lower g (prefer deeper nodes), then higher index.
-inline bool worse(double fa, double ga, std::uint32_t ca, double fb, double gb, std::uint32_t cb) {
-  if (fa != fb) return fa > fb;
-  if (ga != gb) return ga < gb;
-  return ca > cb;
-}
-}  // namespace
+GridSearch::GridSearch(const OccupancyGrid& grid) : grid_(&grid), width_(grid.width()), height_(grid.height()) {}
 
-void GridSearch::push(const HeapItem& item) {
-  heap_.push_back(item);
-  HeapItem* h = heap_.data();
-  std::size_t i = heap_.size() - 1;
-  while (i > 0) {
-    const std::size_t parent = (i - 1) / 2;
-    if (!worse(h[parent].f, h[parent].g, h[parent].cell, item.f, item.g, item.cell)) break;
-    h[i] = h[parent];
-    i = parent;
+void GridSearch::refresh() {
+  if (ready_ && width_ == grid_->width() && height_ == grid_->height() && revision_ == grid_->revision() &&
+      gs_.size() == grid_->cellCount())
+    return;
+  width_ = grid_->width();
+  height_ = grid_->height();
+  revision_ = grid_->revision();
+  const std::size_t n = grid_->cellCount();
+  gs_.assign(n, 0);
+  parent_.assign(n, kNoParent);
+  heapPos_.assign(n, 0);
+  generation_ = 0;
+  // The legal moves of every cell, one byte each: the search loop then needs no bounds checks
+  // and no corner tests (a diagonal needs both orthogonal neighbours free: no corner cutting).
+  moves_.assign(n, 0);
+  const std::uint8_t* cells = grid_->cells().data();
+  const std::size_t w = std::size_t(width_);
+  for (int y = 0; y < height_; ++y) {
+    const std::uint8_t* row = cells + std::size_t(y) * w;
+    const std::uint8_t* above = y > 0 ? row - w : nullptr;
+    const std::uint8_t* below = y + 1 < height_ ? row + w : nullptr;
+    std::uint8_t* out = moves_.data() + std::size_t(y) * w;
+    for (int x = 0; x < width_; ++x) {
+      if (row[x] != 0) continue;
+      const bool hasW = x > 0, hasE = x + 1 < width_;
+      const bool west = hasW && row[x - 1] == 0, east = hasE && row[x + 1] == 0;
+      const bool north = above != nullptr && above[x] == 0, south = below != nullptr && below[x] == 0;
+      std::uint8_t m = std::uint8_t(west | (east << 1) | (north << 2) | (south << 3));
+      if (west && north && above[x - 1] == 0) m |= 1u << 4;
+      if (east && north && above[x + 1] == 0) m |= 1u << 5;
+      if (west && south && below[x - 1] == 0) m |= 1u << 6;
+      if (east && south && below[x + 1] == 0) m |= 1u << 7;
+      out[x] = m;
+    }
   }
-  h[i] = item;
-}
-
-GridSearch::HeapItem GridSearch::pop() {
-  // Floyd's bottom-up pop: walk the hole down along the better child (one comparison a level),
-  // then sift the last item up from there. Fewer comparisons than the textbook sift-down.
-  HeapItem* h = heap_.data();
-  const HeapItem top = h[0];
-  const HeapItem last = h[heap_.size() - 1];
-  heap_.pop_back();
-  const std::size_t n = heap_.size();
-  if (n == 0) return top;
-  std::size_t i = 0;
-  for (;;) {
-    std::size_t child = 2 * i + 1;
-    if (child >= n) break;
-    if (child + 1 < n && worse(h[child].f, h[child].g, h[child].cell, h[child + 1].f, h[child + 1].g, h[child + 1].cell))
-      ++child;
-    h[i] = h[child];
-    i = child;
-  }
-  while (i > 0) {
-    const std::size_t parent = (i - 1) / 2;
-    if (!worse(h[parent].f, h[parent].g, h[parent].cell, last.f, last.g, last.cell)) break;
-    h[i] = h[parent];
-    i = parent;
-  }
-  h[i] = last;
-  return top;
-}
-
-double GridSearch::heuristic(int x, int y) const {
-  const double dx = std::abs(x - goalX_), dy = std::abs(y - goalY_);
-  double h;
-  switch (params_.heuristic) {
-    case Heuristic::Manhattan: h = dx + dy; break;
-    case Heuristic::Octile: h = dx + dy + (kSqrt2 - 2.0) * std::min(dx, dy); break;
-    default: h = std::sqrt(dx * dx + dy * dy); break;
-  }
-  return h * params_.heuristicWeight;
+  jumpGridReady_ = false;
+  ready_ = true;
 }
 
 bool GridSearch::lineOfSight(std::uint32_t a, std::uint32_t b) const {
@@ -125,56 +100,160 @@ bool GridSearch::lineOfSight(std::uint32_t a, std::uint32_t b) const {
 }
 
 void GridSearch::begin(Cell start, Cell goal, const AStarParams& params, bool anyAngle) {
-  if (nodes_.size() != grid_->cellCount() || width_ != grid_->width()) {
-    width_ = grid_->width();
-    nodes_.assign(grid_->cellCount(), Node{0.0, kNoParent, 0});
-    generation_ = 0;
-  }
+  begin(start, goal, params, anyAngle ? SearchKind::LazyTheta : SearchKind::AStar);
+}
+
+void GridSearch::begin(Cell start, Cell goal, const AStarParams& params, SearchKind kind) {
+  refresh();
   params_ = params;
-  anyAngle_ = anyAngle;
-  ++generation_;
-  if (generation_ >= 0x7fffffffu) {  // stamps would wrap: clear once every two billion searches
-    for (Node& node : nodes_) node.stamp = 0;
+  kind_ = kind;
+  if (++generation_ > kMaxGeneration) {  // the 16-bit stamps would wrap: forget every old stamp
+    for (std::uint64_t& word : gs_) word = packGs(gOf(word), 0);
     generation_ = 1;
   }
-  heap_.clear();
+  heapSize_ = 0;
   found_ = false;
   expansions_ = 0;
+  losChecks_ = 0;
   goalX_ = goal.x;
   goalY_ = goal.y;
   startCell_ = std::uint32_t(grid_->index(start.x, start.y));
   goalCell_ = std::uint32_t(grid_->index(goal.x, goal.y));
-  nodes_[startCell_] = Node{0.0, startCell_, openStamp()};
-  push(HeapItem{heuristic(start.x, start.y), 0.0, startCell_});
+  if (kind_ == SearchKind::JumpPoint && !jumpGridReady_) buildJumpGrid();
+  gs_[startCell_] = packGs(0, openStamp());
+  parent_[startCell_] = startCell_;
+  if (startCell_ == goalCell_) {
+    found_ = true;
+    return;
+  }
+  std::uint64_t h;
+  switch (kind_ == SearchKind::JumpPoint ? Heuristic::Octile : params_.heuristic) {
+    case Heuristic::Manhattan: h = heuristicAt<Heuristic::Manhattan>(start.x, start.y); break;
+    case Heuristic::Octile: h = heuristicAt<Heuristic::Octile>(start.x, start.y); break;
+    default: h = heuristicAt<Heuristic::Euclidean>(start.x, start.y); break;
+  }
+  OpenList(*this).push(h, tieOf(h), startCell_);
 }
 
-Status GridSearch::run(long budget, EventSink* sink, Algorithm tag) {
-  if (found_) return Status::Reached;
-  const bool report = sink != nullptr && sink->wantsHighVolume();
-  const std::uint8_t* cells = grid_->cells().data();
-  Node* nodes = nodes_.data();
-  const int w = width_, h = grid_->height();
-  const std::uint32_t uw = std::uint32_t(w);
-  const std::uint32_t open = openStamp(), closed = closedStamp();
-  const bool eight = params_.connectivity == 8;
+template <int Connectivity, Heuristic H, bool Report>
+Status GridSearch::runAStar(long budget, EventSink* sink, Algorithm tag) {
+  std::uint64_t* gs = gs_.data();
+  std::uint32_t* parents = parent_.data();
+  std::uint32_t* heapPos = heapPos_.data();
+  const std::uint8_t* moves = moves_.data();
+  const std::uint32_t w = std::uint32_t(width_);
+  const std::int64_t iw = std::int64_t(w);
+  const std::int64_t offset[8] = {-1, 1, -iw, iw, -iw - 1, -iw + 1, iw - 1, iw + 1};
+  constexpr std::uint64_t stepCost[8] = {kStraight, kStraight, kStraight, kStraight,
+                                         kDiagonal, kDiagonal, kDiagonal, kDiagonal};
+  constexpr std::uint32_t moveMask = Connectivity == 4 ? 0x0fu : 0xffu;
+  const std::uint16_t opened = openStamp(), closed = closedStamp();
+  OpenList open(*this);
+  const long maxExpansions = params_.maxExpansions;
   for (long done = 0; done < budget; ++done) {
-    // Pop the best node that is not closed yet (lazy deletion of stale heap entries).
-    HeapItem item{};
-    bool have = false;
-    while (!heap_.empty()) {
-      item = pop();
-      const Node& n = nodes[item.cell];
-      if (n.stamp != closed && item.g <= n.g) {
-        have = true;
-        break;
+    if (open.empty()) return Status::NoPath;
+    const std::uint32_t cur = open.pop();
+    const std::uint64_t gcur = gOf(gs[cur]);
+    gs[cur] = packGs(gcur, closed);
+    ++expansions_;
+    const std::uint32_t cyu = cur / w;
+    const int cy = int(cyu), cx = int(cur - cyu * w);
+    if constexpr (Report) {
+      Event e;
+      e.type = EventType::NodeExpanded;
+      e.algorithm = tag;
+      e.iteration = expansions_;
+      e.at = Vec2(cx, cy);
+      sink->onEvent(e);
+    }
+    std::uint32_t mask = moves[cur] & moveMask;
+    while (mask != 0) {
+      const int d = __builtin_ctz(mask);
+      mask &= mask - 1;
+      const std::uint32_t nb = std::uint32_t(std::int64_t(cur) + offset[d]);
+      const std::uint16_t st = stampOf(gs[nb]);
+      if (st == closed) continue;
+      const std::uint64_t gNew = gcur + stepCost[d];
+      if (st == opened) {
+        const std::uint64_t gOld = gOf(gs[nb]);
+        if (gNew >= gOld) continue;
+        gs[nb] = packGs(gNew, opened);
+        parents[nb] = cur;
+        const std::uint64_t hw = open.fAt(heapPos[nb]) - gOld;
+        open.siftUp(heapPos[nb], gNew + hw, tieOf(hw), nb);
+      } else {
+        const std::uint64_t hw = heuristicAt<H>(cx + kMoveDx[d], cy + kMoveDy[d]);
+        gs[nb] = packGs(gNew, opened);
+        parents[nb] = cur;
+        open.push(gNew + hw, tieOf(hw), nb);
+        if (nb == goalCell_) {  // generated: no path can beat it (see the class comment)
+          found_ = true;
+          return Status::Reached;
+        }
       }
     }
-    if (!have) return Status::NoPath;
-    const std::uint32_t cur = item.cell;
-    nodes[cur].stamp = closed;
+    if (expansions_ >= maxExpansions) return Status::IterationLimit;
+  }
+  return Status::Running;
+}
+
+template <Heuristic H, bool Report>
+Status GridSearch::runLazyTheta(long budget, EventSink* sink, Algorithm tag) {
+  // Lazy Theta* (Nash, Koenig, Tovey 2010): a generated node takes its generator's parent
+  // ("path 2") without checking the line of sight; the one check comes when the node is
+  // expanded, and if it fails the node falls back to its best expanded neighbour ("path 1").
+  std::uint64_t* gs = gs_.data();
+  std::uint32_t* parents = parent_.data();
+  std::uint32_t* heapPos = heapPos_.data();
+  const std::uint8_t* moves = moves_.data();
+  const std::uint32_t w = std::uint32_t(width_);
+  const std::int64_t iw = std::int64_t(w);
+  const std::int64_t offset[8] = {-1, 1, -iw, iw, -iw - 1, -iw + 1, iw - 1, iw + 1};
+  const std::uint64_t diagonalCost = euclideanCost(1, 1);
+  const std::uint32_t moveMask = params_.connectivity == 4 ? 0x0fu : 0xffu;
+  const std::uint16_t opened = openStamp(), closed = closedStamp();
+  OpenList open(*this);
+  const long maxExpansions = params_.maxExpansions;
+  for (long done = 0; done < budget; ++done) {
+    if (open.empty()) return Status::NoPath;
+    const std::uint32_t cur = open.pop();
+    std::uint64_t gcur = gOf(gs[cur]);
+    const std::uint32_t cyu = cur / w;
+    const int cy = int(cyu), cx = int(cur - cyu * w);
+    const std::uint32_t parent = parents[cur];
+    if (parent != cur) {
+      const std::uint32_t pyu = parent / w;
+      const int px = int(parent - pyu * w), py = int(pyu);
+      const int adx = std::abs(px - cx), ady = std::abs(py - cy);
+      // A single legal move needs no test: its segment only touches free cells.
+      bool adjacent = false;
+      if (adx <= 1 && ady <= 1) {
+        for (int d = 0; d < 8; ++d)
+          if (kMoveDx[d] == px - cx && kMoveDy[d] == py - cy) adjacent = (moves[cur] >> d) & 1u;
+      }
+      if (!adjacent) {
+        ++losChecks_;
+        if (!lineOfSight(parent, cur)) {
+          std::uint64_t best = std::numeric_limits<std::uint64_t>::max();
+          std::uint32_t bestParent = parent;
+          std::uint32_t mask = moves[cur];
+          while (mask != 0) {
+            const int d = __builtin_ctz(mask);
+            mask &= mask - 1;
+            const std::uint32_t nb = std::uint32_t(std::int64_t(cur) + offset[d]);
+            if (stampOf(gs[nb]) != closed) continue;
+            const std::uint64_t cand = gOf(gs[nb]) + (d < 4 ? kStraight : diagonalCost);
+            if (cand < best) best = cand, bestParent = nb;
+          }
+          // The node was generated by an expanded neighbour, so one exists.
+          gcur = best;
+          parents[cur] = bestParent;
+        }
+      }
+    }
+    gs[cur] = packGs(gcur, closed);
     ++expansions_;
-    const int cy = int(cur / uw), cx = int(cur - std::uint32_t(cy) * uw);
-    if (report) {
+    if constexpr (Report) {
       Event e;
       e.type = EventType::NodeExpanded;
       e.algorithm = tag;
@@ -186,74 +265,138 @@ Status GridSearch::run(long budget, EventSink* sink, Algorithm tag) {
       found_ = true;
       return Status::Reached;
     }
-    if (expansions_ >= params_.maxExpansions) return Status::IterationLimit;
-    const double gcur = nodes[cur].g;
-    const bool left = cx > 0 && !cells[cur - 1], right = cx + 1 < w && !cells[cur + 1];
-    const bool up = cy > 0 && !cells[cur - uw], down = cy + 1 < h && !cells[cur + uw];
-    const std::uint32_t parentOfCur = nodes[cur].parent;
-    auto relax = [&](std::uint32_t nb, int nx, int ny, double stepCost) {
-      Node& n = nodes[nb];
-      const std::uint32_t st = n.stamp;
-      if (st == closed) return;
-      double gNew = gcur + stepCost;
-      std::uint32_t par = cur;
-      if (anyAngle_ && parentOfCur != cur && lineOfSight(parentOfCur, nb)) {
-        const double dx = double(int(parentOfCur % uw) - nx);
-        const double dy = double(int(parentOfCur / uw) - ny);
-        gNew = nodes[parentOfCur].g + std::sqrt(dx * dx + dy * dy);
-        par = parentOfCur;
+    if (expansions_ >= maxExpansions) return Status::IterationLimit;
+    const std::uint32_t pp = parents[cur];
+    const std::uint32_t ppyu = pp / w;
+    const int ppx = int(pp - ppyu * w), ppy = int(ppyu);
+    const std::uint64_t gpp = gOf(gs[pp]);
+    std::uint32_t mask = moves[cur] & moveMask;
+    while (mask != 0) {
+      const int d = __builtin_ctz(mask);
+      mask &= mask - 1;
+      const std::uint32_t nb = std::uint32_t(std::int64_t(cur) + offset[d]);
+      const std::uint16_t st = stampOf(gs[nb]);
+      if (st == closed) continue;
+      const int nx = cx + kMoveDx[d], ny = cy + kMoveDy[d];
+      const std::uint64_t gNew = gpp + euclideanCost(nx - ppx, ny - ppy);
+      if (st == opened) {
+        const std::uint64_t gOld = gOf(gs[nb]);
+        if (gNew >= gOld) continue;
+        gs[nb] = packGs(gNew, opened);
+        parents[nb] = pp;
+        const std::uint64_t hw = open.fAt(heapPos[nb]) - gOld;
+        open.siftUp(heapPos[nb], gNew + hw, tieOf(hw), nb);
+      } else {
+        const std::uint64_t hw = heuristicAt<H>(nx, ny);
+        gs[nb] = packGs(gNew, opened);
+        parents[nb] = pp;
+        open.push(gNew + hw, tieOf(hw), nb);
       }
-      if (st == open && gNew >= n.g) return;
-      n = Node{gNew, par, open};
-      push(HeapItem{gNew + heuristic(nx, ny), gNew, nb});
-    };
-    if (left) relax(cur - 1, cx - 1, cy, 1.0);
-    if (right) relax(cur + 1, cx + 1, cy, 1.0);
-    if (up) relax(cur - uw, cx, cy - 1, 1.0);
-    if (down) relax(cur + uw, cx, cy + 1, 1.0);
-    if (eight) {
-      // No corner cutting: a diagonal needs both orthogonal neighbours free.
-      if (left && up && !cells[cur - uw - 1]) relax(cur - uw - 1, cx - 1, cy - 1, kSqrt2);
-      if (right && up && !cells[cur - uw + 1]) relax(cur - uw + 1, cx + 1, cy - 1, kSqrt2);
-      if (left && down && !cells[cur + uw - 1]) relax(cur + uw - 1, cx - 1, cy + 1, kSqrt2);
-      if (right && down && !cells[cur + uw + 1]) relax(cur + uw + 1, cx + 1, cy + 1, kSqrt2);
     }
   }
   return Status::Running;
 }
 
-std::vector<Cell> GridSearch::route() const {
+Status GridSearch::run(long budget, EventSink* sink, Algorithm tag) {
+  if (found_) return Status::Reached;
+  const bool report = sink != nullptr && sink->wantsHighVolume();
+  if (kind_ == SearchKind::JumpPoint) return runJumpPointSearch(budget, sink, tag);
+  const Heuristic h = params_.heuristic;
+  if (kind_ == SearchKind::LazyTheta) {
+    switch (h) {
+      case Heuristic::Manhattan:
+        return report ? runLazyTheta<Heuristic::Manhattan, true>(budget, sink, tag)
+                      : runLazyTheta<Heuristic::Manhattan, false>(budget, sink, tag);
+      case Heuristic::Octile:
+        return report ? runLazyTheta<Heuristic::Octile, true>(budget, sink, tag)
+                      : runLazyTheta<Heuristic::Octile, false>(budget, sink, tag);
+      default:
+        return report ? runLazyTheta<Heuristic::Euclidean, true>(budget, sink, tag)
+                      : runLazyTheta<Heuristic::Euclidean, false>(budget, sink, tag);
+    }
+  }
+  const bool eight = params_.connectivity == 8;
+  switch (h) {
+    case Heuristic::Manhattan:
+      if (eight)
+        return report ? runAStar<8, Heuristic::Manhattan, true>(budget, sink, tag)
+                      : runAStar<8, Heuristic::Manhattan, false>(budget, sink, tag);
+      return report ? runAStar<4, Heuristic::Manhattan, true>(budget, sink, tag)
+                    : runAStar<4, Heuristic::Manhattan, false>(budget, sink, tag);
+    case Heuristic::Octile:
+      if (eight)
+        return report ? runAStar<8, Heuristic::Octile, true>(budget, sink, tag)
+                      : runAStar<8, Heuristic::Octile, false>(budget, sink, tag);
+      return report ? runAStar<4, Heuristic::Octile, true>(budget, sink, tag)
+                    : runAStar<4, Heuristic::Octile, false>(budget, sink, tag);
+    default:
+      if (eight)
+        return report ? runAStar<8, Heuristic::Euclidean, true>(budget, sink, tag)
+                      : runAStar<8, Heuristic::Euclidean, false>(budget, sink, tag);
+      return report ? runAStar<4, Heuristic::Euclidean, true>(budget, sink, tag)
+                    : runAStar<4, Heuristic::Euclidean, false>(budget, sink, tag);
+  }
+}
+
+std::vector<Cell> GridSearch::chain() const {
   std::vector<Cell> out;
   if (!found_) return out;
   const std::uint32_t w = std::uint32_t(width_);
   std::uint32_t c = goalCell_;
   // Bounded by the cell count: parent chains cannot be longer than that.
-  for (std::size_t guard = 0; guard <= nodes_.size(); ++guard) {
+  for (std::size_t guard = 0; guard <= parent_.size(); ++guard) {
     out.push_back(Cell{int(c % w), int(c / w)});
     if (c == startCell_) break;
-    c = nodes_[c].parent;
+    c = parent_[c];
   }
   std::reverse(out.begin(), out.end());
   return out;
 }
 
-double GridSearch::routeCost() const { return found_ ? nodes_[goalCell_].g : std::numeric_limits<double>::infinity(); }
+std::vector<Cell> GridSearch::route() const {
+  std::vector<Cell> links = chain();
+  if (kind_ == SearchKind::LazyTheta || links.size() < 2) return links;
+  // A* links are single moves; JPS links are straight or diagonal runs, and the last one may be
+  // a diagonal run followed by a straight one (the run to the goal): walk each, diagonal first.
+  std::vector<Cell> out;
+  out.reserve(links.size());
+  out.push_back(links.front());
+  for (std::size_t i = 1; i < links.size(); ++i) {
+    Cell at = links[i - 1];
+    const Cell to = links[i];
+    const std::size_t bound = std::size_t(std::abs(to.x - at.x) + std::abs(to.y - at.y));
+    for (std::size_t k = 0; k < bound && at != to; ++k) {
+      at.x += (to.x > at.x) - (to.x < at.x);
+      at.y += (to.y > at.y) - (to.y < at.y);
+      out.push_back(at);
+    }
+  }
+  return out;
+}
+
+double GridSearch::routeCost() const {
+  return found_ ? double(gOf(gs_[goalCell_])) / double(kStraight) : std::numeric_limits<double>::infinity();
+}
+
+bool GridSearch::expanded(std::size_t i) const {
+  return i < gs_.size() && stampOf(gs_[i]) == closedStamp();
+}
 
 // ---------------------------------------------------------------------------------------------
 // AStarPlanner
 
 AStarPlanner::AStarPlanner(const OccupancyGrid& grid, const AStarParams& params)
-    : AStarPlanner(grid, params, Algorithm::AStar, false) {}
+    : AStarPlanner(grid, params, Algorithm::AStar, SearchKind::AStar) {}
 
-AStarPlanner::AStarPlanner(const OccupancyGrid& grid, const AStarParams& params, Algorithm tag, bool anyAngle)
-    : grid_(&grid), params_(params), tag_(tag), anyAngle_(anyAngle), search_(grid) {
+AStarPlanner::AStarPlanner(const OccupancyGrid& grid, const AStarParams& params, Algorithm tag, SearchKind kind)
+    : grid_(&grid), params_(params), tag_(tag), kind_(kind), search_(grid) {
   validate(params_);
   result_.algorithm = tag_;
   result_.status = Status::Running;
 }
 
 ThetaStarPlanner::ThetaStarPlanner(const OccupancyGrid& grid, const AStarParams& params)
-    : AStarPlanner(grid, params, Algorithm::ThetaStar, true) {}
+    : AStarPlanner(grid, params, Algorithm::ThetaStar, SearchKind::LazyTheta) {}
 
 void AStarPlanner::finish(Status s, std::string message) {
   result_.status = s;
@@ -279,7 +422,7 @@ void AStarPlanner::reset(const Query& query) {
     return;
   }
   const Cell s = cellOf(query.start), g = cellOf(query.goal);
-  search_.begin(s, g, params_, anyAngle_);
+  search_.begin(s, g, params_, kind_);
 }
 
 Status AStarPlanner::step(long budget) {

@@ -4,9 +4,9 @@
 // of Minimum Cost Paths", IEEE Trans. Systems Science and Cybernetics 4(2), 1968.
 // 4- or 8-connected; 8-connected moves never cut a corner (a diagonal step needs both orthogonal
 // neighbours free: the Moving AI rule). Step cost 1 straight, sqrt(2) diagonal.
-// Flat per-cell arrays stamped with a search generation (no clearing per query, no allocation per
-// node), a binary heap with lazy deletion, deterministic tie-breaking (lower f, then higher g,
-// then lower cell index).
+// One record per cell stamped with a search generation (no clearing per query, no allocation per
+// node), a binary heap with decrease-key, deterministic tie-breaking (lower f, then higher g);
+// GridSearch below says how.
 #pragma once
 
 #include "fieldstar/grid.hpp"
@@ -32,56 +32,113 @@ AStarParams defaultAStarParams();
 AStarParams paperAStarParams();
 void validate(const AStarParams& params);
 
-/// Reusable best-first search over grid cells; the engine under A*, modified A* and Theta*.
-/// Buffers are sized once per grid and reused across queries.
+/// What GridSearch runs over the grid.
+enum class SearchKind : std::uint8_t {
+  AStar,      ///< A* over single cell moves
+  LazyTheta,  ///< Lazy Theta* (any-angle; one line-of-sight check per expansion)
+  JumpPoint,  ///< Jump Point Search (8-connected, octile; see fieldstar/jps.hpp)
+};
+
+/// Reusable best-first search over grid cells; the engine under A*, JPS, modified A* and Theta*.
+/// Buffers are sized once per grid and reused across queries; a query's result never depends on
+/// the ones before it.
+///
+/// Inside (docs/performance.md has the measurements):
+/// - path costs are integers: a straight step costs kStraightCost, a diagonal kDiagonalCost, a
+///   Pell convergent of sqrt(2) from above (error 5.4e-11 cells per diagonal step), so equal
+///   costs tie exactly and the octile heuristic is exactly consistent;
+/// - 16 bytes per cell in three dense arrays (g with a 16-bit stamp, parent, heap position);
+///   stamps mark a cell as belonging to the current search, so nothing is cleared between
+///   queries;
+/// - a binary heap of 16-byte items (f, tie, cell) with decrease-key: no duplicates, f then the
+///   larger g (smaller h) first;
+/// - the legal moves of every cell precomputed as one byte (no bounds checks, no corner tests in
+///   the loop), and the loop instantiated per connectivity, heuristic and event reporting;
+/// - A* and JPS stop when the goal is generated: with the octile (8-connected) or Manhattan
+///   (4-connected) heuristic a neighbour's h equals the step cost, so the goal's g then equals the
+///   smallest f on the open list, which no path can beat (the expansion that generates it is the
+///   last one). Lazy Theta* stops when the goal is expanded.
 class GridSearch {
  public:
+  static constexpr std::uint64_t kStraightCost = 80782;   ///< one straight step [cost units]
+  static constexpr std::uint64_t kDiagonalCost = 114243;  ///< one diagonal step: > sqrt(2) * kStraightCost
+
   explicit GridSearch(const OccupancyGrid& grid);
 
   const OccupancyGrid& grid() const { return *grid_; }
-  /// Starts a search; start and goal must be free cells.
+  /// Starts a search; start and goal must be free cells. `anyAngle` selects Lazy Theta*.
   void begin(Cell start, Cell goal, const AStarParams& params, bool anyAngle);
-  /// Expands up to `budget` nodes. Returns Running, Reached or NoPath.
+  void begin(Cell start, Cell goal, const AStarParams& params, SearchKind kind);
+  /// Expands up to `budget` nodes. Returns Running, Reached, NoPath or IterationLimit.
   Status run(long budget, EventSink* sink, Algorithm tag);
   long expansions() const { return expansions_; }
-  /// Cells from start to goal (after Reached).
+  /// Line-of-sight tests made by Lazy Theta* in the current search (0 for A* and JPS).
+  long lineOfSightChecks() const { return losChecks_; }
+  /// Cells from start to goal (after Reached): every cell for A* and JPS (a JPS route is the
+  /// jump points joined by their straight and diagonal runs), the turning points for Theta*.
   std::vector<Cell> route() const;
+  /// The parent chain start..goal as searched: the jump points for JPS (after Reached).
+  std::vector<Cell> chain() const;
   /// Cost of the found route [cells].
   double routeCost() const;
   /// True when cell index i was expanded in the current search (for drawing the search area).
-  bool expanded(std::size_t i) const { return nodes_[i].stamp == closedStamp(); }
+  bool expanded(std::size_t i) const;
   std::size_t expandedCount() const { return std::size_t(expansions_); }
+  SearchKind kind() const { return kind_; }
 
  private:
   struct HeapItem {
-    double f;
-    double g;
-    std::uint32_t cell;
+    std::uint64_t f;
+    std::uint32_t tie;  ///< f - g (clamped): the smaller goes first among equal f
+    std::uint32_t node;
   };
-  /// Per-cell search state in one record, so a relaxation touches one cache line.
-  struct Node {
-    double g;
-    std::uint32_t parent;
-    std::uint32_t stamp;  // 2*generation: open, 2*generation+1: closed, else untouched
-  };
-  void push(const HeapItem& item);
-  HeapItem pop();
-  double heuristic(int x, int y) const;
+  // The search loops, one instantiation per connectivity, heuristic and event reporting, so
+  // nothing in them is decided at run time (defined in astar.cpp and jps.cpp).
+  template <int Connectivity, Heuristic H, bool Report>
+  Status runAStar(long budget, EventSink* sink, Algorithm tag);
+  template <Heuristic H, bool Report>
+  Status runLazyTheta(long budget, EventSink* sink, Algorithm tag);
+  template <bool Report>
+  Status runJumpPoint(long budget, EventSink* sink, Algorithm tag);
+  Status runJumpPointSearch(long budget, EventSink* sink, Algorithm tag);
+
+  void refresh();
+  void buildJumpGrid();
+  template <Heuristic H>
+  std::uint64_t heuristicAt(int x, int y) const;
+  struct OpenList;  // the heap, worked on through local copies of its pointer and size
   bool lineOfSight(std::uint32_t a, std::uint32_t b) const;
-  std::uint32_t openStamp() const { return generation_ * 2u; }
-  std::uint32_t closedStamp() const { return generation_ * 2u + 1u; }
+  std::uint16_t openStamp() const { return std::uint16_t(generation_ * 2u); }
+  std::uint16_t closedStamp() const { return std::uint16_t(generation_ * 2u + 1u); }
 
   const OccupancyGrid* grid_;
   int width_ = 0;
-  std::vector<Node> nodes_;
-  std::vector<HeapItem> heap_;
+  int height_ = 0;
+  std::uint64_t revision_ = 0;
+  bool ready_ = false;
+  // Per-cell search state, one array each so that the hot loops touch dense memory:
+  // gs = g << 16 | stamp, where stamp 2*generation = generated in this search, 2*generation+1 =
+  // expanded, anything else = untouched (left over from an older search); the parent; the
+  // position in the heap while the node is open (for decrease-key).
+  std::vector<std::uint64_t> gs_;
+  std::vector<std::uint32_t> parent_;
+  std::vector<std::uint32_t> heapPos_;
+  std::vector<std::uint8_t> moves_;  ///< per cell, bit d set when move d is legal (see astar.cpp)
+  std::vector<HeapItem> heap_;  ///< storage of the heap (its size is the capacity)
+  std::uint32_t heapSize_ = 0;
+  // Jump Point Search: the free cells as bits (1 = free) with a blocked border, row by row and
+  // column by column (a vertical jump scans a column as a row); built on the first JPS query.
+  std::vector<std::uint64_t> rowBits_, colBits_;
+  std::size_t rowStride_ = 0, colStride_ = 0;  ///< words per padded row / column
+  bool jumpGridReady_ = false;
   std::uint32_t generation_ = 0;
   std::uint32_t startCell_ = 0, goalCell_ = 0;
   int goalX_ = 0, goalY_ = 0;
   AStarParams params_;
-  bool anyAngle_ = false;
+  SearchKind kind_ = SearchKind::AStar;
   bool found_ = false;
   long expansions_ = 0;
+  long losChecks_ = 0;
 };
 
 /// Traditional A* as a Planner.
@@ -97,21 +154,23 @@ class AStarPlanner : public Planner {
   const AStarParams& params() const { return params_; }
 
  protected:
-  AStarPlanner(const OccupancyGrid& grid, const AStarParams& params, Algorithm tag, bool anyAngle);
+  AStarPlanner(const OccupancyGrid& grid, const AStarParams& params, Algorithm tag, SearchKind kind);
 
  private:
   void finish(Status s, std::string message);
   const OccupancyGrid* grid_;
   AStarParams params_;
   Algorithm tag_;
-  bool anyAngle_;
+  SearchKind kind_;
   GridSearch search_;
   PlanResult result_;
 };
 
 /// Theta* (A. Nash, K. Daniel, S. Koenig, A. Felner, "Theta*: Any-Angle Path Planning on Grids",
-/// AAAI 2007): A* whose parent pointers jump along lines of sight, giving near-shortest
-/// any-angle paths. The reference for path length.
+/// AAAI 2007) in its lazy form (A. Nash, S. Koenig, C. Tovey, "Lazy Theta*: Any-Angle Path
+/// Planning and Path Length Analysis in 3D", AAAI 2010): A* whose parent pointers jump along
+/// lines of sight, giving near-shortest any-angle paths; the line of sight is checked once per
+/// expanded node instead of once per relaxation. The reference for path length.
 class ThetaStarPlanner : public AStarPlanner {
  public:
   explicit ThetaStarPlanner(const OccupancyGrid& grid, const AStarParams& params = defaultAStarParams());

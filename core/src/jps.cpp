@@ -1,0 +1,244 @@
+// fieldstar: Jump Point Search inside GridSearch (Harabor & Grastien 2011, with the
+// no-corner-cutting rules of their 2012 JPS+ paper and the block-based jumps of their 2014
+// "Improving Jump Point Search"). See fieldstar/jps.hpp for the planner.
+//
+// A jump scans 64 cells at a time: the free cells are bits (1 = free) in padded rows, so one
+// word of the scanned row and one of each neighbouring row tell where the run hits a wall and
+// where a neighbour row opens up past a blocked cell (a forced neighbour). Vertical jumps scan a
+// transposed copy. A diagonal run stops at the first cell from which one of its two straight
+// scans finds a jump point; that cell is the diagonal's jump point.
+#include "grid_search_impl.hpp"
+
+namespace fieldstar {
+
+using namespace search_detail;
+
+namespace {
+
+// The bit of move (sx, sy) in the move byte (grid_search_impl.hpp: W E N S NW NE SW SE).
+constexpr std::uint32_t moveBit(int sx, int sy) {
+  return sy == 0 ? (sx < 0 ? 1u : 2u)
+                 : sx == 0 ? (sy < 0 ? 4u : 8u)
+                           : sy < 0 ? (sx < 0 ? 16u : 32u) : (sx < 0 ? 64u : 128u);
+}
+
+inline bool bitAt(const std::uint64_t* row, std::uint32_t p) { return (row[p >> 6] >> (p & 63)) & 1u; }
+
+/// Scans a padded bit row from position p toward higher positions. Returns the distance to the
+/// first jump point (a free cell whose neighbour row, on either side, is free there and blocked
+/// one step back), or 0 when a blocked cell comes first. `row` points at the scanned row's first
+/// word; the rows before and after are `stride` words away, and every row has one guard word on
+/// each side. The padding column is blocked, so the scan ends within the row.
+inline std::uint32_t scanUp(const std::uint64_t* row, std::size_t stride, std::uint32_t p) {
+  const std::uint64_t* above = row - stride;
+  const std::uint64_t* below = row + stride;
+  std::uint32_t word = p >> 6;
+  std::uint64_t keep = (~std::uint64_t(0) << (p & 63)) << 1;  // the positions after p
+  for (;;) {
+    const std::uint64_t c = row[word], u = above[word], d = below[word];
+    const std::uint64_t uBack = (u << 1) | (above[std::ptrdiff_t(word) - 1] >> 63);
+    const std::uint64_t dBack = (d << 1) | (below[std::ptrdiff_t(word) - 1] >> 63);
+    const std::uint64_t stop = ((u & ~uBack) | (d & ~dBack) | ~c) & keep;
+    if (stop != 0) {
+      const std::uint32_t at = (word << 6) + std::uint32_t(__builtin_ctzll(stop));
+      return bitAt(row, at) ? at - p : 0;
+    }
+    keep = ~std::uint64_t(0);
+    ++word;
+  }
+}
+
+/// The same toward lower positions.
+inline std::uint32_t scanDown(const std::uint64_t* row, std::size_t stride, std::uint32_t p) {
+  const std::uint64_t* above = row - stride;
+  const std::uint64_t* below = row + stride;
+  std::uint32_t word = p >> 6;
+  std::uint64_t keep = (std::uint64_t(1) << (p & 63)) - 1;  // the positions before p
+  for (;;) {
+    const std::uint64_t c = row[word], u = above[word], d = below[word];
+    const std::uint64_t uBack = (u >> 1) | (above[word + 1] << 63);
+    const std::uint64_t dBack = (d >> 1) | (below[word + 1] << 63);
+    const std::uint64_t stop = ((u & ~uBack) | (d & ~dBack) | ~c) & keep;
+    if (stop != 0) {
+      const std::uint32_t at = (word << 6) + 63u - std::uint32_t(__builtin_clzll(stop));
+      return bitAt(row, at) ? p - at : 0;
+    }
+    keep = ~std::uint64_t(0);
+    --word;
+  }
+}
+
+/// Free cells from p (exclusive) toward higher or lower positions before the first blocked one.
+inline std::uint32_t freeRun(const std::uint64_t* row, std::uint32_t p, bool up) {
+  std::uint32_t word = p >> 6;
+  if (up) {
+    std::uint64_t blocked = ~row[word] & ((~std::uint64_t(0) << (p & 63)) << 1);
+    while (blocked == 0) blocked = ~row[++word];
+    return (word << 6) + std::uint32_t(__builtin_ctzll(blocked)) - p - 1;
+  }
+  std::uint64_t blocked = ~row[word] & ((std::uint64_t(1) << (p & 63)) - 1);
+  while (blocked == 0) blocked = ~row[--word];
+  return p - ((word << 6) + 63u - std::uint32_t(__builtin_clzll(blocked))) - 1;
+}
+
+}  // namespace
+
+void GridSearch::buildJumpGrid() {
+  // Padded coordinates: cell (x, y) is bit x + 1 of row y + 1; the border rows and columns stay
+  // 0 (blocked), and each row has a guard word on both sides for the scans' neighbour reads.
+  const std::size_t pw = std::size_t(width_) + 2, ph = std::size_t(height_) + 2;
+  rowStride_ = (pw + 63) / 64 + 2;
+  colStride_ = (ph + 63) / 64 + 2;
+  rowBits_.assign(rowStride_ * ph, 0);
+  colBits_.assign(colStride_ * pw, 0);
+  const std::uint8_t* cells = grid_->cells().data();
+  for (int y = 0; y < height_; ++y) {
+    const std::uint8_t* in = cells + std::size_t(y) * std::size_t(width_);
+    std::uint64_t* row = rowBits_.data() + std::size_t(y + 1) * rowStride_ + 1;
+    const std::size_t py = std::size_t(y) + 1;
+    for (int x = 0; x < width_; ++x) {
+      if (in[x] != 0) continue;
+      const std::size_t px = std::size_t(x) + 1;
+      row[px >> 6] |= std::uint64_t(1) << (px & 63);
+      colBits_[px * colStride_ + 1 + (py >> 6)] |= std::uint64_t(1) << (py & 63);
+    }
+  }
+  jumpGridReady_ = true;
+}
+
+template <bool Report>
+Status GridSearch::runJumpPoint(long budget, EventSink* sink, Algorithm tag) {
+  std::uint64_t* gs = gs_.data();
+  std::uint32_t* parents = parent_.data();
+  std::uint32_t* heapPos = heapPos_.data();
+  const std::uint8_t* moves = moves_.data();
+  const std::uint32_t w = std::uint32_t(width_);
+  const std::uint64_t* rows = rowBits_.data() + 1;  // skip the leading guard word
+  const std::uint64_t* cols = colBits_.data() + 1;
+  const std::size_t rs = rowStride_, cs = colStride_;
+  const std::uint16_t opened = openStamp(), closed = closedStamp();
+  const long maxExpansions = params_.maxExpansions;
+  OpenList open(*this);
+  auto freeAt = [&](int x, int y) { return bitAt(rows + std::size_t(y + 1) * rs, std::uint32_t(x + 1)); };
+  // Straight jump from (x, y) in direction (sx, sy): the distance to its jump point, or 0.
+  auto jumpStraight = [&](int x, int y, int sx, int sy) -> std::uint32_t {
+    if (sy == 0) {
+      const std::uint64_t* row = rows + std::size_t(y + 1) * rs;
+      return sx > 0 ? scanUp(row, rs, std::uint32_t(x + 1)) : scanDown(row, rs, std::uint32_t(x + 1));
+    }
+    const std::uint64_t* col = cols + std::size_t(x + 1) * cs;
+    return sy > 0 ? scanUp(col, cs, std::uint32_t(y + 1)) : scanDown(col, cs, std::uint32_t(y + 1));
+  };
+  // Diagonal jump: steps while the move is legal; stops where a straight scan finds a jump point.
+  auto jumpDiagonal = [&](int x, int y, int sx, int sy) -> std::uint32_t {
+    const std::uint32_t bit = moveBit(sx, sy);
+    for (std::uint32_t k = 1;; ++k) {
+      if ((moves[std::size_t(y) * w + std::size_t(x)] & bit) == 0) return 0;
+      x += sx;
+      y += sy;
+      if (jumpStraight(x, y, sx, 0) > 0 || jumpStraight(x, y, 0, sy) > 0) return k;
+    }
+  };
+  // The goal seen along a diagonal run then a straight one (the octile-shortest way there).
+  auto goalInSight = [&](int x, int y) {
+    const int dx = goalX_ - x, dy = goalY_ - y;
+    const int sx = (dx > 0) - (dx < 0), sy = (dy > 0) - (dy < 0);
+    const int diagonal = std::min(std::abs(dx), std::abs(dy));
+    const std::uint32_t bit = moveBit(sx, sy);
+    for (int i = 0; i < diagonal; ++i) {
+      if ((moves[std::size_t(y) * w + std::size_t(x)] & bit) == 0) return false;
+      x += sx;
+      y += sy;
+    }
+    if (x != goalX_) return freeRun(rows + std::size_t(y + 1) * rs, std::uint32_t(x + 1), sx > 0) >= std::uint32_t(std::abs(goalX_ - x));
+    if (y != goalY_) return freeRun(cols + std::size_t(x + 1) * cs, std::uint32_t(y + 1), sy > 0) >= std::uint32_t(std::abs(goalY_ - y));
+    return true;
+  };
+
+  for (long done = 0; done < budget; ++done) {
+    if (open.empty()) return Status::NoPath;
+    const std::uint32_t cur = open.pop();
+    if (cur == goalCell_) {  // only if a jump landed on the goal before it was in sight
+      found_ = true;
+      return Status::Reached;
+    }
+    const std::uint64_t gcur = gOf(gs[cur]);
+    gs[cur] = packGs(gcur, closed);
+    ++expansions_;
+    const int cy = int(cur / w), cx = int(cur - std::uint32_t(cy) * w);
+    if constexpr (Report) {
+      Event e;
+      e.type = EventType::NodeExpanded;
+      e.algorithm = tag;
+      e.iteration = expansions_;
+      e.at = Vec2(cx, cy);
+      sink->onEvent(e);
+    }
+    // Successor directions: the natural ones of the travel direction and the forced ones (a
+    // neighbour that opens past a blocked cell behind), then only the legal moves.
+    std::uint32_t dirs = 0xffu;
+    const std::uint32_t parent = parents[cur];
+    if (parent != cur) {
+      const int py = int(parent / w), px = int(parent - std::uint32_t(py) * w);
+      const int tx = (cx > px) - (cx < px), ty = (cy > py) - (cy < py);
+      if (tx != 0 && ty != 0) {
+        dirs = moveBit(tx, 0) | moveBit(0, ty) | moveBit(tx, ty);
+      } else if (ty == 0) {
+        dirs = moveBit(tx, 0);
+        if (freeAt(cx, cy - 1) && !freeAt(cx - tx, cy - 1)) dirs |= moveBit(0, -1) | moveBit(tx, -1);
+        if (freeAt(cx, cy + 1) && !freeAt(cx - tx, cy + 1)) dirs |= moveBit(0, 1) | moveBit(tx, 1);
+      } else {
+        dirs = moveBit(0, ty);
+        if (freeAt(cx - 1, cy) && !freeAt(cx - 1, cy - ty)) dirs |= moveBit(-1, 0) | moveBit(-1, ty);
+        if (freeAt(cx + 1, cy) && !freeAt(cx + 1, cy - ty)) dirs |= moveBit(1, 0) | moveBit(1, ty);
+      }
+    }
+    dirs &= moves[cur];
+    // The goal in a successor direction and in sight: the run to it is an octile-shortest path
+    // from here, and its cost is exactly the f of this node, the smallest on the open list.
+    {
+      const int dx = goalX_ - cx, dy = goalY_ - cy;
+      if ((dirs & moveBit((dx > 0) - (dx < 0), (dy > 0) - (dy < 0))) != 0 && goalInSight(cx, cy)) {
+        gs[goalCell_] = packGs(gcur + octileCost(std::uint32_t(std::abs(dx)), std::uint32_t(std::abs(dy))), opened);
+        parents[goalCell_] = cur;
+        found_ = true;
+        return Status::Reached;
+      }
+    }
+    while (dirs != 0) {
+      const int d = __builtin_ctz(dirs);
+      dirs &= dirs - 1;
+      const int sx = kMoveDx[d], sy = kMoveDy[d];
+      const std::uint32_t k = d < 4 ? jumpStraight(cx, cy, sx, sy) : jumpDiagonal(cx, cy, sx, sy);
+      if (k == 0) continue;
+      const int jx = cx + int(k) * sx, jy = cy + int(k) * sy;
+      const std::uint32_t nb = std::uint32_t(jy) * w + std::uint32_t(jx);
+      const std::uint64_t word = gs[nb];
+      const std::uint16_t st = stampOf(word);
+      if (st == closed) continue;
+      const std::uint64_t gNew = gcur + std::uint64_t(k) * (d < 4 ? kStraight : kDiagonal);
+      if (st == opened) {
+        const std::uint64_t gOld = gOf(word);
+        if (gNew >= gOld) continue;
+        gs[nb] = packGs(gNew, opened);
+        parents[nb] = cur;
+        const std::uint64_t hw = open.fAt(heapPos[nb]) - gOld;
+        open.siftUp(heapPos[nb], gNew + hw, tieOf(hw), nb);
+      } else {
+        const std::uint64_t hw = heuristicAt<Heuristic::Octile>(jx, jy);
+        gs[nb] = packGs(gNew, opened);
+        parents[nb] = cur;
+        open.push(gNew + hw, tieOf(hw), nb);
+      }
+    }
+    if (expansions_ >= maxExpansions) return Status::IterationLimit;
+  }
+  return Status::Running;
+}
+
+Status GridSearch::runJumpPointSearch(long budget, EventSink* sink, Algorithm tag) {
+  return sink != nullptr && sink->wantsHighVolume() ? runJumpPoint<true>(budget, sink, tag)
+                                                     : runJumpPoint<false>(budget, sink, tag);
+}
+
+}  // namespace fieldstar
