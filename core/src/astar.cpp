@@ -5,47 +5,10 @@
 #include "grid_search_impl.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <limits>
-#include <stdexcept>
-#include <string>
 
 namespace fieldstar {
-
-std::string_view heuristicName(Heuristic h) {
-  switch (h) {
-    case Heuristic::Manhattan: return "manhattan";
-    case Heuristic::Octile: return "octile";
-    case Heuristic::Euclidean: return "euclidean";
-  }
-  return "unknown";
-}
-
-AStarParams defaultAStarParams() { return AStarParams{}; }
-
-AStarParams paperAStarParams() {
-  AStarParams p;
-  p.connectivity = 4;
-  p.heuristic = Heuristic::Manhattan;
-  return p;
-}
-
-void validate(const AStarParams& p) {
-  if (p.connectivity != 4 && p.connectivity != 8)
-    throw std::invalid_argument("parameter connectivity: " + std::to_string(p.connectivity) + " must be 4 or 8");
-  if (!std::isfinite(p.heuristicWeight) || p.heuristicWeight < 1.0 || p.heuristicWeight > 100.0)
-    throw std::invalid_argument("parameter heuristic-weight: " + std::to_string(p.heuristicWeight) +
-                                " must be in [1, 100]");
-  if (p.maxExpansions <= 0)
-    throw std::invalid_argument("parameter max-expansions: " + std::to_string(p.maxExpansions) + " must be > 0");
-}
-
-Status checkQuery(const OccupancyGrid& grid, const Query& query) {
-  if (!query.start.allFinite() || !grid.pointIsFree(query.start)) return Status::InvalidStart;
-  if (!query.goal.allFinite() || !grid.pointIsFree(query.goal)) return Status::InvalidGoal;
-  return Status::Running;
-}
 
 // ---------------------------------------------------------------------------------------------
 // GridSearch
@@ -119,6 +82,7 @@ void GridSearch::begin(Cell start, Cell goal, const AStarParams& params, SearchK
   goalY_ = goal.y;
   startCell_ = std::uint32_t(grid_->index(start.x, start.y));
   goalCell_ = std::uint32_t(grid_->index(goal.x, goal.y));
+  reachedCell_ = goalCell_;
   if (kind_ == SearchKind::JumpPoint && !jumpGridReady_) buildJumpGrid();
   gs_[startCell_] = packGs(0, openStamp());
   parent_[startCell_] = startCell_;
@@ -136,7 +100,7 @@ void GridSearch::begin(Cell start, Cell goal, const AStarParams& params, SearchK
 }
 
 template <int Connectivity, Heuristic H, bool Report>
-Status GridSearch::runAStar(long budget, EventSink* sink, Algorithm tag) {
+Status GridSearch::runAStar(std::int64_t budget, EventSink* sink, Algorithm tag, ExpansionTest* stopAt) {
   std::uint64_t* gs = gs_.data();
   std::uint32_t* parents = parent_.data();
   std::uint32_t* heapPos = heapPos_.data();
@@ -149,8 +113,8 @@ Status GridSearch::runAStar(long budget, EventSink* sink, Algorithm tag) {
   constexpr std::uint32_t moveMask = Connectivity == 4 ? 0x0fu : 0xffu;
   const std::uint16_t opened = openStamp(), closed = closedStamp();
   OpenList open(*this);
-  const long maxExpansions = params_.maxExpansions;
-  for (long done = 0; done < budget; ++done) {
+  const std::int64_t maxExpansions = params_.maxExpansions;
+  for (std::int64_t done = 0; done < budget; ++done) {
     if (open.empty()) return Status::NoPath;
     const std::uint32_t cur = open.pop();
     const std::uint64_t gcur = gOf(gs[cur]);
@@ -165,6 +129,11 @@ Status GridSearch::runAStar(long budget, EventSink* sink, Algorithm tag) {
       e.iteration = expansions_;
       e.at = Vec2(cx, cy);
       sink->onEvent(e);
+    }
+    if (stopAt != nullptr && stopAt->stopAt(cur)) {
+      found_ = true;
+      reachedCell_ = cur;
+      return Status::Reached;
     }
     std::uint32_t mask = moves[cur] & moveMask;
     while (mask != 0) {
@@ -198,7 +167,7 @@ Status GridSearch::runAStar(long budget, EventSink* sink, Algorithm tag) {
 }
 
 template <Heuristic H, bool Report>
-Status GridSearch::runLazyTheta(long budget, EventSink* sink, Algorithm tag) {
+Status GridSearch::runLazyTheta(std::int64_t budget, EventSink* sink, Algorithm tag, ExpansionTest* stopAt) {
   // Lazy Theta* (Nash, Koenig, Tovey 2010): a generated node takes its generator's parent
   // ("path 2") without checking the line of sight; the one check comes when the node is
   // expanded, and if it fails the node falls back to its best expanded neighbour ("path 1").
@@ -213,8 +182,8 @@ Status GridSearch::runLazyTheta(long budget, EventSink* sink, Algorithm tag) {
   const std::uint32_t moveMask = params_.connectivity == 4 ? 0x0fu : 0xffu;
   const std::uint16_t opened = openStamp(), closed = closedStamp();
   OpenList open(*this);
-  const long maxExpansions = params_.maxExpansions;
-  for (long done = 0; done < budget; ++done) {
+  const std::int64_t maxExpansions = params_.maxExpansions;
+  for (std::int64_t done = 0; done < budget; ++done) {
     if (open.empty()) return Status::NoPath;
     const std::uint32_t cur = open.pop();
     std::uint64_t gcur = gOf(gs[cur]);
@@ -261,8 +230,9 @@ Status GridSearch::runLazyTheta(long budget, EventSink* sink, Algorithm tag) {
       e.at = Vec2(cx, cy);
       sink->onEvent(e);
     }
-    if (cur == goalCell_) {
+    if (cur == goalCell_ || (stopAt != nullptr && stopAt->stopAt(cur))) {
       found_ = true;
+      reachedCell_ = cur;
       return Status::Reached;
     }
     if (expansions_ >= maxExpansions) return Status::IterationLimit;
@@ -297,44 +267,44 @@ Status GridSearch::runLazyTheta(long budget, EventSink* sink, Algorithm tag) {
   return Status::Running;
 }
 
-Status GridSearch::run(long budget, EventSink* sink, Algorithm tag) {
+Status GridSearch::run(std::int64_t budget, EventSink* sink, Algorithm tag, ExpansionTest* stopAt) {
   if (found_) return Status::Reached;
   const bool report = sink != nullptr && sink->wantsHighVolume();
-  if (kind_ == SearchKind::JumpPoint) return runJumpPointSearch(budget, sink, tag);
+  if (kind_ == SearchKind::JumpPoint) return runJumpPointSearch(budget, sink, tag, stopAt);
   const Heuristic h = params_.heuristic;
   if (kind_ == SearchKind::LazyTheta) {
     switch (h) {
       case Heuristic::Manhattan:
-        return report ? runLazyTheta<Heuristic::Manhattan, true>(budget, sink, tag)
-                      : runLazyTheta<Heuristic::Manhattan, false>(budget, sink, tag);
+        return report ? runLazyTheta<Heuristic::Manhattan, true>(budget, sink, tag, stopAt)
+                      : runLazyTheta<Heuristic::Manhattan, false>(budget, sink, tag, stopAt);
       case Heuristic::Octile:
-        return report ? runLazyTheta<Heuristic::Octile, true>(budget, sink, tag)
-                      : runLazyTheta<Heuristic::Octile, false>(budget, sink, tag);
+        return report ? runLazyTheta<Heuristic::Octile, true>(budget, sink, tag, stopAt)
+                      : runLazyTheta<Heuristic::Octile, false>(budget, sink, tag, stopAt);
       default:
-        return report ? runLazyTheta<Heuristic::Euclidean, true>(budget, sink, tag)
-                      : runLazyTheta<Heuristic::Euclidean, false>(budget, sink, tag);
+        return report ? runLazyTheta<Heuristic::Euclidean, true>(budget, sink, tag, stopAt)
+                      : runLazyTheta<Heuristic::Euclidean, false>(budget, sink, tag, stopAt);
     }
   }
   const bool eight = params_.connectivity == 8;
   switch (h) {
     case Heuristic::Manhattan:
       if (eight)
-        return report ? runAStar<8, Heuristic::Manhattan, true>(budget, sink, tag)
-                      : runAStar<8, Heuristic::Manhattan, false>(budget, sink, tag);
-      return report ? runAStar<4, Heuristic::Manhattan, true>(budget, sink, tag)
-                    : runAStar<4, Heuristic::Manhattan, false>(budget, sink, tag);
+        return report ? runAStar<8, Heuristic::Manhattan, true>(budget, sink, tag, stopAt)
+                      : runAStar<8, Heuristic::Manhattan, false>(budget, sink, tag, stopAt);
+      return report ? runAStar<4, Heuristic::Manhattan, true>(budget, sink, tag, stopAt)
+                    : runAStar<4, Heuristic::Manhattan, false>(budget, sink, tag, stopAt);
     case Heuristic::Octile:
       if (eight)
-        return report ? runAStar<8, Heuristic::Octile, true>(budget, sink, tag)
-                      : runAStar<8, Heuristic::Octile, false>(budget, sink, tag);
-      return report ? runAStar<4, Heuristic::Octile, true>(budget, sink, tag)
-                    : runAStar<4, Heuristic::Octile, false>(budget, sink, tag);
+        return report ? runAStar<8, Heuristic::Octile, true>(budget, sink, tag, stopAt)
+                      : runAStar<8, Heuristic::Octile, false>(budget, sink, tag, stopAt);
+      return report ? runAStar<4, Heuristic::Octile, true>(budget, sink, tag, stopAt)
+                    : runAStar<4, Heuristic::Octile, false>(budget, sink, tag, stopAt);
     default:
       if (eight)
-        return report ? runAStar<8, Heuristic::Euclidean, true>(budget, sink, tag)
-                      : runAStar<8, Heuristic::Euclidean, false>(budget, sink, tag);
-      return report ? runAStar<4, Heuristic::Euclidean, true>(budget, sink, tag)
-                    : runAStar<4, Heuristic::Euclidean, false>(budget, sink, tag);
+        return report ? runAStar<8, Heuristic::Euclidean, true>(budget, sink, tag, stopAt)
+                      : runAStar<8, Heuristic::Euclidean, false>(budget, sink, tag, stopAt);
+      return report ? runAStar<4, Heuristic::Euclidean, true>(budget, sink, tag, stopAt)
+                    : runAStar<4, Heuristic::Euclidean, false>(budget, sink, tag, stopAt);
   }
 }
 
@@ -342,7 +312,7 @@ std::vector<Cell> GridSearch::chain() const {
   std::vector<Cell> out;
   if (!found_) return out;
   const std::uint32_t w = std::uint32_t(width_);
-  std::uint32_t c = goalCell_;
+  std::uint32_t c = reachedCell_;
   // Bounded by the cell count: parent chains cannot be longer than that.
   for (std::size_t guard = 0; guard <= parent_.size(); ++guard) {
     out.push_back(Cell{int(c % w), int(c / w)});
@@ -375,7 +345,7 @@ std::vector<Cell> GridSearch::route() const {
 }
 
 double GridSearch::routeCost() const {
-  return found_ ? double(gOf(gs_[goalCell_])) / double(kStraight) : std::numeric_limits<double>::infinity();
+  return found_ ? double(gOf(gs_[reachedCell_])) / double(kStraight) : std::numeric_limits<double>::infinity();
 }
 
 bool GridSearch::expanded(std::size_t i) const {
@@ -389,62 +359,29 @@ AStarPlanner::AStarPlanner(const OccupancyGrid& grid, const AStarParams& params)
     : AStarPlanner(grid, params, Algorithm::AStar, SearchKind::AStar) {}
 
 AStarPlanner::AStarPlanner(const OccupancyGrid& grid, const AStarParams& params, Algorithm tag, SearchKind kind)
-    : grid_(&grid), params_(params), tag_(tag), kind_(kind), search_(grid) {
+    : Planner(grid, tag), params_(params), kind_(kind), search_(grid) {
   validate(params_);
-  result_.algorithm = tag_;
-  result_.status = Status::Running;
 }
 
 ThetaStarPlanner::ThetaStarPlanner(const OccupancyGrid& grid, const AStarParams& params)
     : AStarPlanner(grid, params, Algorithm::ThetaStar, SearchKind::LazyTheta) {}
 
-void AStarPlanner::finish(Status s, std::string message) {
-  result_.status = s;
-  result_.message = std::move(message);
-  result_.length = pathLength(result_.path);
-  Event e;
-  e.type = EventType::Finished;
-  e.algorithm = tag_;
-  e.iteration = result_.expansions;
-  e.at = result_.path.empty() ? Vec2::Zero() : result_.path.back();
-  e.value = double(int(s));
-  result_.events.push_back(e);
-  if (sink_ != nullptr) sink_->onEvent(e);
+void AStarPlanner::start(const Query& query) {
+  search_.begin(cellOf(query.start), cellOf(query.goal), params_, kind_);
 }
 
-void AStarPlanner::reset(const Query& query) {
-  result_ = PlanResult{};
-  result_.algorithm = tag_;
-  const Status check = checkQuery(*grid_, query);
-  if (check != Status::Running) {
-    finish(check, check == Status::InvalidStart ? "start is outside the map or on an obstacle"
-                                                : "goal is outside the map or on an obstacle");
-    return;
-  }
-  const Cell s = cellOf(query.start), g = cellOf(query.goal);
-  search_.begin(s, g, params_, kind_);
-}
-
-Status AStarPlanner::step(long budget) {
-  if (isFinished(result_.status)) return result_.status;
-  if (const Status stop = terminationStatus(); stop != Status::Running) {
-    finish(stop, terminationMessage(stop));
-    return result_.status;
-  }
-  const auto t0 = std::chrono::steady_clock::now();
-  const Status s = search_.run(std::max(budget, 1L), sink_, tag_);
+void AStarPlanner::advance(std::int64_t budget) {
+  const Status s = search_.run(budget, sink_, algorithm());
   result_.expansions = search_.expansions();
   if (s == Status::Reached) {
     for (const Cell& c : search_.route()) result_.path.push_back(centreOf(c));
-    result_.segments = {Segment{tag_, 0, int(result_.path.size()) - 1}};
+    result_.segments = {Segment{algorithm(), 0, int(result_.path.size()) - 1}};
+    finish(s, "goal reached");
+  } else if (s == Status::NoPath) {
+    finish(s, "the goal is not reachable from the start");
+  } else if (s == Status::IterationLimit) {
+    finish(s, "expansion bound reached");
   }
-  result_.elapsedMs += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  if (s == Status::Reached) finish(s, "goal reached");
-  else if (s == Status::NoPath) finish(s, "the goal is not reachable from the start");
-  else if (s == Status::IterationLimit) finish(s, "expansion bound reached");
-  return result_.status;
 }
-
-void AStarPlanner::debugDraw(DebugDraw& draw) const { Planner::debugDraw(draw); }
 
 }  // namespace fieldstar

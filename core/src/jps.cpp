@@ -107,7 +107,7 @@ void GridSearch::buildJumpGrid() {
 }
 
 template <bool Report>
-Status GridSearch::runJumpPoint(long budget, EventSink* sink, Algorithm tag) {
+Status GridSearch::runJumpPoint(std::int64_t budget, EventSink* sink, Algorithm tag, ExpansionTest* stopAt) {
   std::uint64_t* gs = gs_.data();
   std::uint32_t* parents = parent_.data();
   std::uint32_t* heapPos = heapPos_.data();
@@ -117,7 +117,7 @@ Status GridSearch::runJumpPoint(long budget, EventSink* sink, Algorithm tag) {
   const std::uint64_t* cols = colBits_.data() + 1;
   const std::size_t rs = rowStride_, cs = colStride_;
   const std::uint16_t opened = openStamp(), closed = closedStamp();
-  const long maxExpansions = params_.maxExpansions;
+  const std::int64_t maxExpansions = params_.maxExpansions;
   OpenList open(*this);
   auto freeAt = [&](int x, int y) { return bitAt(rows + std::size_t(y + 1) * rs, std::uint32_t(x + 1)); };
   // Straight jump from (x, y) in direction (sx, sy): the distance to its jump point, or 0.
@@ -155,7 +155,7 @@ Status GridSearch::runJumpPoint(long budget, EventSink* sink, Algorithm tag) {
     return true;
   };
 
-  for (long done = 0; done < budget; ++done) {
+  for (std::int64_t done = 0; done < budget; ++done) {
     if (open.empty()) return Status::NoPath;
     const std::uint32_t cur = open.pop();
     if (cur == goalCell_) {  // only if a jump landed on the goal before it was in sight
@@ -173,6 +173,11 @@ Status GridSearch::runJumpPoint(long budget, EventSink* sink, Algorithm tag) {
       e.iteration = expansions_;
       e.at = Vec2(cx, cy);
       sink->onEvent(e);
+    }
+    if (stopAt != nullptr && stopAt->stopAt(cur)) {
+      found_ = true;
+      reachedCell_ = cur;
+      return Status::Reached;
     }
     // Successor directions: the natural ones of the travel direction and the forced ones (a
     // neighbour that opens past a blocked cell behind), then only the legal moves.
@@ -236,9 +241,9 @@ Status GridSearch::runJumpPoint(long budget, EventSink* sink, Algorithm tag) {
   return Status::Running;
 }
 
-Status GridSearch::runJumpPointSearch(long budget, EventSink* sink, Algorithm tag) {
-  return sink != nullptr && sink->wantsHighVolume() ? runJumpPoint<true>(budget, sink, tag)
-                                                     : runJumpPoint<false>(budget, sink, tag);
+Status GridSearch::runJumpPointSearch(std::int64_t budget, EventSink* sink, Algorithm tag, ExpansionTest* stopAt) {
+  return sink != nullptr && sink->wantsHighVolume() ? runJumpPoint<true>(budget, sink, tag, stopAt)
+                                                     : runJumpPoint<false>(budget, sink, tag, stopAt);
 }
 
 }  // namespace fieldstar

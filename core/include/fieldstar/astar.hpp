@@ -9,28 +9,22 @@
 // GridSearch below says how.
 #pragma once
 
+#include "fieldstar/config.hpp"
 #include "fieldstar/grid.hpp"
 #include "fieldstar/planner.hpp"
 
 #include <cstdint>
-#include <string_view>
 #include <vector>
 
 namespace fieldstar {
 
-enum class Heuristic : std::uint8_t { Manhattan, Octile, Euclidean };
-std::string_view heuristicName(Heuristic h);
-
-struct AStarParams {
-  int connectivity = 8;                   ///< 4 or 8
-  Heuristic heuristic = Heuristic::Octile;
-  double heuristicWeight = 1.0;           ///< >1 gives weighted A* (not optimal) [1]
-  long maxExpansions = 100'000'000;       ///< iteration bound [expansions]
+/// Asked once per expanded cell (row-major index): true ends the search there, with Reached,
+/// as if that cell were the goal (the hybrid's escape search stops at a basin border this way).
+class ExpansionTest {
+ public:
+  virtual ~ExpansionTest() = default;
+  virtual bool stopAt(std::uint32_t cellIndex) = 0;
 };
-AStarParams defaultAStarParams();
-/// The paper's A*: 4-connected, Manhattan heuristic (section 2.2, "Manhattan Distance which was tested").
-AStarParams paperAStarParams();
-void validate(const AStarParams& params);
 
 /// What GridSearch runs over the grid.
 enum class SearchKind : std::uint8_t {
@@ -69,16 +63,20 @@ class GridSearch {
   /// Starts a search; start and goal must be free cells. `anyAngle` selects Lazy Theta*.
   void begin(Cell start, Cell goal, const AStarParams& params, bool anyAngle);
   void begin(Cell start, Cell goal, const AStarParams& params, SearchKind kind);
-  /// Expands up to `budget` nodes. Returns Running, Reached, NoPath or IterationLimit.
-  Status run(long budget, EventSink* sink, Algorithm tag);
-  long expansions() const { return expansions_; }
+  /// Expands up to `budget` nodes. Returns Running, Reached, NoPath or IterationLimit. With
+  /// `stopAt`, the search also ends (Reached) at the first expanded cell it accepts.
+  Status run(std::int64_t budget, EventSink* sink, Algorithm tag, ExpansionTest* stopAt = nullptr);
+  std::int64_t expansions() const { return expansions_; }
   /// Line-of-sight tests made by Lazy Theta* in the current search (0 for A* and JPS).
-  long lineOfSightChecks() const { return losChecks_; }
-  /// Cells from start to goal (after Reached): every cell for A* and JPS (a JPS route is the
-  /// jump points joined by their straight and diagonal runs), the turning points for Theta*.
+  std::int64_t lineOfSightChecks() const { return losChecks_; }
+  /// Cells from the start to the cell the search ended at (after Reached): every cell for A* and
+  /// JPS (a JPS route is the jump points joined by their straight and diagonal runs), the
+  /// turning points for Theta*.
   std::vector<Cell> route() const;
-  /// The parent chain start..goal as searched: the jump points for JPS (after Reached).
+  /// The parent chain from the start to the cell the search ended at: the jump points for JPS.
   std::vector<Cell> chain() const;
+  /// The cell the search ended at: the goal, or the cell `stopAt` accepted.
+  Cell reachedCell() const { return Cell{int(reachedCell_ % std::uint32_t(width_)), int(reachedCell_ / std::uint32_t(width_))}; }
   /// Cost of the found route [cells].
   double routeCost() const;
   /// True when cell index i was expanded in the current search (for drawing the search area).
@@ -95,12 +93,12 @@ class GridSearch {
   // The search loops, one instantiation per connectivity, heuristic and event reporting, so
   // nothing in them is decided at run time (defined in astar.cpp and jps.cpp).
   template <int Connectivity, Heuristic H, bool Report>
-  Status runAStar(long budget, EventSink* sink, Algorithm tag);
+  Status runAStar(std::int64_t budget, EventSink* sink, Algorithm tag, ExpansionTest* stopAt);
   template <Heuristic H, bool Report>
-  Status runLazyTheta(long budget, EventSink* sink, Algorithm tag);
+  Status runLazyTheta(std::int64_t budget, EventSink* sink, Algorithm tag, ExpansionTest* stopAt);
   template <bool Report>
-  Status runJumpPoint(long budget, EventSink* sink, Algorithm tag);
-  Status runJumpPointSearch(long budget, EventSink* sink, Algorithm tag);
+  Status runJumpPoint(std::int64_t budget, EventSink* sink, Algorithm tag, ExpansionTest* stopAt);
+  Status runJumpPointSearch(std::int64_t budget, EventSink* sink, Algorithm tag, ExpansionTest* stopAt);
 
   void refresh();
   void buildJumpGrid();
@@ -132,38 +130,31 @@ class GridSearch {
   std::size_t rowStride_ = 0, colStride_ = 0;  ///< words per padded row / column
   bool jumpGridReady_ = false;
   std::uint32_t generation_ = 0;
-  std::uint32_t startCell_ = 0, goalCell_ = 0;
+  std::uint32_t startCell_ = 0, goalCell_ = 0, reachedCell_ = 0;
   int goalX_ = 0, goalY_ = 0;
   AStarParams params_;
   SearchKind kind_ = SearchKind::AStar;
   bool found_ = false;
-  long expansions_ = 0;
-  long losChecks_ = 0;
+  std::int64_t expansions_ = 0;
+  std::int64_t losChecks_ = 0;
 };
 
 /// Traditional A* as a Planner.
 class AStarPlanner : public Planner {
  public:
   AStarPlanner(const OccupancyGrid& grid, const AStarParams& params = defaultAStarParams());
-  Algorithm algorithm() const override { return Algorithm::AStar; }
-  void reset(const Query& query) override;
-  Status step(long budget) override;
-  const PlanResult& result() const override { return result_; }
-  void debugDraw(DebugDraw& draw) const override;
   const GridSearch& search() const { return search_; }
   const AStarParams& params() const { return params_; }
 
  protected:
   AStarPlanner(const OccupancyGrid& grid, const AStarParams& params, Algorithm tag, SearchKind kind);
+  void start(const Query& query) override;
+  void advance(std::int64_t budget) override;
 
  private:
-  void finish(Status s, std::string message);
-  const OccupancyGrid* grid_;
   AStarParams params_;
-  Algorithm tag_;
   SearchKind kind_;
   GridSearch search_;
-  PlanResult result_;
 };
 
 /// Theta* (A. Nash, K. Daniel, S. Koenig, A. Felner, "Theta*: Any-Angle Path Planning on Grids",
@@ -174,10 +165,6 @@ class AStarPlanner : public Planner {
 class ThetaStarPlanner : public AStarPlanner {
  public:
   explicit ThetaStarPlanner(const OccupancyGrid& grid, const AStarParams& params = defaultAStarParams());
-  Algorithm algorithm() const override { return Algorithm::ThetaStar; }
 };
-
-/// Checks a grid query: InvalidStart / InvalidGoal when a point is outside or blocked, else Running.
-Status checkQuery(const OccupancyGrid& grid, const Query& query);
 
 }  // namespace fieldstar
