@@ -23,6 +23,7 @@ void GridSearch::refresh() {
     return;
   width_ = grid_->width();
   height_ = grid_->height();
+  inverseWidth_ = 1.0 / double(width_);
   revision_ = grid_->revision();
   const std::size_t n = grid_->cellCount();
   gs_.assign(n, 0);
@@ -78,6 +79,7 @@ void GridSearch::begin(Cell start, Cell goal, const AStarParams& params, SearchK
   found_ = false;
   expansions_ = 0;
   losChecks_ = 0;
+  jumpTrail_.clear();
   goalX_ = goal.x;
   goalY_ = goal.y;
   startCell_ = std::uint32_t(grid_->index(start.x, start.y));
@@ -323,24 +325,60 @@ std::vector<Cell> GridSearch::chain() const {
   return out;
 }
 
-std::vector<Cell> GridSearch::route() const {
-  std::vector<Cell> links = chain();
-  if (kind_ == SearchKind::LazyTheta || links.size() < 2) return links;
+void GridSearch::appendRoute(std::vector<Vec2>& out) const {
+  if (!found_) return;
+  const std::uint32_t w = std::uint32_t(width_);
+  auto xy = [&](std::uint32_t i, int& x, int& y) {
+    const std::uint32_t r = rowOf(i);
+    y = int(r);
+    x = int(i - r * w);
+  };
   // A* links are single moves; JPS links are straight or diagonal runs, and the last one may be
-  // a diagonal run followed by a straight one (the run to the goal): walk each, diagonal first.
-  std::vector<Cell> out;
-  out.reserve(links.size());
-  out.push_back(links.front());
-  for (std::size_t i = 1; i < links.size(); ++i) {
-    Cell at = links[i - 1];
-    const Cell to = links[i];
-    const std::size_t bound = std::size_t(std::abs(to.x - at.x) + std::abs(to.y - at.y));
-    for (std::size_t k = 0; k < bound && at != to; ++k) {
-      at.x += (to.x > at.x) - (to.x < at.x);
-      at.y += (to.y > at.y) - (to.y < at.y);
-      out.push_back(at);
-    }
+  // a diagonal run followed by a straight one (the run to the goal): each is walked diagonal
+  // first. Theta* links are lines of sight: only their ends. Two walks down the parent chain
+  // (bounded by the cell count): one to count the points, one to write them from the back.
+  const bool walkLinks = kind_ != SearchKind::LazyTheta;
+  std::size_t count = 1;
+  std::uint32_t c = reachedCell_;
+  int cx, cy, px, py;
+  xy(c, cx, cy);
+  for (std::size_t guard = 0; c != startCell_ && guard < parent_.size(); ++guard) {
+    const std::uint32_t p = parent_[c];
+    xy(p, px, py);
+    count += walkLinks ? std::size_t(std::max(std::abs(cx - px), std::abs(cy - py))) : 1;
+    c = p, cx = px, cy = py;
   }
+  const std::size_t base = out.size();
+  out.resize(base + count);
+  std::size_t end = base + count;
+  c = reachedCell_;
+  xy(c, cx, cy);
+  for (std::size_t guard = 0; c != startCell_ && guard < parent_.size(); ++guard) {
+    const std::uint32_t p = parent_[c];
+    xy(p, px, py);
+    if (!walkLinks) {
+      out[--end] = Vec2(cx, cy);
+    } else {
+      const std::size_t steps = std::size_t(std::max(std::abs(cx - px), std::abs(cy - py)));
+      end -= steps;
+      int x = px, y = py;
+      for (std::size_t k = 0; k < steps; ++k) {
+        x += (cx > x) - (cx < x);
+        y += (cy > y) - (cy < y);
+        out[end + k] = Vec2(x, y);
+      }
+    }
+    c = p, cx = px, cy = py;
+  }
+  out[base] = Vec2(cx, cy);
+}
+
+std::vector<Cell> GridSearch::route() const {
+  std::vector<Vec2> points;
+  appendRoute(points);
+  std::vector<Cell> out;
+  out.reserve(points.size());
+  for (const Vec2& p : points) out.push_back(Cell{int(p.x()), int(p.y())});
   return out;
 }
 
@@ -374,7 +412,7 @@ void AStarPlanner::advance(std::int64_t budget) {
   const Status s = search_.run(budget, sink_, algorithm());
   result_.expansions = search_.expansions();
   if (s == Status::Reached) {
-    for (const Cell& c : search_.route()) result_.path.push_back(centreOf(c));
+    search_.appendRoute(result_.path);
     result_.segments = {Segment{algorithm(), 0, int(result_.path.size()) - 1}};
     finish(s, "goal reached");
   } else if (s == Status::NoPath) {

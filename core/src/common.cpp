@@ -36,6 +36,7 @@ std::string_view algorithmName(Algorithm a) {
     case Algorithm::ModifiedAStar: return "modified-astar";
     case Algorithm::Hybrid: return "hybrid";
     case Algorithm::ThetaStar: return "theta";
+    case Algorithm::Jps: return "jps";
   }
   return "unknown";
 }
@@ -70,7 +71,8 @@ std::string_view eventName(EventType t) {
 Color colorFor(Algorithm a) {
   switch (a) {
     case Algorithm::AStar:
-    case Algorithm::ModifiedAStar: return palette::astarPath;
+    case Algorithm::ModifiedAStar:
+    case Algorithm::Jps: return palette::astarPath;
     case Algorithm::ThetaStar: return palette::thetaPath;
     default: return palette::apfPath;
   }
@@ -109,7 +111,17 @@ Planner::Planner(const OccupancyGrid& grid, Algorithm algorithm) : grid_(&grid),
 
 void Planner::reset(const Query& query) {
   query_ = query;
+  // A fresh result that keeps the vectors' storage: short queries then allocate nothing.
+  std::vector<Vec2> path = std::move(result_.path);
+  std::vector<Segment> segments = std::move(result_.segments);
+  std::vector<Event> events = std::move(result_.events);
   result_ = PlanResult{};
+  result_.path = std::move(path);
+  result_.path.clear();
+  result_.segments = std::move(segments);
+  result_.segments.clear();
+  result_.events = std::move(events);
+  result_.events.clear();
   result_.algorithm = algorithm_;
   const Status check = checkQuery(*grid_, query);
   if (check != Status::Running) {

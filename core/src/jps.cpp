@@ -7,7 +7,13 @@
 // where a neighbour row opens up past a blocked cell (a forced neighbour). Vertical jumps scan a
 // transposed copy. A diagonal run stops at the first cell from which one of its two straight
 // scans finds a jump point; that cell is the diagonal's jump point.
+#include "fieldstar/jps.hpp"
+
+#include "fieldstar/debug_draw.hpp"
+
 #include "grid_search_impl.hpp"
+
+#include <cstring>
 
 namespace fieldstar {
 
@@ -24,27 +30,33 @@ constexpr std::uint32_t moveBit(int sx, int sy) {
 
 inline bool bitAt(const std::uint64_t* row, std::uint32_t p) { return (row[p >> 6] >> (p & 63)) & 1u; }
 
+/// 64 cells of a bit row from byte `byte` on (unaligned; bit j = cell 8 * byte + j).
+inline std::uint64_t load64(const std::uint64_t* row, std::ptrdiff_t byte) {
+  std::uint64_t v;
+  std::memcpy(&v, reinterpret_cast<const unsigned char*>(row) + byte, sizeof v);
+  return v;
+}
+
 /// Scans a padded bit row from position p toward higher positions. Returns the distance to the
 /// first jump point (a free cell whose neighbour row, on either side, is free there and blocked
 /// one step back), or 0 when a blocked cell comes first. `row` points at the scanned row's first
 /// word; the rows before and after are `stride` words away, and every row has one guard word on
-/// each side. The padding column is blocked, so the scan ends within the row.
+/// each side. Each step reads 64 cells from a byte address and moves on 56, so the cell one step
+/// back is always in the same word. The padding column is blocked, so the scan ends in the row.
 inline std::uint32_t scanUp(const std::uint64_t* row, std::size_t stride, std::uint32_t p) {
   const std::uint64_t* above = row - stride;
   const std::uint64_t* below = row + stride;
-  std::uint32_t word = p >> 6;
-  std::uint64_t keep = (~std::uint64_t(0) << (p & 63)) << 1;  // the positions after p
+  std::ptrdiff_t byte = std::ptrdiff_t(p >> 3);
+  std::uint64_t keep = (~std::uint64_t(0) << (p & 7)) << 1;  // the positions after p
   for (;;) {
-    const std::uint64_t c = row[word], u = above[word], d = below[word];
-    const std::uint64_t uBack = (u << 1) | (above[std::ptrdiff_t(word) - 1] >> 63);
-    const std::uint64_t dBack = (d << 1) | (below[std::ptrdiff_t(word) - 1] >> 63);
-    const std::uint64_t stop = ((u & ~uBack) | (d & ~dBack) | ~c) & keep;
+    const std::uint64_t c = load64(row, byte), u = load64(above, byte), d = load64(below, byte);
+    const std::uint64_t stop = ((u & ~(u << 1)) | (d & ~(d << 1)) | ~c) & keep;
     if (stop != 0) {
-      const std::uint32_t at = (word << 6) + std::uint32_t(__builtin_ctzll(stop));
-      return bitAt(row, at) ? at - p : 0;
+      const int j = __builtin_ctzll(stop);
+      return (c >> j) & 1u ? std::uint32_t(byte * 8 + j) - p : 0;
     }
-    keep = ~std::uint64_t(0);
-    ++word;
+    keep = ~std::uint64_t(0) << 8;
+    byte += 7;
   }
 }
 
@@ -52,19 +64,17 @@ inline std::uint32_t scanUp(const std::uint64_t* row, std::size_t stride, std::u
 inline std::uint32_t scanDown(const std::uint64_t* row, std::size_t stride, std::uint32_t p) {
   const std::uint64_t* above = row - stride;
   const std::uint64_t* below = row + stride;
-  std::uint32_t word = p >> 6;
-  std::uint64_t keep = (std::uint64_t(1) << (p & 63)) - 1;  // the positions before p
+  std::ptrdiff_t byte = std::ptrdiff_t(p >> 3) - 7;
+  std::uint64_t keep = (std::uint64_t(1) << ((p & 7) + 56)) - 1;  // the positions before p
   for (;;) {
-    const std::uint64_t c = row[word], u = above[word], d = below[word];
-    const std::uint64_t uBack = (u >> 1) | (above[word + 1] << 63);
-    const std::uint64_t dBack = (d >> 1) | (below[word + 1] << 63);
-    const std::uint64_t stop = ((u & ~uBack) | (d & ~dBack) | ~c) & keep;
+    const std::uint64_t c = load64(row, byte), u = load64(above, byte), d = load64(below, byte);
+    const std::uint64_t stop = ((u & ~(u >> 1)) | (d & ~(d >> 1)) | ~c) & keep;
     if (stop != 0) {
-      const std::uint32_t at = (word << 6) + 63u - std::uint32_t(__builtin_clzll(stop));
-      return bitAt(row, at) ? p - at : 0;
+      const int j = 63 - __builtin_clzll(stop);
+      return (c >> j) & 1u ? p - std::uint32_t(byte * 8 + j) : 0;
     }
-    keep = ~std::uint64_t(0);
-    --word;
+    keep = (std::uint64_t(1) << 56) - 1;
+    byte -= 7;
   }
 }
 
@@ -80,6 +90,49 @@ inline std::uint32_t freeRun(const std::uint64_t* row, std::uint32_t p, bool up)
   while (blocked == 0) blocked = ~row[--word];
   return p - ((word << 6) + 63u - std::uint32_t(__builtin_clzll(blocked))) - 1;
 }
+
+/// The bit rows and columns and the move bytes, with the jumps in each direction.
+struct JumpView {
+  const std::uint64_t* rows;  ///< row y + 1 starts at rows + (y + 1) * rowStride
+  const std::uint64_t* cols;  ///< column x + 1 starts at cols + (x + 1) * colStride
+  std::size_t rowStride, colStride;
+  const std::uint8_t* moves;
+  std::uint32_t width;
+
+  /// Straight jump from (x, y): the distance to its jump point, or 0.
+  template <int SX, int SY>
+  std::uint32_t straight(int x, int y) const {
+    if constexpr (SY == 0) {
+      const std::uint64_t* row = rows + std::size_t(y + 1) * rowStride;
+      return SX > 0 ? scanUp(row, rowStride, std::uint32_t(x + 1)) : scanDown(row, rowStride, std::uint32_t(x + 1));
+    } else {
+      const std::uint64_t* col = cols + std::size_t(x + 1) * colStride;
+      return SY > 0 ? scanUp(col, colStride, std::uint32_t(y + 1)) : scanDown(col, colStride, std::uint32_t(y + 1));
+    }
+  }
+
+  /// Diagonal jump: steps while the move is legal (bounded by the grid: the border has no legal
+  /// move out); stops at the first cell from which a straight scan finds a jump point.
+  template <int SX, int SY>
+  std::uint32_t diagonal(int x, int y) const {
+    constexpr std::uint32_t bit = moveBit(SX, SY);
+    const std::uint8_t* m = moves + std::size_t(y) * width + std::size_t(x);
+    const std::ptrdiff_t moveStep = SY * std::ptrdiff_t(width) + SX;
+    const std::uint64_t* row = rows + std::size_t(y + 1) * rowStride;
+    const std::uint64_t* col = cols + std::size_t(x + 1) * colStride;
+    std::uint32_t px = std::uint32_t(x + 1), py = std::uint32_t(y + 1);
+    for (std::uint32_t k = 1;; ++k) {
+      if ((*m & bit) == 0) return 0;
+      m += moveStep;
+      row += SY * std::ptrdiff_t(rowStride);
+      col += SX * std::ptrdiff_t(colStride);
+      px += std::uint32_t(SX);
+      py += std::uint32_t(SY);
+      if ((SX > 0 ? scanUp(row, rowStride, px) : scanDown(row, rowStride, px)) != 0) return k;
+      if ((SY > 0 ? scanUp(col, colStride, py) : scanDown(col, colStride, py)) != 0) return k;
+    }
+  }
+};
 
 }  // namespace
 
@@ -120,25 +173,7 @@ Status GridSearch::runJumpPoint(std::int64_t budget, EventSink* sink, Algorithm 
   const std::int64_t maxExpansions = params_.maxExpansions;
   OpenList open(*this);
   auto freeAt = [&](int x, int y) { return bitAt(rows + std::size_t(y + 1) * rs, std::uint32_t(x + 1)); };
-  // Straight jump from (x, y) in direction (sx, sy): the distance to its jump point, or 0.
-  auto jumpStraight = [&](int x, int y, int sx, int sy) -> std::uint32_t {
-    if (sy == 0) {
-      const std::uint64_t* row = rows + std::size_t(y + 1) * rs;
-      return sx > 0 ? scanUp(row, rs, std::uint32_t(x + 1)) : scanDown(row, rs, std::uint32_t(x + 1));
-    }
-    const std::uint64_t* col = cols + std::size_t(x + 1) * cs;
-    return sy > 0 ? scanUp(col, cs, std::uint32_t(y + 1)) : scanDown(col, cs, std::uint32_t(y + 1));
-  };
-  // Diagonal jump: steps while the move is legal; stops where a straight scan finds a jump point.
-  auto jumpDiagonal = [&](int x, int y, int sx, int sy) -> std::uint32_t {
-    const std::uint32_t bit = moveBit(sx, sy);
-    for (std::uint32_t k = 1;; ++k) {
-      if ((moves[std::size_t(y) * w + std::size_t(x)] & bit) == 0) return 0;
-      x += sx;
-      y += sy;
-      if (jumpStraight(x, y, sx, 0) > 0 || jumpStraight(x, y, 0, sy) > 0) return k;
-    }
-  };
+  const JumpView view{rows, cols, rs, cs, moves, w};
   // The goal seen along a diagonal run then a straight one (the octile-shortest way there).
   auto goalInSight = [&](int x, int y) {
     const int dx = goalX_ - x, dy = goalY_ - y;
@@ -165,6 +200,7 @@ Status GridSearch::runJumpPoint(std::int64_t budget, EventSink* sink, Algorithm 
     const std::uint64_t gcur = gOf(gs[cur]);
     gs[cur] = packGs(gcur, closed);
     ++expansions_;
+    jumpTrail_.push_back(cur);
     const int cy = int(cur / w), cx = int(cur - std::uint32_t(cy) * w);
     if constexpr (Report) {
       Event e;
@@ -213,10 +249,19 @@ Status GridSearch::runJumpPoint(std::int64_t budget, EventSink* sink, Algorithm 
     while (dirs != 0) {
       const int d = __builtin_ctz(dirs);
       dirs &= dirs - 1;
-      const int sx = kMoveDx[d], sy = kMoveDy[d];
-      const std::uint32_t k = d < 4 ? jumpStraight(cx, cy, sx, sy) : jumpDiagonal(cx, cy, sx, sy);
+      std::uint32_t k = 0;
+      switch (d) {  // one instantiation per direction: no direction tests inside the runs
+        case 0: k = view.straight<-1, 0>(cx, cy); break;
+        case 1: k = view.straight<1, 0>(cx, cy); break;
+        case 2: k = view.straight<0, -1>(cx, cy); break;
+        case 3: k = view.straight<0, 1>(cx, cy); break;
+        case 4: k = view.diagonal<-1, -1>(cx, cy); break;
+        case 5: k = view.diagonal<1, -1>(cx, cy); break;
+        case 6: k = view.diagonal<-1, 1>(cx, cy); break;
+        default: k = view.diagonal<1, 1>(cx, cy); break;
+      }
       if (k == 0) continue;
-      const int jx = cx + int(k) * sx, jy = cy + int(k) * sy;
+      const int jx = cx + int(k) * kMoveDx[d], jy = cy + int(k) * kMoveDy[d];
       const std::uint32_t nb = std::uint32_t(jy) * w + std::uint32_t(jx);
       const std::uint64_t word = gs[nb];
       const std::uint16_t st = stampOf(word);
@@ -244,6 +289,24 @@ Status GridSearch::runJumpPoint(std::int64_t budget, EventSink* sink, Algorithm 
 Status GridSearch::runJumpPointSearch(std::int64_t budget, EventSink* sink, Algorithm tag, ExpansionTest* stopAt) {
   return sink != nullptr && sink->wantsHighVolume() ? runJumpPoint<true>(budget, sink, tag, stopAt)
                                                      : runJumpPoint<false>(budget, sink, tag, stopAt);
+}
+
+// ---------------------------------------------------------------------------------------------
+// JpsPlanner
+
+JpsPlanner::JpsPlanner(const OccupancyGrid& grid, const AStarParams& params)
+    : AStarPlanner(grid, params, Algorithm::Jps, SearchKind::JumpPoint) {}
+
+void JpsPlanner::debugDraw(DebugDraw& draw) const {
+  Planner::debugDraw(draw);
+  // The most recent jump points only: a frame draws at most this many.
+  constexpr std::size_t kMaxDrawn = 20000;
+  const std::vector<std::uint32_t>& trail = search().expandedJumpPoints();
+  const std::uint32_t w = std::uint32_t(grid().width());
+  for (std::size_t i = trail.size() > kMaxDrawn ? trail.size() - kMaxDrawn : 0; i < trail.size(); ++i)
+    draw.point(Vec2(double(trail[i] % w), double(trail[i] / w)), 0.3f, palette::jumpPoint);
+  if (result().status == Status::Reached)
+    for (const Cell& c : jumpPoints()) draw.point(centreOf(c), 0.6f, palette::jumpPoint);
 }
 
 }  // namespace fieldstar

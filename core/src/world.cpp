@@ -4,6 +4,7 @@
 #include "fieldstar/apf.hpp"
 #include "fieldstar/astar.hpp"
 #include "fieldstar/fusion.hpp"
+#include "fieldstar/jps.hpp"
 #include "fieldstar/modified_astar.hpp"
 
 #include <chrono>
@@ -39,6 +40,7 @@ std::unique_ptr<Planner> makePlanner(Algorithm algorithm, const World& world, co
   switch (algorithm) {
     case Algorithm::AStar: return std::make_unique<AStarPlanner>(world.grid(), config.astar);
     case Algorithm::ThetaStar: return std::make_unique<ThetaStarPlanner>(world.grid(), config.astar);
+    case Algorithm::Jps: return std::make_unique<JpsPlanner>(world.grid(), config.astar);
     case Algorithm::Apf: return std::make_unique<TraditionalApfPlanner>(world.grid(), world.distance(), config.field, config.apf);
     case Algorithm::ModifiedApf:
       return std::make_unique<ModifiedApfPlanner>(world.grid(), world.distance(), config.field, config.apf,
@@ -53,7 +55,7 @@ std::unique_ptr<Planner> makePlanner(Algorithm algorithm, const World& world, co
 
 std::optional<Algorithm> parseAlgorithm(std::string_view name) {
   for (Algorithm a : {Algorithm::AStar, Algorithm::Apf, Algorithm::ModifiedApf, Algorithm::ModifiedAStar,
-                      Algorithm::Hybrid, Algorithm::ThetaStar})
+                      Algorithm::Hybrid, Algorithm::ThetaStar, Algorithm::Jps})
     if (algorithmName(a) == name) return a;
   return std::nullopt;
 }

@@ -73,6 +73,8 @@ class GridSearch {
   /// JPS (a JPS route is the jump points joined by their straight and diagonal runs), the
   /// turning points for Theta*.
   std::vector<Cell> route() const;
+  /// The same route appended to `out` as cell centres (no temporary vectors).
+  void appendRoute(std::vector<Vec2>& out) const;
   /// The parent chain from the start to the cell the search ended at: the jump points for JPS.
   std::vector<Cell> chain() const;
   /// The cell the search ended at: the goal, or the cell `stopAt` accepted.
@@ -83,6 +85,8 @@ class GridSearch {
   bool expanded(std::size_t i) const;
   std::size_t expandedCount() const { return std::size_t(expansions_); }
   SearchKind kind() const { return kind_; }
+  /// JPS: the jump points expanded so far, in order (row-major cell indices).
+  const std::vector<std::uint32_t>& expandedJumpPoints() const { return jumpTrail_; }
 
  private:
   struct HeapItem {
@@ -106,12 +110,16 @@ class GridSearch {
   std::uint64_t heuristicAt(int x, int y) const;
   struct OpenList;  // the heap, worked on through local copies of its pointer and size
   bool lineOfSight(std::uint32_t a, std::uint32_t b) const;
+  /// The row of cell index i without a division: (i + 0.5) / width lies at least 0.5 / width
+  /// away from an integer, far more than the rounding error of the product on any grid.
+  std::uint32_t rowOf(std::uint32_t i) const { return std::uint32_t((double(i) + 0.5) * inverseWidth_); }
   std::uint16_t openStamp() const { return std::uint16_t(generation_ * 2u); }
   std::uint16_t closedStamp() const { return std::uint16_t(generation_ * 2u + 1u); }
 
   const OccupancyGrid* grid_;
   int width_ = 0;
   int height_ = 0;
+  double inverseWidth_ = 1.0;
   std::uint64_t revision_ = 0;
   bool ready_ = false;
   // Per-cell search state, one array each so that the hot loops touch dense memory:
@@ -129,6 +137,7 @@ class GridSearch {
   std::vector<std::uint64_t> rowBits_, colBits_;
   std::size_t rowStride_ = 0, colStride_ = 0;  ///< words per padded row / column
   bool jumpGridReady_ = false;
+  std::vector<std::uint32_t> jumpTrail_;
   std::uint32_t generation_ = 0;
   std::uint32_t startCell_ = 0, goalCell_ = 0, reachedCell_ = 0;
   int goalX_ = 0, goalY_ = 0;

@@ -22,6 +22,7 @@ constexpr Color thetaPath{150, 60, 200, 255};    // purple: Theta*
 constexpr Color searchArea{250, 170, 150, 150};  // light red: A* expanded cells
 constexpr Color localMinimum{255, 200, 0, 255};  // amber
 constexpr Color borderPoint{20, 200, 90, 255};   // green
+constexpr Color jumpPoint{255, 120, 0, 255};     // orange: JPS jump points
 constexpr Color start{0, 170, 0, 255};
 constexpr Color goal{200, 0, 160, 255};
 constexpr Color obstacle{40, 40, 40, 255};

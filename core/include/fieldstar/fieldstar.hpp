@@ -10,6 +10,7 @@
 #include "fieldstar/fusion.hpp"
 #include "fieldstar/generate.hpp"
 #include "fieldstar/grid.hpp"
+#include "fieldstar/jps.hpp"
 #include "fieldstar/modified_astar.hpp"
 #include "fieldstar/params.hpp"
 #include "fieldstar/path.hpp"

@@ -46,13 +46,13 @@ std::string_view statusName(Status s);
 inline bool isFinished(Status s) { return s != Status::Running; }
 
 /// Which algorithm produced a piece of path (and which planner a result belongs to).
-enum class Algorithm : std::uint8_t { AStar, Apf, ModifiedApf, ModifiedAStar, Hybrid, ThetaStar };
+enum class Algorithm : std::uint8_t { AStar, Apf, ModifiedApf, ModifiedAStar, Hybrid, ThetaStar, Jps };
 
-/// "astar", "apf", "modified-apf", "modified-astar", "hybrid", "theta": the CLI's --algo names
-/// and the "algo" of results and events.
+/// "astar", "apf", "modified-apf", "modified-astar", "hybrid", "theta", "jps": the CLI's --algo
+/// names and the "algo" of results and events.
 std::string_view algorithmName(Algorithm a);
 /// The name of a path segment made by `a`: "apf" (traditional or modified APF), "astar" (A* or
-/// modified A*), "theta"; the "algo" of the JSON's segments.
+/// modified A*), "theta", "jps"; the "algo" of the JSON's segments.
 std::string_view segmentName(Algorithm a);
 
 }  // namespace fieldstar

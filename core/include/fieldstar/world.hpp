@@ -43,7 +43,7 @@ class World {
 /// needs a field: its goal is set on reset from the query.
 std::unique_ptr<Planner> makePlanner(Algorithm algorithm, const World& world, const PlannerConfig& config);
 
-/// "astar", "apf", "modified-apf", "hybrid", "theta" (and "modified-astar"); nullopt otherwise.
+/// "astar", "apf", "modified-apf", "hybrid", "theta", "jps" (and "modified-astar"); nullopt otherwise.
 std::optional<Algorithm> parseAlgorithm(std::string_view name);
 
 }  // namespace fieldstar

@@ -14,9 +14,10 @@
 namespace fieldstar::cli {
 
 Algorithm parseAlgorithmFlag(const std::string& value) {
-  for (Algorithm a : {Algorithm::AStar, Algorithm::Apf, Algorithm::ModifiedApf, Algorithm::Hybrid, Algorithm::ThetaStar})
+  for (Algorithm a : {Algorithm::AStar, Algorithm::Apf, Algorithm::ModifiedApf, Algorithm::Hybrid, Algorithm::ThetaStar,
+                      Algorithm::Jps})
     if (algorithmName(a) == value) return a;
-  throw UsageError("--algo '" + value + "': unknown algorithm (astar, apf, modified-apf, hybrid, theta)");
+  throw UsageError("--algo '" + value + "': unknown algorithm (astar, apf, modified-apf, hybrid, theta, jps)");
 }
 
 void PlannerFlags::give(std::string_view name, std::string text) {

@@ -32,7 +32,7 @@ struct PlannerFlags {
   void give(std::string_view name, std::string text);
 };
 
-/// The five algorithms of the contract: astar, apf, modified-apf, hybrid, theta.
+/// The algorithms: astar, apf, modified-apf, hybrid, theta (the contract's five) and jps.
 Algorithm parseAlgorithmFlag(const std::string& value);
 /// `base` with the given flags applied in table order (setParameterText), then validated.
 /// Throws UsageError naming the flag and the value as typed.

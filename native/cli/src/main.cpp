@@ -27,7 +27,7 @@ std::string oneLine(std::string s) {
 /// The planner flags: --algo and one flag per parameterTable() row (generated, so a new
 /// parameter gets its flag for free). Values stay text; applyFlags validates them.
 std::vector<CLI::Option*> addPlannerFlags(CLI::App& app, PlannerFlags& f, const std::string& defaultAlgo) {
-  app.add_option("--algo", f.algo, "astar | apf | modified-apf | hybrid | theta (hybrid = the fusion manager; default " +
+  app.add_option("--algo", f.algo, "astar | apf | modified-apf | hybrid | theta | jps (hybrid = the fusion manager; default " +
                                        defaultAlgo + ")")
       ->type_name("ALGO");
   const auto& table = parameterTable();

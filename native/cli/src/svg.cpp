@@ -173,13 +173,13 @@ std::string renderSvg(const SvgScene& s) {
   for (const Segment& seg : r.segments) {
     const std::string n = std::string(segmentName(seg.algorithm));
     hasApf |= n == "apf";
-    hasAStar |= n == "astar";
+    hasAStar |= n == "astar" || n == "jps";
     hasTheta |= n == "theta";
   }
   if (r.segments.empty() && r.path.size() > 1) {
     const std::string n = std::string(segmentName(r.algorithm));
     hasApf |= n == "apf";
-    hasAStar |= n == "astar";
+    hasAStar |= n == "astar" || n == "jps";
     hasTheta |= n == "theta";
   }
   const int minima = r.countEvents(EventType::LocalMinimum);
