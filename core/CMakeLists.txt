@@ -3,6 +3,10 @@ add_library(fieldstar_core STATIC
   src/common.cpp src/grid.cpp src/field.cpp src/astar.cpp src/jps.cpp src/apf.cpp src/modified_astar.cpp src/fusion.cpp
   src/params.cpp src/path.cpp src/world.cpp src/generate.cpp)
 add_library(fieldstar::core ALIAS fieldstar_core)
+# The field build's sqrt per cell vectorises only when sqrt need not set errno (nothing reads it).
+if(NOT MSVC)
+  set_source_files_properties(src/field.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)
+endif()
 set_target_properties(fieldstar_core PROPERTIES EXPORT_NAME core OUTPUT_NAME fieldstar_core POSITION_INDEPENDENT_CODE ON)
 target_include_directories(fieldstar_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)

@@ -3,7 +3,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstdlib>
 #include <limits>
+#include <new>
+
+#if defined(__linux__) && !defined(__EMSCRIPTEN__)
+#include <sys/mman.h>
+#endif
 
 namespace fieldstar {
 
@@ -12,67 +19,156 @@ namespace {
 constexpr float kFar = 1.0e9f;
 }  // namespace
 
-void squaredDistanceTransform(const OccupancyGrid& grid, std::vector<float>& out) {
+namespace detail {
+
+namespace {
+constexpr std::size_t kHugePage = std::size_t(2) << 20;
+}
+
+void* allocateField(std::size_t bytes) {
+#if defined(__linux__) && !defined(__EMSCRIPTEN__)
+  if (bytes >= kHugePage) {
+    const std::size_t rounded = (bytes + kHugePage - 1) / kHugePage * kHugePage;
+    void* p = nullptr;
+    if (posix_memalign(&p, kHugePage, rounded) != 0) throw std::bad_alloc();
+    madvise(p, rounded, MADV_HUGEPAGE);  // a hint: without huge pages it is plain memory
+    return p;
+  }
+#endif
+  return ::operator new(bytes);
+}
+
+void releaseField(void* p, std::size_t bytes) noexcept {
+#if defined(__linux__) && !defined(__EMSCRIPTEN__)
+  if (bytes >= kHugePage) {
+    std::free(p);
+    return;
+  }
+#endif
+  (void)bytes;
+  ::operator delete(p);
+}
+
+}  // namespace detail
+
+namespace {
+
+// "No obstacle in this column": large and finite, so sums stay exact and branch-free.
+constexpr float kNone = 1e15f;
+
+// Segments of a row between two blocked cells at most this long take the brute-force minimum.
+constexpr int kShortSegment = 16;
+
+// The transform into `d` (cell count floats). Pass 1 along each column: the distance to the
+// nearest blocked cell in the same column, as whole-row sweeps down and up so every access is
+// contiguous. Pass 2 along each row: D(x) = min over q of (x - q)^2 + f(q), f(q) = coldist(q)^2.
+// A blocked cell b on the row (f(b) = 0) beats every q beyond it for every x on this side, so
+// the row splits into independent segments between its blocked cells: a short one takes the
+// plain minimum over its columns (a few branch-free operations a cell on cluttered maps), a long
+// one the lower envelope of parabolas (Felzenszwalb-Huttenlocher) in exact integers: an
+// intersection s = (F(q) - F(v)) / 2(q - v), F(q) = f(q) + q^2, is only ever compared, so the
+// comparisons are cross-multiplied and need no division. Both give the exact minimum.
+class RowTransform {
+ public:
+  explicit RowTransform(std::size_t width) : f_(width), big_(width), v_(width) {}
+
+  void run(float* row, int w) {
+    for (int q = 0; q < w; ++q) f_[std::size_t(q)] = row[q] >= kNone ? kNoColumn : std::int64_t(row[q]) * std::int64_t(row[q]);
+    int a = -1;  // the blocked cell before the segment, -1 for none
+    for (int b = 0; b <= w; ++b) {
+      if (b < w && f_[std::size_t(b)] != 0) continue;
+      if (b - a - 1 > 0) {
+        if (b - a - 1 <= kShortSegment) shortSegment(row, w, a, b);
+        else envelope(row, w, a, b);
+      }
+      if (b < w) row[b] = 0.0f;
+      a = b;
+    }
+  }
+
+ private:
+  static constexpr std::int64_t kNoColumn = std::numeric_limits<std::int64_t>::max() / 4;
+
+  static void write(float* row, int x, std::int64_t best) {
+    row[x] = best >= kNoColumn ? std::numeric_limits<float>::infinity() : float(best);
+  }
+
+  void shortSegment(float* row, int w, int a, int b) const {
+    for (int x = a + 1; x < b; ++x) {
+      std::int64_t best = kNoColumn;
+      if (a >= 0) best = std::int64_t(x - a) * (x - a);
+      if (b < w) best = std::min(best, std::int64_t(b - x) * (b - x));
+      for (int q = a + 1; q < b; ++q) best = std::min(best, std::int64_t(x - q) * (x - q) + f_[std::size_t(q)]);
+      write(row, x, best);
+    }
+  }
+
+  void envelope(float* row, int w, int a, int b) {
+    const int lo = std::max(a, 0), hi = std::min(b, w - 1);
+    int k = -1;
+    for (int q = lo; q <= hi; ++q) {
+      const std::int64_t fq = f_[std::size_t(q)];
+      if (fq >= kNoColumn) continue;  // no obstacle in this column: contributes nothing
+      const std::int64_t bq = fq + std::int64_t(q) * q;
+      // Pop while the new parabola's intersection with the top one is not right of the top's
+      // own left boundary (the bottom one's boundary is -infinity: never popped).
+      while (k >= 1) {
+        const int vk = v_[std::size_t(k)], vp = v_[std::size_t(k) - 1];
+        if ((bq - big_[std::size_t(vk)]) * (vk - vp) > (big_[std::size_t(vk)] - big_[std::size_t(vp)]) * (q - vk)) break;
+        --k;
+      }
+      v_[std::size_t(++k)] = q;
+      big_[std::size_t(q)] = bq;
+    }
+    if (k < 0) {  // no obstacle anywhere that reaches this segment
+      for (int x = a + 1; x < b; ++x) row[x] = std::numeric_limits<float>::infinity();
+      return;
+    }
+    int j = 0;
+    for (int x = a + 1; x < b; ++x) {
+      // Move right while the next parabola's left boundary lies left of x.
+      while (j < k) {
+        const int p = v_[std::size_t(j)], n = v_[std::size_t(j) + 1];
+        if (big_[std::size_t(n)] - big_[std::size_t(p)] >= 2 * std::int64_t(x) * (n - p)) break;
+        ++j;
+      }
+      const int vj = v_[std::size_t(j)];
+      write(row, x, std::int64_t(x - vj) * (x - vj) + f_[std::size_t(vj)]);
+    }
+  }
+
+  std::vector<std::int64_t> f_;    // f(q) of the row, kNoColumn where the column has no obstacle
+  std::vector<std::int64_t> big_;  // F(q) of the columns in the envelope
+  std::vector<int> v_;             // the envelope's parabolas, left to right
+};
+
+void transformInto(const OccupancyGrid& grid, float* d) {
   const int w = grid.width(), h = grid.height();
   const std::size_t uw = static_cast<std::size_t>(w);
-  // "No obstacle in this column": large and finite, so sums stay exact and branch-free.
-  constexpr float kNone = 1e15f;
-  // Every cell is written below: no fill, and no reallocation when the size is unchanged.
-  out.resize(grid.cellCount());
-  if (grid.empty()) return;
   const std::uint8_t* cells = grid.cells().data();
-  float* d = out.data();
-  // Pass 1, along each column: distance to the nearest blocked cell in the same column, computed
-  // with whole-row sweeps down and up so every access is contiguous.
-  for (int y = 0; y < h; ++y) {
+  for (std::size_t x = 0; x < uw; ++x) d[x] = cells[x] ? 0.0f : kNone;
+  for (int y = 1; y < h; ++y) {
     const std::uint8_t* row = cells + std::size_t(y) * uw;
     float* cur = d + std::size_t(y) * uw;
-    const float* above = y > 0 ? cur - uw : nullptr;
-    for (std::size_t x = 0; x < uw; ++x) cur[x] = row[x] ? 0.0f : (above ? std::min(above[x] + 1.0f, kNone) : kNone);
+    const float* above = cur - uw;
+    // Branch-free (vectorises): 0 on a blocked cell, else one more than above.
+    for (std::size_t x = 0; x < uw; ++x) cur[x] = std::min(above[x] + 1.0f, kNone) * float(row[x] == 0);
   }
   for (int y = h - 2; y >= 0; --y) {
     float* cur = d + std::size_t(y) * uw;
     const float* below = cur + uw;
     for (std::size_t x = 0; x < uw; ++x) cur[x] = std::min(cur[x], below[x] + 1.0f);
   }
-  // Pass 2, along each row: the lower envelope of parabolas (Felzenszwalb-Huttenlocher),
-  // f(q) = coldist(q)^2, D(p) = min_q (p-q)^2 + f(q). Doubles: (q^2 + f) reaches 3e7 on a
-  // 4096-cell row, beyond float's exact integers.
-  const double inf = std::numeric_limits<double>::infinity();
-  std::vector<double> f(uw), z(uw + 1);
-  std::vector<int> v(uw);
-  for (int y = 0; y < h; ++y) {
-    float* row = d + std::size_t(y) * uw;
-    int k = -1;
-    for (int q = 0; q < w; ++q) {
-      const float c = row[q];
-      if (c >= kNone) continue;  // no obstacle in this column: contributes nothing
-      const double fq = double(c) * double(c);
-      f[std::size_t(q)] = fq;
-      double s = 0.0;
-      while (k >= 0) {
-        const int vk = v[std::size_t(k)];
-        s = ((fq + double(q) * q) - (f[std::size_t(vk)] + double(vk) * vk)) / (2.0 * (q - vk));
-        if (s > z[std::size_t(k)]) break;
-        --k;
-      }
-      ++k;
-      v[std::size_t(k)] = q;
-      z[std::size_t(k)] = k == 0 ? -inf : s;
-      z[std::size_t(k) + 1] = inf;
-    }
-    if (k < 0) {  // no obstacle anywhere that reaches this row
-      for (int q = 0; q < w; ++q) row[q] = std::numeric_limits<float>::infinity();
-      continue;
-    }
-    int j = 0;
-    for (int q = 0; q < w; ++q) {
-      while (z[std::size_t(j) + 1] < double(q)) ++j;
-      const int vj = v[std::size_t(j)];
-      const double dq = double(q - vj);
-      row[q] = float(dq * dq + f[std::size_t(vj)]);
-    }
-  }
+  RowTransform rows(uw);
+  for (int y = 0; y < h; ++y) rows.run(d + std::size_t(y) * uw, w);
+}
+
+}  // namespace
+
+void squaredDistanceTransform(const OccupancyGrid& grid, std::vector<float>& out) {
+  // Every cell is written: no fill, and no reallocation when the size is unchanged.
+  out.resize(grid.cellCount());
+  if (!grid.empty()) transformInto(grid, out.data());
 }
 
 DistanceField::DistanceField(const OccupancyGrid& grid, bool borderIsObstacle, double minimumDistance) {
@@ -84,7 +180,9 @@ void DistanceField::build(const OccupancyGrid& grid, bool borderIsObstacle, doub
   width_ = grid.width();
   height_ = grid.height();
   // The squared transform goes straight into rho_ and is turned into rho in place: no scratch.
-  squaredDistanceTransform(grid, rho_);
+  rho_.resize(grid.cellCount());
+  if (grid.empty()) return;
+  transformInto(grid, rho_.data());
   const std::size_t uw = std::size_t(width_);
   for (int y = 0; y < height_; ++y) {
     const float by = float(std::min(y + 1, height_ - y));
@@ -99,25 +197,21 @@ void DistanceField::build(const OccupancyGrid& grid, bool borderIsObstacle, doub
       row[x] = s < 1e30f ? std::sqrt(s) - 0.5f : kFar;
     }
   }
-  gradX_.resize(rho_.size());
-  gradY_.resize(rho_.size());
-  for (int y = 0; y < height_; ++y) {
-    const int ym = std::max(y - 1, 0), yp = std::min(y + 1, height_ - 1);
-    const float sy = yp - ym > 0 ? 1.0f / float(yp - ym) : 0.0f;
-    const float* r = rho_.data() + std::size_t(y) * uw;
-    const float* rUp = rho_.data() + std::size_t(ym) * uw;
-    const float* rDown = rho_.data() + std::size_t(yp) * uw;
-    float* gx = gradX_.data() + std::size_t(y) * uw;
-    float* gy = gradY_.data() + std::size_t(y) * uw;
-    for (int x = 0; x < width_; ++x) gy[x] = (rDown[x] - rUp[x]) * sy;
-    if (width_ == 1) {
-      gx[0] = 0.0f;
-      continue;
-    }
-    gx[0] = r[1] - r[0];
-    for (int x = 1; x + 1 < width_; ++x) gx[x] = 0.5f * (r[x + 1] - r[x - 1]);
-    gx[width_ - 1] = r[width_ - 1] - r[width_ - 2];
-  }
+}
+
+float DistanceField::gradientX(int x, int y) const {
+  // The same float operations the stored gradient used, so samples do not change.
+  const float* r = rho_.data() + std::size_t(y) * std::size_t(width_);
+  if (width_ == 1) return 0.0f;
+  if (x == 0) return r[1] - r[0];
+  if (x == width_ - 1) return r[width_ - 1] - r[width_ - 2];
+  return 0.5f * (r[x + 1] - r[x - 1]);
+}
+
+float DistanceField::gradientY(int x, int y) const {
+  const int ym = std::max(y - 1, 0), yp = std::min(y + 1, height_ - 1);
+  const float sy = yp - ym > 0 ? 1.0f / float(yp - ym) : 0.0f;
+  return (rho_[index(x, yp)] - rho_[index(x, ym)]) * sy;
 }
 
 void DistanceField::sample(const Vec2& p, double& rho, Vec2& gradient) const {
@@ -136,8 +230,8 @@ void DistanceField::sample(const Vec2& p, double& rho, Vec2& gradient) const {
   const double w00 = (1 - fx) * (1 - fy), w10 = fx * (1 - fy), w01 = (1 - fx) * fy, w11 = fx * fy;
   const std::size_t i00 = index(x0, y0), i10 = index(x1, y0), i01 = index(x0, y1), i11 = index(x1, y1);
   rho = w00 * rho_[i00] + w10 * rho_[i10] + w01 * rho_[i01] + w11 * rho_[i11];
-  gradient.x() = w00 * gradX_[i00] + w10 * gradX_[i10] + w01 * gradX_[i01] + w11 * gradX_[i11];
-  gradient.y() = w00 * gradY_[i00] + w10 * gradY_[i10] + w01 * gradY_[i01] + w11 * gradY_[i11];
+  gradient.x() = w00 * gradientX(x0, y0) + w10 * gradientX(x1, y0) + w01 * gradientX(x0, y1) + w11 * gradientX(x1, y1);
+  gradient.y() = w00 * gradientY(x0, y0) + w10 * gradientY(x1, y0) + w01 * gradientY(x0, y1) + w11 * gradientY(x1, y1);
 }
 
 double DistanceField::rho(const Vec2& p) const {
