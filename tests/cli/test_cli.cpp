@@ -460,6 +460,43 @@ TEST_CASE("batch limit and text format and the map implied by the scen name and 
   requireUsageError("batch --map " + quote(kAssets + "/maps/arena.map") + " --scen " + quote(garbage), {"garbage.map.scen"});
 }
 
+/// A batch's JSON lines without the fields that measure time (they differ from run to run).
+std::vector<json> withoutTimes(const std::string& out) {
+  std::vector<json> rows;
+  for (const std::string& line : lines(out)) {
+    json j = json::parse(line);
+    for (const char* key : {"time_ms", "total_ms", "mean_ms", "ns_per_expansion"}) j.erase(key);
+    rows.push_back(std::move(j));
+  }
+  return rows;
+}
+
+TEST_CASE("batch --jobs gives the same lines in the same order for 1 and 3 jobs; bad values exit 2", "[cli]") {
+  const std::string scen = quote(kAssets + "/maps/lak304d.map.scen");
+  for (const char* algo : {"astar", "jps", "theta"}) {
+    INFO(algo);
+    const Run one = run("batch --scen " + scen + " --limit 150 --algo " + algo + " --jobs 1");
+    const Run three = run("batch --scen " + scen + " --limit 150 --algo " + algo + " --jobs 3");
+    REQUIRE(one.code == 0);
+    REQUIRE(three.code == 0);
+    CHECK(three.err.empty());  // no progress bar when stderr is not a terminal
+    const std::vector<json> a = withoutTimes(one.out), b = withoutTimes(three.out);
+    REQUIRE(a.size() == 151);
+    REQUIRE(b.size() == a.size());
+    for (std::size_t k = 0; k < a.size(); ++k) {
+      INFO("line " << k);
+      REQUIRE(a[k] == b[k]);
+    }
+    CHECK(a.back()["reached"] == 150);
+  }
+  // The default (one job per core) and more jobs than queries give the same lines too.
+  const std::vector<json> ref = withoutTimes(run("batch --scen " + scen + " --limit 7 --jobs 1").out);
+  CHECK(withoutTimes(run("batch --scen " + scen + " --limit 7").out) == ref);
+  CHECK(withoutTimes(run("batch --scen " + scen + " --limit 7 --jobs 16").out) == ref);
+  for (const char* bad : {"0", "-1", "x", "2.5", "''", "257", "1e3"})
+    requireUsageError("batch --scen " + scen + " --jobs " + bad, {"--jobs"});
+}
+
 TEST_CASE("bench prints the paper's Table 6 layout with the paper's figures and the ratios", "[cli]") {
   const Run r = run("bench --scenario all --repeat 1");
   INFO("stderr: " << r.err);

@@ -7,7 +7,14 @@
 
 #include <sys/stat.h>
 
+#include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <condition_variable>
+#include <exception>
+#include <mutex>
+#include <thread>
+#include <vector>
 
 namespace fieldstar::cli {
 
@@ -25,6 +32,83 @@ std::string endsWithScen(const std::string& path) {
     return path.substr(0, path.size() - suffix.size());
   return "";
 }
+/// Hard bound on --jobs: more threads than this only cost memory (one planner each).
+constexpr long kMaxJobs = 256;
+
+/// --jobs as typed: a whole number from 1 to kMaxJobs; not given: one per core.
+std::size_t parseJobs(const std::string& text, bool given) {
+  if (!given) return std::max(1u, std::thread::hardware_concurrency());
+  bool digits = !text.empty() && text.size() <= 6;
+  for (char c : text) digits = digits && c >= '0' && c <= '9';
+  const long n = digits ? std::stol(text) : 0;
+  if (!digits || n < 1 || n > kMaxJobs)
+    throw UsageError("--jobs '" + text + "': must be a whole number from 1 to " + std::to_string(kMaxJobs));
+  return std::size_t(n);
+}
+
+/// What the output needs of one query's run (the planner's result is reused by its next query).
+struct QueryOutcome {
+  Status status = Status::Running;
+  double length = 0.0;
+  double elapsedMs = 0.0;
+  std::int64_t expansions = 0;
+  std::int64_t iterations = 0;
+};
+
+/// Runs queries [0, count) on `planners.size()` threads, one planner each, taking queries in turn
+/// from a shared counter; `emit(k, outcome)` is called on the calling thread for k = 0, 1, ... in
+/// order, as soon as query k is done. Each query's result does not depend on the queries its
+/// planner ran before, so the output is the same for any number of threads.
+template <class Emit>
+void runInOrder(const std::vector<std::unique_ptr<Planner>>& planners, const std::vector<io::ScenQuery>& queries,
+                std::size_t count, Emit emit) {
+  std::vector<QueryOutcome> outcomes(count);
+  std::vector<char> done(count, 0);
+  std::mutex mutex;
+  std::condition_variable ready;
+  std::atomic<std::size_t> next{0};
+  std::exception_ptr failure;
+  auto work = [&](Planner& planner) {
+    try {
+      for (std::size_t k = next++; k < count; k = next++) {
+        const io::ScenQuery& q = queries[k];
+        const PlanResult& r = planner.plan(Query{centreOf(q.start), centreOf(q.goal)});
+        const QueryOutcome outcome{r.status, r.length, r.elapsedMs, r.expansions, r.iterations};
+        std::lock_guard<std::mutex> lock(mutex);
+        outcomes[k] = outcome;
+        done[k] = 1;
+        ready.notify_one();
+      }
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(mutex);
+      if (!failure) failure = std::current_exception();
+      next = count;  // the others stop after their current query
+      ready.notify_one();
+    }
+  };
+  if (planners.size() == 1) {  // on this thread, each query written as soon as it is done
+    for (std::size_t k = 0; k < count; ++k) {
+      const io::ScenQuery& q = queries[k];
+      const PlanResult& r = planners[0]->plan(Query{centreOf(q.start), centreOf(q.goal)});
+      emit(k, QueryOutcome{r.status, r.length, r.elapsedMs, r.expansions, r.iterations});
+    }
+    return;
+  }
+  std::vector<std::thread> threads;
+  for (const auto& planner : planners) threads.emplace_back(work, std::ref(*planner));
+  for (std::size_t k = 0; k < count; ++k) {
+    QueryOutcome outcome;
+    {
+      std::unique_lock<std::mutex> lock(mutex);
+      ready.wait(lock, [&] { return done[k] != 0 || failure; });
+      if (failure) break;
+      outcome = outcomes[k];
+    }
+    emit(k, outcome);
+  }
+  for (std::thread& t : threads) t.join();
+  if (failure) std::rethrow_exception(failure);
+}
 }  // namespace
 
 int runBatch(const BatchOptions& o) {
@@ -38,6 +122,7 @@ int runBatch(const BatchOptions& o) {
     if (mapPath.empty() || !fileExists(mapPath)) throw UsageError("batch needs --map FILE (the map of " + o.scen + ")");
   }
   const Algorithm algo = parseAlgorithmFlag(o.planner.algo.empty() ? "astar" : o.planner.algo);
+  const std::size_t jobs = parseJobs(o.jobs, o.jobsGiven);
   const PlannerConfig config = applyFlags(defaultPlannerConfig(), o.planner);
 
   OccupancyGrid grid = io::loadMap(mapPath);
@@ -60,9 +145,12 @@ int runBatch(const BatchOptions& o) {
 
   Output output(o.output);
   std::ostream& out = output.stream();
-  // One world (grid + distance field) and one planner for every query: A* keeps its search buffers.
+  // One world (grid + distance field) and one planner per thread for every query: A* keeps its
+  // search buffers. The planners are made here, so a distance field is built before any thread.
   const World world(std::move(grid), config.field);
-  const auto planner = makePlanner(algo, world, config);
+  std::vector<std::unique_ptr<Planner>> planners;
+  for (std::size_t j = 0; j < std::max<std::size_t>(1, std::min(jobs, count)); ++j)
+    planners.push_back(makePlanner(algo, world, config));
 
   std::size_t reached = 0, offOptimum = 0, aboveOptimum = 0, belowOptimum = 0;
   double totalMs = 0.0;
@@ -71,9 +159,8 @@ int runBatch(const BatchOptions& o) {
     out << format("%6s %-9s %-9s %-15s %12s %12s %10s %10s\n", "id", "start", "goal", "status", "length", "optimal",
                   "time_ms", "expansions");
   Progress progress(count);
-  for (std::size_t k = 0; k < count; ++k) {
+  runInOrder(planners, queries, count, [&](std::size_t k, const QueryOutcome& r) {
     const io::ScenQuery& q = queries[k];
-    const PlanResult& r = planner->plan(Query{centreOf(q.start), centreOf(q.goal)});
     const bool ok = r.status == Status::Reached;
     const bool off = !ok || std::abs(r.length - q.optimalLength) > kOptimumTolerance;
     reached += ok ? 1 : 0;
@@ -103,7 +190,7 @@ int runBatch(const BatchOptions& o) {
                     r.elapsedMs, r.expansions, ok && off ? "  off optimum" : "");
     }
     progress.update(k + 1);
-  }
+  });
   progress.clear();
 
   const double meanMs = count > 0 ? totalMs / double(count) : 0.0;

@@ -26,6 +26,8 @@ struct BatchOptions {
   long limit = -1;  ///< -1: every query
   std::string format = "json";  ///< json | text
   std::string output;
+  std::string jobs;        ///< worker threads, kept as text for the message
+  bool jobsGiven = false;  ///< false: one thread per core
 };
 int runBatch(const BatchOptions& options);
 

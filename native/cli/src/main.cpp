@@ -80,6 +80,10 @@ int run(int argc, char** argv) {
   batchCmd->add_option("--format", batch.format, "json | text (default json: one line per query, then a summary line)")
       ->type_name("FORMAT");
   batchCmd->add_option("-o,--output", batch.output, "write to FILE instead of stdout")->type_name("FILE");
+  CLI::Option* jobsOption = batchCmd->add_option("--jobs", batch.jobs,
+                       "worker threads, each with its own planner (default: the machine's cores); the output is "
+                       "the same for every N, in file order")
+      ->type_name("N");
   const auto batchParams = addPlannerFlags(*batchCmd, batch.planner, "astar");
 
   BenchOptions bench;
@@ -118,6 +122,7 @@ int run(int argc, char** argv) {
   }
   if (*batchCmd) {
     markGiven(batch.planner, batchParams);
+    batch.jobsGiven = jobsOption->count() > 0;
     return runBatch(batch);
   }
   if (*benchCmd) return runBench(bench);
