@@ -471,7 +471,7 @@ std::vector<json> withoutTimes(const std::string& out) {
   return rows;
 }
 
-TEST_CASE("batch --jobs gives the same lines in the same order for 1 and 3 jobs; bad values exit 2", "[cli]") {
+TEST_CASE("batch --jobs gives the same lines in the same order for 1 and 3 jobs and bad values exit 2", "[cli]") {
   const std::string scen = quote(kAssets + "/maps/lak304d.map.scen");
   for (const char* algo : {"astar", "jps", "theta"}) {
     INFO(algo);
