@@ -12,17 +12,17 @@ struct ScenRun {
   std::string firstProblem;
 };
 
-ScenRun runScen(const std::string& map, std::size_t limit) {
+/// Every query of maps/MAP.map.scen through `planner`: reached, valid, and the .scen optimum.
+ScenRun runScen(const std::string& map, Algorithm algo) {
   const OccupancyGrid grid = io::parseMovingAiMap(*assets::find("maps/" + map + ".map"), map);
   const auto queries = io::parseMovingAiScen(*assets::find("maps/" + map + ".map.scen"), map + ".scen");
   AStarPlanner astar(grid);
+  JpsPlanner jps(grid);
+  Planner& planner = algo == Algorithm::Jps ? static_cast<Planner&>(jps) : static_cast<Planner&>(astar);
   ScenRun run;
-  // Spread the sample over every bucket: take every k-th query.
-  const std::size_t stride = std::max<std::size_t>(1, queries.size() / limit);
-  for (std::size_t i = 0; i < queries.size() && std::size_t(run.checked) < limit; i += stride) {
-    const auto& q = queries[i];
+  for (const auto& q : queries) {
     const Query query{centreOf(q.start), centreOf(q.goal)};
-    const PlanResult& r = astar.plan(query);
+    const PlanResult& r = planner.plan(query);
     ++run.checked;
     if (r.status != Status::Reached || std::abs(r.length - q.optimalLength) > 1e-3) {
       if (run.offOptimum++ == 0) {
@@ -33,32 +33,22 @@ ScenRun runScen(const std::string& map, std::size_t limit) {
       }
     } else {
       const PathCheck c = validatePath(grid, r.path, query.start, query.goal);
-      if (!c.valid && run.offOptimum++ == 0) run.firstProblem = c.problem;
+      if (!c.valid && run.offOptimum++ == 0) run.firstProblem = "line " + std::to_string(q.line) + ": " + c.problem;
     }
   }
   return run;
 }
 }  // namespace
 
-TEST_CASE("A* 8-connected equals the .scen optimum on every arena query", "[astar][movingai]") {
-  const auto run = runScen("arena", 100000);
-  INFO(run.firstProblem);
-  REQUIRE(run.checked >= 100);
-  REQUIRE(run.offOptimum == 0);
-}
-
-TEST_CASE("A* 8-connected equals the .scen optimum on 300+ lak304d queries", "[astar][movingai]") {
-  const auto run = runScen("lak304d", 320);
-  INFO(run.firstProblem);
-  REQUIRE(run.checked >= 300);
-  REQUIRE(run.offOptimum == 0);
-}
-
-TEST_CASE("A* 8-connected equals the .scen optimum on 300+ 64room_000 queries", "[astar][movingai]") {
-  const auto run = runScen("64room_000", 320);
-  INFO(run.firstProblem);
-  REQUIRE(run.checked >= 300);
-  REQUIRE(run.offOptimum == 0);
+TEST_CASE("A* and JPS 8-connected equal the .scen optimum on every query of every Moving AI .scen", "[astar][jps][movingai]") {
+  for (const char* map : {"arena", "lak304d", "64room_000"}) {
+    for (Algorithm algo : {Algorithm::AStar, Algorithm::Jps}) {
+      const auto run = runScen(map, algo);
+      INFO(map << " " << algorithmName(algo) << ": " << run.firstProblem);
+      REQUIRE(run.checked >= 160);
+      REQUIRE(run.offOptimum == 0);
+    }
+  }
 }
 
 TEST_CASE("A* equals a reference Dijkstra on random maps, 4- and 8-connected", "[astar]") {

@@ -2,7 +2,8 @@
 // 30..80 cells a side). For each map, with start and goal on free cells:
 //   - robust hybrid (default config) reaches the goal exactly when A* does, else ends NoPath;
 //   - every path returned as Reached is valid (validatePath);
-//   - A* 8- and 4-connected lengths equal a reference Dijkstra's;
+//   - A* 8- and 4-connected lengths and JPS lengths equal a reference Dijkstra's, JPS reaches the
+//     goal exactly when A* does, and a JPS run in slices gives the one-shot path;
 //   - Theta* length <= A* length;
 //   - paper-mode hybrid, APF and modified APF always end; no run hits its deadline.
 // Set FIELDSTAR_PROPERTY_MAPS to change the number of maps (default 1000).
@@ -53,7 +54,7 @@ void checkReachedValid(const OccupancyGrid& g, const PlanResult& r, const Query&
 
 TEST_CASE("random trap maps: planners agree with Dijkstra and with each other", "[property]") {
   const int maps = mapCount();
-  int astarReached = 0, hybridReached = 0, paperReached = 0, apfReached = 0, mapfReached = 0;
+  int astarReached = 0, jpsReached = 0, hybridReached = 0, paperReached = 0, apfReached = 0, mapfReached = 0;
   long hybridMinima = 0;
   int maxHandoffs = 0, maxPaperHandoffs = 0;
   double maxThetaRatio = 0.0;
@@ -82,6 +83,24 @@ TEST_CASE("random trap maps: planners agree with Dijkstra and with each other", 
       REQUIRE(a8.status == Status::NoPath);
     }
     checkReachedValid(g, a8, q, "A* 8");
+
+    JpsPlanner jps(g);
+    const PlanResult j = run(jps, q);
+    REQUIRE(j.status == a8.status);
+    if (j.status == Status::Reached) {
+      CHECK(j.length == Approx(d8).margin(1e-6));
+      ++jpsReached;
+    }
+    checkReachedValid(g, j, q, "JPS");
+    if (i % 10 == 0) {  // sliced: three expansions a step
+      JpsPlanner sliced(g);
+      sliced.reset(q);
+      for (int guard = 0; guard < 1000000 && !isFinished(sliced.step(3)); ++guard) {
+      }
+      CHECK(sliced.result().status == j.status);
+      CHECK(sliced.result().path == j.path);
+      CHECK(sliced.result().expansions == j.expansions);
+    }
 
     AStarPlanner astar4(g, four);
     const PlanResult a4 = run(astar4, q);
@@ -142,13 +161,15 @@ TEST_CASE("random trap maps: planners agree with Dijkstra and with each other", 
   }
 
   std::ostringstream o;
-  o << "property figures: maps " << maps << ", A* reached " << astarReached << ", robust hybrid reached "
+  o << "property figures: maps " << maps << ", A* reached " << astarReached << ", JPS reached " << jpsReached
+    << ", robust hybrid reached "
     << hybridReached << ", paper hybrid reached " << paperReached << ", APF reached " << apfReached
     << ", modified APF reached " << mapfReached << ", robust hybrid mean local minima "
     << double(hybridMinima) / maps << ", max handoffs robust " << maxHandoffs << " / paper " << maxPaperHandoffs
     << ", max Theta*/A* length ratio " << maxThetaRatio;
   WARN(o.str());
   CHECK(hybridReached == astarReached);
+  CHECK(jpsReached == astarReached);
 }
 
 TEST_CASE("random trap maps: start equal to goal, endpoints outside the map or NaN", "[property]") {
@@ -158,7 +179,8 @@ TEST_CASE("random trap maps: start equal to goal, endpoints outside the map or N
     INFO(describe(std::uint64_t(100000 + i), m));
     World world(m.grid, robust.field);
     const OccupancyGrid& g = world.grid();
-    for (Algorithm a : {Algorithm::AStar, Algorithm::ThetaStar, Algorithm::Apf, Algorithm::ModifiedApf, Algorithm::Hybrid}) {
+    for (Algorithm a : {Algorithm::AStar, Algorithm::ThetaStar, Algorithm::Jps, Algorithm::Apf, Algorithm::ModifiedApf,
+                        Algorithm::Hybrid}) {
       INFO(algorithmName(a));
       auto p = makePlanner(a, world, robust);
       const Query same{centreOf(m.start), centreOf(m.start)};
