@@ -79,6 +79,7 @@ void GridSearch::begin(Cell start, Cell goal, const AStarParams& params, SearchK
   found_ = false;
   expansions_ = 0;
   losChecks_ = 0;
+  pullChecks_ = 0;
   jumpTrail_.clear();
   goalX_ = goal.x;
   goalY_ = goal.y;
@@ -235,6 +236,7 @@ Status GridSearch::runLazyTheta(std::int64_t budget, EventSink* sink, Algorithm 
     if (cur == goalCell_ || (stopAt != nullptr && stopAt->stopAt(cur))) {
       found_ = true;
       reachedCell_ = cur;
+      pullString();
       return Status::Reached;
     }
     if (expansions_ >= maxExpansions) return Status::IterationLimit;
@@ -267,6 +269,35 @@ Status GridSearch::runLazyTheta(std::int64_t budget, EventSink* sink, Algorithm 
     }
   }
   return Status::Running;
+}
+
+void GridSearch::pullString() {
+  // The turning points start..end, then from each one the farthest later one in sight becomes
+  // the next (checked from the far end back; the next turning point is always in sight). Only
+  // shortens the path (triangle inequality); its tests are counted with the search's.
+  std::vector<std::uint32_t> chainCells;
+  for (std::uint32_t c = reachedCell_, guard = 0; guard <= parent_.size(); ++guard) {
+    chainCells.push_back(c);
+    if (c == startCell_) break;
+    c = parent_[c];
+  }
+  std::reverse(chainCells.begin(), chainCells.end());
+  const std::uint32_t w = std::uint32_t(width_);
+  std::uint64_t g = 0;
+  for (std::size_t i = 0; i + 1 < chainCells.size();) {
+    std::size_t j = chainCells.size() - 1;
+    for (; j > i + 1; --j) {
+      ++losChecks_;
+      ++pullChecks_;
+      if (lineOfSight(chainCells[i], chainCells[j])) break;
+    }
+    const std::uint32_t a = chainCells[i], b = chainCells[j];
+    g += euclideanCost(int(b % w) - int(a % w), int(b / w) - int(a / w));
+    parent_[b] = a;
+    heapPos_[b] = 0;
+    gs_[b] = packGs(g, stampOf(gs_[b]));
+    i = j;
+  }
 }
 
 Status GridSearch::run(std::int64_t budget, EventSink* sink, Algorithm tag, ExpansionTest* stopAt) {

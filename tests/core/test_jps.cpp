@@ -179,8 +179,9 @@ TEST_CASE("Lazy Theta*: valid any-angle paths no longer than A*, one line-of-sig
       REQUIRE(r.length <= a.length + 1e-9);
       REQUIRE(r.length >= (q.goal - q.start).norm() - 1e-9);
       // Every segment is a line of sight (requireValid), and the lazy check is made at most once
-      // per expanded node.
-      REQUIRE(theta.search().lineOfSightChecks() <= r.expansions);
+      // per expanded node (the final string pulling adds a few over the turning points).
+      const GridSearch& search = theta.search();
+      REQUIRE(search.lineOfSightChecks() - search.stringPullingChecks() <= r.expansions);
     }
   }
   REQUIRE(reached > 150);

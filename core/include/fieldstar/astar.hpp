@@ -67,8 +67,11 @@ class GridSearch {
   /// `stopAt`, the search also ends (Reached) at the first expanded cell it accepts.
   Status run(std::int64_t budget, EventSink* sink, Algorithm tag, ExpansionTest* stopAt = nullptr);
   std::int64_t expansions() const { return expansions_; }
-  /// Line-of-sight tests made by Lazy Theta* in the current search (0 for A* and JPS).
+  /// Line-of-sight tests made by Lazy Theta* in the current search, with those of its final
+  /// string pulling (0 for A* and JPS).
   std::int64_t lineOfSightChecks() const { return losChecks_; }
+  /// The part of lineOfSightChecks() made by the final string pulling.
+  std::int64_t stringPullingChecks() const { return pullChecks_; }
   /// Cells from the start to the cell the search ended at (after Reached): every cell for A* and
   /// JPS (a JPS route is the jump points joined by their straight and diagonal runs), the
   /// turning points for Theta*.
@@ -106,6 +109,7 @@ class GridSearch {
 
   void refresh();
   void buildJumpGrid();
+  void pullString();
   template <Heuristic H>
   std::uint64_t heuristicAt(int x, int y) const;
   struct OpenList;  // the heap, worked on through local copies of its pointer and size
@@ -146,6 +150,7 @@ class GridSearch {
   bool found_ = false;
   std::int64_t expansions_ = 0;
   std::int64_t losChecks_ = 0;
+  std::int64_t pullChecks_ = 0;
 };
 
 /// Traditional A* as a Planner.
@@ -170,7 +175,9 @@ class AStarPlanner : public Planner {
 /// AAAI 2007) in its lazy form (A. Nash, S. Koenig, C. Tovey, "Lazy Theta*: Any-Angle Path
 /// Planning and Path Length Analysis in 3D", AAAI 2010): A* whose parent pointers jump along
 /// lines of sight, giving near-shortest any-angle paths; the line of sight is checked once per
-/// expanded node instead of once per relaxation. The reference for path length.
+/// expanded node instead of once per relaxation; a final string-pulling pass over the turning
+/// points (each one joined to the farthest later one in sight) can only shorten the path. The
+/// reference for path length.
 class ThetaStarPlanner : public AStarPlanner {
  public:
   explicit ThetaStarPlanner(const OccupancyGrid& grid, const AStarParams& params = defaultAStarParams());
