@@ -77,6 +77,7 @@ void GridSearch::begin(Cell start, Cell goal, const AStarParams& params, SearchK
   }
   heapSize_ = 0;
   found_ = false;
+  lastF_ = 0;
   expansions_ = 0;
   losChecks_ = 0;
   pullChecks_ = 0;
@@ -119,6 +120,7 @@ Status GridSearch::runAStar(std::int64_t budget, EventSink* sink, Algorithm tag,
   const std::int64_t maxExpansions = params_.maxExpansions;
   for (std::int64_t done = 0; done < budget; ++done) {
     if (open.empty()) return Status::NoPath;
+    lastF_ = open.topF();
     const std::uint32_t cur = open.pop();
     const std::uint64_t gcur = gOf(gs[cur]);
     gs[cur] = packGs(gcur, closed);
@@ -188,6 +190,7 @@ Status GridSearch::runLazyTheta(std::int64_t budget, EventSink* sink, Algorithm 
   const std::int64_t maxExpansions = params_.maxExpansions;
   for (std::int64_t done = 0; done < budget; ++done) {
     if (open.empty()) return Status::NoPath;
+    lastF_ = open.topF();
     const std::uint32_t cur = open.pop();
     std::uint64_t gcur = gOf(gs[cur]);
     const std::uint32_t cyu = cur / w;

@@ -90,6 +90,7 @@ struct GridSearch::OpenList {
 
   bool empty() const { return size == 0; }
   std::uint64_t fAt(std::uint32_t pos) const { return h[pos].f; }
+  std::uint64_t topF() const { return h[0].f; }
 
   void siftUp(std::uint32_t pos, std::uint64_t f, std::uint32_t tie, std::uint32_t node) {
     while (pos > 0) {

@@ -192,6 +192,7 @@ Status GridSearch::runJumpPoint(std::int64_t budget, EventSink* sink, Algorithm 
 
   for (std::int64_t done = 0; done < budget; ++done) {
     if (open.empty()) return Status::NoPath;
+    lastF_ = open.topF();
     const std::uint32_t cur = open.pop();
     if (cur == goalCell_) {  // only if a jump landed on the goal before it was in sight
       found_ = true;

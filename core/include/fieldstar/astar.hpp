@@ -72,6 +72,11 @@ class GridSearch {
   std::int64_t lineOfSightChecks() const { return losChecks_; }
   /// The part of lineOfSightChecks() made by the final string pulling.
   std::int64_t stringPullingChecks() const { return pullChecks_; }
+  /// True once run() returned Reached.
+  bool found() const { return found_; }
+  /// g + weight * h of the cell expanded last: with weight 1 and a consistent heuristic, a lower
+  /// bound on the cost of any route to the goal not found yet [cells].
+  double lastExpandedF() const { return double(lastF_) / double(kStraightCost); }
   /// Cells from the start to the cell the search ended at (after Reached): every cell for A* and
   /// JPS (a JPS route is the jump points joined by their straight and diagonal runs), the
   /// turning points for Theta*.
@@ -148,6 +153,7 @@ class GridSearch {
   AStarParams params_;
   SearchKind kind_ = SearchKind::AStar;
   bool found_ = false;
+  std::uint64_t lastF_ = 0;  ///< [cost units]
   std::int64_t expansions_ = 0;
   std::int64_t losChecks_ = 0;
   std::int64_t pullChecks_ = 0;
