@@ -27,7 +27,7 @@ void usage() {
       "\n"
       "demo options (the same names as the page's URL parameters):\n"
       "  --scenario NAME      case1, case2, ... or map:NAME for a bundled Moving AI map\n"
-      "  --algo NAME          astar, theta, apf, modified-apf, hybrid (hybrid-paper)\n"
+      "  --algo NAME          astar, theta, jps, apf, modified-apf, hybrid (hybrid-paper)\n"
       "  --mode robust|paper  fusion manager mode\n"
       "  --speed N|max        APF steps per frame (A*: 50x as many expansions), or max\n"
       "  --autoplay 0|1  --ui full|minimal  --layers total,arrows,search,path,markers,legend\n"

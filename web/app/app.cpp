@@ -182,6 +182,7 @@ bool App::aStarPhase() const {
   switch (algorithm_) {
     case Algorithm::AStar:
     case Algorithm::ThetaStar:
+    case Algorithm::Jps:
     case Algorithm::ModifiedAStar: return true;
     case Algorithm::Hybrid:
       if (const auto* f = dynamic_cast<const FusionPlanner*>(planner_.get()))

@@ -107,6 +107,7 @@ struct AlgoEntry {
 };
 constexpr AlgoEntry kAlgorithms[] = {{"astar", "A*"},
                                      {"theta", "Theta*"},
+                                     {"jps", "JPS"},
                                      {"apf", "APF (traditional)"},
                                      {"modified-apf", "modified APF"},
                                      {"hybrid", "hybrid (robust)"},

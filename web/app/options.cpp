@@ -82,7 +82,7 @@ void apply(AppOptions& o, const std::string& rawKey, const std::string& value) {
     }
     const auto a = parseAlgorithm(v);
     if (!a || *a == Algorithm::ModifiedAStar) {
-      o.notices.push_back("unknown algo " + quoted(value) + " (astar, theta, apf, modified-apf, hybrid), using '" +
+      o.notices.push_back("unknown algo " + quoted(value) + " (astar, theta, jps, apf, modified-apf, hybrid), using '" +
                           defaults.algo + "'");
       o.algo = defaults.algo;
     } else {

@@ -28,7 +28,7 @@ std::string layersToString(const Layers& layers);
 
 struct AppOptions {
   std::string scenario = "case2";  ///< a built-in scenario name or "map:NAME" (bundled Moving AI map)
-  std::string algo = "hybrid";     ///< astar, theta, apf, modified-apf, hybrid
+  std::string algo = "hybrid";     ///< astar, theta, jps, apf, modified-apf, hybrid
   std::string mode;                ///< robust, paper; empty = the scenario's own setting
   bool autoplay = true;
   double speed = 4.0;              ///< APF steps per frame (A* expansions: 50x that)

@@ -17,7 +17,8 @@ std::string_view segmentAlgoName(Algorithm a) {
   switch (a) {
     case Algorithm::AStar:
     case Algorithm::ModifiedAStar:
-    case Algorithm::ThetaStar: return "astar";
+    case Algorithm::ThetaStar:
+    case Algorithm::Jps: return "astar";
     default: return "apf";
   }
 }
@@ -26,6 +27,7 @@ std::string_view algorithmLabel(Algorithm a) {
   switch (a) {
     case Algorithm::AStar: return "A*";
     case Algorithm::ThetaStar: return "Theta*";
+    case Algorithm::Jps: return "JPS";
     case Algorithm::Apf: return "APF";
     case Algorithm::ModifiedApf: return "modified APF";
     case Algorithm::ModifiedAStar: return "modified A*";

@@ -175,7 +175,7 @@ Request resolveRequest(const json& o, const Scene* current, Algorithm currentAlg
       setParameterText(r.scene.config, "mode", "paper");
     }
     const auto alg = parseAlgorithm(name);
-    if (!alg) throw std::invalid_argument("algo: " + a.dump() + " is not astar, theta, apf, modified-apf or hybrid");
+    if (!alg) throw std::invalid_argument("algo: " + a.dump() + " is not astar, theta, jps, apf, modified-apf or hybrid");
     r.algorithm = *alg;
     r.algorithmGiven = true;
   }
