@@ -1,6 +1,6 @@
 # fieldstar::core: grid, field and planners. No SDL, ImGui, GL or file-system dependency.
 add_library(fieldstar_core STATIC
-  src/basins.cpp src/common.cpp src/grid.cpp src/field.cpp src/astar.cpp src/jps.cpp src/apf.cpp src/modified_astar.cpp
+  src/basins.cpp src/common.cpp src/grid.cpp src/field.cpp src/astar.cpp src/jps.cpp src/memory.cpp src/apf.cpp src/modified_astar.cpp
   src/fusion.cpp
   src/params.cpp src/path.cpp src/world.cpp src/generate.cpp)
 add_library(fieldstar::core ALIAS fieldstar_core)

@@ -26,9 +26,9 @@ void GridSearch::refresh() {
   inverseWidth_ = 1.0 / double(width_);
   revision_ = grid_->revision();
   const std::size_t n = grid_->cellCount();
-  gs_.assign(n, 0);
-  parent_.assign(n, kNoParent);
-  heapPos_.assign(n, 0);
+  gs_.assign(n, 0);  // stamp 0: untouched
+  parent_.resize(n);
+  heapPos_.resize(n);
   generation_ = 0;
   // The legal moves of every cell, one byte each: the search loop then needs no bounds checks
   // and no corner tests (a diagonal needs both orthogonal neighbours free: no corner cutting).

@@ -14,7 +14,6 @@ namespace fieldstar::search_detail {
 
 constexpr std::uint64_t kStraight = GridSearch::kStraightCost;
 constexpr std::uint64_t kDiagonal = GridSearch::kDiagonalCost;
-constexpr std::uint32_t kNoParent = std::numeric_limits<std::uint32_t>::max();
 constexpr std::uint16_t kStampMask = 0xffff;
 // Generations run 1..kMaxGeneration; stamps are 2*generation and 2*generation+1 in 16 bits.
 constexpr std::uint32_t kMaxGeneration = 0x7fff;

@@ -11,6 +11,7 @@
 
 #include "fieldstar/config.hpp"
 #include "fieldstar/grid.hpp"
+#include "fieldstar/memory.hpp"
 #include "fieldstar/planner.hpp"
 
 #include <cstdint>
@@ -135,10 +136,12 @@ class GridSearch {
   // gs = g << 16 | stamp, where stamp 2*generation = generated in this search, 2*generation+1 =
   // expanded, anything else = untouched (left over from an older search); the parent; the
   // position in the heap while the node is open (for decrease-key).
-  std::vector<std::uint64_t> gs_;
-  std::vector<std::uint32_t> parent_;
-  std::vector<std::uint32_t> heapPos_;
-  std::vector<std::uint8_t> moves_;  ///< per cell, bit d set when move d is legal (see astar.cpp)
+  template <class T>
+  using CellArray = std::vector<T, detail::BigAllocator<T>>;
+  CellArray<std::uint64_t> gs_;
+  CellArray<std::uint32_t> parent_;   ///< written before read: left uninitialised
+  CellArray<std::uint32_t> heapPos_;  ///< the same
+  CellArray<std::uint8_t> moves_;  ///< per cell, bit d set when move d is legal (see astar.cpp)
   std::vector<HeapItem> heap_;  ///< storage of the heap (its size is the capacity)
   std::uint32_t heapSize_ = 0;
   // Jump Point Search: the free cells as bits (1 = free) with a blocked border, row by row and

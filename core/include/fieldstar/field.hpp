@@ -12,41 +12,13 @@
 
 #include "fieldstar/config.hpp"
 #include "fieldstar/grid.hpp"
+#include "fieldstar/memory.hpp"
 #include "fieldstar/types.hpp"
 
-#include <cstddef>
-#include <new>
 #include <vector>
 
 namespace fieldstar {
 
-namespace detail {
-/// Where a big field lives: on huge pages when the system offers them (Linux transparent huge
-/// pages on request), so a new 1024x1024 field takes two page faults instead of a thousand, and
-/// elements are left uninitialised (the build writes every one).
-void* allocateField(std::size_t bytes);
-void releaseField(void* p, std::size_t bytes) noexcept;
-
-template <class T>
-struct FieldAllocator {
-  using value_type = T;
-  FieldAllocator() = default;
-  template <class U>
-  FieldAllocator(const FieldAllocator<U>&) noexcept {}
-  T* allocate(std::size_t n) { return static_cast<T*>(allocateField(n * sizeof(T))); }
-  void deallocate(T* p, std::size_t n) noexcept { releaseField(p, n * sizeof(T)); }
-  template <class U>
-  void construct(U* p) noexcept {
-    ::new (static_cast<void*>(p)) U;  // default-initialised: no zero fill before the build
-  }
-  template <class U, class... Args>
-  void construct(U* p, Args&&... args) {
-    ::new (static_cast<void*>(p)) U(static_cast<Args&&>(args)...);
-  }
-  friend bool operator==(const FieldAllocator&, const FieldAllocator&) { return true; }
-  friend bool operator!=(const FieldAllocator&, const FieldAllocator&) { return false; }
-};
-}  // namespace detail
 
 /// Exact squared Euclidean distance transform (Felzenszwalb-Huttenlocher). For each cell, the
 /// squared distance in cells from its centre to the nearest blocked cell centre; blocked cells get
@@ -84,7 +56,7 @@ class DistanceField {
   /// The gradient stored at cell (x, y) by central differences (the bilinear corners of sample()).
   float gradientX(int x, int y) const;
   float gradientY(int x, int y) const;
-  std::vector<float, detail::FieldAllocator<float>> rho_;
+  std::vector<float, detail::BigAllocator<float>> rho_;
 };
 
 /// A view of the total field for one goal and one set of gains. Cheap to copy; refers to the
