@@ -8,6 +8,7 @@
 #include "fieldstar/fusion.hpp"
 #include "fieldstar/generate.hpp"
 #include "fieldstar/io/movingai.hpp"
+#include "fieldstar/jps.hpp"
 #include "fieldstar/world.hpp"
 
 #include <benchmark/benchmark.h>
@@ -64,9 +65,11 @@ void BM_DistanceTransformOnly(benchmark::State& state) {
 }
 BENCHMARK(BM_DistanceTransformOnly)->RangeMultiplier(2)->Range(256, 1024)->Unit(benchmark::kMillisecond);
 
-// ---- A* over the Moving AI queries ------------------------------------------------------------
+// ---- A*, JPS and Lazy Theta* over the Moving AI queries --------------------------------------
 
-void BM_AStarMovingAi(benchmark::State& state, const std::string& map) {
+// Every query of maps/MAP.map.scen through one planner of kind `algo` (buffers reused, as a batch).
+// Counters: ns per query and per expansion; for Theta*, line-of-sight tests per query.
+void BM_MovingAi(benchmark::State& state, const std::string& map, Algorithm algo) {
   const auto mapText = assets::find("maps/" + map + ".map");
   const auto scenText = assets::find("maps/" + map + ".map.scen");
   if (!mapText || !scenText) {
@@ -77,19 +80,36 @@ void BM_AStarMovingAi(benchmark::State& state, const std::string& map) {
   const auto scen = io::parseMovingAiScen(*scenText, map);
   std::vector<Query> queries;
   for (const auto& q : scen) queries.push_back(Query{centreOf(q.start), centreOf(q.goal)});
-  AStarPlanner planner(grid, defaultAStarParams());
-  long expansions = 0;
-  for (const auto& q : queries) expansions += planner.plan(q).expansions;
+  AStarPlanner astar(grid, defaultAStarParams());
+  JpsPlanner jps(grid, defaultAStarParams());
+  ThetaStarPlanner theta(grid, defaultAStarParams());
+  AStarPlanner& planner = algo == Algorithm::Jps ? static_cast<AStarPlanner&>(jps)
+                          : algo == Algorithm::ThetaStar ? static_cast<AStarPlanner&>(theta)
+                                                         : astar;
+  std::int64_t expansions = 0, sightTests = 0;
+  for (const auto& q : queries) {
+    expansions += planner.plan(q).expansions;
+    sightTests += planner.search().lineOfSightChecks();
+  }
   for (auto _ : state) {
     for (const auto& q : queries) benchmark::DoNotOptimize(planner.plan(q).length);
   }
   state.counters["queries"] = double(queries.size());
   state.counters["ns_per_query"] = benchmark::Counter(double(queries.size()), kPerItem);
   state.counters["ns_per_exp"] = benchmark::Counter(double(expansions), kPerItem);
+  if (algo == Algorithm::ThetaStar) state.counters["los_per_query"] = double(sightTests) / double(queries.size());
 }
+void BM_AStarMovingAi(benchmark::State& state, const std::string& map) { BM_MovingAi(state, map, Algorithm::AStar); }
+void BM_JpsMovingAi(benchmark::State& state, const std::string& map) { BM_MovingAi(state, map, Algorithm::Jps); }
+void BM_ThetaMovingAi(benchmark::State& state, const std::string& map) { BM_MovingAi(state, map, Algorithm::ThetaStar); }
 BENCHMARK_CAPTURE(BM_AStarMovingAi, arena, std::string("arena"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_AStarMovingAi, 64room_000, std::string("64room_000"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_AStarMovingAi, lak304d, std::string("lak304d"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_JpsMovingAi, arena, std::string("arena"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_JpsMovingAi, 64room_000, std::string("64room_000"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_JpsMovingAi, lak304d, std::string("lak304d"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ThetaMovingAi, arena, std::string("arena"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ThetaMovingAi, lak304d, std::string("lak304d"))->Unit(benchmark::kMillisecond);
 
 // ---- APF descent on Case I --------------------------------------------------------------------
 
