@@ -10,6 +10,14 @@
 #include <cstdint>
 #include <limits>
 
+// The open list's operations must be inlined into the search loops, so that its pointer and
+// size stay in registers: clang (the WebAssembly build) otherwise calls them out of line.
+#if defined(__GNUC__) || defined(__clang__)
+#define FIELDSTAR_HOT_INLINE inline __attribute__((always_inline))
+#else
+#define FIELDSTAR_HOT_INLINE inline
+#endif
+
 namespace fieldstar::search_detail {
 
 constexpr std::uint64_t kStraight = GridSearch::kStraightCost;
@@ -48,7 +56,7 @@ inline std::uint64_t euclideanCost(int dx, int dy) {
 namespace fieldstar {
 
 template <Heuristic H>
-inline std::uint64_t GridSearch::heuristicAt(int x, int y) const {
+FIELDSTAR_HOT_INLINE std::uint64_t GridSearch::heuristicAt(int x, int y) const {
   using namespace search_detail;
   const std::uint32_t dx = std::uint32_t(std::abs(x - goalX_)), dy = std::uint32_t(std::abs(y - goalY_));
   std::uint64_t h;
@@ -66,7 +74,7 @@ inline std::uint64_t GridSearch::heuristicAt(int x, int y) const {
 
 // a goes before b: smaller f, then smaller tie (= larger g). Written with & and | so that the
 // compiler can make it branch-free (the heap's child choice is unpredictable).
-inline bool goesBefore(std::uint64_t fa, std::uint32_t ta, std::uint64_t fb, std::uint32_t tb) {
+FIELDSTAR_HOT_INLINE bool goesBefore(std::uint64_t fa, std::uint32_t ta, std::uint64_t fb, std::uint32_t tb) {
   return (fa < fb) | ((fa == fb) & (ta < tb));
 }
 
@@ -91,7 +99,7 @@ struct GridSearch::OpenList {
   std::uint64_t fAt(std::uint32_t pos) const { return h[pos].f; }
   std::uint64_t topF() const { return h[0].f; }
 
-  void siftUp(std::uint32_t pos, std::uint64_t f, std::uint32_t tie, std::uint32_t node) {
+  FIELDSTAR_HOT_INLINE void siftUp(std::uint32_t pos, std::uint64_t f, std::uint32_t tie, std::uint32_t node) {
     while (pos > 0) {
       const std::uint32_t parent = (pos - 1) >> 1;
       const HeapItem p = h[parent];
@@ -106,7 +114,7 @@ struct GridSearch::OpenList {
     positions[node] = pos;
   }
 
-  void push(std::uint64_t f, std::uint32_t tie, std::uint32_t node) {
+  FIELDSTAR_HOT_INLINE void push(std::uint64_t f, std::uint32_t tie, std::uint32_t node) {
     if (size == capacity) grow();
     siftUp(size++, f, tie, node);
   }
@@ -120,7 +128,7 @@ struct GridSearch::OpenList {
 
   /// Removes the best item and returns its node. Floyd's bottom-up pop: walk the hole down along
   /// the better child (one branch-free comparison a level), then sift the last item up.
-  std::uint32_t pop() {
+  FIELDSTAR_HOT_INLINE std::uint32_t pop() {
     const std::uint32_t top = h[0].node;
     const HeapItem last = h[--size];
     const std::uint32_t n = size;
