@@ -13,7 +13,7 @@ namespace fieldstar {
 namespace {
 
 constexpr double kGridBytes = 1.0;         // OccupancyGrid: one byte per cell
-constexpr double kFieldBytes = 3 * 4.0;    // DistanceField: rho, d rho/dx, d rho/dy as floats
+constexpr double kFieldBytes = 4.0;        // DistanceField: rho as a float (gradients are taken from it)
 constexpr double kPointBytes = sizeof(Vec2);
 constexpr double kCellBytes = sizeof(Cell);
 // A shortest path visits a cell at most once and, with no shortcut through a neighbour, at most
@@ -24,7 +24,7 @@ constexpr double kPathCellsPerCell = 0.5;
 // every cell of one descent).
 constexpr double kBasinBytes = 3 * 4.0;
 
-bool needsField(Algorithm a) { return a != Algorithm::AStar && a != Algorithm::ThetaStar; }
+bool needsField(Algorithm a) { return a != Algorithm::AStar && a != Algorithm::ThetaStar && a != Algorithm::Jps; }
 bool needsSearch(Algorithm a) { return a != Algorithm::Apf && a != Algorithm::ModifiedApf; }
 // The hybrid runs two searches over the grid: the escapes (modified A*) and the A* hedge.
 double searchesOf(Algorithm a) { return a == Algorithm::Hybrid ? 2.0 : needsSearch(a) ? 1.0 : 0.0; }
@@ -38,7 +38,8 @@ double searchBytesPerCell(Algorithm a) {
 double bytesPerRoutePoint(Algorithm a) {
   switch (a) {
     case Algorithm::AStar:
-    case Algorithm::ThetaStar: return kCellBytes + kPointBytes;
+    case Algorithm::ThetaStar:
+    case Algorithm::Jps: return kCellBytes + kPointBytes;
     case Algorithm::ModifiedAStar: return kCellBytes + 2 * kPointBytes + sizeof(int);
     case Algorithm::Hybrid: return 2 * kCellBytes + 5 * kPointBytes + sizeof(int);
     default: return 0.0;

@@ -4,7 +4,8 @@
 //     expands at most 1.5x the cells of one plain A* from the start (the hedge, docs/algorithm.md
 //     "work bound"), and its path is at most length-bound (1.15) times A*'s;
 //   - every path returned as Reached is valid (validatePath);
-//   - A* 8- and 4-connected lengths equal a reference Dijkstra's;
+//   - A* 8- and 4-connected lengths and JPS lengths equal a reference Dijkstra's, JPS reaches the
+//     goal exactly when A* does, and a JPS run in slices gives the one-shot path;
 //   - Theta* length <= A* length;
 //   - paper-mode hybrid, APF and modified APF always end; no run hits its deadline.
 // Set FIELDSTAR_PROPERTY_MAPS to change the number of maps (default 1000).
@@ -55,7 +56,7 @@ void checkReachedValid(const OccupancyGrid& g, const PlanResult& r, const Query&
 
 TEST_CASE("random trap maps: planners agree with Dijkstra and with each other", "[property]") {
   const int maps = mapCount();
-  int astarReached = 0, hybridReached = 0, paperReached = 0, apfReached = 0, mapfReached = 0;
+  int astarReached = 0, jpsReached = 0, hybridReached = 0, paperReached = 0, apfReached = 0, mapfReached = 0;
   long hybridMinima = 0;
   int maxHandoffs = 0, maxPaperHandoffs = 0;
   double maxThetaRatio = 0.0, maxWorkRatio = 0.0, maxLengthRatio = 0.0, lengthRatioSum = 0.0;
@@ -85,6 +86,24 @@ TEST_CASE("random trap maps: planners agree with Dijkstra and with each other", 
       REQUIRE(a8.status == Status::NoPath);
     }
     checkReachedValid(g, a8, q, "A* 8");
+
+    JpsPlanner jps(g);
+    const PlanResult j = run(jps, q);
+    REQUIRE(j.status == a8.status);
+    if (j.status == Status::Reached) {
+      CHECK(j.length == Approx(d8).margin(1e-6));
+      ++jpsReached;
+    }
+    checkReachedValid(g, j, q, "JPS");
+    if (i % 10 == 0) {  // sliced: three expansions a step
+      JpsPlanner sliced(g);
+      sliced.reset(q);
+      for (int guard = 0; guard < 1000000 && !isFinished(sliced.step(3)); ++guard) {
+      }
+      CHECK(sliced.result().status == j.status);
+      CHECK(sliced.result().path == j.path);
+      CHECK(sliced.result().expansions == j.expansions);
+    }
 
     AStarPlanner astar4(g, four);
     const PlanResult a4 = run(astar4, q);
@@ -158,7 +177,8 @@ TEST_CASE("random trap maps: planners agree with Dijkstra and with each other", 
   }
 
   std::ostringstream o;
-  o << "property figures: maps " << maps << ", A* reached " << astarReached << ", robust hybrid reached "
+  o << "property figures: maps " << maps << ", A* reached " << astarReached << ", JPS reached " << jpsReached
+    << ", robust hybrid reached "
     << hybridReached << ", paper hybrid reached " << paperReached << ", APF reached " << apfReached
     << ", modified APF reached " << mapfReached << ", robust hybrid mean local minima "
     << double(hybridMinima) / maps << ", max handoffs robust " << maxHandoffs << " / paper " << maxPaperHandoffs
@@ -167,6 +187,7 @@ TEST_CASE("random trap maps: planners agree with Dijkstra and with each other", 
     << ", A* hedge won " << hedgeWins << " runs";
   WARN(o.str());
   CHECK(hybridReached == astarReached);
+  CHECK(jpsReached == astarReached);
 }
 
 TEST_CASE("random trap maps: start equal to goal, endpoints outside the map or NaN", "[property]") {
@@ -176,7 +197,8 @@ TEST_CASE("random trap maps: start equal to goal, endpoints outside the map or N
     INFO(describe(std::uint64_t(100000 + i), m));
     World world(m.grid, robust.field);
     const OccupancyGrid& g = world.grid();
-    for (Algorithm a : {Algorithm::AStar, Algorithm::ThetaStar, Algorithm::Apf, Algorithm::ModifiedApf, Algorithm::Hybrid}) {
+    for (Algorithm a : {Algorithm::AStar, Algorithm::ThetaStar, Algorithm::Jps, Algorithm::Apf, Algorithm::ModifiedApf,
+                        Algorithm::Hybrid}) {
       INFO(algorithmName(a));
       auto p = makePlanner(a, world, robust);
       const Query same{centreOf(m.start), centreOf(m.start)};

@@ -35,7 +35,7 @@ TEST_CASE("the estimate counts grid, field, search, path and APF history by algo
   CHECK(astar.path > 0);
   CHECK(astar.history == 0);
   const MemoryEstimate apf = estimateMemory(Algorithm::Apf, 1000, 500, c);
-  CHECK(apf.field == std::uint64_t(cells) * 12);
+  CHECK(apf.field == std::uint64_t(cells) * 4);  // rho only: gradients are taken from it
   CHECK(apf.search == 0);
   CHECK(apf.history == std::uint64_t(c.apf.maxIterations + 2) * sizeof(Vec2));
   const MemoryEstimate hybrid = estimateMemory(Algorithm::Hybrid, 1000, 500, c);

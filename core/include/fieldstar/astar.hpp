@@ -4,13 +4,14 @@
 // of Minimum Cost Paths", IEEE Trans. Systems Science and Cybernetics 4(2), 1968.
 // 4- or 8-connected; 8-connected moves never cut a corner (a diagonal step needs both orthogonal
 // neighbours free: the Moving AI rule). Step cost 1 straight, sqrt(2) diagonal.
-// Flat per-cell arrays stamped with a search generation (no clearing per query, no allocation per
-// node), a binary heap with lazy deletion, deterministic tie-breaking (lower f, then higher g,
-// then lower cell index).
+// One record per cell stamped with a search generation (no clearing per query, no allocation per
+// node), a binary heap with decrease-key, deterministic tie-breaking (lower f, then higher g);
+// GridSearch below says how.
 #pragma once
 
 #include "fieldstar/config.hpp"
 #include "fieldstar/grid.hpp"
+#include "fieldstar/big_alloc.hpp"
 #include "fieldstar/planner.hpp"
 
 #include <cstdint>
@@ -26,67 +27,143 @@ class ExpansionTest {
   virtual bool stopAt(std::uint32_t cellIndex) = 0;
 };
 
-/// Reusable best-first search over grid cells; the engine under A*, modified A* and Theta*.
-/// Buffers are sized once per grid and reused across queries.
+/// What GridSearch runs over the grid.
+enum class SearchKind : std::uint8_t {
+  AStar,      ///< A* over single cell moves
+  LazyTheta,  ///< Lazy Theta* (any-angle; one line-of-sight check per expansion)
+  JumpPoint,  ///< Jump Point Search (8-connected, octile; see fieldstar/jps.hpp)
+};
+
+/// Reusable best-first search over grid cells; the engine under A*, JPS, modified A* and Theta*.
+/// Buffers are sized once per grid and reused across queries; a query's result never depends on
+/// the ones before it.
+///
+/// Inside (docs/performance.md has the measurements):
+/// - path costs are integers: a straight step costs kStraightCost, a diagonal kDiagonalCost, a
+///   Pell convergent of sqrt(2) from above (error 5.4e-11 cells per diagonal step), so equal
+///   costs tie exactly and the octile heuristic is exactly consistent;
+/// - 16 bytes per cell in three dense arrays (g with a 16-bit stamp, parent, heap position);
+///   stamps mark a cell as belonging to the current search, so nothing is cleared between
+///   queries;
+/// - a binary heap of 16-byte items (f, tie, cell) with decrease-key: no duplicates, f then the
+///   larger g (smaller h) first;
+/// - the legal moves of every cell precomputed as one byte (no bounds checks, no corner tests in
+///   the loop), and the loop instantiated per connectivity, heuristic and event reporting;
+/// - A* and JPS stop when the goal is generated: with the octile (8-connected) or Manhattan
+///   (4-connected) heuristic a neighbour's h equals the step cost, so the goal's g then equals the
+///   smallest f on the open list, which no path can beat (the expansion that generates it is the
+///   last one). Lazy Theta* stops when the goal is expanded.
 class GridSearch {
  public:
+  static constexpr std::uint64_t kStraightCost = 80782;   ///< one straight step [cost units]
+  static constexpr std::uint64_t kDiagonalCost = 114243;  ///< one diagonal step: > sqrt(2) * kStraightCost
+
   explicit GridSearch(const OccupancyGrid& grid);
 
   const OccupancyGrid& grid() const { return *grid_; }
-  /// Starts a search; start and goal must be free cells.
+  /// Starts a search; start and goal must be free cells. `anyAngle` selects Lazy Theta*.
   void begin(Cell start, Cell goal, const AStarParams& params, bool anyAngle);
+  void begin(Cell start, Cell goal, const AStarParams& params, SearchKind kind);
   /// Expands up to `budget` nodes. Returns Running, Reached, NoPath or IterationLimit. With
   /// `stopAt`, the search also ends (Reached) at the first expanded cell it accepts.
   Status run(std::int64_t budget, EventSink* sink, Algorithm tag, ExpansionTest* stopAt = nullptr);
   std::int64_t expansions() const { return expansions_; }
+  /// Line-of-sight tests made by Lazy Theta* in the current search, with those of its final
+  /// string pulling (0 for A* and JPS).
+  std::int64_t lineOfSightChecks() const { return losChecks_; }
+  /// The part of lineOfSightChecks() made by the final string pulling.
+  std::int64_t stringPullingChecks() const { return pullChecks_; }
   /// True once run() returned Reached.
   bool found() const { return found_; }
   /// g + weight * h of the cell expanded last: with weight 1 and a consistent heuristic, a lower
   /// bound on the cost of any route to the goal not found yet [cells].
-  double lastExpandedF() const { return lastF_; }
-  /// Cells from the start to the cell the search ended at (after Reached).
+  double lastExpandedF() const { return double(lastF_) / double(kStraightCost); }
+  /// Cells from the start to the cell the search ended at (after Reached): every cell for A* and
+  /// JPS (a JPS route is the jump points joined by their straight and diagonal runs), the
+  /// turning points for Theta*.
   std::vector<Cell> route() const;
+  /// The same route appended to `out` as cell centres (no temporary vectors).
+  void appendRoute(std::vector<Vec2>& out) const;
+  /// The parent chain from the start to the cell the search ended at: the jump points for JPS.
+  std::vector<Cell> chain() const;
   /// The cell the search ended at: the goal, or the cell `stopAt` accepted.
   Cell reachedCell() const { return Cell{int(reachedCell_ % std::uint32_t(width_)), int(reachedCell_ / std::uint32_t(width_))}; }
   /// Cost of the found route [cells].
   double routeCost() const;
   /// True when cell index i was expanded in the current search (for drawing the search area).
-  bool expanded(std::size_t i) const { return nodes_[i].stamp == closedStamp(); }
+  bool expanded(std::size_t i) const;
   std::size_t expandedCount() const { return std::size_t(expansions_); }
-  /// Memory of the per-cell search records [bytes per cell] (the memory budget counts it).
-  static std::size_t bytesPerCell() { return sizeof(Node); }
+  SearchKind kind() const { return kind_; }
+  /// JPS: the jump points expanded so far, in order (row-major cell indices).
+  const std::vector<std::uint32_t>& expandedJumpPoints() const { return jumpTrail_; }
+  /// Memory of the per-cell search records [bytes per cell] (the memory budget counts it): g and
+  /// stamp, parent, heap position, legal moves. The open list stays far smaller than the map
+  /// (measured in docs/robustness.md) and JPS's bit rows take 2 bits a cell: neither has a term.
+  static std::size_t bytesPerCell() { return sizeof(std::uint64_t) + 2 * sizeof(std::uint32_t) + sizeof(std::uint8_t); }
 
  private:
   struct HeapItem {
-    double f;
-    double g;
-    std::uint32_t cell;
+    std::uint64_t f;
+    std::uint32_t tie;  ///< f - g (clamped): the smaller goes first among equal f
+    std::uint32_t node;
   };
-  /// Per-cell search state in one record, so a relaxation touches one cache line.
-  struct Node {
-    double g;
-    std::uint32_t parent;
-    std::uint32_t stamp;  // 2*generation: open, 2*generation+1: closed, else untouched
-  };
-  void push(const HeapItem& item);
-  HeapItem pop();
-  double heuristic(int x, int y) const;
+  // The search loops, one instantiation per connectivity, heuristic and event reporting, so
+  // nothing in them is decided at run time (defined in astar.cpp and jps.cpp).
+  template <int Connectivity, Heuristic H, bool Report>
+  Status runAStar(std::int64_t budget, EventSink* sink, Algorithm tag, ExpansionTest* stopAt);
+  template <Heuristic H, bool Report>
+  Status runLazyTheta(std::int64_t budget, EventSink* sink, Algorithm tag, ExpansionTest* stopAt);
+  template <bool Report>
+  Status runJumpPoint(std::int64_t budget, EventSink* sink, Algorithm tag, ExpansionTest* stopAt);
+  Status runJumpPointSearch(std::int64_t budget, EventSink* sink, Algorithm tag, ExpansionTest* stopAt);
+
+  void refresh();
+  void buildJumpGrid();
+  void pullString();
+  template <Heuristic H>
+  std::uint64_t heuristicAt(int x, int y) const;
+  struct OpenList;  // the heap, worked on through local copies of its pointer and size
   bool lineOfSight(std::uint32_t a, std::uint32_t b) const;
-  std::uint32_t openStamp() const { return generation_ * 2u; }
-  std::uint32_t closedStamp() const { return generation_ * 2u + 1u; }
+  /// The row of cell index i without a division: (i + 0.5) / width lies at least 0.5 / width
+  /// away from an integer, far more than the rounding error of the product on any grid.
+  std::uint32_t rowOf(std::uint32_t i) const { return std::uint32_t((double(i) + 0.5) * inverseWidth_); }
+  std::uint16_t openStamp() const { return std::uint16_t(generation_ * 2u); }
+  std::uint16_t closedStamp() const { return std::uint16_t(generation_ * 2u + 1u); }
 
   const OccupancyGrid* grid_;
   int width_ = 0;
-  std::vector<Node> nodes_;
-  std::vector<HeapItem> heap_;
+  int height_ = 0;
+  double inverseWidth_ = 1.0;
+  std::uint64_t revision_ = 0;
+  bool ready_ = false;
+  // Per-cell search state, one array each so that the hot loops touch dense memory:
+  // gs = g << 16 | stamp, where stamp 2*generation = generated in this search, 2*generation+1 =
+  // expanded, anything else = untouched (left over from an older search); the parent; the
+  // position in the heap while the node is open (for decrease-key).
+  template <class T>
+  using CellArray = std::vector<T, detail::BigAllocator<T>>;
+  CellArray<std::uint64_t> gs_;
+  CellArray<std::uint32_t> parent_;   ///< written before read: left uninitialised
+  CellArray<std::uint32_t> heapPos_;  ///< the same
+  CellArray<std::uint8_t> moves_;  ///< per cell, bit d set when move d is legal (see astar.cpp)
+  std::vector<HeapItem> heap_;  ///< storage of the heap (its size is the capacity)
+  std::uint32_t heapSize_ = 0;
+  // Jump Point Search: the free cells as bits (1 = free) with a blocked border, row by row and
+  // column by column (a vertical jump scans a column as a row); built on the first JPS query.
+  std::vector<std::uint64_t> rowBits_, colBits_;
+  std::size_t rowStride_ = 0, colStride_ = 0;  ///< words per padded row / column
+  bool jumpGridReady_ = false;
+  std::vector<std::uint32_t> jumpTrail_;
   std::uint32_t generation_ = 0;
   std::uint32_t startCell_ = 0, goalCell_ = 0, reachedCell_ = 0;
   int goalX_ = 0, goalY_ = 0;
   AStarParams params_;
-  bool anyAngle_ = false;
+  SearchKind kind_ = SearchKind::AStar;
   bool found_ = false;
-  double lastF_ = 0.0;
+  std::uint64_t lastF_ = 0;  ///< [cost units]
   std::int64_t expansions_ = 0;
+  std::int64_t losChecks_ = 0;
+  std::int64_t pullChecks_ = 0;
 };
 
 /// Traditional A* as a Planner.
@@ -97,19 +174,23 @@ class AStarPlanner : public Planner {
   const AStarParams& params() const { return params_; }
 
  protected:
-  AStarPlanner(const OccupancyGrid& grid, const AStarParams& params, Algorithm tag, bool anyAngle);
+  AStarPlanner(const OccupancyGrid& grid, const AStarParams& params, Algorithm tag, SearchKind kind);
   void start(const Query& query) override;
   void advance(std::int64_t budget) override;
 
  private:
   AStarParams params_;
-  bool anyAngle_;
+  SearchKind kind_;
   GridSearch search_;
 };
 
 /// Theta* (A. Nash, K. Daniel, S. Koenig, A. Felner, "Theta*: Any-Angle Path Planning on Grids",
-/// AAAI 2007): A* whose parent pointers jump along lines of sight, giving near-shortest
-/// any-angle paths. The reference for path length.
+/// AAAI 2007) in its lazy form (A. Nash, S. Koenig, C. Tovey, "Lazy Theta*: Any-Angle Path
+/// Planning and Path Length Analysis in 3D", AAAI 2010): A* whose parent pointers jump along
+/// lines of sight, giving near-shortest any-angle paths; the line of sight is checked once per
+/// expanded node instead of once per relaxation; a final string-pulling pass over the turning
+/// points (each one joined to the farthest later one in sight) can only shorten the path. The
+/// reference for path length.
 class ThetaStarPlanner : public AStarPlanner {
  public:
   explicit ThetaStarPlanner(const OccupancyGrid& grid, const AStarParams& params = defaultAStarParams());

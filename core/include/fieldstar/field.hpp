@@ -12,18 +12,21 @@
 
 #include "fieldstar/config.hpp"
 #include "fieldstar/grid.hpp"
+#include "fieldstar/big_alloc.hpp"
 #include "fieldstar/types.hpp"
 
 #include <vector>
 
 namespace fieldstar {
 
+
 /// Exact squared Euclidean distance transform (Felzenszwalb-Huttenlocher). For each cell, the
 /// squared distance in cells from its centre to the nearest blocked cell centre; blocked cells get
 /// 0; a grid with no blocked cell gets +infinity everywhere. `out` is resized to the cell count.
 void squaredDistanceTransform(const OccupancyGrid& grid, std::vector<float>& out);
 
-/// Per-map part of the field: obstacle distance rho and its gradient, one entry per cell.
+/// Per-map part of the field: the obstacle distance rho, one float per cell; its gradient (central
+/// differences, one-sided at the map edge) is taken from the neighbouring cells when sampled.
 /// Built once per map (and per border/minimum-distance setting) and shared by every query; the
 /// goal and the gains are applied when the field is sampled, so changing them costs nothing.
 class DistanceField {
@@ -50,9 +53,10 @@ class DistanceField {
   std::size_t index(int x, int y) const { return std::size_t(y) * std::size_t(width_) + std::size_t(x); }
   int width_ = 0;
   int height_ = 0;
-  std::vector<float> rho_;
-  std::vector<float> gradX_;
-  std::vector<float> gradY_;
+  /// The gradient stored at cell (x, y) by central differences (the bilinear corners of sample()).
+  float gradientX(int x, int y) const;
+  float gradientY(int x, int y) const;
+  std::vector<float, detail::BigAllocator<float>> rho_;
 };
 
 /// A view of the total field for one goal and one set of gains. Cheap to copy; refers to the

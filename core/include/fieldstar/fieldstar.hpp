@@ -12,6 +12,7 @@
 #include "fieldstar/fusion.hpp"
 #include "fieldstar/generate.hpp"
 #include "fieldstar/grid.hpp"
+#include "fieldstar/jps.hpp"
 #include "fieldstar/memory.hpp"
 #include "fieldstar/modified_astar.hpp"
 #include "fieldstar/params.hpp"

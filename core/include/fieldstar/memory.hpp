@@ -19,7 +19,7 @@ constexpr double kDefaultMemoryLimitMB = 2048.0;
 /// What a run would allocate at most, by part [bytes].
 struct MemoryEstimate {
   std::uint64_t grid = 0;      ///< occupancy grid: 1 byte per cell
-  std::uint64_t field = 0;     ///< distance field (rho and its gradient): 12 bytes per cell
+  std::uint64_t field = 0;     ///< distance field (rho): 4 bytes per cell
   std::uint64_t search = 0;    ///< A* per-cell search records
   std::uint64_t path = 0;      ///< route and path, at most one point per two cells
   std::uint64_t history = 0;   ///< APF path and events at the iteration bound

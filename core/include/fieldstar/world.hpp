@@ -56,7 +56,7 @@ class World {
 /// allocating) when the run would exceed the world's memory budget.
 std::unique_ptr<Planner> makePlanner(Algorithm algorithm, const World& world, const PlannerConfig& config);
 
-/// "astar", "apf", "modified-apf", "hybrid", "theta" (and "modified-astar"); nullopt otherwise.
+/// "astar", "apf", "modified-apf", "hybrid", "theta", "jps" (and "modified-astar"); nullopt otherwise.
 std::optional<Algorithm> parseAlgorithm(std::string_view name);
 
 }  // namespace fieldstar

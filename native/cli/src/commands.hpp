@@ -32,6 +32,8 @@ struct BatchOptions {
   std::string format = "json";  ///< json | text
   std::string output;
   double maxMemoryMB = kDefaultMemoryLimitMB;  ///< --max-memory
+  std::string jobs;        ///< worker threads, kept as text for the message
+  bool jobsGiven = false;  ///< false: one thread per core
 };
 int runBatch(const BatchOptions& options);
 

@@ -30,7 +30,7 @@ std::string oneLine(std::string s) {
 std::vector<CLI::Option*> addPlannerFlags(CLI::App& app, PlannerFlags& f, const std::string& defaultAlgo) {
   if (!defaultAlgo.empty())
     app.add_option("--algo", f.algo,
-                   "astar | apf | modified-apf | hybrid | theta (hybrid = the fusion manager; default " + defaultAlgo + ")")
+                   "astar | apf | modified-apf | hybrid | theta | jps (hybrid = the fusion manager; default " + defaultAlgo + ")")
         ->type_name("ALGO");
   const auto& table = parameterTable();
   f.values.assign(table.size(), std::string());
@@ -91,6 +91,10 @@ int run(int argc, char** argv) {
       ->type_name("FORMAT");
   batchCmd->add_option("-o,--output", batch.output, "write to FILE instead of stdout")->type_name("FILE");
   addMemoryFlag(*batchCmd, batch.maxMemoryMB);
+  CLI::Option* jobsOption = batchCmd->add_option("--jobs", batch.jobs,
+                       "worker threads, each with its own planner (default: the machine's cores); the output is "
+                       "the same for every N, in file order")
+      ->type_name("N");
   const auto batchParams = addPlannerFlags(*batchCmd, batch.planner, "astar");
 
   BenchOptions bench;
@@ -142,6 +146,7 @@ int run(int argc, char** argv) {
   }
   if (*batchCmd) {
     markGiven(batch.planner, batchParams);
+    batch.jobsGiven = jobsOption->count() > 0;
     return runBatch(batch);
   }
   if (*benchCmd) {
