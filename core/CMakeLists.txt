@@ -1,7 +1,7 @@
 # fieldstar::core: grid, field and planners. No SDL, ImGui, GL or file-system dependency.
 add_library(fieldstar_core STATIC
   src/common.cpp src/grid.cpp src/field.cpp src/astar.cpp src/apf.cpp src/modified_astar.cpp src/fusion.cpp
-  src/params.cpp src/path.cpp src/world.cpp src/generate.cpp)
+  src/params.cpp src/path.cpp src/world.cpp src/generate.cpp src/colormap.cpp)
 add_library(fieldstar::core ALIAS fieldstar_core)
 set_target_properties(fieldstar_core PROPERTIES EXPORT_NAME core OUTPUT_NAME fieldstar_core POSITION_INDEPENDENT_CODE ON)
 target_include_directories(fieldstar_core PUBLIC
@@ -9,10 +9,12 @@ target_include_directories(fieldstar_core PUBLIC
 target_link_libraries(fieldstar_core PUBLIC Eigen3::Eigen PRIVATE $<BUILD_INTERFACE:fieldstar_warnings>)
 target_compile_features(fieldstar_core PUBLIC cxx_std_17)
 
-# fieldstar::io: readers for Moving AI maps and scenarios, PGM images and scenario JSON files.
-add_library(fieldstar_io STATIC io/src/movingai.cpp io/src/pgm.cpp io/src/scenario.cpp io/src/files.cpp)
+# fieldstar::io: readers for Moving AI maps and scenarios, PGM images and scenario JSON files, and
+# the one JSON writer of a run (run_json.hpp, whose interface is nlohmann::json: a PUBLIC dependency).
+add_library(fieldstar_io STATIC io/src/movingai.cpp io/src/pgm.cpp io/src/scenario.cpp io/src/files.cpp
+  io/src/run_json.cpp)
 add_library(fieldstar::io ALIAS fieldstar_io)
 set_target_properties(fieldstar_io PROPERTIES EXPORT_NAME io OUTPUT_NAME fieldstar_io POSITION_INDEPENDENT_CODE ON)
 target_include_directories(fieldstar_io PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/io/include> $<INSTALL_INTERFACE:include>)
-target_link_libraries(fieldstar_io PUBLIC fieldstar_core PRIVATE nlohmann_json::nlohmann_json $<BUILD_INTERFACE:fieldstar_warnings>)
+target_link_libraries(fieldstar_io PUBLIC fieldstar_core nlohmann_json::nlohmann_json PRIVATE $<BUILD_INTERFACE:fieldstar_warnings>)

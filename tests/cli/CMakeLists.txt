@@ -1,4 +1,4 @@
-# tests/cli: runs the built `fieldstar` binary (popen) and checks the contract of issue 3: exit
+# tests/cli: runs the built `fieldstar` binary (popen) and checks its contract (README): exit
 # codes, JSON fields, batch on a committed .scen, SVG well-formedness, flag validation.
 if(NOT TARGET fieldstar_cli)
   message(STATUS "tests/cli: the CLI is not built (FIELDSTAR_BUILD_CLI=OFF): skipped")
@@ -10,7 +10,7 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   # GCC 12 false positive inside <regex>, instantiated by Catch2's runner (-O2 + sanitizers).
   set_source_files_properties(main.cpp PROPERTIES COMPILE_OPTIONS "-Wno-maybe-uninitialized")
 endif()
-target_link_libraries(fieldstar_cli_tests PRIVATE fieldstar::core fieldstar::assets Catch2::Catch2
+target_link_libraries(fieldstar_cli_tests PRIVATE fieldstar::core fieldstar::io fieldstar::assets Catch2::Catch2
                       nlohmann_json::nlohmann_json fieldstar_warnings)
 target_compile_definitions(fieldstar_cli_tests PRIVATE
   FIELDSTAR_CLI_PATH="$<TARGET_FILE:fieldstar_cli>"

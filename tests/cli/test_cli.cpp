@@ -1,4 +1,4 @@
-// tests/cli: the `fieldstar` command-line tool, run as a process. Checks the interface of issue 3:
+// tests/cli: the `fieldstar` command-line tool, run as a process. Checks its interface (README):
 // exit codes (0 reached, 1 not reached, 2 bad usage or input), the JSON fields, a batch run on a
 // committed Moving AI .scen with zero queries off the optimum, well-formed SVG, flag validation.
 #include <catch2/catch.hpp>
@@ -6,6 +6,8 @@
 #include "xml_check.hpp"
 
 #include "fieldstar/assets.hpp"
+#include "fieldstar/fieldstar.hpp"
+#include "fieldstar/io/run_json.hpp"
 #include "fieldstar/params.hpp"
 
 #include <nlohmann/json.hpp>
@@ -486,4 +488,56 @@ TEST_CASE("bench prints the paper's Table 6 layout with the paper's figures and 
     CHECK(c["ratios"][key]["ours"].is_number());
   // "shorter than A*" holds against the paper's 4-connected A*.
   CHECK(c["ratios"]["hybrid_length_over_astar_length"]["ours"].get<double>() < 1.0);
+}
+
+TEST_CASE("plan --format json is the run serialiser's output (the page's too), field by field", "[cli]") {
+  // The same run planned in this process and written by fieldstar::io::planJson, which the page's
+  // plan() and state() use as well: every field the CLI prints has the same value (times are
+  // measured, so only their presence is compared) and nothing is missing on either side.
+  struct Query {
+    const char* scenario;
+    fieldstar::Algorithm algo;
+    const char* flags;
+  };
+  for (const Query& q : {Query{"case2", fieldstar::Algorithm::Hybrid, ""}, Query{"case1", fieldstar::Algorithm::ThetaStar, ""},
+                         Query{"case2", fieldstar::Algorithm::Apf, ""},
+                         Query{"case2", fieldstar::Algorithm::Hybrid, " --mode paper --repulsive-gain 1500"}}) {
+    const std::string algo(fieldstar::algorithmName(q.algo));
+    INFO(q.scenario << " " << algo << q.flags);
+    const Run r = run(std::string("plan --scenario ") + q.scenario + " --algo " + algo + q.flags);
+    REQUIRE((r.code == 0 || r.code == 1));
+    const json cli = json::parse(r.out);
+
+    fieldstar::io::Scenario s = fieldstar::assets::loadScenario(q.scenario);
+    if (std::string(q.flags).find("paper") != std::string::npos) {
+      fieldstar::setParameterText(s.config, "mode", "paper");
+      fieldstar::setParameterText(s.config, "repulsive-gain", "1500");
+    }
+    const fieldstar::World world(s.grid, s.config.field);
+    const auto planner = fieldstar::makePlanner(q.algo, world, s.config);
+    const fieldstar::PlanResult& result = planner->plan({fieldstar::centreOf(s.start), fieldstar::centreOf(s.goal)});
+    fieldstar::io::RunInfo info;
+    info.scenario = q.scenario;
+    info.width = s.grid.width();
+    info.height = s.grid.height();
+    info.start = s.start;
+    info.goal = s.goal;
+    info.algorithm = q.algo;
+    info.config = s.config;
+    const json mine = json::parse(fieldstar::io::planJson(info, result).dump());
+
+    CHECK(cli.size() == mine.size());
+    for (auto it = mine.begin(); it != mine.end(); ++it) {
+      INFO("field " << it.key());
+      REQUIRE(cli.contains(it.key()));
+      if (it.key() == "time_ms" || it.key() == "field_ms") continue;
+      CHECK(cli[it.key()] == *it);
+    }
+    // The contract's event fields (docs/embedding.md): type, at, iteration, value, algo; a
+    // handoff and a border carry the other end as the point `to`.
+    for (const json& e : cli["events"]) {
+      for (const char* key : {"type", "at", "iteration", "value", "algo", "planner"}) CHECK(e.contains(key));
+      if (e["type"] == "handoff" || e["type"] == "border") requirePoint(e["to"]);
+    }
+  }
 }

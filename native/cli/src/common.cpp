@@ -103,13 +103,6 @@ int exitCodeFor(Status s) {
 
 std::string modeName(const PlannerConfig& config) { return std::string(fusionModeName(config.fusion.mode)); }
 
-double roundTo(double v, int decimals) {
-  if (!std::isfinite(v)) return v;
-  const double scale = std::pow(10.0, decimals);  // exact for the small powers used here
-  const double r = std::round(v * scale) / scale;  // division: the nearest double to the decimal
-  return std::isfinite(r) ? r : v;
-}
-
 std::string format(const char* fmt, ...) {
   va_list args;
   va_start(args, fmt);

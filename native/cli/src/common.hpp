@@ -2,6 +2,7 @@
 #pragma once
 
 #include "fieldstar/fieldstar.hpp"
+#include "fieldstar/io/run_json.hpp"
 
 #include <cstdint>
 #include <fstream>
@@ -12,7 +13,7 @@
 
 namespace fieldstar::cli {
 
-/// Exit codes (issue 3): 0 goal reached, 1 planned but not reached, 2 bad usage or bad input.
+/// Exit codes (README, CLI): 0 goal reached, 1 planned but not reached, 2 bad usage or bad input.
 enum ExitCode : int { kExitReached = 0, kExitNotReached = 1, kExitBadInput = 2 };
 
 /// Bad usage or bad input. main() prints what() as one line on stderr and exits with 2.
@@ -51,7 +52,7 @@ int exitCodeFor(Status s);
 std::string modeName(const PlannerConfig& config);
 
 /// `v` rounded to `decimals` decimal places (keeps the JSON short; sums use the raw values).
-double roundTo(double v, int decimals);
+using io::roundTo;
 /// printf-style formatting into a std::string.
 std::string format(const char* fmt, ...) __attribute__((format(printf, 1, 2)));
 std::string cellText(Cell c);

@@ -5,6 +5,8 @@
 
 #include "common.hpp"
 
+#include "fieldstar/colormap.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -20,24 +22,17 @@ constexpr double kLegendWidth = 132.0;
 constexpr double kFont = 12.0;
 constexpr std::size_t kMaxImageCells = 4'000'000;  // bigger maps are subsampled in the PNGs
 
-// Viridis (the matplotlib colour map) stops, lightened towards white so the paths stay readable.
-constexpr double kViridis[9][3] = {{68, 1, 84},    {71, 44, 122},  {59, 81, 139},  {44, 113, 142}, {33, 144, 141},
-                                   {39, 173, 129}, {92, 200, 99},  {170, 220, 50}, {253, 231, 37}};
+// The heat map: Viridis (fieldstar/colormap.hpp, the demo's too), lightened towards white so the
+// paths stay readable on paper.
 constexpr double kLighten = 0.35;
 
 Color heatColor(double t) {
-  t = std::clamp(std::isfinite(t) ? t : 1.0, 0.0, 1.0);
-  const double f = t * 8.0;
-  const int i = std::min(7, int(f));
-  const double w = f - i;
+  const ColorF v = viridisF(t);
+  auto lighten = [](double x) { return std::uint8_t(std::lround(x * (1.0 - kLighten) + 255.0 * kLighten)); };
   Color c;
-  auto channel = [&](int k) {
-    const double v = kViridis[i][k] * (1.0 - w) + kViridis[i + 1][k] * w;
-    return std::uint8_t(std::lround(v * (1.0 - kLighten) + 255.0 * kLighten));
-  };
-  c.r = channel(0);
-  c.g = channel(1);
-  c.b = channel(2);
+  c.r = lighten(v.r);
+  c.g = lighten(v.g);
+  c.b = lighten(v.b);
   return c;
 }
 

@@ -1,0 +1,61 @@
+// fieldstar::io: a run (PlanResult) as JSON, the one serialiser behind `fieldstar plan --format json`
+// and the page's plan() / state(). The field names are the CLI's (docs/embedding.md lists them);
+// names of statuses, algorithms, segments and events come from the core (statusName,
+// algorithmName, segmentName, eventName).
+//
+//   {"algo", "status", "length", "time_ms", "field_ms", "expansions", "path", "segments", "events",
+//    "iterations", "local_minima", "message", "scenario" | "map", "size", "start", "goal", "mode",
+//    "connectivity", "heuristic"}
+// An event: {"type", "at", "iteration", "value", "algo" (the planner that emitted it), by type
+// "direction", "status", "to" (the other end, a point); then the additions the page has always
+// shown: "planner", "from", "handoff_to", "all_the_way", "ratio", "angle", "gain", "route_index",
+// "minimum", "probe_end", "segment", "first"}.
+#pragma once
+
+#include "fieldstar/config.hpp"
+#include "fieldstar/planner.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+
+namespace fieldstar::io {
+
+/// Objects keep their fields in the order written (the CLI prints them in that order).
+using Json = nlohmann::ordered_json;
+
+/// What a run was about (everything but the result).
+struct RunInfo {
+  std::string scenario;  ///< built-in name, scenario file or the page's scene id; empty for a map file
+  std::string map;       ///< map file (the CLI's --map); empty otherwise
+  int width = 0;
+  int height = 0;
+  Cell start;
+  Cell goal;
+  Algorithm algorithm = Algorithm::Hybrid;
+  PlannerConfig config;
+  double fieldMs = 0.0;  ///< distance-field build time [ms]
+};
+
+/// What to leave out (the page's plan() can skip the path and the events).
+struct RunJsonOptions {
+  bool path = true;
+  bool events = true;
+};
+
+/// `v` rounded to `decimals` decimal places (keeps the JSON short; sums use the raw values).
+/// Non-finite values come back unchanged.
+double roundTo(double v, int decimals);
+
+Json pointJson(const Vec2& p);  ///< [x, y], 4 decimals
+Json cellJson(Cell c);          ///< [x, y]
+Json eventJson(const Event& e);
+Json segmentJson(const Segment& s);  ///< {"algo": segmentName, "first", "last", "planner"}
+
+/// The result alone: algo, status, length, time_ms, expansions, path, segments, events,
+/// iterations, local_minima, message (a compare row, a run in progress).
+Json resultJson(const PlanResult& result, const RunJsonOptions& options = {});
+/// The `plan` object: the result with field_ms and what the run was about (the CLI's JSON).
+Json planJson(const RunInfo& info, const PlanResult& result, const RunJsonOptions& options = {});
+
+}  // namespace fieldstar::io

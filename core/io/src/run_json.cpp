@@ -1,0 +1,130 @@
+// fieldstar::io: a run as JSON (see run_json.hpp for the fields).
+#include "fieldstar/io/run_json.hpp"
+
+#include <cmath>
+
+namespace fieldstar::io {
+
+namespace {
+constexpr int kPointDecimals = 4;  // path points: 0.1 milli-cell is plenty
+constexpr int kTimeDecimals = 6;   // times in ms: 1 ns
+constexpr int kValueDecimals = 4;  // the readable copies of event values (ratio, angle, gain)
+
+std::string text(std::string_view s) { return std::string(s); }
+
+/// Events whose `to` is the other end of something: handoffs, border points, rejected borders.
+bool hasOtherEnd(EventType t) {
+  return t == EventType::HandoffToAStar || t == EventType::HandoffToApf || t == EventType::BorderPoint ||
+         t == EventType::BorderRejected;
+}
+
+/// The result's fields; with `info`, field_ms after time_ms and the run's context at the end.
+Json build(const PlanResult& r, const RunInfo* info, const RunJsonOptions& options) {
+  Json j;
+  j["algo"] = text(algorithmName(info != nullptr ? info->algorithm : r.algorithm));
+  j["status"] = text(statusName(r.status));
+  j["length"] = r.length;
+  j["time_ms"] = roundTo(r.elapsedMs, kTimeDecimals);
+  if (info != nullptr) j["field_ms"] = roundTo(info->fieldMs, kTimeDecimals);
+  j["expansions"] = r.expansions;
+  if (options.path) {
+    Json path = Json::array();
+    for (const Vec2& p : r.path) path.push_back(pointJson(p));
+    j["path"] = std::move(path);
+  }
+  Json segments = Json::array();
+  for (const Segment& s : r.segments) segments.push_back(segmentJson(s));
+  j["segments"] = std::move(segments);
+  if (options.events) {
+    Json events = Json::array();
+    for (const Event& e : r.events)
+      if (!isHighVolume(e.type)) events.push_back(eventJson(e));
+    j["events"] = std::move(events);
+  }
+  j["iterations"] = r.iterations;
+  j["local_minima"] = r.localMinimumCount();
+  j["message"] = r.message;
+  if (info == nullptr) return j;
+  if (!info->scenario.empty()) j["scenario"] = info->scenario;
+  if (!info->map.empty()) j["map"] = info->map;
+  j["size"] = Json::array({info->width, info->height});
+  j["start"] = cellJson(info->start);
+  j["goal"] = cellJson(info->goal);
+  j["mode"] = text(fusionModeName(info->config.fusion.mode));
+  j["connectivity"] = info->config.astar.connectivity;
+  j["heuristic"] = text(heuristicName(info->config.astar.heuristic));
+  return j;
+}
+}  // namespace
+
+double roundTo(double v, int decimals) {
+  if (!std::isfinite(v)) return v;
+  const double scale = std::pow(10.0, decimals);  // exact for the small powers used here
+  const double r = std::round(v * scale) / scale;  // division: the nearest double to the decimal
+  return std::isfinite(r) ? r : v;
+}
+
+Json pointJson(const Vec2& p) { return Json::array({roundTo(p.x(), kPointDecimals), roundTo(p.y(), kPointDecimals)}); }
+
+Json cellJson(Cell c) { return Json::array({c.x, c.y}); }
+
+Json eventJson(const Event& e) {
+  Json j;
+  j["type"] = text(eventName(e.type));
+  j["at"] = pointJson(e.at);
+  j["iteration"] = e.iteration;
+  j["value"] = e.value;
+  j["algo"] = text(algorithmName(e.algorithm));
+  if (e.type == EventType::HandoffToAStar) j["direction"] = "to_astar";
+  if (e.type == EventType::HandoffToApf) j["direction"] = "to_apf";
+  if (e.type == EventType::Finished) j["status"] = text(statusName(Status(int(e.value))));
+  if (hasOtherEnd(e.type)) j["to"] = pointJson(e.to);
+  // Readable copies of `value` and `to` under names of their own.
+  j["planner"] = text(algorithmName(e.algorithm));
+  const double readable = roundTo(e.value, kValueDecimals);
+  switch (e.type) {
+    case EventType::HandoffToAStar:
+      j["from"] = "apf";
+      j["handoff_to"] = "astar";
+      j["all_the_way"] = e.value > 0.5;
+      break;
+    case EventType::HandoffToApf:
+      j["from"] = "astar";
+      j["handoff_to"] = "apf";
+      break;
+    case EventType::LocalMinimum: j["ratio"] = readable; break;
+    case EventType::Oscillation: j["angle"] = readable; break;
+    case EventType::RepulsiveGainChanged: j["gain"] = readable; break;
+    case EventType::BorderPoint:
+      j["route_index"] = int(e.value);
+      j["minimum"] = pointJson(e.to);
+      break;
+    case EventType::BorderRejected:
+      j["route_index"] = int(e.value);
+      j["probe_end"] = pointJson(e.to);
+      break;
+    case EventType::SegmentJoined:
+      j["segment"] = text(segmentName(e.algorithm));
+      j["first"] = int(e.value);
+      break;
+    default: break;
+  }
+  return j;
+}
+
+Json segmentJson(const Segment& s) {
+  Json j;
+  j["algo"] = text(segmentName(s.algorithm));
+  j["first"] = s.first;
+  j["last"] = s.last;
+  j["planner"] = text(algorithmName(s.algorithm));
+  return j;
+}
+
+Json resultJson(const PlanResult& result, const RunJsonOptions& options) { return build(result, nullptr, options); }
+
+Json planJson(const RunInfo& info, const PlanResult& result, const RunJsonOptions& options) {
+  return build(result, &info, options);
+}
+
+}  // namespace fieldstar::io
