@@ -19,6 +19,9 @@ option(FIELDSTAR_WARNINGS_AS_ERRORS "Treat warnings as errors" OFF)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(FieldstarDeps)
+if(EMSCRIPTEN)
+  include(FieldstarWasm)  # fieldstar_wasm_target(): the same flags on every wasm target
+endif()
 
 if(FIELDSTAR_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
@@ -35,6 +38,9 @@ endif()
 
 add_subdirectory(core)
 add_subdirectory(assets)
+if(EMSCRIPTEN)
+  fieldstar_wasm_target(fieldstar_core fieldstar_io fieldstar_assets)  # web/ adds ImGui, the app and the page
+endif()
 
 if(NOT EMSCRIPTEN AND (FIELDSTAR_BUILD_CLI OR FIELDSTAR_BUILD_DEMO))
   add_subdirectory(native)

@@ -30,9 +30,8 @@ set(FIELDSTAR_SDL2_WASM_LIB "${FIELDSTAR_SDL2_WASM_LIB}" CACHE FILEPATH "SDL2 bu
 set(FIELDSTAR_SDL2_WASM_INCLUDE "${FIELDSTAR_SDL2_WASM_INCLUDE}" CACHE PATH "folder holding SDL.h for wasm")
 set(FIELDSTAR_IMGUI_SRC "${FIELDSTAR_IMGUI_SRC}" CACHE PATH "Dear ImGui 1.86 sources")
 
-# -O2 is what was verified with Debian's emscripten 3.1.6 (emcmake's Release default is -O3).
-set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG")
-set(CMAKE_C_FLAGS_RELEASE "-O2 -DNDEBUG")
+# Compile and link flags (optimisation level, exceptions) come from fieldstar_wasm_target()
+# (cmake/FieldstarWasm.cmake), the same for every target here and for core, io and assets.
 
 # SDL2 (never the emscripten SDL2 port flag: it would download from GitHub). The include folder holds SDL.h
 # directly and must come first, else <SDL.h> finds emscripten's built-in SDL 1.3 headers.
@@ -58,19 +57,12 @@ target_link_libraries(fieldstar_ui_deps INTERFACE fieldstar_imgui_wasm fieldstar
 
 add_subdirectory(app)
 
-# C++ exceptions: the scenario reader and the parameter checks throw and the app catches; the
-# default build of emscripten aborts on throw instead.
-foreach(t fieldstar_app fieldstar_io fieldstar_assets)
-  target_compile_options(${t} PRIVATE -fexceptions)
-endforeach()
-
 add_executable(fieldstar_web main_wasm.cpp)
-target_compile_options(fieldstar_web PRIVATE -fexceptions)
 target_link_libraries(fieldstar_web PRIVATE fieldstar_app)
+fieldstar_wasm_target(fieldstar_imgui_wasm fieldstar_app fieldstar_web)
 set_target_properties(fieldstar_web PROPERTIES OUTPUT_NAME fieldstar
                       RUNTIME_OUTPUT_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/site")
 target_link_options(fieldstar_web PRIVATE
-  -fexceptions
   -sMAX_WEBGL_VERSION=2 -sMIN_WEBGL_VERSION=2
   -sALLOW_MEMORY_GROWTH=1 -sINITIAL_MEMORY=67108864
   -sENVIRONMENT=web

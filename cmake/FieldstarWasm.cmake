@@ -1,0 +1,31 @@
+# The compile and link flags of every WebAssembly target, set on each target (fieldstar_wasm_target)
+# rather than through directory-scoped variables, so core, io, assets, Dear ImGui, the app and the
+# page are built alike:
+#   - one optimisation level, FIELDSTAR_WASM_OPTIMIZE (default -O2: what was verified with Debian's
+#     emscripten 3.1.6; emcmake's Release default would be -O3, and -Os / -Oz trade speed for size);
+#   - C++ exceptions (-fexceptions) everywhere: the core's parameter checks and the readers throw,
+#     the app catches; code built without them would abort on a throw passing through it.
+# Included by the top-level CMakeLists.txt under emcmake, before any target is made.
+set(FIELDSTAR_WASM_OPTIMIZE "-O2" CACHE STRING "optimisation flag of every wasm target (-O2, -O3, -Os, -Oz)")
+set_property(CACHE FIELDSTAR_WASM_OPTIMIZE PROPERTY STRINGS -O0 -O1 -O2 -O3 -Os -Oz)
+
+# The build-type flags keep only their defines: the level comes from the targets.
+foreach(lang C CXX)
+  foreach(config RELEASE RELWITHDEBINFO MINSIZEREL)
+    string(REGEX REPLACE "(^| )-O[0-9sz]( |$)" " " CMAKE_${lang}_FLAGS_${config} "${CMAKE_${lang}_FLAGS_${config}}")
+  endforeach()
+endforeach()
+
+add_library(fieldstar_wasm_options INTERFACE)
+target_compile_options(fieldstar_wasm_options INTERFACE
+  $<$<NOT:$<CONFIG:Debug>>:${FIELDSTAR_WASM_OPTIMIZE}> -fexceptions)
+# The link step optimises (binaryen) and must know that exceptions are caught.
+target_link_options(fieldstar_wasm_options INTERFACE
+  $<$<NOT:$<CONFIG:Debug>>:${FIELDSTAR_WASM_OPTIMIZE}> -fexceptions)
+
+# fieldstar_wasm_target(T...): T gets the wasm flags (build tree only; never part of the export).
+function(fieldstar_wasm_target)
+  foreach(t IN LISTS ARGN)
+    target_link_libraries(${t} PRIVATE $<BUILD_INTERFACE:fieldstar_wasm_options>)
+  endforeach()
+endfunction()
