@@ -3,23 +3,26 @@
 // `scripts/demo --build-only`, serves it on 127.0.0.1 and sets:
 //   FS_DEMO_URL  http://127.0.0.1:PORT/   (the folder holding index.html)
 //   FS_OUT       folder for screenshots and perf.json
+//   FS_CLI       the native `fieldstar` CLI: plan() is compared with its `plan --format json`
 // Prints one "ok"/"not ok" line per check and the measured figures; exits 1 on any failure.
 'use strict';
 
 const fs = require('fs');
+const { spawnSync } = require('child_process');
 const path = require('path');
 const zlib = require('zlib');
 const { chromium } = require('playwright-core');
 
 const base = process.env.FS_DEMO_URL || 'http://127.0.0.1:8080/';
 const outDir = process.env.FS_OUT || path.resolve('browser-test-out');
+const cli = process.env.FS_CLI || '';
 fs.mkdirSync(outDir, { recursive: true });
 
 const launchArgs = ['--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--ignore-gpu-blocklist', '--no-sandbox',
   '--disable-background-networking', '--disable-component-update', '--disable-sync', '--disable-quic',
   '--no-first-run'];
 
-// Palette (core/include/fieldstar/events.hpp) and the heat map's colour-map end points.
+// Palette (core/include/fieldstar/debug_draw.hpp) and the heat map's colour-map end points.
 const APF_BLUE = [40, 110, 240];
 const ASTAR_RED = [235, 60, 50];
 const VIRIDIS = [[68, 1, 84], [59, 81, 139], [33, 144, 141], [92, 200, 99], [253, 231, 37]];
@@ -85,6 +88,56 @@ function countNear(img, rgb, tol) {
   return n;
 }
 
+// --- the page's plan() against the CLI's plan JSON --------------------------------------------
+// The same queries for both: plan(options) in the page, `fieldstar plan --format json ARGS` natively.
+const CLI_QUERIES = [
+  { page: { scenario: 'case2', algo: 'hybrid' }, args: ['--scenario', 'case2', '--algo', 'hybrid'] },
+  { page: { scenario: 'case2', algo: 'hybrid', mode: 'paper', parameters: { 'repulsive-gain': 1500 } },
+    args: ['--scenario', 'case2', '--algo', 'hybrid', '--mode', 'paper', '--repulsive-gain', '1500'] },
+  { page: { scenario: 'case1', algo: 'theta' }, args: ['--scenario', 'case1', '--algo', 'theta'] },
+  { page: { scenario: 'case2', algo: 'apf' }, args: ['--scenario', 'case2', '--algo', 'apf'] },
+  { page: { scenario: 'case1', algo: 'astar', start: [60, 300], goal: [390, 60], connectivity: 4, heuristic: 'manhattan' },
+    args: ['--scenario', 'case1', '--algo', 'astar', '--start', '60,300', '--goal', '390,60', '--connectivity', '4',
+      '--heuristic', 'manhattan'] },
+];
+// The URL form of the last query (start, goal and parameters by their CLI flag names).
+const URL_QUERY = '?scenario=case1&algo=astar&start=60,300&goal=390,60&connectivity=4&heuristic=manhattan&speed=max';
+const URL_QUERY_CLI = CLI_QUERIES[4].args;
+
+function cliPlan(args) {
+  const r = spawnSync(cli, ['plan', '--format', 'json', ...args], { encoding: 'utf8', maxBuffer: 64 << 20 });
+  if (r.status !== 0 && r.status !== 1) throw new Error(`fieldstar plan ${args.join(' ')}: exit ${r.status}: ${r.stderr}`);
+  return JSON.parse(r.stdout);
+}
+
+// Differences between two JSON values (paths where they differ), at most `limit`.
+function differences(a, b, where, out, limit) {
+  if (out.length >= limit) return out;
+  if (Array.isArray(b)) {
+    if (!Array.isArray(a) || a.length !== b.length) { out.push(`${where}: length ${Array.isArray(a) ? a.length : typeof a} vs ${b.length}`); return out; }
+    b.forEach((v, i) => differences(a[i], v, `${where}[${i}]`, out, limit));
+  } else if (b !== null && typeof b === 'object') {
+    if (a === null || typeof a !== 'object') { out.push(`${where}: ${JSON.stringify(a)} vs an object`); return out; }
+    for (const k of Object.keys(b)) differences(a[k], b[k], `${where}.${k}`, out, limit);
+  } else if (a !== b) {
+    out.push(`${where}: page ${JSON.stringify(a)} vs CLI ${JSON.stringify(b)}`);
+  }
+  return out;
+}
+
+// Every field the CLI prints is in the page's answer with the same value (the times are measured:
+// only their presence counts); the page adds nothing but its "map": {width, height}.
+function compareRun(page, cliRun) {
+  const out = [];
+  for (const k of Object.keys(cliRun)) {
+    if (!(k in page)) out.push(`missing ${k}`);
+    else if (k === 'time_ms' || k === 'field_ms') { if (typeof page[k] !== 'number') out.push(`${k} is not a number`); }
+    else differences(page[k], cliRun[k], k, out, 8);
+  }
+  for (const k of Object.keys(page)) if (!(k in cliRun) && k !== 'map') out.push(`page-only field ${k}`);
+  return out;
+}
+
 // --- helpers ---------------------------------------------------------------------------------
 function watch(page, label) {
   const problems = [];
@@ -148,6 +201,18 @@ async function main() {
       const err = await page.evaluate(() => { try { window.fieldstar.plan({ scenario: 'case1', algo: 'nope' }); return ''; } catch (e) { return e.message; } });
       check(/algo/.test(err), 'plan() with a bad algo throws a message naming it', err);
 
+      // The same queries through the CLI: the same JSON, field by field.
+      if (cli) {
+        for (const q of CLI_QUERIES) {
+          const answer = await page.evaluate((o) => window.fieldstar.plan(o), q.page);
+          const diff = compareRun(answer, cliPlan(q.args));
+          check(diff.length === 0, `plan(${JSON.stringify(q.page)}) = fieldstar plan ${q.args.join(' ')}, field by field`,
+            diff.length === 0 ? `${Object.keys(answer).length} fields, ${answer.events.length} events` : diff.join('; '));
+        }
+      } else {
+        check(false, 'the CLI to compare plan() with (FS_CLI)', 'not given');
+      }
+
       // The screenshot: the field, the path and the timeline.
       await page.waitForTimeout(300);
       const shot = path.join(outDir, 'demo-case2.png');
@@ -193,6 +258,33 @@ async function main() {
         s.speed === 50 && s.notices.length === 0, 'URL parameters scenario, algo, ui, speed, layers are applied',
         `${s.scenario}/${s.algo}/${s.ui}/${s.layers}/${s.speed}`);
       check(s.finished && s.result.status === 'reached', 'Case I APF reaches the goal', s.result.status);
+      allProblems.push(...problems);
+      await page.close();
+    }
+
+    // 3a. Start, goal and planner parameters in the URL by their CLI flag names: the run ends as the
+    // CLI's with the same flags; bad values fall back to the scenario's with a notice each.
+    {
+      const page = await context.newPage();
+      const problems = watch(page, 'url-parameters');
+      await page.goto(`${base}${URL_QUERY}`, { waitUntil: 'load' });
+      await page.evaluate(() => window.fieldstarReady);
+      const s = await waitFinished(page, 30000);
+      check(s.notices.length === 0 && s.start[0] === 60 && s.start[1] === 300 && s.goal[0] === 390 &&
+        s.parameters.connectivity === '4' && s.parameters.heuristic === 'manhattan',
+        'URL start, goal, connectivity, heuristic are applied', `${s.start} -> ${s.goal}, ${s.parameters.connectivity}, ${s.notices}`);
+      if (cli) {
+        const diff = compareRun(s.result, cliPlan(URL_QUERY_CLI));
+        check(diff.length === 0, `state().result after ${URL_QUERY} = fieldstar plan ${URL_QUERY_CLI.join(' ')}, field by field`,
+          diff.join('; ') || `${s.result.status}, length ${s.result.length}`);
+      }
+      await page.goto(`${base}?scenario=case1&algo=astar&repulsive-gain=-5&connectivity=6&start=9999,1&goal=1,2,3`, { waitUntil: 'load' });
+      await page.evaluate(() => window.fieldstarReady);
+      await page.waitForTimeout(300);
+      const bad = await page.evaluate(() => window.fieldstar.state());
+      const named = ['repulsive-gain', 'connectivity', 'start', 'goal'].filter((n) => bad.notices.some((t) => t.includes(n)));
+      check(named.length === 4 && bad.parameters.connectivity === '8' && bad.start[0] === 50 && bad.goal[0] === 400,
+        'bad URL parameter values fall back to the scenario\'s, each with a notice', bad.notices.join(' | '));
       allProblems.push(...problems);
       await page.close();
     }

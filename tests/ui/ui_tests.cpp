@@ -15,7 +15,9 @@
 #include <dlfcn.h>
 #include <link.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <memory>
@@ -338,3 +340,185 @@ TEST_CASE("the JSON API answers natively: plan() and load()", "[ui][api]") {
   REQUIRE(h.runToEnd());
   CHECK(h.app().result().status == fieldstar::Status::Reached);
 }
+
+// ---- one options parser: the URL and the JS API take the same keys and values ------------------
+
+TEST_CASE("URL options: start, goal and every planner parameter by its CLI flag name", "[ui][options]") {
+  const AppOptions o = parseQuery("scenario=case1&start=60,300&goal=390,60&repulsive-gain=1000&connectivity=4"
+                                  "&heuristic=manhattan&mode=paper&border-is-obstacle=false&max-expansions=4000000000");
+  INFO((o.notices.empty() ? std::string() : o.notices.front()));
+  CHECK(o.notices.empty());
+  REQUIRE(o.start.has_value());
+  REQUIRE(o.goal.has_value());
+  CHECK(o.start->x == 60);
+  CHECK(o.start->y == 300);
+  CHECK(o.goal->x == 390);
+  CHECK(o.mode == "paper");
+  fieldstar::PlannerConfig c = fieldstar::defaultPlannerConfig();
+  fieldstar::app::applyParameters(c, o);
+  CHECK(c.field.repulsiveGain == 1000.0);
+  CHECK(c.astar.connectivity == 4);
+  CHECK(c.astar.heuristic == fieldstar::Heuristic::Manhattan);
+  CHECK(c.fusion.mode == fieldstar::FusionMode::Paper);
+  CHECK_FALSE(c.field.borderIsObstacle);
+  CHECK(c.astar.maxExpansions == 4000000000LL);  // 64-bit counters
+  // mode comes first whatever the order: a parameter given with mode=paper overrides it
+  fieldstar::PlannerConfig p = fieldstar::defaultPlannerConfig();
+  fieldstar::app::applyParameters(p, parseQuery("modified-stall-iterations=25&mode=paper"));
+  CHECK(p.modifiedApf.stallIterations == 25);
+
+  // Bad values: validated like the CLI's flags, one notice each, the scenario's value kept.
+  const AppOptions bad = parseQuery("repulsive-gain=-5&connectivity=6&heuristic=chebyshev&border-is-obstacle=maybe"
+                                    "&step=nan&max-iterations=1.5&start=a,b&goal=1.5,2");
+  CHECK(bad.notices.size() == 8);
+  CHECK(bad.parameters.empty());
+  CHECK_FALSE(bad.start.has_value());
+  CHECK_FALSE(bad.goal.has_value());
+  for (const char* name : {"repulsive-gain", "connectivity", "heuristic", "border-is-obstacle", "step", "max-iterations", "start", "goal"}) {
+    INFO(name);
+    CHECK(std::any_of(bad.notices.begin(), bad.notices.end(), [&](const std::string& n) { return n.find(name) != std::string::npos; }));
+  }
+}
+
+TEST_CASE("URL start, goal and parameters that do not fit the map or each other fall back with a notice", "[ui][options]") {
+  std::vector<std::string> notices;
+  const fieldstar::app::Scene plain = fieldstar::app::loadScene("case2");
+  fieldstar::Cell blocked{-1, -1};
+  for (int y = 0; y < plain.grid.height() && blocked.x < 0; ++y)
+    for (int x = 0; x < plain.grid.width() && blocked.x < 0; ++x)
+      if (plain.grid.blocked(x, y)) blocked = fieldstar::Cell{x, y};
+  REQUIRE(blocked.x >= 0);
+  const std::string query = "scenario=case2&start=" + std::to_string(blocked.x) + "," + std::to_string(blocked.y) +
+                            "&goal=100000,3&minimum-distance=9&influence=8";
+  const AppOptions o = parseQuery(query);
+  CHECK(o.notices.empty());  // each value is in its range; the map and the rule between them are checked next
+  const fieldstar::app::Scene s = fieldstar::app::startupScene(o, notices);
+  CHECK(notices.size() == 3);
+  CHECK(s.start == plain.start);
+  CHECK(s.goal == plain.goal);
+  CHECK(s.config.field.influenceDistance == plain.config.field.influenceDistance);
+  CHECK(s.config.field.minimumDistance == plain.config.field.minimumDistance);
+}
+
+TEST_CASE("the JS API's options are the URL's: same keys, same values, errors instead of notices", "[ui][options]") {
+  using fieldstar::app::parseOptionsJson;
+  const AppOptions fromUrl = parseQuery("scenario=case1&algo=hybrid-paper&start=60,300&goal=390,60&repulsive-gain=1000"
+                                        "&connectivity=4&speed=max&layers=repulsive,arrows&autoplay=0&compare=1");
+  const AppOptions fromJson = parseOptionsJson(
+      R"({"scenario":"case1","algo":"hybrid-paper","start":[60,300],"goal":"390,60","parameters":{"repulsive-gain":1000},
+          "connectivity":4,"speed":"max","layers":"repulsive,arrows","autoplay":false,"compare":true})");
+  CHECK(fromUrl.notices.empty());
+  CHECK(fromJson.scenario == fromUrl.scenario);
+  CHECK(fromJson.algo == fromUrl.algo);
+  CHECK(fromJson.mode == fromUrl.mode);
+  CHECK(fromJson.mode == "paper");
+  CHECK(fromJson.start->x == fromUrl.start->x);
+  CHECK(fromJson.goal->y == fromUrl.goal->y);
+  CHECK(fromJson.speedMax == fromUrl.speedMax);
+  CHECK(fromJson.layers.field == fromUrl.layers.field);
+  CHECK(fromJson.layers.arrows == fromUrl.layers.arrows);
+  CHECK(fromJson.autoplay == fromUrl.autoplay);
+  CHECK(fromJson.compare == fromUrl.compare);
+  CHECK(fromJson.given == fromUrl.given);
+  fieldstar::PlannerConfig a = fieldstar::defaultPlannerConfig(), b = a;
+  fieldstar::app::applyParameters(a, fromUrl);
+  fieldstar::app::applyParameters(b, fromJson);
+  for (const fieldstar::ParameterInfo& p : fieldstar::parameterTable()) CHECK(p.text(a) == p.text(b));
+
+  // A bad value: the URL gives a notice, the JS API throws with the same words.
+  const AppOptions urlBad = parseQuery("repulsive-gain=-5");
+  REQUIRE(urlBad.notices.size() == 1);
+  try {
+    parseOptionsJson(R"({"parameters":{"repulsive-gain":-5}})");
+    FAIL("no error");
+  } catch (const std::invalid_argument& e) {
+    CHECK(urlBad.notices.front().rfind(e.what(), 0) == 0);
+  }
+  for (const char* badJson : {R"({"layers":"total,bogus"})", R"({"speed":-1})", R"({"zoom":2})", R"({"start":[1]})",
+                              R"({"algo":"dijkstra"})", R"({"mode":"fast"})", R"({"autoplay":"maybe"})", R"([1,2])", "{"}) {
+    INFO(badJson);
+    CHECK_THROWS_AS(parseOptionsJson(badJson), std::invalid_argument);
+  }
+}
+
+// ---- one serialiser: the page's plan() and state().result are the CLI's plan JSON ---------------
+
+#ifdef FIELDSTAR_CLI_PATH
+namespace {
+
+nlohmann::json cliPlan(const std::string& args) {
+  const std::string command = std::string("'") + FIELDSTAR_CLI_PATH + "' plan --format json " + args + " 2>/dev/null";
+  FILE* pipe = ::popen(command.c_str(), "r");
+  REQUIRE(pipe != nullptr);
+  std::string out;
+  char buffer[65536];
+  std::size_t n;
+  while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) out.append(buffer, n);
+  const int status = ::pclose(pipe);
+  INFO("fieldstar plan " << args << " (status " << status << ")");
+  REQUIRE(!out.empty());
+  return nlohmann::json::parse(out);
+}
+
+/// Every field the CLI prints is in the page's answer with the same value (times excepted: they
+/// are measured); the page adds only its "map": {width, height}.
+void requireSameRun(const nlohmann::json& page, const nlohmann::json& cli) {
+  REQUIRE(!page.contains("error"));
+  for (auto it = cli.begin(); it != cli.end(); ++it) {
+    INFO("field " << it.key());
+    REQUIRE(page.contains(it.key()));
+    if (it.key() == "time_ms" || it.key() == "field_ms") {
+      CHECK(page[it.key()].is_number());
+      continue;
+    }
+    if (it.key() == "events") {  // field by field, event by event
+      REQUIRE(page["events"].size() == it->size());
+      for (std::size_t k = 0; k < it->size(); ++k) {
+        INFO("event " << k);
+        CHECK(page["events"][k] == (*it)[k]);
+      }
+      continue;
+    }
+    CHECK(page[it.key()] == *it);
+  }
+  for (auto it = page.begin(); it != page.end(); ++it) {
+    INFO("page field " << it.key());
+    CHECK((cli.contains(it.key()) || it.key() == "map"));
+  }
+}
+
+}  // namespace
+
+TEST_CASE("plan() and the CLI give the same JSON for the same query, field by field", "[ui][api][cli]") {
+  Harness h("scenario=case2&autoplay=0");
+  const std::vector<std::pair<std::string, std::string>> queries = {
+      {R"({"scenario":"case2","algo":"hybrid"})", "--scenario case2 --algo hybrid"},
+      {R"({"scenario":"case2","algo":"hybrid","mode":"paper"})", "--scenario case2 --algo hybrid --mode paper"},
+      {R"({"scenario":"case1","algo":"theta"})", "--scenario case1 --algo theta"},
+      {R"({"scenario":"case2","algo":"apf"})", "--scenario case2 --algo apf"},
+      {R"({"scenario":"case2","algo":"modified-apf","parameters":{"repulsive-gain":1000,"oscillation-angle":30}})",
+       "--scenario case2 --algo modified-apf --repulsive-gain 1000 --oscillation-angle 30"},
+      {R"({"scenario":"case1","algo":"astar","start":[60,300],"goal":[390,60],"connectivity":4,"heuristic":"manhattan"})",
+       "--scenario case1 --algo astar --start 60,300 --goal 390,60 --connectivity 4 --heuristic manhattan"},
+  };
+  for (const auto& [options, args] : queries) {
+    INFO("plan(" << options << ") vs fieldstar plan " << args);
+    const nlohmann::json page = nlohmann::json::parse(h.app().planJson(options));
+    const nlohmann::json cli = cliPlan(args);
+    requireSameRun(page, cli);
+  }
+  // Theta* segments carry the core's segment name, as in the CLI.
+  CHECK(nlohmann::json::parse(h.app().planJson(R"({"scenario":"case1","algo":"theta"})"))["segments"][0]["algo"] == "theta");
+}
+
+TEST_CASE("a run set up by URL parameters ends as the CLI's run with the same flags", "[ui][api][cli]") {
+  Harness h("scenario=case1&algo=astar&start=60,300&goal=390,60&connectivity=4&heuristic=manhattan&speed=max");
+  REQUIRE(h.app().notices().empty());
+  REQUIRE(h.runToEnd());
+  const auto s = h.state();
+  CHECK(s["start"] == nlohmann::json::array({60, 300}));
+  CHECK(s["parameters"]["connectivity"] == "4");
+  CHECK(s["parameters"]["heuristic"] == "manhattan");
+  requireSameRun(s["result"], cliPlan("--scenario case1 --algo astar --start 60,300 --goal 390,60 --connectivity 4 --heuristic manhattan"));
+}
+#endif

@@ -1,9 +1,11 @@
 # The demo application shared by the browser build (web/) and the desktop build (native/demo/).
 # The including directory defines the INTERFACE target `fieldstar_ui_deps`: Dear ImGui 1.86 with
 # its SDL2 + OpenGL3 backends, SDL2 and GL (wasm: built from Debian's sources; native: Debian's
-# libimgui-dev and libsdl2-dev).
+# libimgui-dev and libsdl2-dev). app.hpp lists the parts, one file each.
 add_library(fieldstar_app STATIC
-  app.cpp app_ui.cpp field_image.cpp host.cpp options.cpp result_json.cpp scene.cpp)
+  app.cpp app_api.cpp algorithms.cpp compare_run.cpp field_image.cpp frame_stats.cpp heat_map.cpp host.cpp
+  map_editor.cpp map_view.cpp notices.cpp options.cpp parameters_panel.cpp run_controls.cpp scene.cpp
+  session.cpp timeline.cpp ui.cpp)
 target_include_directories(fieldstar_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fieldstar_app
   PUBLIC fieldstar_core fieldstar_io fieldstar_assets fieldstar_ui_deps nlohmann_json::nlohmann_json

@@ -9,30 +9,11 @@
 
 namespace fieldstar::app {
 
-std::array<Color, 256> makeFieldColorMap() {
-  // Viridis at nine stops, linearly interpolated.
-  constexpr float stops[9][3] = {{68, 1, 84},    {71, 44, 122},  {59, 81, 139},  {44, 113, 142}, {33, 144, 141},
-                                        {39, 173, 129}, {92, 200, 99}, {170, 220, 50}, {253, 231, 37}};
-  std::array<Color, 256> lut{};
-  for (int i = 0; i < 256; ++i) {
-    const float t = float(i) / 255.0f * 8.0f;
-    const int k = std::min(int(t), 7);
-    const float f = t - float(k);
-    Color c;
-    c.r = std::uint8_t(std::lround(stops[k][0] + (stops[k + 1][0] - stops[k][0]) * f));
-    c.g = std::uint8_t(std::lround(stops[k][1] + (stops[k + 1][1] - stops[k][1]) * f));
-    c.b = std::uint8_t(std::lround(stops[k][2] + (stops[k + 1][2] - stops[k][2]) * f));
-    c.a = 255;
-    lut[std::size_t(i)] = c;
-  }
-  return lut;
-}
-
 namespace {
 constexpr Color kFreeNoField{232, 232, 226, 255};
 }  // namespace
 
-FieldImage::FieldImage() : lut_(makeFieldColorMap()) {}
+FieldImage::FieldImage() : lut_(viridisTable()) {}
 
 void FieldImage::compute(const World& world, const FieldParams& params, const Vec2& goal, FieldLayer layer) {
   const auto t0 = std::chrono::steady_clock::now();

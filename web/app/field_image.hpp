@@ -5,7 +5,7 @@
 
 #include "options.hpp"
 
-#include "fieldstar/debug_draw.hpp"
+#include "fieldstar/colormap.hpp"
 #include "fieldstar/field.hpp"
 #include "fieldstar/world.hpp"
 
@@ -15,13 +15,10 @@
 
 namespace fieldstar::app {
 
-/// 256-entry colour map (viridis-like: dark blue -> green -> yellow; no reds or saturated blues,
-/// so path colours stay distinguishable on top of it).
-std::array<Color, 256> makeFieldColorMap();
-
 class FieldImage {
  public:
   FieldImage();
+  /// The colour scale: Viridis (fieldstar/colormap.hpp), as the CLI's SVG.
   const std::array<Color, 256>& colorMap() const { return lut_; }
   /// Recomputes the whole image. `goal` is the query goal (the attractive part's centre).
   void compute(const World& world, const FieldParams& params, const Vec2& goal, FieldLayer layer);

@@ -1,17 +1,227 @@
-// fieldstar demo: URL / command-line options.
+// fieldstar demo: the options parser (URL, command line, JS API).
 #include "options.hpp"
 
+#include "algorithms.hpp"
+
 #include "fieldstar/assets.hpp"
-#include "fieldstar/world.hpp"
+#include "fieldstar/params.hpp"
 
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <stdexcept>
 
 namespace fieldstar::app {
 
+using nlohmann::json;
+
 namespace {
+
+/// A bad option value: `message` names it; from the URL, `fallback` says what is used instead.
+struct Problem {
+  std::string message;
+  std::string fallback;  ///< appended to the URL notice (", using 1", " ignored")
+  bool unknownKey = false;
+};
+
+constexpr double kMaxSpeed = 1e7;        // steps per frame
+constexpr double kMaxCoordinate = 1e9;   // |x|, |y| of a cell, as the CLI's --start / --goal
+
+std::string lower(std::string s) {
+  for (char& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+/// A readable, bounded echo of a user value: 'text' for strings, JSON for the rest.
+std::string shown(const json& v) {
+  std::string s = v.is_string() ? v.get<std::string>() : v.dump();
+  if (s.size() > 40) s = s.substr(0, 40) + "...";
+  for (char& c : s)
+    if (static_cast<unsigned char>(c) < 32) c = '?';
+  return v.is_string() ? "'" + s + "'" : s;
+}
+
+/// The value as a string: URL values are strings; JS API names must be strings too.
+std::string text(const json& v, const std::string& key, const std::string& what) {
+  if (!v.is_string()) throw Problem{key + ": " + shown(v) + " is not " + what, ""};
+  return v.get<std::string>();
+}
+
+/// 1/0, true/false, yes/no, on/off (and "" = true, for a bare URL key); JSON booleans.
+bool boolean(const json& v, const std::string& key, const std::string& fallback) {
+  if (v.is_boolean()) return v.get<bool>();
+  if (v.is_number() && (v == 0 || v == 1)) return v == 1;
+  if (v.is_string()) {
+    const std::string s = lower(v.get<std::string>());
+    if (s == "1" || s == "true" || s == "yes" || s == "on" || s.empty()) return true;
+    if (s == "0" || s == "false" || s == "no" || s == "off") return false;
+  }
+  throw Problem{key + " " + shown(v) + " is not 1 or 0", fallback};
+}
+
+/// A number from JSON or from text (the whole string).
+std::optional<double> number(const json& v) {
+  if (v.is_number()) return v.get<double>();
+  if (!v.is_string()) return std::nullopt;
+  const std::string s = v.get<std::string>();
+  if (s.empty() || std::isspace(static_cast<unsigned char>(s.front()))) return std::nullopt;
+  char* end = nullptr;
+  const double d = std::strtod(s.c_str(), &end);
+  if (end != s.c_str() + s.size()) return std::nullopt;
+  return d;
+}
+
+/// "X,Y" with integer X and Y (the CLI's --start), or [x, y] from JSON (rounded to the cell).
+Cell cell(const json& v, const std::string& key) {
+  const Problem bad{key + " " + shown(v) + " is not X,Y (integer cell coordinates) or [x, y]", ", using the scenario's"};
+  if (v.is_array()) {
+    if (v.size() != 2 || !v[0].is_number() || !v[1].is_number()) throw bad;
+    const double x = v[0].get<double>(), y = v[1].get<double>();
+    if (!std::isfinite(x) || !std::isfinite(y) || std::abs(x) > kMaxCoordinate || std::abs(y) > kMaxCoordinate) throw bad;
+    return Cell{int(std::lround(x)), int(std::lround(y))};
+  }
+  if (!v.is_string()) throw bad;
+  const std::string s = v.get<std::string>();
+  const std::size_t comma = s.find(',');
+  auto integer = [&](const std::string& part, int& out) {
+    std::size_t i = (!part.empty() && (part[0] == '-' || part[0] == '+')) ? 1 : 0;
+    if (i >= part.size()) return false;
+    for (std::size_t k = i; k < part.size(); ++k)
+      if (part[k] < '0' || part[k] > '9') return false;
+    errno = 0;
+    const long long n = std::strtoll(part.c_str(), nullptr, 10);
+    if (errno == ERANGE || std::abs(double(n)) > kMaxCoordinate) return false;
+    out = int(n);
+    return true;
+  };
+  Cell c;
+  if (comma == std::string::npos || !integer(s.substr(0, comma), c.x) || !integer(s.substr(comma + 1), c.y)) throw bad;
+  return c;
+}
+
+/// A planner parameter's value as the scenario reader and the CLI take it: strings as they are,
+/// booleans as true/false, numbers as written.
+std::string parameterText(const json& v) {
+  if (v.is_string()) return v.get<std::string>();
+  if (v.is_boolean()) return v.get<bool>() ? "true" : "false";
+  return v.dump();
+}
+
+/// Checks one parameter against the table (range, kind, choices) and records it.
+void parameter(AppOptions& o, const ParameterInfo& p, const json& v) {
+  const std::string value = parameterText(v);
+  PlannerConfig scratch = defaultPlannerConfig();
+  try {
+    setParameterText(scratch, p.name, value);
+  } catch (const std::invalid_argument& e) {
+    throw Problem{e.what(), ", using the scenario's"};
+  }
+  o.parameters.emplace_back(std::string(p.name), value);
+  o.given.insert("parameters");
+}
+
+void scenario(AppOptions& o, const std::string& name, const std::string& shownName) {
+  const std::string id = resolveScenarioId(name);
+  if (id.empty()) throw Problem{"unknown scenario " + shownName, ", showing '" + AppOptions().scenario + "'"};
+  o.scenario = id;
+  o.given.insert("scenario");
+}
+
+/// Applies one option; throws Problem for a bad value (the option is then left as it was).
+void apply(AppOptions& o, const std::string& key, const json& v) {
+  const AppOptions defaults;
+  if (key == "scenario") {
+    scenario(o, text(v, key, "a scenario name"), shown(v));
+  } else if (key == "map") {
+    if (v.is_object() || (v.is_string() && v.get<std::string>().find('\n') != std::string::npos)) {
+      o.map = v;  // a map of the caller's own (JS API): resolved with start and goal
+      o.given.insert("map");
+      return;
+    }
+    const std::string name = text(v, key, "a bundled map name, Moving AI map text or a map object");
+    if (resolveScenarioId(name.rfind("map:", 0) == 0 ? name : "map:" + name).empty())
+      throw Problem{"map: no bundled map " + shown(v), ", showing '" + defaults.scenario + "'"};
+    scenario(o, name.rfind("map:", 0) == 0 ? name : "map:" + name, shown(v));
+  } else if (key == "start" || key == "goal") {
+    (key == "start" ? o.start : o.goal) = cell(v, key);
+    o.given.insert(key);
+  } else if (key == "algo" || key == "algorithm") {
+    const Problem bad{"unknown algo " + shown(v) + " (" + algorithmList() + ")", ", using '" + defaults.algo + "'"};
+    if (!v.is_string()) throw bad;
+    if (lower(v.get<std::string>()) == "compare") {
+      o.compare = true;
+      o.given.insert("compare");
+      return;
+    }
+    const AlgorithmEntry* a = findAlgorithm(v.get<std::string>());
+    if (a == nullptr) throw bad;
+    o.algo = a->paperMode ? std::string(algorithmName(a->algorithm)) : a->id;
+    o.given.insert("algo");
+    if (a->paperMode) {
+      o.mode = "paper";
+      o.given.insert("mode");
+    }
+  } else if (key == "mode") {
+    const ParameterInfo& p = *findParameter("mode");
+    std::string choices;
+    for (std::string_view c : p.choices) choices += (choices.empty() ? "" : ", ") + std::string(c);
+    const Problem bad{"unknown mode " + shown(v) + " (" + choices + ")", ", using the scenario's"};
+    if (!v.is_string()) throw bad;
+    const std::string m = lower(v.get<std::string>());
+    if (m == "compare") {
+      o.compare = true;
+      o.given.insert("compare");
+      return;
+    }
+    if (std::find(p.choices.begin(), p.choices.end(), m) == p.choices.end()) throw bad;
+    o.mode = m;
+    o.given.insert("mode");
+  } else if (key == "autoplay" || key == "play") {
+    o.autoplay = boolean(v, key, ", using 1");
+    o.given.insert("autoplay");
+  } else if (key == "speed") {
+    if (v.is_string() && lower(v.get<std::string>()) == "max") {
+      o.speedMax = true;
+    } else {
+      const auto d = number(v);
+      if (!d || !std::isfinite(*d) || *d <= 0.0 || *d > kMaxSpeed)
+        throw Problem{"speed " + shown(v) + " is not a positive number or 'max'",
+                      ", using " + std::to_string(int(defaults.speed))};
+      o.speed = *d;
+      o.speedMax = false;
+    }
+    o.given.insert("speed");
+  } else if (key == "ui") {
+    const std::string u = v.is_string() ? lower(v.get<std::string>()) : std::string();
+    if (u != "full" && u != "minimal") throw Problem{"ui " + shown(v) + " is not full or minimal", ", using full"};
+    o.minimalUi = u == "minimal";
+    o.given.insert("ui");
+  } else if (key == "compare" || key == "bench" || key == "path" || key == "events") {
+    bool& flag = key == "compare" ? o.compare : key == "bench" ? o.bench : key == "path" ? o.path : o.events;
+    flag = boolean(v, key, "");
+    o.given.insert(key);
+  } else if (key == "layers") {
+    try {
+      o.layers = parseLayers(text(v, key, "a layer list"));
+    } catch (const std::invalid_argument& e) {
+      throw Problem{e.what(), ", using the default"};
+    }
+    o.given.insert("layers");
+  } else if (key == "parameters") {
+    if (!v.is_object()) throw Problem{"parameters: " + shown(v) + " is not an object", ""};
+    for (auto it = v.begin(); it != v.end(); ++it) {
+      const ParameterInfo* p = findParameter(it.key());
+      if (p == nullptr) throw Problem{"unknown parameter '" + it.key() + "'", ""};
+      parameter(o, *p, *it);
+    }
+  } else if (const ParameterInfo* p = findParameter(key)) {
+    parameter(o, *p, v);
+  } else {
+    throw Problem{"unknown parameter '" + key + "'", " ignored", true};
+  }
+}
 
 int hexValue(char c) {
   if (c >= '0' && c <= '9') return c - '0';
@@ -36,130 +246,19 @@ std::string urlDecode(std::string_view s) {
   return out;
 }
 
-std::string lower(std::string s) {
-  for (char& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
-
-bool parseBool(const std::string& v, bool& out) {
-  const std::string s = lower(v);
-  if (s == "1" || s == "true" || s == "yes" || s == "on" || s.empty()) { out = true; return true; }
-  if (s == "0" || s == "false" || s == "no" || s == "off") { out = false; return true; }
-  return false;
-}
-
-/// A readable, bounded echo of a user value for notices.
-std::string quoted(const std::string& v) {
-  std::string s = v.size() > 40 ? v.substr(0, 40) + "..." : v;
-  for (char& c : s)
-    if (static_cast<unsigned char>(c) < 32) c = '?';
-  return "'" + s + "'";
-}
-
-void apply(AppOptions& o, const std::string& rawKey, const std::string& value) {
-  const std::string key = lower(rawKey);
-  const AppOptions defaults;
-  if (key == "scenario" || key == "map") {
-    const std::string id = resolveScenarioId(key == "map" && value.rfind("map:", 0) != 0 ? "map:" + value : value);
-    if (id.empty()) {
-      o.notices.push_back("unknown scenario " + quoted(value) + ", showing '" + defaults.scenario + "'");
-      o.scenario = defaults.scenario;
+std::string urlEncode(const std::string& v) {
+  static const char* hex = "0123456789ABCDEF";
+  std::string out;
+  for (char c : v) {
+    if (c == '%' || c == '&' || c == '+' || c == '=' || c == '#') {
+      out += '%';
+      out += hex[(static_cast<unsigned char>(c) >> 4) & 15];
+      out += hex[static_cast<unsigned char>(c) & 15];
     } else {
-      o.scenario = id;
+      out += c;
     }
-  } else if (key == "algo" || key == "algorithm") {
-    std::string v = lower(value);
-    if (v == "a*" || v == "a-star") v = "astar";
-    if (v == "modified_apf" || v == "mapf") v = "modified-apf";
-    if (v == "hybrid-paper") {
-      o.algo = "hybrid";
-      o.mode = "paper";
-      return;
-    }
-    if (v == "compare") {
-      o.compare = true;
-      return;
-    }
-    const auto a = parseAlgorithm(v);
-    if (!a || *a == Algorithm::ModifiedAStar) {
-      o.notices.push_back("unknown algo " + quoted(value) + " (astar, theta, apf, modified-apf, hybrid), using '" +
-                          defaults.algo + "'");
-      o.algo = defaults.algo;
-    } else {
-      o.algo = std::string(algorithmName(*a));
-    }
-  } else if (key == "mode") {
-    const std::string v = lower(value);
-    if (v == "robust" || v == "paper") o.mode = v;
-    else if (v == "compare") o.compare = true;
-    else o.notices.push_back("unknown mode " + quoted(value) + " (robust, paper), using the scenario's");
-  } else if (key == "autoplay") {
-    if (!parseBool(value, o.autoplay)) {
-      o.notices.push_back("autoplay " + quoted(value) + " is not 1 or 0, using 1");
-      o.autoplay = defaults.autoplay;
-    }
-  } else if (key == "speed") {
-    const std::string v = lower(value);
-    if (v == "max") {
-      o.speedMax = true;
-      return;
-    }
-    char* end = nullptr;
-    const double d = std::strtod(v.c_str(), &end);
-    if (v.empty() || end == nullptr || *end != '\0' || !std::isfinite(d) || d <= 0.0 || d > 1e7) {
-      o.notices.push_back("speed " + quoted(value) + " is not a positive number or 'max', using " +
-                          std::to_string(int(defaults.speed)));
-      o.speed = defaults.speed;
-      o.speedMax = false;
-    } else {
-      o.speed = d;
-      o.speedMax = false;
-    }
-  } else if (key == "ui") {
-    const std::string v = lower(value);
-    if (v == "full") o.minimalUi = false;
-    else if (v == "minimal") o.minimalUi = true;
-    else o.notices.push_back("ui " + quoted(value) + " is not full or minimal, using full");
-  } else if (key == "compare") {
-    if (!parseBool(value, o.compare)) o.notices.push_back("compare " + quoted(value) + " is not 1 or 0");
-  } else if (key == "bench") {
-    if (!parseBool(value, o.bench)) o.notices.push_back("bench " + quoted(value) + " is not 1 or 0");
-  } else if (key == "layers") {
-    Layers l;
-    l.field = FieldLayer::None;
-    l.arrows = l.search = l.path = l.markers = l.legend = false;
-    bool any = false;
-    std::size_t pos = 0;
-    const std::string v = lower(value);
-    while (pos <= v.size()) {
-      std::size_t comma = v.find_first_of(",; ", pos);
-      if (comma == std::string::npos) comma = v.size();
-      const std::string item = v.substr(pos, comma - pos);
-      pos = comma + 1;
-      if (item.empty()) continue;
-      any = true;
-      if (item == "total" || item == "field") l.field = FieldLayer::Total;
-      else if (item == "attractive") l.field = FieldLayer::Attractive;
-      else if (item == "repulsive") l.field = FieldLayer::Repulsive;
-      else if (item == "none") l.field = FieldLayer::None;
-      else if (item == "arrows" || item == "gradient") l.arrows = true;
-      else if (item == "search") l.search = true;
-      else if (item == "path") l.path = true;
-      else if (item == "markers") l.markers = true;
-      else if (item == "legend") l.legend = true;
-      else if (item == "all") { l.field = FieldLayer::Total; l.arrows = l.search = l.path = l.markers = l.legend = true; }
-      else o.notices.push_back("unknown layer " + quoted(item) +
-                               " (total, attractive, repulsive, none, arrows, search, path, markers, legend)");
-    }
-    if (!any) {
-      o.notices.push_back("layers " + quoted(value) + " names no layer, using the default");
-      o.layers = defaults.layers;
-    } else {
-      o.layers = l;
-    }
-  } else {
-    o.notices.push_back("unknown parameter " + quoted(rawKey) + " ignored");
   }
+  return out;
 }
 
 }  // namespace
@@ -182,6 +281,37 @@ std::string layersToString(const Layers& l) {
   if (l.markers) s += ",markers";
   if (l.legend) s += ",legend";
   return s;
+}
+
+Layers parseLayers(std::string_view raw) {
+  Layers l;
+  l.field = FieldLayer::None;
+  l.arrows = l.search = l.path = l.markers = l.legend = false;
+  bool any = false;
+  const std::string v = lower(std::string(raw));
+  std::size_t pos = 0;
+  while (pos <= v.size()) {
+    std::size_t comma = v.find_first_of(",; ", pos);
+    if (comma == std::string::npos) comma = v.size();
+    const std::string item = v.substr(pos, comma - pos);
+    pos = comma + 1;
+    if (item.empty()) continue;
+    any = true;
+    if (item == "total" || item == "field") l.field = FieldLayer::Total;
+    else if (item == "attractive") l.field = FieldLayer::Attractive;
+    else if (item == "repulsive") l.field = FieldLayer::Repulsive;
+    else if (item == "none") l.field = FieldLayer::None;
+    else if (item == "arrows" || item == "gradient") l.arrows = true;
+    else if (item == "search") l.search = true;
+    else if (item == "path") l.path = true;
+    else if (item == "markers") l.markers = true;
+    else if (item == "legend") l.legend = true;
+    else if (item == "all") { l.field = FieldLayer::Total; l.arrows = l.search = l.path = l.markers = l.legend = true; }
+    else throw std::invalid_argument("unknown layer " + shown(item) +
+                                     " (total, attractive, repulsive, none, arrows, search, path, markers, legend)");
+  }
+  if (!any) throw std::invalid_argument("layers " + shown(std::string(raw)) + " names no layer");
+  return l;
 }
 
 std::vector<std::string> scenarioIds() {
@@ -221,32 +351,22 @@ AppOptions parseQuery(std::string_view query) {
     pos = amp + 1;
     if (pair.empty()) continue;
     const std::size_t eq = pair.find('=');
-    const std::string key = urlDecode(pair.substr(0, eq));
+    const std::string key = lower(urlDecode(pair.substr(0, eq)));
     const std::string value = eq == std::string_view::npos ? std::string() : urlDecode(pair.substr(eq + 1));
-    apply(o, key, value);
+    try {
+      apply(o, key, json(value));
+    } catch (const Problem& p) {
+      o.notices.push_back(p.message + p.fallback);
+    }
   }
   return o;
 }
 
 AppOptions parseArguments(const std::vector<std::string>& args) {
   std::string query;
-  auto encode = [](const std::string& v) {
-    std::string out;
-    for (char c : v) {
-      if (c == '%' || c == '&' || c == '+' || c == '=' || c == '#') {
-        const char* hex = "0123456789ABCDEF";
-        out += '%';
-        out += hex[(static_cast<unsigned char>(c) >> 4) & 15];
-        out += hex[static_cast<unsigned char>(c) & 15];
-      } else {
-        out += c;
-      }
-    }
-    return out;
-  };
   auto add = [&](const std::string& k, const std::string& v) {
     if (!query.empty()) query += '&';
-    query += encode(k) + "=" + encode(v);
+    query += urlEncode(k) + "=" + urlEncode(v);
   };
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
@@ -266,6 +386,28 @@ AppOptions parseArguments(const std::vector<std::string>& args) {
     }
   }
   return parseQuery(query);
+}
+
+AppOptions parseOptionsJson(std::string_view text) {
+  json root = json::object();
+  if (!text.empty()) {
+    try {
+      root = json::parse(text.begin(), text.end());
+    } catch (const json::exception& e) {
+      throw std::invalid_argument(std::string("options: ") + e.what());
+    }
+  }
+  if (!root.is_object()) throw std::invalid_argument("options: expected an object, got " + shown(root));
+  AppOptions o;
+  for (auto it = root.begin(); it != root.end(); ++it) {
+    try {
+      apply(o, it.key(), *it);
+    } catch (const Problem& p) {
+      if (p.unknownKey) throw std::invalid_argument("options: unknown key '" + it.key() + "'");
+      throw std::invalid_argument(p.message);
+    }
+  }
+  return o;
 }
 
 }  // namespace fieldstar::app

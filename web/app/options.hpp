@@ -1,11 +1,25 @@
-// fieldstar demo: start-up options, from the page's URL parameters (?scenario=case2&algo=hybrid...)
-// or the desktop program's command line (--scenario case2 --algo hybrid ...). Bad values fall back
-// to the defaults and leave a notice that the app shows.
+// fieldstar demo: the one parser of the demo's options. The same keys and values come from the
+// page's URL (?scenario=case2&algo=hybrid&repulsive-gain=1000...), the desktop program's command
+// line (--scenario case2 ...) and the JS API's plan()/load() objects ({"scenario": "case2", ...}).
+// From the URL and the command line a bad value falls back to its default and leaves a notice;
+// from the JS API the first bad value throws, naming it.
+//
+// Keys: scenario, map, start, goal (X,Y or [x, y]), algo (algorithm), mode, every planner
+// parameter by its CLI flag name (repulsive-gain, connectivity, heuristic, ...; see
+// fieldstar::parameterTable()), parameters ({name: value}, JS API), autoplay (play), speed, ui,
+// layers, compare, bench, path and events (plan(): leave them out of the answer).
 #pragma once
 
+#include "fieldstar/types.hpp"
+
+#include <nlohmann/json.hpp>
+
 #include <cstdint>
+#include <optional>
+#include <set>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace fieldstar::app {
@@ -27,17 +41,26 @@ struct Layers {
 std::string layersToString(const Layers& layers);
 
 struct AppOptions {
-  std::string scenario = "case2";  ///< a built-in scenario name or "map:NAME" (bundled Moving AI map)
-  std::string algo = "hybrid";     ///< astar, theta, apf, modified-apf, hybrid
+  std::string scenario = "case2";  ///< a built-in scenario id or "map:NAME" (bundled Moving AI map)
+  std::string algo = "hybrid";     ///< a kAlgorithms id other than hybrid-paper (that sets mode)
   std::string mode;                ///< robust, paper; empty = the scenario's own setting
+  std::optional<Cell> start, goal;  ///< empty: the scenario's
+  /// Planner parameters by table name, as text, each already checked against the table.
+  std::vector<std::pair<std::string, std::string>> parameters;
+  std::optional<nlohmann::json> map;  ///< JS API: Moving AI text or a scenario-style map object
   bool autoplay = true;
   double speed = 4.0;              ///< APF steps per frame (A* expansions: 50x that)
   bool speedMax = false;           ///< as fast as a frame allows (time budget per frame)
   bool minimalUi = false;
   bool compare = false;
   bool bench = false;              ///< rebuild the field texture every frame (frame-time measurement)
+  bool path = true;                ///< plan(): include the path
+  bool events = true;              ///< plan(): include the events
   Layers layers;
+  std::set<std::string> given;     ///< the keys given (canonical: "algo" for "algorithm", ...)
   std::vector<std::string> notices;  ///< one line per bad value that was replaced by its default
+
+  bool has(const std::string& key) const { return given.count(key) != 0; }
 };
 
 /// Parses a URL query ("scenario=case2&algo=hybrid", a leading '?' is allowed). Unknown keys and
@@ -45,8 +68,15 @@ struct AppOptions {
 AppOptions parseQuery(std::string_view query);
 
 /// Command-line form: "--scenario case2 --algo=apf --autoplay 1 ..." and bare "key=value&..."
-/// arguments; the same keys as the URL. Arguments in `ignore` (with their value) are skipped.
+/// arguments; the same keys as the URL.
 AppOptions parseArguments(const std::vector<std::string>& args);
+
+/// The JS API's options: a JSON object's text ("" is {}). Throws std::invalid_argument naming the
+/// first unknown key or bad value.
+AppOptions parseOptionsJson(std::string_view text);
+
+/// A layer list ("repulsive,arrows,path"); throws std::invalid_argument naming a bad item.
+Layers parseLayers(std::string_view text);
 
 /// Canonical scenario id for a name: "case2" (built-in scenario), "map:arena" (bundled map,
 /// also found as plain "arena" when no scenario has that name). Empty when unknown.

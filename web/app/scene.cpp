@@ -1,7 +1,7 @@
-// fieldstar demo: scenes (map + query + configuration) and the JS API's request options.
+// fieldstar demo: scenes (map + query + configuration) from scenarios, maps and options.
 #include "scene.hpp"
 
-#include "options.hpp"
+#include "algorithms.hpp"
 
 #include "fieldstar/assets.hpp"
 #include "fieldstar/io/movingai.hpp"
@@ -12,8 +12,6 @@
 #include <stdexcept>
 
 namespace fieldstar::app {
-
-using nlohmann::json;
 
 bool pickEndpoints(const OccupancyGrid& grid, Cell& start, Cell& goal) {
   const int w = grid.width(), h = grid.height();
@@ -76,20 +74,17 @@ Scene sceneFromMap(const std::string& id, OccupancyGrid grid, const std::string&
   return s;
 }
 
-Cell cellFromJson(const json& v, const char* what) {
-  if (!v.is_array() || v.size() != 2 || !v[0].is_number() || !v[1].is_number())
-    throw std::invalid_argument(std::string(what) + ": " + v.dump() + " is not [x, y]");
-  const double x = v[0].get<double>(), y = v[1].get<double>();
-  if (!std::isfinite(x) || !std::isfinite(y) || std::abs(x) > 1e7 || std::abs(y) > 1e7)
-    throw std::invalid_argument(std::string(what) + ": " + v.dump() + " is not a cell");
-  return Cell{int(std::lround(x)), int(std::lround(y))};
+Scene fallbackScene() {
+  Scene s;
+  s.id = "empty";
+  s.description = "an empty 64 x 64 map (no built-in scenario could be loaded)";
+  s.grid = OccupancyGrid(64, 64);
+  s.start = Cell{4, 4};
+  s.goal = Cell{59, 59};
+  return s;
 }
 
-std::string settingValue(const json& v) {
-  if (v.is_string()) return v.get<std::string>();
-  if (v.is_boolean()) return v.get<bool>() ? "true" : "false";
-  return v.dump();
-}
+std::string cellText(Cell c) { return "(" + std::to_string(c.x) + ", " + std::to_string(c.y) + ")"; }
 
 }  // namespace
 
@@ -114,48 +109,64 @@ Scene loadScene(const std::string& rawId) {
   return s;
 }
 
-void applySettings(PlannerConfig& config, const json& parameters) {
-  if (!parameters.is_object()) throw std::invalid_argument("parameters: " + parameters.dump() + " is not an object");
-  for (auto it = parameters.begin(); it != parameters.end(); ++it) setParameterText(config, it.key(), settingValue(*it));
+void applyParameters(PlannerConfig& config, const AppOptions& o) {
+  std::vector<std::pair<std::string, std::string>> settings = o.parameters;
+  if (!o.mode.empty()) settings.insert(settings.begin(), {"mode", o.mode});
+  setParametersText(config, settings);
+  validate(config);
 }
 
-Request resolveRequest(const json& o, const Scene* current, Algorithm currentAlgorithm) {
-  if (!o.is_object()) throw std::invalid_argument("options: expected an object, got " + o.dump());
-  for (auto it = o.begin(); it != o.end(); ++it) {
-    const std::string& k = it.key();
-    if (k != "scenario" && k != "map" && k != "start" && k != "goal" && k != "algo" && k != "mode" &&
-        k != "parameters" && k != "speed" && k != "autoplay" && k != "layers" && k != "compare" && k != "play" &&
-        k != "path" && k != "events")
-      throw std::invalid_argument("options: unknown key '" + k + "'");
+Scene startupScene(const AppOptions& o, std::vector<std::string>& notices) {
+  Scene scene;
+  try {
+    scene = loadScene(o.scenario);
+  } catch (const std::exception& e) {
+    notices.push_back(std::string("could not load scenario: ") + e.what());
+    try {
+      scene = loadScene("case2");
+    } catch (const std::exception&) {
+      scene = fallbackScene();
+    }
   }
+  PlannerConfig config = scene.config;
+  try {
+    applyParameters(config, o);
+    scene.config = config;
+  } catch (const std::exception& e) {
+    notices.push_back(std::string(e.what()) + ", using the scenario's parameters");
+  }
+  auto end = [&](const std::optional<Cell>& given, Cell& cell, const char* what) {
+    if (!given) return;
+    if (scene.grid.free(*given)) {
+      cell = *given;
+    } else {
+      notices.push_back(std::string(what) + " " + cellText(*given) + " is outside the map or on an obstacle, using " +
+                        cellText(cell));
+    }
+  };
+  end(o.start, scene.start, "start");
+  end(o.goal, scene.goal, "goal");
+  return scene;
+}
+
+Request resolveRequest(const AppOptions& o, const Scene* current, Algorithm currentAlgorithm) {
   Request r;
-  if (o.contains("scenario")) {
-    if (!o["scenario"].is_string()) throw std::invalid_argument("scenario: " + o["scenario"].dump() + " is not a name");
-    r.scene = loadScene(o["scenario"].get<std::string>());
+  if (o.has("scenario")) {
+    r.scene = loadScene(o.scenario);
     r.sceneChanged = true;
-  } else if (o.contains("map")) {
-    const json& m = o["map"];
+  } else if (o.map) {
+    const nlohmann::json& m = *o.map;
     if (m.is_string()) {
-      const std::string text = m.get<std::string>();
-      if (text.find('\n') != std::string::npos) {
-        r.scene = sceneFromMap("custom", io::parseMapFile(text, "options.map"), "map given to the API");
-      } else {
-        std::string id = resolveScenarioId(text.rfind("map:", 0) == 0 ? text : "map:" + text);
-        if (id.empty()) throw std::invalid_argument("map: no bundled map '" + text + "'");
-        r.scene = loadScene(id);
-      }
-    } else if (m.is_object()) {
-      if (!o.contains("start") || !o.contains("goal"))
-        throw std::invalid_argument("map: a map object needs start and goal");
-      json sc = {{"name", "custom"}, {"map", m}, {"start", o["start"]}, {"goal", o["goal"]}};
+      r.scene = sceneFromMap("custom", io::parseMapFile(m.get<std::string>(), "options.map"), "map given to the API");
+    } else {
+      if (!o.start || !o.goal) throw std::invalid_argument("map: a map object needs start and goal");
+      const nlohmann::json sc = {{"name", "custom"}, {"map", m}, {"start", {o.start->x, o.start->y}}, {"goal", {o.goal->x, o.goal->y}}};
       io::Scenario s = io::parseScenario(sc.dump(), "options", assets::resolver());
       r.scene.id = "custom";
       r.scene.description = "map given to the API";
       r.scene.grid = std::move(s.grid);
       r.scene.start = s.start;
       r.scene.goal = s.goal;
-    } else {
-      throw std::invalid_argument("map: expected a bundled map name, Moving AI map text or a map object");
     }
     r.sceneChanged = true;
   } else if (current != nullptr) {
@@ -164,27 +175,11 @@ Request resolveRequest(const json& o, const Scene* current, Algorithm currentAlg
     r.scene = loadScene("case2");
     r.sceneChanged = true;
   }
-  if (o.contains("start")) r.scene.start = cellFromJson(o["start"], "start");
-  if (o.contains("goal")) r.scene.goal = cellFromJson(o["goal"], "goal");
+  if (o.start) r.scene.start = *o.start;
+  if (o.goal) r.scene.goal = *o.goal;
   r.algorithm = r.sceneChanged ? Algorithm::Hybrid : currentAlgorithm;
-  if (o.contains("algo")) {
-    const json& a = o["algo"];
-    std::string name = a.is_string() ? a.get<std::string>() : std::string();
-    if (name == "hybrid-paper") {
-      name = "hybrid";
-      setParameterText(r.scene.config, "mode", "paper");
-    }
-    const auto alg = parseAlgorithm(name);
-    if (!alg) throw std::invalid_argument("algo: " + a.dump() + " is not astar, theta, apf, modified-apf or hybrid");
-    r.algorithm = *alg;
-    r.algorithmGiven = true;
-  }
-  if (o.contains("mode")) {
-    if (!o["mode"].is_string()) throw std::invalid_argument("mode: " + o["mode"].dump() + " is not robust or paper");
-    setParameterText(r.scene.config, "mode", o["mode"].get<std::string>());
-  }
-  if (o.contains("parameters")) applySettings(r.scene.config, o["parameters"]);
-  validate(r.scene.config);
+  if (o.has("algo")) r.algorithm = findAlgorithm(o.algo)->algorithm;
+  applyParameters(r.scene.config, o);
   return r;
 }
 

@@ -1,12 +1,14 @@
 // fieldstar demo: what is planned on: a map, a start, a goal and the planner configuration.
-// Built from a built-in scenario, a bundled Moving AI map, or the options of the JS API.
+// Built from a built-in scenario, a bundled Moving AI map, or the options (options.hpp) of the
+// URL and the JS API.
 #pragma once
+
+#include "options.hpp"
 
 #include "fieldstar/fieldstar.hpp"
 
-#include <nlohmann/json.hpp>
-
 #include <string>
+#include <vector>
 
 namespace fieldstar::app {
 
@@ -28,21 +30,25 @@ Scene loadScene(const std::string& id);
 /// than two free cells.
 bool pickEndpoints(const OccupancyGrid& grid, Cell& start, Cell& goal);
 
-/// The query of the JS API's plan() / load(), resolved:
-///   {scenario, map (bundled name | Moving AI text | scenario-style map object), start:[x,y],
-///    goal:[x,y], algo, mode, parameters:{name:value}}
-/// Missing parts come from `current` (the scene on screen) when given. Throws std::exception
-/// with a one-line message on bad input.
+/// The options' mode and planner parameters applied to `config` in table order (mode first, so a
+/// parameter given with mode=paper overrides what paper mode sets), then validated. Throws
+/// std::invalid_argument.
+void applyParameters(PlannerConfig& config, const AppOptions& options);
+
+/// The scene the URL options ask for: the scenario (case2 when it cannot be loaded, an empty map
+/// when nothing loads), then the mode, the parameters, the start and the goal. A bad value leaves
+/// the scenario's and a line in `notices` (a start or goal must be a free cell of the map).
+Scene startupScene(const AppOptions& options, std::vector<std::string>& notices);
+
+/// The query of the JS API's plan() / load(), resolved: the scenario or map, start, goal,
+/// algorithm, mode and parameters of `options`; what is not given comes from `current` (the
+/// scene on screen, with its edits) when given, else from case2. Throws std::exception with a
+/// one-line message on bad input.
 struct Request {
   Scene scene;
   Algorithm algorithm = Algorithm::Hybrid;
-  bool algorithmGiven = false;
   bool sceneChanged = false;  ///< map / scenario replaced (not just start, goal or parameters)
 };
-Request resolveRequest(const nlohmann::json& options, const Scene* current, Algorithm currentAlgorithm);
-
-/// Applies {name: value} settings (io::applySetting names: every parameterTable() entry plus
-/// connectivity, heuristic, mode, replan-stretch, border-is-obstacle). Throws std::invalid_argument.
-void applySettings(PlannerConfig& config, const nlohmann::json& parameters);
+Request resolveRequest(const AppOptions& options, const Scene* current, Algorithm currentAlgorithm);
 
 }  // namespace fieldstar::app

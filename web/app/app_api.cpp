@@ -1,0 +1,115 @@
+// fieldstar demo: the JS API (window.fieldstarReady -> {plan, state, load}; natively the same JSON).
+// A run is written by fieldstar::io::planJson, the CLI's serialiser, so plan() and
+// `fieldstar plan --format json` give the same fields for the same query.
+#include "app.hpp"
+
+#include "fieldstar/io/run_json.hpp"
+
+namespace fieldstar::app {
+
+using io::Json;
+
+namespace {
+/// A run as the CLI writes it, plus the page's "map": {width, height} (the CLI's "map" is the
+/// --map file, which the page never has).
+Json runJson(const Scene& scene, const World& world, Algorithm algorithm, const PlanResult& r,
+             const io::RunJsonOptions& options = {}) {
+  io::RunInfo info;
+  info.scenario = scene.id;
+  info.width = world.grid().width();
+  info.height = world.grid().height();
+  info.start = scene.start;
+  info.goal = scene.goal;
+  info.algorithm = algorithm;
+  info.config = scene.config;
+  info.fieldMs = world.fieldBuildMs();
+  Json j = io::planJson(info, r, options);
+  j["map"] = {{"width", info.width}, {"height", info.height}};
+  return j;
+}
+
+std::string errorJson(const std::exception& e) { return Json{{"error", e.what()}}.dump(); }
+}  // namespace
+
+std::string App::stateJson() const {
+  const Scene& scene = session_.scene();
+  const World& world = session_.world();
+  const PlanResult& r = session_.result();
+  Json j;
+  j["finished"] = session_.finished();
+  j["playing"] = session_.playing();
+  j["scenario"] = scene.id;
+  j["description"] = scene.description;
+  j["algo"] = std::string(algorithmName(session_.algorithm()));
+  j["algo_id"] = session_.algorithmId();
+  j["mode"] = std::string(fusionModeName(scene.config.fusion.mode));
+  j["status"] = std::string(statusName(r.status));
+  j["reached"] = r.status == Status::Reached;
+  j["local_minima"] = r.localMinimumCount();
+  if (const auto* f = dynamic_cast<const FusionPlanner*>(&session_.planner())) {
+    j["phase"] = session_.phaseName();
+    j["known_minima"] = f->knownMinima().size();
+  }
+  j["first_astar_ends_at"] = session_.firstAStarEnd();
+  j["result"] = runJson(scene, world, session_.algorithm(), r);
+  if (run_.speedMax()) j["speed"] = "max";
+  else j["speed"] = run_.speed();
+  j["ui"] = minimalUi_ ? "minimal" : "full";
+  j["layers"] = layersToString(heatMap_.layers());
+  j["notices"] = notices_.lines();
+  j["map"] = {{"width", world.grid().width()},
+              {"height", world.grid().height()},
+              {"blocked", world.grid().blockedCount()},
+              {"edits", session_.edits()},
+              {"field_ms", world.fieldBuildMs()}};
+  j["start"] = io::cellJson(scene.start);
+  j["goal"] = io::cellJson(scene.goal);
+  Json parameters = Json::object();  // every parameter as the URL and the CLI write it
+  for (const ParameterInfo& p : parameterTable()) parameters[std::string(p.name)] = p.text(scene.config);
+  j["parameters"] = std::move(parameters);
+  j["searched_cells"] = heatMap_.image().searchedCount();
+  // Screen (CSS px) = origin + (cell + 0.5) * scale; for scripts that point at the map.
+  const View& v = map_.view();
+  const Rect& area = map_.area();
+  j["view"] = {{"scale", v.scale}, {"origin", {v.origin.x, v.origin.y}}, {"map_area", {area.x0, area.y0, area.x1, area.y1}}};
+  j["frames"] = stats_.frames();
+  j["perf"] = stats_.toJson(heatMap_.bench());
+  j["compare"] = compare_.toJson();
+  return j.dump();
+}
+
+std::string App::planJson(std::string_view optionsJson) const {
+  try {
+    const AppOptions o = parseOptionsJson(optionsJson);
+    const Request req = resolveRequest(o, &session_.scene(), session_.algorithm());
+    const World world(req.scene.grid, req.scene.config.field);
+    const auto planner = makePlanner(req.algorithm, world, req.scene.config);
+    const PlanResult& r = planner->plan(Query{centreOf(req.scene.start), centreOf(req.scene.goal)});
+    return runJson(req.scene, world, req.algorithm, r, {o.path, o.events}).dump();
+  } catch (const std::exception& e) {
+    return errorJson(e);
+  }
+}
+
+std::string App::loadJson(std::string_view optionsJson) {
+  try {
+    // Everything is checked before anything changes.
+    const AppOptions o = parseOptionsJson(optionsJson);
+    Request req = resolveRequest(o, &session_.scene(), session_.algorithm());
+    const bool wasCompare = compare_.active();
+    if (req.sceneChanged) session_.setScene(std::move(req.scene), req.algorithm);
+    else session_.setQuery(req.scene.start, req.scene.goal, req.scene.config, req.algorithm);
+    if (o.has("layers")) heatMap_.setLayers(o.layers);
+    if (o.has("speed")) run_.setSpeed(o.speedMax ? run_.speed() : o.speed, o.speedMax);
+    if (o.has("bench")) heatMap_.setBench(o.bench);
+    if (o.has("ui")) minimalUi_ = o.minimalUi;
+    session_.setPlaying(o.has("autoplay") ? o.autoplay : true);
+    if (o.has("compare") ? o.compare : wasCompare) compare_.start();
+    else compare_.stop();
+    return stateJson();
+  } catch (const std::exception& e) {
+    return errorJson(e);
+  }
+}
+
+}  // namespace fieldstar::app

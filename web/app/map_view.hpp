@@ -1,0 +1,103 @@
+// fieldstar demo: the map view: the screen <-> cell mapping, zoom, pan and fit, the mouse on the
+// map (drag the start or the goal, pan, paint with the editor's tool), and the map drawn onto
+// ImGui's background draw list: the heat map, the run's path and markers (through the planner's
+// own debugDraw()), the start and the goal, and whatever overlays other parts add.
+#pragma once
+
+#include "session.hpp"
+#include "ui.hpp"
+
+#include <SDL.h>
+
+#include <vector>
+
+namespace fieldstar::app {
+
+class MapEditor;
+
+/// Screen <-> cell mapping of the map view: screen = origin + (cell + 0.5) * scale.
+struct View {
+  float scale = 1.0f;            ///< pixels per cell
+  ImVec2 origin = ImVec2(0, 0);  ///< screen position of the map's top-left corner
+  ImVec2 toScreen(const Vec2& p) const {
+    return ImVec2(origin.x + float(p.x() + 0.5) * scale, origin.y + float(p.y() + 0.5) * scale);
+  }
+  Vec2 toCell(ImVec2 s) const {
+    return Vec2(double((s.x - origin.x) / scale) - 0.5, double((s.y - origin.y) / scale) - 0.5);
+  }
+};
+
+/// What an overlay draws on: the map's draw list (clipped to the map area) and the mapping.
+struct MapCanvas {
+  ImDrawList* drawList;
+  const View& view;
+  Rect area;
+};
+
+/// Something drawn on the map by another part (the heat map, the compare paths, the timeline's
+/// selected event, ...).
+class MapOverlay {
+ public:
+  /// Where it goes: under the run's path, in its place, or over the start and goal markers.
+  enum class Depth : std::uint8_t { Field, Paths, Top };
+  virtual ~MapOverlay() = default;
+  virtual void drawOnMap(const MapCanvas& canvas) const = 0;
+  /// True while the overlay's paths replace the run's (compare mode).
+  virtual bool replacesRunPath() const { return false; }
+};
+
+/// A polyline with runs of sub-pixel segments merged (long paths stay cheap at low zoom).
+void drawPath(ImDrawList* dl, const View& view, const std::vector<Vec2>& path, int first, int last, ImU32 color, float width);
+
+class MapView : public SessionObserver {
+ public:
+  MapView(Session& session, MapEditor& editor);
+  /// Overlays are not owned; drawn in the order added within their depth.
+  void addOverlay(MapOverlay* overlay, MapOverlay::Depth depth);
+  /// Sets the map area for this frame (and fits the view when asked to or when the area changed).
+  void layout(const Layout& layout);
+  void draw(const Layers& layers) const;
+
+  const View& view() const { return view_; }
+  const Rect& area() const { return area_; }
+  /// The cell under the mouse (may be outside the map).
+  Cell cellUnderMouse() const { return cellOf(view_.toCell(mouse_)); }
+  /// The last mouse position seen in events, and whether it is over the window.
+  ImVec2 mouse() const { return mouse_; }
+  bool mouseInside() const { return mouseInside_; }
+  void fit() { autoFit_ = true; }
+  void centreOn(const Vec2& cell);
+
+  // SDL input (ImGui has seen the events first and may want them).
+  void onMouseDown(const SDL_MouseButtonEvent& e);
+  void onMouseMove(int x, int y);
+  void onMouseUp(const SDL_MouseButtonEvent& e);
+  void onWheel(const SDL_MouseWheelEvent& e);
+  void onLeave() { mouseInside_ = false; }
+  /// F fit, +/- zoom.
+  bool onKey(SDL_Keycode key);
+
+  void problemChanged(ProblemChange change) override {
+    if (change == ProblemChange::NewScene) autoFit_ = true;
+  }
+
+ private:
+  enum class Drag : std::uint8_t { None, Pan, Stroke, Start, Goal };
+  void zoomAt(ImVec2 screen, float factor);
+  void fitView();
+  void drawMarkers(ImDrawList* dl) const;
+
+  Session& session_;
+  MapEditor& editor_;
+  std::vector<MapOverlay*> overlays_[3];
+  View view_;
+  Rect area_{0, 0, 1, 1};
+  ImVec2 lastSize_ = ImVec2(0, 0);
+  bool autoFit_ = true;
+  bool minimal_ = false;
+  Drag drag_ = Drag::None;
+  ImVec2 mouse_ = ImVec2(-1, -1);
+  bool mouseInside_ = false;
+};
+
+}  // namespace fieldstar::app

@@ -1,0 +1,31 @@
+// fieldstar demo: the notices overlay.
+#include "notices.hpp"
+
+#include <algorithm>
+
+namespace fieldstar::app {
+
+namespace {
+constexpr std::size_t kMaxNotices = 8;
+}
+
+void Notices::add(std::string message) {
+  if (std::find(lines_.begin(), lines_.end(), message) == lines_.end()) lines_.push_back(std::move(message));
+  if (lines_.size() > kMaxNotices) lines_.erase(lines_.begin());
+}
+
+void Notices::draw(ItemRects& items, const Layout& layout) {
+  if (lines_.empty()) return;
+  // Below the status overlay (two lines; three with the minimal UI's buttons).
+  ImGui::SetNextWindowPos(ImVec2(layout.map.x0 + 10.0f, layout.map.y0 + (layout.minimal ? 84.0f : 62.0f)), ImGuiCond_Always);
+  ImGui::SetNextWindowBgAlpha(0.92f);
+  ImGui::PushStyleColor(ImGuiCol_WindowBg, ImVec4(0.35f, 0.25f, 0.02f, 0.95f));
+  ImGui::Begin("##notices", nullptr, kOverlayFlags);
+  for (const std::string& n : lines_) ImGui::TextColored(ImVec4(1.0f, 0.85f, 0.3f, 1.0f), "notice: %s", n.c_str());
+  if (ImGui::SmallButton("dismiss")) lines_.clear();
+  items.track("notice-dismiss");
+  ImGui::End();
+  ImGui::PopStyleColor();
+}
+
+}  // namespace fieldstar::app

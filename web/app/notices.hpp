@@ -1,0 +1,26 @@
+// fieldstar demo: notices, one line per problem the user should see (a bad URL value replaced by
+// its default, parameters that did not validate, a scenario that would not load), drawn over the
+// top left of the map until dismissed; state().notices lists the same lines.
+#pragma once
+
+#include "ui.hpp"
+
+#include <string>
+#include <vector>
+
+namespace fieldstar::app {
+
+class Notices {
+ public:
+  explicit Notices(std::vector<std::string> lines = {}) : lines_(std::move(lines)) {}
+  /// Adds a line unless it is already shown; keeps the last eight.
+  void add(std::string message);
+  void clear() { lines_.clear(); }
+  const std::vector<std::string>& lines() const { return lines_; }
+  void draw(ItemRects& items, const Layout& layout);
+
+ private:
+  std::vector<std::string> lines_;
+};
+
+}  // namespace fieldstar::app

@@ -1,0 +1,53 @@
+// fieldstar demo: run and animation control. Owns how fast the session's run is animated (APF
+// steps per frame, A* expansions 50x as many, or "max": a time budget per frame) and draws the
+// scenario and algorithm pickers, play / step / reset, the speed and the run's status, and the
+// status line over the map (with play / step / reset in the minimal UI).
+#pragma once
+
+#include "session.hpp"
+#include "ui.hpp"
+
+#include <SDL.h>
+
+namespace fieldstar::app {
+
+class RunControls : public SessionObserver {
+ public:
+  RunControls(Session& session, double speed, bool speedMax);
+
+  /// Advances the run by this frame's budget (bounded in time: a huge speed never freezes the page).
+  void advance();
+  void togglePlay();
+  void stepOnce();
+  void reset();
+  double speed() const { return speed_; }
+  bool speedMax() const { return speedMax_; }
+  void setSpeed(double speed, bool max) {
+    speed_ = speed;
+    speedMax_ = max;
+  }
+
+  /// Scenario and algorithm pickers (the control panel's top).
+  void drawPickers(ItemRects& items);
+  /// Play / step / reset, speed, and the run's status.
+  void drawControls(ItemRects& items);
+  /// The status line over the map; in the minimal UI with play / step / reset.
+  void drawStatusOverlay(ItemRects& items, const Layout& layout);
+  /// Space, right arrow / period, R.
+  bool onKey(SDL_Keycode key);
+
+  void runRestarted() override { workCarry_ = 0.0; }
+
+ private:
+  std::int64_t workBudget();
+  Session& session_;
+  double speed_;
+  bool speedMax_;
+  bool stepRequested_ = false;
+  double workCarry_ = 0.0;  // fractional work units carried to the next frame
+};
+
+/// "map: arena" for "map:arena"; other ids as they are.
+std::string scenarioLabel(const std::string& id);
+
+}  // namespace fieldstar::app

@@ -1,0 +1,140 @@
+// fieldstar demo: the handoff timeline.
+#include "timeline.hpp"
+
+#include "algorithms.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace fieldstar::app {
+
+namespace {
+ImU32 eventColor(EventType t) {
+  switch (t) {
+    case EventType::LocalMinimum: return toU32(palette::localMinimum);
+    case EventType::HandoffToAStar: return toU32(palette::astarPath);
+    case EventType::HandoffToApf: return toU32(palette::apfPath);
+    case EventType::BorderPoint: return toU32(palette::borderPoint);
+    case EventType::BorderRejected: return IM_COL32(150, 150, 150, 255);
+    case EventType::RepulsiveGainChanged: return IM_COL32(190, 120, 255, 255);
+    case EventType::Oscillation: return IM_COL32(120, 200, 255, 255);
+    case EventType::Finished: return IM_COL32(255, 255, 255, 255);
+    default: return IM_COL32(200, 200, 200, 160);
+  }
+}
+}  // namespace
+
+void Timeline::select(int index) {
+  selected_ = index;
+  view_.centreOn(session_.result().events[std::size_t(index)].at);
+}
+
+void Timeline::draw(ItemRects& items) {
+  const ImGuiIO& io = ImGui::GetIO();
+  const PlanResult& r = session_.result();
+  const auto& events = r.events;
+  const auto& times = session_.eventTimesMs();
+  ImGui::Text("%zu events", events.size());
+  ImGui::SameLine();
+  ImGui::TextDisabled("(iteration = APF steps + A* expansions so far; click an event to centre the view on it)");
+
+  // The strip: one tick per event along the run's work.
+  const float stripH = 26.0f;
+  const ImVec2 p0 = ImGui::GetCursorScreenPos();
+  const float stripW = std::max(50.0f, ImGui::GetContentRegionAvail().x);
+  ImGui::InvisibleButton("##strip", ImVec2(stripW, stripH));
+  items.track("timeline-strip");
+  const bool stripHovered = ImGui::IsItemHovered();
+  const bool stripClicked = ImGui::IsItemClicked();
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  dl->AddRectFilled(p0, ImVec2(p0.x + stripW, p0.y + stripH), IM_COL32(40, 40, 46, 255), 3.0f);
+  double total = double(std::max<std::int64_t>(1, r.iterations + r.expansions));
+  for (const Event& e : events) total = std::max(total, double(e.iteration));
+  const float progress = float(double(r.iterations + r.expansions) / total);
+  dl->AddRectFilled(ImVec2(p0.x, p0.y + stripH - 4), ImVec2(p0.x + stripW * progress, p0.y + stripH), IM_COL32(120, 120, 140, 255));
+  int hovered = -1;
+  float bestDx = 6.0f;
+  for (std::size_t i = 0; i < events.size(); ++i) {
+    const Event& e = events[i];
+    const float x = p0.x + 4.0f + (stripW - 8.0f) * float(double(e.iteration) / total);
+    const bool major = e.type == EventType::LocalMinimum || e.type == EventType::HandoffToAStar ||
+                       e.type == EventType::HandoffToApf || e.type == EventType::BorderPoint || e.type == EventType::Finished;
+    const float top = major ? p0.y + 2.0f : p0.y + 10.0f;
+    dl->AddLine(ImVec2(x, top), ImVec2(x, p0.y + stripH - 5.0f), eventColor(e.type), int(i) == selected_ ? 4.0f : 2.0f);
+    if (stripHovered && std::abs(io.MousePos.x - x) < bestDx) {
+      bestDx = std::abs(io.MousePos.x - x);
+      hovered = int(i);
+    }
+  }
+  if (hovered >= 0) {
+    const Event& e = events[std::size_t(hovered)];
+    ImGui::SetTooltip("#%d %s at (%.1f, %.1f), iteration %lld", hovered, eventLabel(e).c_str(), e.at.x(), e.at.y(), (long long)e.iteration);
+    if (stripClicked) select(hovered);
+  }
+
+  const ImGuiTableFlags tf = ImGuiTableFlags_ScrollY | ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV |
+                             ImGuiTableFlags_Resizable | ImGuiTableFlags_SizingStretchProp;
+  if (ImGui::BeginTable("events", 7, tf, ImVec2(0, ImGui::GetContentRegionAvail().y))) {
+    ImGui::TableSetupScrollFreeze(0, 1);
+    ImGui::TableSetupColumn("#", ImGuiTableColumnFlags_WidthFixed, 36.0f);
+    ImGui::TableSetupColumn("iteration", ImGuiTableColumnFlags_WidthFixed, 70.0f);
+    ImGui::TableSetupColumn("time [ms]", ImGuiTableColumnFlags_WidthFixed, 70.0f);
+    ImGui::TableSetupColumn("event");
+    ImGui::TableSetupColumn("planner", ImGuiTableColumnFlags_WidthFixed, 95.0f);
+    ImGui::TableSetupColumn("position", ImGuiTableColumnFlags_WidthFixed, 110.0f);
+    ImGui::TableSetupColumn("value");
+    ImGui::TableHeadersRow();
+    ImGuiListClipper clipper;
+    clipper.Begin(int(events.size()));
+    while (clipper.Step()) {
+      for (int i = clipper.DisplayStart; i < clipper.DisplayEnd; ++i) {
+        const Event& e = events[std::size_t(i)];
+        ImGui::TableNextRow();
+        ImGui::TableNextColumn();
+        char id[32];
+        std::snprintf(id, sizeof id, "%d", i);
+        if (ImGui::Selectable(id, selected_ == i, ImGuiSelectableFlags_SpanAllColumns)) select(i);
+        items.track(std::string("event:") + id);
+        ImGui::TableNextColumn();
+        ImGui::Text("%lld", (long long)e.iteration);
+        ImGui::TableNextColumn();
+        if (std::size_t(i) < times.size()) ImGui::Text("%.2f", times[std::size_t(i)]);
+        else ImGui::TextDisabled("-");
+        ImGui::TableNextColumn();
+        ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(eventColor(e.type)), "%s", eventLabel(e).c_str());
+        ImGui::TableNextColumn();
+        ImGui::TextUnformatted(std::string(algorithmLabel(e.algorithm)).c_str());
+        ImGui::TableNextColumn();
+        ImGui::Text("(%.1f, %.1f)", e.at.x(), e.at.y());
+        ImGui::TableNextColumn();
+        switch (e.type) {
+          case EventType::LocalMinimum: ImGui::Text("force ratio %.3f", e.value); break;
+          case EventType::Oscillation: ImGui::Text("angle %.1f deg", e.value); break;
+          case EventType::RepulsiveGainChanged: ImGui::Text("gain %.4g", e.value); break;
+          case EventType::BorderPoint: ImGui::Text("minimum (%.1f, %.1f)", e.to.x(), e.to.y()); break;
+          case EventType::BorderRejected: ImGui::Text("probe ended (%.1f, %.1f)", e.to.x(), e.to.y()); break;
+          case EventType::SegmentJoined: ImGui::Text("from path index %d", int(e.value)); break;
+          case EventType::Finished: ImGui::Text("%s", std::string(statusName(Status(int(e.value)))).c_str()); break;
+          case EventType::HandoffToAStar: ImGui::Text("toward the goal (%.0f, %.0f)", e.to.x(), e.to.y()); break;
+          default: break;
+        }
+      }
+    }
+    ImGui::EndTable();
+  }
+}
+
+void Timeline::drawOnMap(const MapCanvas& canvas) const {
+  const auto& events = session_.result().events;
+  if (selected_ < 0 || selected_ >= int(events.size())) return;
+  const ImVec2 s = canvas.view.toScreen(events[std::size_t(selected_)].at);
+  const float t = float(ImGui::GetTime());
+  const float r = 12.0f + 4.0f * std::sin(t * 6.0f);
+  ImDrawList* dl = canvas.drawList;
+  dl->AddCircle(s, r, IM_COL32(255, 255, 255, 255), 0, 2.5f);
+  dl->AddLine(ImVec2(s.x - r - 6, s.y), ImVec2(s.x - r + 3, s.y), IM_COL32(255, 255, 255, 255), 2.0f);
+  dl->AddLine(ImVec2(s.x + r - 3, s.y), ImVec2(s.x + r + 6, s.y), IM_COL32(255, 255, 255, 255), 2.0f);
+}
+
+}  // namespace fieldstar::app
