@@ -3,20 +3,17 @@
 
 #include "algorithms.hpp"
 #include "gl.hpp"
+#include "timing.hpp"
 
 #include <backends/imgui_impl_opengl3.h>
 #include <backends/imgui_impl_sdl.h>
 
 #include <algorithm>
 #include <cfloat>
-#include <chrono>
 
 namespace fieldstar::app {
 
-using Clock = std::chrono::steady_clock;
-
 namespace {
-double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
 
 /// The compare rows' planner time per frame [ms] (as the run's "max" speed).
 constexpr double kCompareBudgetMs = 10.0;

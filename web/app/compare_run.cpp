@@ -1,13 +1,11 @@
 // fieldstar demo: the compare run.
 #include "compare_run.hpp"
 
+#include "timing.hpp"
+
 #include "fieldstar/io/run_json.hpp"
 
-#include <chrono>
-
 namespace fieldstar::app {
-
-using Clock = std::chrono::steady_clock;
 
 void CompareRun::start() {
   if (!active_) tabRequest_ = true;
@@ -52,7 +50,7 @@ void CompareRun::toggle() {
 void CompareRun::advance(double budgetMs) {
   if (!active_) return;
   const auto t0 = Clock::now();
-  while (cursor_ < rows_.size() && std::chrono::duration<double, std::milli>(Clock::now() - t0).count() < budgetMs) {
+  while (cursor_ < rows_.size() && msSince(t0) < budgetMs) {
     Planner& p = *rows_[cursor_].planner;
     if (p.finished()) {
       ++cursor_;

@@ -1,8 +1,9 @@
 // fieldstar demo: the field heat map.
 #include "field_image.hpp"
 
+#include "timing.hpp"
+
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -16,7 +17,7 @@ constexpr Color kFreeNoField{232, 232, 226, 255};
 FieldImage::FieldImage() : lut_(viridisTable()) {}
 
 void FieldImage::compute(const World& world, const FieldParams& params, const Vec2& goal, FieldLayer layer) {
-  const auto t0 = std::chrono::steady_clock::now();
+  const auto t0 = Clock::now();
   const OccupancyGrid& grid = world.grid();
   const DistanceField& dist = world.distance();
   width_ = grid.width();
@@ -115,7 +116,7 @@ void FieldImage::compute(const World& world, const FieldParams& params, const Ve
     out[3] = 255;
   }
   recompose();
-  computeMs_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  computeMs_ = msSince(t0);
 }
 
 void FieldImage::clearSearch() {

@@ -1,6 +1,8 @@
 // fieldstar demo: frame statistics.
 #include "frame_stats.hpp"
 
+#include "timing.hpp"
+
 #include <algorithm>
 
 namespace fieldstar::app {
@@ -12,7 +14,7 @@ constexpr std::int64_t kWarmUpFrames = 10;  // left out: fonts, shaders, texture
 
 FrameStats::FrameStats()
     : frameTimes_(kWindow, 0.0), cpuTimes_(kWindow, 0.0), textureUiTimes_(kWindow, 0.0),
-      lastFrame_(std::chrono::steady_clock::now()) {}
+      lastFrame_(Clock::now()) {}
 
 void FrameStats::endFrame(const Perf& f) {
   const double startup = perf_.startupMs, fps = perf_.fps;
@@ -40,9 +42,8 @@ void FrameStats::endFrame(const Perf& f) {
   perf_.cpuAvgMs = cpu / double(n);
   perf_.textureUiAvgMs = texUi / double(n);
   perf_.frameMaxMs = mx;
-  const auto now = std::chrono::steady_clock::now();
-  const double dt = std::chrono::duration<double, std::milli>(now - lastFrame_).count();
-  lastFrame_ = now;
+  const double dt = msSince(lastFrame_);
+  lastFrame_ = Clock::now();
   if (dt > 0.0) perf_.fps = perf_.fps <= 0.0 ? 1000.0 / dt : 0.9 * perf_.fps + 0.1 * (1000.0 / dt);
 }
 

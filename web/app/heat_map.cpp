@@ -2,20 +2,14 @@
 #include "heat_map.hpp"
 
 #include "gl.hpp"
+#include "timing.hpp"
 
 #include <algorithm>
-#include <chrono>
-#include <cinttypes>
+#include <cstdint>
 #include <cmath>
 #include <cstdio>
 
 namespace fieldstar::app {
-
-using Clock = std::chrono::steady_clock;
-
-namespace {
-double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
-}  // namespace
 
 HeatMap::HeatMap(const Session& session, const Layers& layers, bool bench)
     : session_(session), layers_(layers), bench_(bench) {

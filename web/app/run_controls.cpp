@@ -2,17 +2,14 @@
 #include "run_controls.hpp"
 
 #include "algorithms.hpp"
+#include "timing.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 
 namespace fieldstar::app {
 
-using Clock = std::chrono::steady_clock;
-
 namespace {
-double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
 
 /// A* expansions per frame for one unit of speed (APF steps are one unit each): A* expands many
 /// cells for each cell of path, so it gets a larger share to animate at a comparable pace.

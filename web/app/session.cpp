@@ -2,15 +2,13 @@
 #include "session.hpp"
 
 #include "algorithms.hpp"
+#include "timing.hpp"
 
 #include <algorithm>
 
 namespace fieldstar::app {
 
-using Clock = std::chrono::steady_clock;
-
 namespace {
-double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
 
 bool sameField(const FieldParams& a, const FieldParams& b) {
   return a.attractiveGain == b.attractiveGain && a.attractiveDistance == b.attractiveDistance &&
