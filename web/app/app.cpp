@@ -18,6 +18,11 @@ namespace {
 /// The compare rows' planner time per frame [ms] (as the run's "max" speed).
 constexpr double kCompareBudgetMs = 10.0;
 
+Algorithm startAlgorithm(const AppOptions& options) {
+  const AlgorithmEntry* a = findAlgorithm(options.algo);
+  return a != nullptr ? a->algorithm : Algorithm::Hybrid;
+}
+
 Scene startScene(const AppOptions& options, Notices& notices) {
   std::vector<std::string> problems;
   Scene scene = startupScene(options, problems);
@@ -31,7 +36,7 @@ App::App(SDL_Window* window, AppOptions options)
       window_(window),
       minimalUi_(options.minimalUi),
       notices_(options.notices),
-      session_(notices_, startScene(options, notices_), findAlgorithm(options.algo)->algorithm),
+      session_(notices_, startScene(options, notices_), startAlgorithm(options)),
       run_(session_, options.speed, options.speedMax),
       editor_(session_, notices_),
       map_(session_, editor_),

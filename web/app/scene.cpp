@@ -178,7 +178,11 @@ Request resolveRequest(const AppOptions& o, const Scene* current, Algorithm curr
   if (o.start) r.scene.start = *o.start;
   if (o.goal) r.scene.goal = *o.goal;
   r.algorithm = r.sceneChanged ? Algorithm::Hybrid : currentAlgorithm;
-  if (o.has("algo")) r.algorithm = findAlgorithm(o.algo)->algorithm;
+  if (o.has("algo")) {
+    const AlgorithmEntry* a = findAlgorithm(o.algo);
+    if (a == nullptr) throw std::invalid_argument("unknown algo '" + o.algo + "' (" + algorithmList() + ")");
+    r.algorithm = a->algorithm;
+  }
   applyParameters(r.scene.config, o);
   return r;
 }
