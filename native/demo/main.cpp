@@ -2,6 +2,7 @@
 //
 //   fieldstar-demo [--scenario case2] [--algo hybrid] [--mode robust|paper] [--speed N|max]
 //                  [--ui full|minimal] [--layers total,arrows,...] [--autoplay 0|1] [--compare 1]
+//                  [--start X,Y] [--goal X,Y] [--repulsive-gain 1000 ...: any planner parameter]
 //                  ["scenario=case2&algo=apf"]              the page's URL parameters work too
 //   tool options:  --size WxH  --gles | --gl  --frames N  --until-finished
 //                  --screenshot FILE.png  --state  --perf  --help
@@ -32,6 +33,8 @@ void usage() {
       "  --speed N|max        APF steps per frame (A*: 50x as many expansions), or max\n"
       "  --autoplay 0|1  --ui full|minimal  --layers total,arrows,search,path,markers,legend\n"
       "  --compare 1          run every algorithm and show the comparison table\n"
+      "  --start X,Y --goal X,Y   the query's cells\n"
+      "  --NAME VALUE         any planner parameter by its CLI flag name (fieldstar plan --help)\n"
       "  \"k=v&k=v\"            a URL query string\n"
       "tool options:\n"
       "  --size WxH           window size (default 1280x800)\n"
