@@ -18,6 +18,19 @@ constexpr double kExpansionsPerStep = 50.0;
 constexpr double kMaxSpeedBudgetMs = 10.0;
 /// Work units per step() call: slices keep the time bound checked often.
 constexpr std::int64_t kSlice = 8192;
+
+const char* phaseLabel(FusionPlanner::Phase phase) {
+  switch (phase) {
+    case FusionPlanner::Phase::Apf: return "modified APF";
+    case FusionPlanner::Phase::AStar: return "modified A* (escape)";
+    case FusionPlanner::Phase::Stretch: return "stretch re-plan (APF)";
+    case FusionPlanner::Phase::Hedge: return "A* from the start (hedge)";
+    case FusionPlanner::Phase::Certify: return "certifying the length (A*)";
+    case FusionPlanner::Phase::Done: return "done";
+  }
+  return "?";
+}
+
 }  // namespace
 
 std::string scenarioLabel(const std::string& id) { return id.rfind("map:", 0) == 0 ? "map: " + id.substr(4) : id; }
@@ -142,9 +155,8 @@ void RunControls::drawControls(ItemRects& items) {
   ImGui::TextColored(toVec4(sc), "%s%s", std::string(statusName(r.status)).c_str(),
                      r.status == Status::Running ? (session_.playing() ? "" : " (paused)") : "");
   if (const auto* f = dynamic_cast<const FusionPlanner*>(&session_.planner())) {
-    constexpr const char* phases[] = {"modified APF", "modified A*", "robust probe (APF)", "stretch re-plan (APF)", "done"};
     ImGui::SameLine();
-    ImGui::TextDisabled("phase: %s", phases[std::min<int>(int(f->phase()), 4)]);
+    ImGui::TextDisabled("phase: %s", phaseLabel(f->phase()));
   }
   ImGui::Text("length %.1f cells, %d local minima", r.length, r.localMinimumCount());
   ImGui::Text("%lld APF steps, %lld expansions", (long long)r.iterations, (long long)r.expansions);

@@ -166,7 +166,10 @@ bool Session::aStarPhase() const {
     case Algorithm::ThetaStar:
     case Algorithm::ModifiedAStar: return true;
     case Algorithm::Hybrid:
-      if (const auto* f = dynamic_cast<const FusionPlanner*>(planner_.get())) return f->phase() == FusionPlanner::Phase::AStar;
+      if (const auto* f = dynamic_cast<const FusionPlanner*>(planner_.get())) {
+        const FusionPlanner::Phase p = f->phase();
+        return p == FusionPlanner::Phase::AStar || p == FusionPlanner::Phase::Hedge || p == FusionPlanner::Phase::Certify;
+      }
       return false;
     default: return false;
   }
@@ -175,8 +178,15 @@ bool Session::aStarPhase() const {
 std::string Session::phaseName() const {
   const auto* f = dynamic_cast<const FusionPlanner*>(planner_.get());
   if (f == nullptr) return "";
-  constexpr const char* phases[] = {"apf", "astar", "probe", "stretch", "done"};
-  return phases[std::min<int>(int(f->phase()), 4)];
+  switch (f->phase()) {
+    case FusionPlanner::Phase::Apf: return "apf";
+    case FusionPlanner::Phase::AStar: return "astar";
+    case FusionPlanner::Phase::Stretch: return "stretch";
+    case FusionPlanner::Phase::Hedge: return "hedge";
+    case FusionPlanner::Phase::Certify: return "certify";
+    case FusionPlanner::Phase::Done: return "done";
+  }
+  return "";
 }
 
 void Session::onEvent(const Event& e) {
@@ -185,18 +195,6 @@ void Session::onEvent(const Event& e) {
   eventTimesMs_.push_back(runPlannerMs_ + (inStep_ ? msSince(stepStart_) : 0.0));
 }
 
-std::string Session::firstAStarEnd() const {
-  const PlanResult& r = result();
-  for (const Segment& s : r.segments) {
-    if (s.algorithm != Algorithm::AStar && s.algorithm != Algorithm::ModifiedAStar) continue;
-    if (s.last < 0 || s.last >= int(r.path.size())) return "";
-    const Vec2 end = r.path[std::size_t(s.last)];
-    for (const Event& e : r.events)
-      if (e.type == EventType::BorderPoint && (e.at - end).norm() < 1e-6) return "border";
-    if ((end - query().goal).norm() < 1e-6) return "goal";
-    return "other";
-  }
-  return "";
-}
+std::string Session::firstAStarEnd() const { return std::string(fieldstar::firstAStarEnd(result())); }
 
 }  // namespace fieldstar::app

@@ -91,9 +91,9 @@ class Session : private EventSink {
   void setPlaying(bool playing) { playing_ = playing; }
   /// One planner step() of `budget` units (at least 1), timed for the event clock.
   void step(std::int64_t budget);
-  /// True while the work is A* expansions (A*, Theta*, or the hybrid's modified A* phase).
+  /// True while the work is A* expansions (A*, Theta*, the hybrid's escape, hedge and certify phases).
   bool aStarPhase() const;
-  /// The hybrid's phase ("apf", "astar", "probe", "stretch", "done"); empty for other planners.
+  /// The hybrid's phase ("apf", "astar", "stretch", "hedge", "certify", "done"); empty for the others.
   std::string phaseName() const;
   /// Planner time [ms] at which each low-volume event of the run came (the timeline's clock).
   const std::vector<double>& eventTimesMs() const { return eventTimesMs_; }

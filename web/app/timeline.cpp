@@ -117,6 +117,9 @@ void Timeline::draw(ItemRects& items) {
           case EventType::SegmentJoined: ImGui::Text("from path index %d", int(e.value)); break;
           case EventType::Finished: ImGui::Text("%s", std::string(statusName(Status(int(e.value)))).c_str()); break;
           case EventType::HandoffToAStar: ImGui::Text("toward the goal (%.0f, %.0f)", e.to.x(), e.to.y()); break;
+          case EventType::HedgeWon: ImGui::Text("%.0f expansions", e.value); break;
+          case EventType::Descent: ImGui::Text("down to (%.1f, %.1f)", e.to.x(), e.to.y()); break;
+          case EventType::Shortened: ImGui::Text("%.1f cells shorter", e.value); break;
           default: break;
         }
       }

@@ -24,6 +24,7 @@ Json build(const PlanResult& r, const RunInfo* info, const RunJsonOptions& optio
   j["algo"] = text(algorithmName(info != nullptr ? info->algorithm : r.algorithm));
   j["status"] = text(statusName(r.status));
   j["length"] = r.length;
+  j["raw_length"] = r.rawLength;
   j["time_ms"] = roundTo(r.elapsedMs, kTimeDecimals);
   if (info != nullptr) j["field_ms"] = roundTo(info->fieldMs, kTimeDecimals);
   j["expansions"] = r.expansions;

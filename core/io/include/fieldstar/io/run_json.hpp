@@ -3,7 +3,7 @@
 // names of statuses, algorithms, segments and events come from the core (statusName,
 // algorithmName, segmentName, eventName).
 //
-//   {"algo", "status", "length", "time_ms", "field_ms", "expansions", "path", "segments", "events",
+//   {"algo", "status", "length", "raw_length", "time_ms", "field_ms", "expansions", "path", "segments", "events",
 //    "iterations", "local_minima", "message", "scenario" | "map", "size", "start", "goal", "mode",
 //    "connectivity", "heuristic"}
 // An event: {"type", "at", "iteration", "value", "algo" (the planner that emitted it), by type
@@ -52,7 +52,7 @@ Json cellJson(Cell c);          ///< [x, y]
 Json eventJson(const Event& e);
 Json segmentJson(const Segment& s);  ///< {"algo": segmentName, "first", "last", "planner"}
 
-/// The result alone: algo, status, length, time_ms, expansions, path, segments, events,
+/// The result alone: algo, status, length, raw_length, time_ms, expansions, path, segments, events,
 /// iterations, local_minima, message (a compare row, a run in progress).
 Json resultJson(const PlanResult& result, const RunJsonOptions& options = {});
 /// The `plan` object: the result with field_ms and what the run was about (the CLI's JSON).
