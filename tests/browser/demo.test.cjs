@@ -178,7 +178,10 @@ async function main() {
       check(s.result && s.result.status === 'reached', 'Case II hybrid: goal reached', s.result && s.result.status);
       check(s.result && s.result.local_minima >= 2, 'Case II hybrid: at least two local minima', s.result && s.result.local_minima);
       check(s.first_astar_ends_at === 'border', 'Case II hybrid: the first A* stretch ends at a border point', s.first_astar_ends_at);
-      check(Array.isArray(s.result.path) && s.result.path.length > 10, 'state().result has the path', s.result.path.length);
+      // The robust hybrid shortens its path (line-of-sight shortcuts): few points, start to goal.
+      const p = s.result.path, endAt = (q, c) => Array.isArray(q) && q[0] === c[0] && q[1] === c[1];
+      check(Array.isArray(p) && p.length >= 2 && endAt(p[0], s.start) && endAt(p[p.length - 1], s.goal),
+        'state().result has the path from the start to the goal', `${p.length} points`);
       check(s.result.segments.some((g) => g.algo === 'apf') && s.result.segments.some((g) => g.algo === 'astar'),
         'the fused path has APF and A* segments');
       figures.timing = s.timing;
