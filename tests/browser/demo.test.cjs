@@ -203,6 +203,18 @@ async function main() {
       check(custom.status === 'reached' && custom.map.width === 40, 'plan() with a map object, start and goal', custom.status);
       const err = await page.evaluate(() => { try { window.fieldstar.plan({ scenario: 'case1', algo: 'nope' }); return ''; } catch (e) { return e.message; } });
       check(/algo/.test(err), 'plan() with a bad algo throws a message naming it', err);
+      // The CLI's checks on the page: ends inside the map and free, map size within the budget, a deadline.
+      const planError = (o) => page.evaluate((opts) => { try { window.fieldstar.plan(opts); return ''; } catch (e) { return e.message; } }, o);
+      const outside = await planError({ scenario: 'case1', start: [5000, 3] });
+      check(/start \(5000, 3\) is outside the \d+x\d+ map/.test(outside), 'plan() with a start outside the map throws naming it', outside);
+      const onWall = await planError({ map: { width: 40, height: 30, obstacles: [{ rect: [0, 0, 10, 10] }] }, start: [3, 3], goal: [36, 3] });
+      check(/start \[3,3\] is outside the map or on an obstacle/.test(onWall), 'plan() with a start on an obstacle throws naming it', onWall);
+      const huge = await planError({ map: 'type octile\nheight 16384\nwidth 16384\nmap\n', start: [1, 1], goal: [2, 2] });
+      check(/needs \d+ MB, limit 1024 MB/.test(huge), 'plan() with map text of 2^28 cells is refused before allocating', huge);
+      const late = await planError({ scenario: 'map:64room_000', algo: 'astar', time_limit_ms: 0.001 });
+      check(/time_limit_ms/.test(late), 'plan() past time_limit_ms throws instead of freezing the tab', late);
+      const stillOk = await page.evaluate(() => window.fieldstar.plan({ scenario: 'case1', algo: 'apf', time_limit_ms: 60000 }));
+      check(stillOk.status === 'reached', 'plan() within time_limit_ms answers', stillOk.status);
 
       // The same queries through the CLI: the same JSON, field by field.
       if (cli) {

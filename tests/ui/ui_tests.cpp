@@ -338,6 +338,19 @@ TEST_CASE("the JSON API answers natively: plan() and load()", "[ui][api]") {
   const std::string deep = std::string(100000, '[') + std::string(100000, ']');
   for (const std::string& answer : {h.app().planJson(deep), h.app().loadJson(deep)})
     CHECK(nlohmann::json::parse(answer)["error"].get<std::string>().find("nested deeper than 64") != std::string::npos);
+  // The CLI's checks: ends inside the map and free, map size within the page's budget, a deadline.
+  const auto errorOf = [&](const std::string& options) {
+    const auto answer = nlohmann::json::parse(h.app().planJson(options));
+    return answer.contains("error") ? answer["error"].get<std::string>() : std::string("(no error)");
+  };
+  CHECK_THAT(errorOf(R"({"scenario":"case1","start":[5000,3]})"), Catch::Contains("start (5000, 3) is outside the"));
+  CHECK_THAT(errorOf(R"({"scenario":"case1","goal":[250,240]})"), Catch::Contains("goal (250, 240) is on an obstacle"));
+  CHECK_THAT(errorOf(R"({"map":{"width":40,"height":30,"obstacles":[{"rect":[0,0,10,10]}]},"start":[3,3],"goal":[36,3]})"),
+             Catch::Contains("start [3,3] is outside the map or on an obstacle"));
+  CHECK_THAT(errorOf(R"({"map":"type octile\nheight 16384\nwidth 16384\nmap\n","start":[1,1],"goal":[2,2]})"),
+             Catch::Contains("limit 1024 MB"));
+  CHECK_THAT(errorOf(R"({"scenario":"map:64room_000","algo":"astar","time_limit_ms":0.001})"), Catch::Contains("time_limit_ms"));
+  CHECK_THAT(errorOf(R"({"time_limit_ms":-1})"), Catch::Contains("time_limit_ms -1 is not"));
   const auto onScreen = nlohmann::json::parse(h.app().planJson(R"({"algo":"astar"})"));  // the map on screen
   CHECK(onScreen["scenario"] == "case2");
   CHECK(onScreen["status"] == "reached");

@@ -2,14 +2,23 @@
 // A run is written by fieldstar::io::planJson, the CLI's serialiser, so plan() and
 // `fieldstar plan --format json` give the same fields for the same query.
 #include "app.hpp"
+#include "timing.hpp"
 
 #include "fieldstar/io/run_json.hpp"
+
+#include <chrono>
+#include <cstdint>
+#include <cstdio>
+#include <stdexcept>
 
 namespace fieldstar::app {
 
 using io::Json;
 
 namespace {
+/// plan()'s work between two looks at the clock [expansions or APF steps]: about a millisecond.
+constexpr std::int64_t kPlanStepBudget = 1 << 14;
+
 /// A run as the CLI writes it, plus the page's "map": {width, height} (the CLI's "map" is the
 /// --map file, which the page never has).
 Json runJson(const Scene& scene, const World& world, Algorithm algorithm, const PlanResult& r,
@@ -84,7 +93,23 @@ std::string App::planJson(std::string_view optionsJson) const {
     const Request req = resolveRequest(o, &session_.scene(), session_.algorithm());
     const World world(req.scene.grid, req.scene.config.field);
     const auto planner = makePlanner(req.algorithm, world, req.scene.config);
-    const PlanResult& r = planner->plan(Query{centreOf(req.scene.start), centreOf(req.scene.goal)});
+    // Budgeted steps against a deadline: plan() runs on the page's main thread.
+    const Clock::time_point deadline =
+        Clock::now() + std::chrono::microseconds(std::int64_t(o.timeLimitMs * 1000.0));
+    planner->reset(Query{centreOf(req.scene.start), centreOf(req.scene.goal)});
+    while (!planner->finished()) {
+      if (Clock::now() > deadline) {
+        const PlanResult& partial = planner->result();
+        char limit[32];
+        std::snprintf(limit, sizeof limit, "%g", o.timeLimitMs);
+        throw std::runtime_error("plan() stopped at time_limit_ms " + std::string(limit) + " (" +
+                                 std::to_string(partial.expansions) + " expansions, " +
+                                 std::to_string(partial.iterations) + " APF iterations so far); give a larger "
+                                 "time_limit_ms or a smaller max-iterations");
+      }
+      planner->step(kPlanStepBudget);
+    }
+    const PlanResult& r = planner->result();
     return runJson(req.scene, world, req.algorithm, r, {o.path, o.events}).dump();
   } catch (const std::exception& e) {
     return errorJson(e);

@@ -28,6 +28,7 @@ struct Problem {
 };
 
 constexpr double kMaxSpeed = 1e7;        // steps per frame
+constexpr double kMaxTimeLimitMs = 600000.0;  // plan()'s deadline: ten minutes at most
 constexpr double kMaxCoordinate = 1e9;   // |x|, |y| of a cell, as the CLI's --start / --goal
 
 std::string lower(std::string s) {
@@ -202,6 +203,14 @@ void apply(AppOptions& o, const std::string& key, const json& v) {
   } else if (key == "compare" || key == "bench" || key == "path" || key == "events") {
     bool& flag = key == "compare" ? o.compare : key == "bench" ? o.bench : key == "path" ? o.path : o.events;
     flag = boolean(v, key, "");
+    o.given.insert(key);
+  } else if (key == "time_limit_ms") {
+    const auto d = number(v);
+    if (!d || !std::isfinite(*d) || *d <= 0.0 || *d > kMaxTimeLimitMs)
+      throw Problem{"time_limit_ms " + shown(v) + " is not a number of milliseconds in (0, " +
+                        std::to_string(int(kMaxTimeLimitMs)) + "]",
+                    ", using " + std::to_string(int(defaults.timeLimitMs))};
+    o.timeLimitMs = *d;
     o.given.insert(key);
   } else if (key == "layers") {
     try {

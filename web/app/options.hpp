@@ -56,6 +56,8 @@ struct AppOptions {
   bool bench = false;              ///< rebuild the field texture every frame (frame-time measurement)
   bool path = true;                ///< plan(): include the path
   bool events = true;              ///< plan(): include the events
+  /// plan(): the run stops with an error after this long, so the tab never freezes [ms].
+  double timeLimitMs = 5000.0;
   Layers layers;
   std::set<std::string> given;     ///< the keys given (canonical: "algo" for "algorithm", ...)
   std::vector<std::string> notices;  ///< one line per bad value that was replaced by its default

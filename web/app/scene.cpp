@@ -10,6 +10,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <utility>
 
 namespace fieldstar::app {
 
@@ -149,6 +150,13 @@ Scene startupScene(const AppOptions& o, std::vector<std::string>& notices) {
   return scene;
 }
 
+io::ReadLimits pageReadLimits() {
+  io::ReadLimits limits;
+  limits.memoryLimitMB = kPageMemoryLimitMB;
+  limits.memoryBytesPerCell = memoryBytesPerCell(Algorithm::Hybrid);
+  return limits;
+}
+
 Request resolveRequest(const AppOptions& o, const Scene* current, Algorithm currentAlgorithm) {
   Request r;
   if (o.has("scenario")) {
@@ -157,11 +165,11 @@ Request resolveRequest(const AppOptions& o, const Scene* current, Algorithm curr
   } else if (o.map) {
     const nlohmann::json& m = *o.map;
     if (m.is_string()) {
-      r.scene = sceneFromMap("custom", io::parseMapFile(m.get<std::string>(), "options.map"), "map given to the API");
+      r.scene = sceneFromMap("custom", io::parseMapFile(m.get<std::string>(), "options.map", pageReadLimits()), "map given to the API");
     } else {
       if (!o.start || !o.goal) throw std::invalid_argument("map: a map object needs start and goal");
       const nlohmann::json sc = {{"name", "custom"}, {"map", m}, {"start", {o.start->x, o.start->y}}, {"goal", {o.goal->x, o.goal->y}}};
-      io::Scenario s = io::parseScenario(sc.dump(), "options", assets::resolver());
+      io::Scenario s = io::parseScenario(sc.dump(), "options", assets::resolver(), pageReadLimits());
       r.scene.id = "custom";
       r.scene.description = "map given to the API";
       r.scene.grid = std::move(s.grid);
@@ -177,6 +185,15 @@ Request resolveRequest(const AppOptions& o, const Scene* current, Algorithm curr
   }
   if (o.start) r.scene.start = *o.start;
   if (o.goal) r.scene.goal = *o.goal;
+  // The CLI's checks: both ends inside the map and on free cells (a planner would only say
+  // "invalid_start"; the message names the cell and the map).
+  const OccupancyGrid& g = r.scene.grid;
+  for (const auto& [name, c] : {std::pair<const char*, Cell>{"start", r.scene.start}, {"goal", r.scene.goal}}) {
+    const std::string at = std::string(name) + " (" + std::to_string(c.x) + ", " + std::to_string(c.y) + ")";
+    if (!g.inBounds(c.x, c.y))
+      throw std::invalid_argument(at + " is outside the " + std::to_string(g.width()) + "x" + std::to_string(g.height()) + " map");
+    if (g.blocked(c.x, c.y)) throw std::invalid_argument(at + " is on an obstacle");
+  }
   r.algorithm = r.sceneChanged ? Algorithm::Hybrid : currentAlgorithm;
   if (o.has("algo")) {
     const AlgorithmEntry* a = findAlgorithm(o.algo);

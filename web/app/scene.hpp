@@ -6,6 +6,7 @@
 #include "options.hpp"
 
 #include "fieldstar/fieldstar.hpp"
+#include "fieldstar/io/read_error.hpp"
 
 #include <string>
 #include <vector>
@@ -50,5 +51,11 @@ struct Request {
   bool sceneChanged = false;  ///< map / scenario replaced (not just start, goal or parameters)
 };
 Request resolveRequest(const AppOptions& options, const Scene* current, Algorithm currentAlgorithm);
+
+/// The page's memory budget for a map given to the API [MB]: the CLI's default halved (a tab's
+/// wasm heap is at most 2 GB and holds the heat map too).
+constexpr double kPageMemoryLimitMB = 1024.0;
+/// The readers' limits for maps given to the API: the hybrid's bytes per cell against the budget.
+io::ReadLimits pageReadLimits();
 
 }  // namespace fieldstar::app
