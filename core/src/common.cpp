@@ -68,6 +68,7 @@ std::string_view eventName(EventType t) {
     case EventType::HedgeWon: return "hedge";
     case EventType::Descent: return "descent";
     case EventType::Shortened: return "shortened";
+    case EventType::Replan: return "replan";
     case EventType::Finished: return "finished";
   }
   return "unknown";

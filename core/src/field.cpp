@@ -197,6 +197,23 @@ void DistanceField::sample(const Vec2& p, double& rho, Vec2& gradient) const {
   rho = w00 * rho_[i00] + w10 * rho_[i10] + w01 * rho_[i01] + w11 * rho_[i11];
   gradient.x() = w00 * gradientX(x0, y0) + w10 * gradientX(x1, y0) + w01 * gradientX(x0, y1) + w11 * gradientX(x1, y1);
   gradient.y() = w00 * gradientY(x0, y0) + w10 * gradientY(x1, y0) + w01 * gradientY(x0, y1) + w11 * gradientY(x1, y1);
+  if (discs_ == nullptr) return;
+  // The nearest disc, analytically: its surface distance and the unit vector from its centre.
+  for (const Disc& d : *discs_) {
+    const Vec2 away = p - d.centre;
+    const double centreDistance = away.norm();
+    if (centreDistance - d.radius < rho) {
+      rho = centreDistance - d.radius;
+      gradient = centreDistance > 0.0 ? Vec2(away / centreDistance) : Vec2::Zero();
+    }
+  }
+}
+
+double DistanceField::discDistance(const Vec2& p) const {
+  double best = std::numeric_limits<double>::infinity();
+  if (discs_ != nullptr)
+    for (const Disc& d : *discs_) best = std::min(best, (p - d.centre).norm() - d.radius);
+  return best;
 }
 
 double DistanceField::rho(const Vec2& p) const {

@@ -7,7 +7,9 @@
 #include "fieldstar/jps.hpp"
 #include "fieldstar/modified_astar.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 
 namespace fieldstar {
 
@@ -31,6 +33,42 @@ const DistanceField& World::distance() const {
 void World::setGrid(OccupancyGrid grid) {
   grid_ = std::move(grid);
   invalidate();
+  // The stamps belong to the old map; a new map starts without dynamic obstacles.
+  dynamic_ = false;
+  discs_.clear();
+  stamped_.clear();
+  distance_.setDiscs(nullptr);
+}
+
+void World::setDynamicObstacles(std::vector<Disc> discs, double inflation, const std::vector<Cell>& keepFree) {
+  if (!dynamic_) {
+    planning_ = grid_;
+    dynamic_ = true;
+  }
+  for (const Cell c : stamped_) planning_.setBlocked(c.x, c.y, grid_.blocked(c));
+  stamped_.clear();
+  discs_ = std::move(discs);
+  distance_.setDiscs(discs_.empty() ? nullptr : &discs_);
+  auto kept = [&](int x, int y) {
+    for (const Cell c : keepFree)
+      if (c.x == x && c.y == y) return true;
+    return false;
+  };
+  for (const Disc& d : discs_) {
+    const double reach = d.radius + std::max(inflation, 0.0);
+    if (!(reach >= 0.0) || !std::isfinite(reach) || !d.centre.allFinite()) continue;
+    const int x0 = std::max(0, int(std::floor(std::max(d.centre.x() - reach, -1.0))));
+    const int y0 = std::max(0, int(std::floor(std::max(d.centre.y() - reach, -1.0))));
+    const int x1 = std::min(grid_.width() - 1, int(std::ceil(std::min(d.centre.x() + reach, double(grid_.width())))));
+    const int y1 = std::min(grid_.height() - 1, int(std::ceil(std::min(d.centre.y() + reach, double(grid_.height())))));
+    for (int y = y0; y <= y1; ++y)
+      for (int x = x0; x <= x1; ++x) {
+        if (planning_.blocked(x, y) || kept(x, y)) continue;
+        if ((Vec2(x, y) - d.centre).squaredNorm() >= reach * reach) continue;
+        planning_.setBlocked(x, y, true);
+        stamped_.push_back(Cell{x, y});
+      }
+  }
 }
 
 void World::setFieldParams(const FieldParams& field) {
@@ -49,18 +87,18 @@ void World::requireMemoryFor(Algorithm algorithm, const PlannerConfig& config) c
 
 std::unique_ptr<Planner> makePlanner(Algorithm algorithm, const World& world, const PlannerConfig& config) {
   world.requireMemoryFor(algorithm, config);
+  const OccupancyGrid& grid = world.planningGrid();  // the static map unless discs are stamped on it
   switch (algorithm) {
-    case Algorithm::AStar: return std::make_unique<AStarPlanner>(world.grid(), config.astar);
-    case Algorithm::ThetaStar: return std::make_unique<ThetaStarPlanner>(world.grid(), config.astar);
-    case Algorithm::Jps: return std::make_unique<JpsPlanner>(world.grid(), config.astar);
-    case Algorithm::Apf: return std::make_unique<TraditionalApfPlanner>(world.grid(), world.distance(), config.field, config.apf);
+    case Algorithm::AStar: return std::make_unique<AStarPlanner>(grid, config.astar);
+    case Algorithm::ThetaStar: return std::make_unique<ThetaStarPlanner>(grid, config.astar);
+    case Algorithm::Jps: return std::make_unique<JpsPlanner>(grid, config.astar);
+    case Algorithm::Apf: return std::make_unique<TraditionalApfPlanner>(grid, world.distance(), config.field, config.apf);
     case Algorithm::ModifiedApf:
-      return std::make_unique<ModifiedApfPlanner>(world.grid(), world.distance(), config.field, config.apf,
-                                                  config.modifiedApf);
+      return std::make_unique<ModifiedApfPlanner>(grid, world.distance(), config.field, config.apf, config.modifiedApf);
     case Algorithm::ModifiedAStar:
-      return std::make_unique<ModifiedAStarPlanner>(world.grid(), world.distance(), config.field, config.astar,
+      return std::make_unique<ModifiedAStarPlanner>(grid, world.distance(), config.field, config.astar,
                                                     config.modifiedAStar);
-    case Algorithm::Hybrid: return std::make_unique<FusionPlanner>(world.grid(), world.distance(), config);
+    case Algorithm::Hybrid: return std::make_unique<FusionPlanner>(grid, world.distance(), config);
   }
   return nullptr;
 }

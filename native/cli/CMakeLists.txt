@@ -11,7 +11,7 @@ find_path(FIELDSTAR_STB_DIR stb/stb_image_write.h PATHS /usr/include REQUIRED)
 
 add_executable(fieldstar_cli
   src/main.cpp src/common.cpp src/report.cpp src/plan.cpp src/batch.cpp src/bench.cpp src/bench_suite.cpp
-  src/scenarios.cpp src/svg.cpp src/png.cpp src/budget.cpp)
+  src/scenarios.cpp src/simulate.cpp src/svg.cpp src/png.cpp src/budget.cpp)
 set_target_properties(fieldstar_cli PROPERTIES OUTPUT_NAME fieldstar)
 target_include_directories(fieldstar_cli PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/src" "${FIELDSTAR_STB_DIR}")
 target_link_libraries(fieldstar_cli PRIVATE fieldstar::core fieldstar::io fieldstar::assets CLI11::CLI11

@@ -24,12 +24,13 @@ enum class EventType : std::uint8_t {
   Descent,               ///< robust hybrid: APF slid back into a known minimum; the path follows the field's
                          ///< discrete descent from the border instead (at = border, to = the sink reached)
   Shortened,             ///< robust hybrid: line-of-sight shortcuts (value = length saved [cells])
+  Replan,                ///< a Simulation planned again (value = the ReplanReason as a number, at = the robot)
   Finished,              ///< the run ended (value = the Status as a number)
 };
 
 /// "apf_step", "node_expanded", "oscillation", "local_minimum", "handoff", "handoff",
 /// "border", "border_rejected", "repulsion", "segment", "hedge", "descent", "shortened",
-/// "finished" (the CLI JSON names).
+/// "replan", "finished" (the CLI JSON names).
 std::string_view eventName(EventType t);
 /// ApfStep and NodeExpanded: emitted only to sinks that ask for them (there can be millions).
 inline bool isHighVolume(EventType t) { return t == EventType::ApfStep || t == EventType::NodeExpanded; }

@@ -15,10 +15,16 @@
 #include "fieldstar/big_alloc.hpp"
 #include "fieldstar/types.hpp"
 
+#include <algorithm>
 #include <vector>
 
 namespace fieldstar {
 
+/// A disc obstacle that is not in the grid (a moving obstacle where it is now) [cells].
+struct Disc {
+  Vec2 centre = Vec2::Zero();
+  double radius = 0.0;
+};
 
 /// Exact squared Euclidean distance transform (Felzenszwalb-Huttenlocher). For each cell, the
 /// squared distance in cells from its centre to the nearest blocked cell centre; blocked cells get
@@ -41,13 +47,25 @@ class DistanceField {
   int height() const { return height_; }
   bool empty() const { return rho_.empty(); }
   /// Distance from cell centre to the nearest obstacle surface (centre distance - 0.5), clamped
-  /// to minimumDistance [cells].
-  float rhoAt(int x, int y) const { return rho_[index(x, y)]; }
+  /// to minimumDistance [cells]; with discs set, the nearer of that and the nearest disc surface.
+  float rhoAt(int x, int y) const {
+    const float r = rho_[index(x, y)];
+    return discs_ == nullptr ? r : std::min(r, float(discDistance(Vec2(x, y))));
+  }
   /// Bilinear samples at a sub-cell position (clamped to the grid).
   double rho(const Vec2& p) const;
   Vec2 rhoGradient(const Vec2& p) const;
   /// rho and its gradient in one pass (the hot path of every APF step).
   void sample(const Vec2& p, double& rho, Vec2& gradient) const;
+
+  /// Dynamic obstacles on top of the static field, without a rebuild: rho becomes the smaller of
+  /// the grid's rho and the distance to the nearest disc surface (its gradient then points away
+  /// from that disc's centre). Not owned; nullptr (the default) switches them off. Every
+  /// PotentialField on this field sees them, so every planner's repulsion does.
+  void setDiscs(const std::vector<Disc>* discs) { discs_ = discs; }
+  const std::vector<Disc>* discs() const { return discs_; }
+  /// Distance from p to the nearest disc surface (negative inside); +infinity without discs [cells].
+  double discDistance(const Vec2& p) const;
 
  private:
   std::size_t index(int x, int y) const { return std::size_t(y) * std::size_t(width_) + std::size_t(x); }
@@ -57,6 +75,7 @@ class DistanceField {
   float gradientX(int x, int y) const;
   float gradientY(int x, int y) const;
   std::vector<float, detail::BigAllocator<float>> rho_;
+  const std::vector<Disc>* discs_ = nullptr;
 };
 
 /// A view of the total field for one goal and one set of gains. Cheap to copy; refers to the

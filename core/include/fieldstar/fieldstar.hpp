@@ -17,6 +17,7 @@
 #include "fieldstar/modified_astar.hpp"
 #include "fieldstar/params.hpp"
 #include "fieldstar/path.hpp"
+#include "fieldstar/simulation.hpp"
 #include "fieldstar/planner.hpp"
 #include "fieldstar/types.hpp"
 #include "fieldstar/world.hpp"

@@ -11,6 +11,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace fieldstar {
 
@@ -27,6 +28,16 @@ class World {
   void setGrid(OccupancyGrid grid);
   /// Rebuilds the distance field if the border / minimum-distance settings changed.
   void setFieldParams(const FieldParams& field);
+  /// Moving obstacles where they are now (Simulation): the field repels from `discs` analytically
+  /// (DistanceField::setDiscs, no rebuild) and planningGrid() marks every cell whose centre lies
+  /// within a disc's radius + `inflation` as blocked, except the `keepFree` cells (a query's start
+  /// and goal stay valid). grid() stays the static map. Planners made after the first call search
+  /// planningGrid(); each call edits it in place (its revision moves on, so searches refresh).
+  void setDynamicObstacles(std::vector<Disc> discs, double inflation, const std::vector<Cell>& keepFree);
+  const std::vector<Disc>& dynamicObstacles() const { return discs_; }
+  /// The grid the planners search: grid() plus the stamped discs once setDynamicObstacles was called.
+  const OccupancyGrid& planningGrid() const { return dynamic_ ? planning_ : grid_; }
+
   /// Time the last distance-field build took [ms]; 0 while no field has been needed.
   double fieldBuildMs() const { return fieldBuildMs_; }
 
@@ -49,6 +60,11 @@ class World {
   mutable DistanceField distance_;
   mutable bool built_ = false;
   mutable double fieldBuildMs_ = 0.0;
+  // Dynamic obstacles: the discs the field sees, the planners' grid and the cells stamped on it.
+  bool dynamic_ = false;
+  std::vector<Disc> discs_;
+  OccupancyGrid planning_;
+  std::vector<Cell> stamped_;
 };
 
 /// A planner of the given kind on `world` (which must outlive it). Algorithm::ModifiedAStar

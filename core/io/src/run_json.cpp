@@ -104,6 +104,7 @@ Json eventJson(const Event& e) {
       j["route_index"] = int(e.value);
       j["probe_end"] = pointJson(e.to);
       break;
+    case EventType::Replan: j["reason"] = text(replanReasonName(ReplanReason(int(e.value)))); break;
     case EventType::SegmentJoined:
       j["segment"] = text(segmentName(e.algorithm));
       j["first"] = int(e.value);
@@ -119,6 +120,46 @@ Json segmentJson(const Segment& s) {
   j["first"] = s.first;
   j["last"] = s.last;
   j["planner"] = text(algorithmName(s.algorithm));
+  return j;
+}
+
+Json simulationJson(const RunInfo& info, const Simulation& sim, const RunJsonOptions& options) {
+  Json j;
+  j["algo"] = text(algorithmName(sim.algorithm()));
+  j["status"] = text(simulationStatusName(sim.status()));
+  j["time"] = roundTo(sim.time(), kTimeDecimals);
+  if (options.path) {
+    Json trajectory = Json::array();
+    for (const TrajectoryPoint& p : sim.trajectory())
+      trajectory.push_back(Json::array({roundTo(p.t, kTimeDecimals), roundTo(p.p.x(), kPointDecimals), roundTo(p.p.y(), kPointDecimals)}));
+    j["trajectory"] = std::move(trajectory);
+  }
+  j["replans"] = sim.replans();
+  j["plans"] = sim.plans();
+  j["min_clearance"] = roundTo(sim.minClearance(), kPointDecimals);
+  j["length"] = sim.length();
+  if (options.events) {
+    Json events = Json::array();
+    for (const SimulationEvent& e : sim.events()) {
+      Json ej = eventJson(e.event);
+      ej["time"] = roundTo(e.time, kTimeDecimals);
+      events.push_back(std::move(ej));
+    }
+    j["events"] = std::move(events);
+  }
+  j["message"] = sim.message();
+  j["robot"] = Json{{"radius", sim.robot().radius}, {"speed", sim.robot().speed}};
+  j["dt"] = sim.params().dt;
+  j["max_time"] = sim.params().maxTime;
+  j["moving"] = sim.moving().size();
+  if (!info.scenario.empty()) j["scenario"] = info.scenario;
+  if (!info.map.empty()) j["map"] = info.map;
+  j["size"] = Json::array({info.width, info.height});
+  j["start"] = cellJson(info.start);
+  j["goal"] = cellJson(info.goal);
+  j["mode"] = text(fusionModeName(info.config.fusion.mode));
+  j["connectivity"] = info.config.astar.connectivity;
+  j["heuristic"] = text(heuristicName(info.config.astar.heuristic));
   return j;
 }
 

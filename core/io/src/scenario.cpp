@@ -171,6 +171,67 @@ OccupancyGrid buildMap(const Context& cx, const json& map, const Resolver& resol
   return g;
 }
 
+// Coordinates of moving obstacles: finite and within this of the origin [cells].
+constexpr double kMaxCoordinate = 1e7;
+
+RobotParams robotParams(const Context& cx, const json& r) {
+  if (!r.is_object()) cx.fail("robot", "robot: " + shortDump(r) + " is not an object");
+  RobotParams robot;
+  for (auto it = r.begin(); it != r.end(); ++it)
+    if (it.key() != "radius" && it.key() != "speed") cx.fail("robot", "robot: unknown field '" + it.key() + "'");
+  if (r.contains("radius")) {
+    robot.radius = number(cx, r["radius"], "robot", "robot.radius");
+    if (robot.radius < 0 || robot.radius > kMaxCoordinate)
+      cx.fail("robot", "robot.radius: " + shortDump(r["radius"]) + " must be in [0, 1e7]");
+  }
+  if (r.contains("speed")) {
+    robot.speed = number(cx, r["speed"], "robot", "robot.speed");
+    if (!(robot.speed > 0) || robot.speed > kMaxCoordinate)
+      cx.fail("robot", "robot.speed: " + shortDump(r["speed"]) + " must be > 0 (and at most 1e7)");
+  }
+  return robot;
+}
+
+std::vector<MovingDisc> movingDiscs(const Context& cx, const json& m) {
+  if (!m.is_array()) cx.fail("moving", "moving: " + shortDump(m) + " is not an array");
+  if (m.size() > kMaxMovingObstacles)
+    cx.fail("moving", "moving: " + std::to_string(m.size()) + " obstacles, more than " + std::to_string(kMaxMovingObstacles));
+  std::vector<MovingDisc> out;
+  for (std::size_t i = 0; i < m.size(); ++i) {
+    const json& o = m[i];
+    const std::string at = "moving[" + std::to_string(i) + "]";
+    if (!o.is_object()) cx.fail("moving", at + ": " + shortDump(o) + " is not an object");
+    for (auto it = o.begin(); it != o.end(); ++it)
+      if (it.key() != "radius" && it.key() != "speed" && it.key() != "path")
+        cx.fail("moving", at + ": unknown field '" + it.key() + "'");
+    MovingDisc d;
+    if (o.contains("radius")) {
+      d.radius = number(cx, o["radius"], "moving", at + ".radius");
+      if (d.radius < 0 || d.radius > kMaxCoordinate) cx.fail("moving", at + ".radius: " + shortDump(o["radius"]) + " must be in [0, 1e7]");
+    }
+    if (o.contains("speed")) {
+      d.speed = number(cx, o["speed"], "moving", at + ".speed");
+      if (d.speed < 0 || d.speed > kMaxCoordinate) cx.fail("moving", at + ".speed: " + shortDump(o["speed"]) + " must be in [0, 1e7]");
+    }
+    if (!o.contains("path")) cx.fail("moving", at + ": missing \"path\"");
+    const json& path = o["path"];
+    if (!path.is_array() || path.empty()) cx.fail("moving", at + ".path: " + shortDump(path) + " is not a non-empty array of [x, y]");
+    if (path.size() > kMaxMovingPathPoints)
+      cx.fail("moving", at + ".path: " + std::to_string(path.size()) + " points, more than " + std::to_string(kMaxMovingPathPoints));
+    for (std::size_t k = 0; k < path.size(); ++k) {
+      const json& p = path[k];
+      const std::string where = at + ".path[" + std::to_string(k) + "]";
+      if (!p.is_array() || p.size() != 2) cx.fail("moving", where + ": " + shortDump(p) + " is not an [x, y] pair");
+      const double x = number(cx, p[0], "moving", where + "[0]"), y = number(cx, p[1], "moving", where + "[1]");
+      if (std::abs(x) > kMaxCoordinate || std::abs(y) > kMaxCoordinate)
+        cx.fail("moving", where + ": " + shortDump(p) + " is further than 1e7 cells from the origin");
+      d.path.emplace_back(x, y);
+    }
+    out.push_back(std::move(d));
+  }
+  return out;
+}
+
 }  // namespace
 
 OccupancyGrid parseMapFile(std::string_view content, const std::string& source, const ReadLimits& limits) {
@@ -227,6 +288,8 @@ Scenario parseScenario(std::string_view text, const std::string& source, const R
       cx.fail("parameters", e.what());
     }
   }
+  if (root.contains("robot")) s.robot = robotParams(cx, root["robot"]);
+  if (root.contains("moving")) s.moving = movingDiscs(cx, root["moving"]);
   if (root.contains("expected")) {
     const json& e = root["expected"];
     if (!e.is_object()) cx.fail("expected", "expected: not an object");

@@ -59,6 +59,18 @@ void requireMemoryFlag(double maxMemoryMB);
 /// run could not afford, or a file larger than the budget, is refused before it is allocated.
 io::ReadLimits readLimitsFor(Algorithm algorithm, double maxMemoryMB);
 
+struct SimulateOptions {
+  PlannerFlags planner;
+  std::string scenario;         ///< built-in name or a scenario .json file (with "robot" and "moving")
+  std::string dt;               ///< tick [s], text until checked (default 0.05)
+  std::string maxTime;          ///< [s] (default 60)
+  std::string format = "json";  ///< json | text | svg
+  std::string output;
+  double maxMemoryMB = kDefaultMemoryLimitMB;
+};
+/// `fieldstar simulate` (simulate.cpp): exit 0 reached without collision, 1 otherwise, 2 bad input.
+int runSimulate(const SimulateOptions& options);
+
 struct ScenariosOptions {
   std::string format = "text";  ///< text | json
   std::string output;

@@ -119,6 +119,19 @@ int run(int argc, char** argv) {
   addMemoryFlag(*benchCmd, bench.maxMemoryMB);
   const auto benchParams = addPlannerFlags(*benchCmd, bench.planner, "");
 
+  SimulateOptions simulate;
+  CLI::App* simulateCmd = app.add_subcommand(
+      "simulate", "Drive a robot (the scenario's \"robot\") toward the goal among moving obstacles (\"moving\"), "
+                  "replanning when needed; exit 0 reached without collision, 1 otherwise");
+  simulateCmd->add_option("--scenario", simulate.scenario, "a built-in scenario (see `fieldstar scenarios`) or a scenario .json file")
+      ->type_name("NAME");
+  simulateCmd->add_option("--dt", simulate.dt, "tick length [s] (default 0.05)")->type_name("S");
+  simulateCmd->add_option("--max-time", simulate.maxTime, "the run ends with timeout at this time [s] (default 60)")->type_name("S");
+  simulateCmd->add_option("--format", simulate.format, "json | text | svg (default json)")->type_name("FORMAT");
+  simulateCmd->add_option("-o,--output", simulate.output, "write to FILE instead of stdout")->type_name("FILE");
+  addMemoryFlag(*simulateCmd, simulate.maxMemoryMB);
+  const auto simulateParams = addPlannerFlags(*simulateCmd, simulate.planner, "hybrid");
+
   ScenariosOptions scenarios;
   CLI::App* scenariosCmd = app.add_subcommand("scenarios", "List the built-in scenarios, one line each");
   scenariosCmd->add_option("--format", scenarios.format, "text | json (default text)")->type_name("FORMAT");
@@ -126,8 +139,10 @@ int run(int argc, char** argv) {
 
   if (argc > 1 && argv[1][0] != '-') {
     const std::string command = argv[1];
-    const bool known = command == "plan" || command == "batch" || command == "bench" || command == "scenarios";
-    if (!known) throw UsageError("unknown command '" + command + "' (plan, batch, bench, scenarios; see fieldstar --help)");
+    const bool known = command == "plan" || command == "batch" || command == "bench" || command == "scenarios" ||
+                       command == "simulate";
+    if (!known)
+      throw UsageError("unknown command '" + command + "' (plan, batch, bench, simulate, scenarios; see fieldstar --help)");
   }
   try {
     app.parse(argc, argv);
@@ -152,6 +167,10 @@ int run(int argc, char** argv) {
   if (*benchCmd) {
     markGiven(bench.planner, benchParams);
     return runBench(bench);
+  }
+  if (*simulateCmd) {
+    markGiven(simulate.planner, simulateParams);
+    return runSimulate(simulate);
   }
   if (*scenariosCmd) return runScenarios(scenarios);
   std::fprintf(stderr, "fieldstar: no command (see fieldstar --help)\n");

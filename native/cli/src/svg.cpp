@@ -322,4 +322,90 @@ std::string renderSvg(const SvgScene& s) {
   return out.str();
 }
 
+std::string renderSimulationSvg(const SimulationSvgScene& s) {
+  const Simulation& sim = *s.sim;
+  const OccupancyGrid& grid = sim.grid();
+  Layout L;
+  L.width = grid.width();
+  L.height = grid.height();
+  L.scale = kMapPixels / double(std::max(L.width, L.height));
+  int sub = 1;
+  while (std::size_t((L.width + sub - 1) / sub) * std::size_t((L.height + sub - 1) / sub) > kMaxImageCells) ++sub;
+  const int iw = (L.width + sub - 1) / sub, ih = (L.height + sub - 1) / sub;
+  std::vector<std::uint8_t> rgb(std::size_t(iw) * std::size_t(ih) * 3, 255);
+  for (int j = 0; j < ih; ++j)
+    for (int i = 0; i < iw; ++i) {
+      if (!grid.blocked(i * sub, j * sub)) continue;
+      const std::size_t k = std::size_t(j) * std::size_t(iw) + std::size_t(i);
+      rgb[3 * k] = palette::obstacle.r;
+      rgb[3 * k + 1] = palette::obstacle.g;
+      rgb[3 * k + 2] = palette::obstacle.b;
+    }
+  const double keyTop = L.oy + L.mapH() + 10.0;
+  const double totalW = std::max(L.ox + L.mapW() + kMargin, L.ox + 420.0 + kMargin);
+  const double totalH = keyTop + 30.0;
+  const std::string trackColour = "#d9534f", robotColour = hex(colorFor(sim.algorithm()));
+
+  std::ostringstream out;
+  out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+  out << "<svg xmlns=\"http://www.w3.org/2000/svg\" xmlns:xlink=\"http://www.w3.org/1999/xlink\" version=\"1.1\" width=\""
+      << std::lround(totalW) << "\" height=\"" << std::lround(totalH) << "\" viewBox=\"0 0 " << num(totalW) << " "
+      << num(totalH) << "\" font-family=\"DejaVu Sans, Helvetica, Arial, sans-serif\">\n";
+  out << "<title>" << xmlEscape(s.title) << "</title>\n";
+  out << "<desc>" << xmlEscape(s.subtitle) << "</desc>\n";
+  out << "<rect x=\"0\" y=\"0\" width=\"" << num(totalW) << "\" height=\"" << num(totalH) << "\" fill=\"#ffffff\"/>\n";
+  text(out, L.ox, 20.0, s.title, 15.0, " font-weight=\"bold\"");
+  text(out, L.ox, 38.0, s.subtitle, kFont);
+  const std::string imageAttrs = "\" preserveAspectRatio=\"none\" image-rendering=\"optimizeSpeed\" style=\"image-rendering:pixelated\"";
+  out << "<g id=\"map\">\n";
+  out << "<image id=\"obstacles\" x=\"" << num(L.ox) << "\" y=\"" << num(L.oy) << "\" width=\"" << num(L.mapW())
+      << "\" height=\"" << num(L.mapH()) << imageAttrs << " xlink:href=\"data:image/png;base64,"
+      << encodePngBase64(iw, ih, 3, rgb) << "\"/>\n";
+  out << "<rect x=\"" << num(L.ox) << "\" y=\"" << num(L.oy) << "\" width=\"" << num(L.mapW()) << "\" height=\""
+      << num(L.mapH()) << "\" fill=\"none\" stroke=\"#444\" stroke-width=\"1\"/>\n";
+  out << "</g>\n";
+  // Swept tracks: the polyline as wide as the disc, translucent; the disc where it ends.
+  out << "<g id=\"tracks\">\n";
+  const std::vector<Disc> finalDiscs = sim.discsAt(sim.time());
+  for (std::size_t i = 0; i < sim.moving().size(); ++i) {
+    const MovingDisc& d = sim.moving()[i];
+    if (d.path.size() > 1)
+      polyline(out, L, d.path, 0, int(d.path.size()) - 1, trackColour, std::max(2.0 * d.radius * L.scale, 1.0), 0.25);
+    out << "<circle cx=\"" << num(L.X(finalDiscs[i].centre.x())) << "\" cy=\"" << num(L.Y(finalDiscs[i].centre.y()))
+        << "\" r=\"" << num(std::max(d.radius * L.scale, 1.0)) << "\" fill=\"" << trackColour
+        << "\" fill-opacity=\"0.7\" stroke=\"#000\" stroke-width=\"0.8\"/>\n";
+  }
+  out << "</g>\n";
+  out << "<g id=\"trajectory\">\n";
+  std::vector<Vec2> points;
+  for (const TrajectoryPoint& p : sim.trajectory()) points.push_back(p.p);
+  if (points.size() > 1) {
+    polyline(out, L, points, 0, int(points.size()) - 1, "#ffffff", 5.0, 0.8);
+    polyline(out, L, points, 0, int(points.size()) - 1, robotColour, 2.5, 1.0);
+  }
+  out << "<circle cx=\"" << num(L.X(sim.position().x())) << "\" cy=\"" << num(L.Y(sim.position().y())) << "\" r=\""
+      << num(std::max(sim.robot().radius * L.scale, 2.0)) << "\" fill=\"none\" stroke=\"" << robotColour
+      << "\" stroke-width=\"2\"/>\n";
+  out << "</g>\n";
+  out << "<g id=\"markers\">\n";
+  for (const SimulationEvent& e : sim.events())
+    if (e.event.type == EventType::Replan) diamond(out, L.X(e.event.at.x()), L.Y(e.event.at.y()), 5.0, palette::borderPoint);
+  circle(out, L.X(s.start.x()), L.Y(s.start.y()), 7.0, palette::start, "#ffffff", 2.0);
+  circle(out, L.X(sim.goal().x()), L.Y(sim.goal().y()), 7.0, palette::goal, "#ffffff", 2.0);
+  out << "</g>\n";
+  out << "<g id=\"key\">\n";
+  const double y = keyTop + 10.0;
+  out << "<line x1=\"" << num(L.ox) << "\" y1=\"" << num(y) << "\" x2=\"" << num(L.ox + 20) << "\" y2=\"" << num(y)
+      << "\" stroke=\"" << robotColour << "\" stroke-width=\"3\"/>\n";
+  text(out, L.ox + 26.0, y + 4.0, "trajectory", kFont);
+  out << "<line x1=\"" << num(L.ox + 110) << "\" y1=\"" << num(y) << "\" x2=\"" << num(L.ox + 130) << "\" y2=\"" << num(y)
+      << "\" stroke=\"" << trackColour << "\" stroke-opacity=\"0.4\" stroke-width=\"8\"/>\n";
+  text(out, L.ox + 136.0, y + 4.0, "swept track", kFont);
+  diamond(out, L.ox + 240, y, 5.0, palette::borderPoint);
+  text(out, L.ox + 252.0, y + 4.0, "replan (" + std::to_string(sim.replans()) + ")", kFont);
+  out << "</g>\n";
+  out << "</svg>\n";
+  return out.str();
+}
+
 }  // namespace fieldstar::cli

@@ -26,6 +26,17 @@ struct SvgScene {
 /// A complete, well-formed SVG document.
 std::string renderSvg(const SvgScene& scene);
 
+/// The SVG figure of a simulation: the static map, each moving obstacle's swept track (its
+/// polyline drawn as wide as the disc) and where it is at the end, the robot's trajectory, the
+/// replan points, start and goal.
+struct SimulationSvgScene {
+  const Simulation* sim = nullptr;
+  Vec2 start = Vec2::Zero();
+  std::string title;
+  std::string subtitle;
+};
+std::string renderSimulationSvg(const SimulationSvgScene& scene);
+
 /// PNG (8-bit, `channels` = 3 or 4, rows top to bottom) as base64, for a data: URI.
 std::string encodePngBase64(int width, int height, int channels, const std::vector<std::uint8_t>& pixels);
 

@@ -14,6 +14,7 @@
 
 #include "fieldstar/config.hpp"
 #include "fieldstar/planner.hpp"
+#include "fieldstar/simulation.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -57,5 +58,11 @@ Json segmentJson(const Segment& s);  ///< {"algo": segmentName, "first", "last",
 Json resultJson(const PlanResult& result, const RunJsonOptions& options = {});
 /// The `plan` object: the result with field_ms and what the run was about (the CLI's JSON).
 Json planJson(const RunInfo& info, const PlanResult& result, const RunJsonOptions& options = {});
+
+/// The `simulate` object: algo, status (reached | collision | timeout | no_path), time [s],
+/// trajectory [[t, x, y], ...] (one per tick from t = 0), replans, plans, min_clearance [cells],
+/// length [cells], events (the planner's, each with "time"; "replan" with its "reason"), message,
+/// robot, dt, max_time, moving (the count), then what the run was about as in planJson.
+Json simulationJson(const RunInfo& info, const Simulation& sim, const RunJsonOptions& options = {});
 
 }  // namespace fieldstar::io

@@ -10,6 +10,8 @@
 //        | {"generator": "random", "width": W, "height": H, "density": 0.2, "seed": 7}
 //        | {"generator": "maze", "cols": C, "rows": R, "corridor": 4, "wall": 2, "seed": 3},
 //   "start": [x, y], "goal": [x, y],
+//   "robot": {"radius": 0.5, "speed": 4},                       (cells, cells/s; for simulate)
+//   "moving": [{"radius": 1, "path": [[x, y], ...], "speed": 2}],  (ping-pong discs; simulate)
 //   "parameters": {"repulsive-gain": 500, "connectivity": 8, "heuristic": "octile", "mode": "robust", ...},
 //   "expected": {"astar": "reached", "apf": "local_minimum", "hybrid": "reached",
 //                "hybrid_min_local_minima": 2, "hybrid_first_astar_ends_at": "border"}
@@ -19,12 +21,14 @@
 #include "fieldstar/config.hpp"
 #include "fieldstar/grid.hpp"
 #include "fieldstar/io/read_error.hpp"
+#include "fieldstar/simulation.hpp"
 
 #include <functional>
 #include <map>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace fieldstar::io {
 
@@ -42,7 +46,13 @@ struct Scenario {
   Cell start, goal;
   PlannerConfig config = defaultPlannerConfig();
   ExpectedOutcome expected;
+  RobotParams robot;                ///< the robot of `simulate` (defaults when not given)
+  std::vector<MovingDisc> moving;   ///< moving obstacles of `simulate` (plan ignores them)
 };
+
+/// Most points of one moving obstacle's path, and most moving obstacles, a scenario may give.
+constexpr std::size_t kMaxMovingPathPoints = 10000;
+constexpr std::size_t kMaxMovingObstacles = 10000;
 
 /// Returns the text of a file named in a scenario (relative path as written), or nullopt.
 using Resolver = std::function<std::optional<std::string>(const std::string& path)>;
