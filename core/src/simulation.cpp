@@ -2,6 +2,8 @@
 // docs/algorithm.md, "Moving obstacles").
 #include "fieldstar/simulation.hpp"
 
+#include "fieldstar/field.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <deque>
@@ -55,6 +57,25 @@ bool reachable(const OccupancyGrid& grid, Cell from, Cell to) {
 }
 }  // namespace
 
+OccupancyGrid inflateForRobot(const OccupancyGrid& grid, double radius) {
+  if (!(radius > 0.0) || grid.empty()) return grid;
+  // Two unit squares whose centres are d apart are at least d - sqrt(2) apart: blocking every cell
+  // whose centre is nearer than radius + sqrt(2) to a blocked cell's centre (or to the outside)
+  // leaves only cells whose every point is at least `radius` from every blocked square.
+  std::vector<float> d2;
+  squaredDistanceTransform(grid, d2);
+  const double reach = radius + std::sqrt(2.0);
+  OccupancyGrid out = grid;
+  for (int y = 0; y < grid.height(); ++y)
+    for (int x = 0; x < grid.width(); ++x) {
+      if (grid.blocked(x, y)) continue;
+      const double border = std::min({x + 1, y + 1, grid.width() - x, grid.height() - y});
+      const double nearest = std::min(std::sqrt(double(d2[grid.index(x, y)])), border);
+      if (nearest < reach) out.setBlocked(x, y, true);
+    }
+  return out;
+}
+
 double movingDiscPathLength(const MovingDisc& disc) {
   double length = 0.0;
   for (std::size_t i = 1; i < disc.path.size(); ++i) length += (disc.path[i] - disc.path[i - 1]).norm();
@@ -102,7 +123,7 @@ std::string_view replanReasonName(ReplanReason r) {
 Simulation::Simulation(OccupancyGrid grid, const Vec2& start, const Vec2& goal, const RobotParams& robot,
                        std::vector<MovingDisc> moving, Algorithm algorithm, const PlannerConfig& config,
                        const SimulationParams& params)
-    : world_(std::move(grid), config.field), robot_(robot), moving_(std::move(moving)), algorithm_(algorithm),
+    : map_(std::move(grid)), world_(inflateForRobot(map_, robot.radius), config.field), robot_(robot), moving_(std::move(moving)), algorithm_(algorithm),
       config_(config), params_(params), position_(start), goal_(goal) {
   require(std::isfinite(robot_.radius) && robot_.radius >= 0.0, "robot.radius " + num(robot_.radius) + " must be >= 0");
   require(std::isfinite(robot_.speed) && robot_.speed > 0.0, "robot.speed " + num(robot_.speed) + " must be > 0");
@@ -119,9 +140,9 @@ Simulation::Simulation(OccupancyGrid grid, const Vec2& start, const Vec2& goal, 
   require(std::isfinite(params_.lookAhead) && params_.lookAhead >= 0.0, "look-ahead must be >= 0");
   require(std::isfinite(params_.safetyMargin) && params_.safetyMargin >= 0.0, "safety margin must be >= 0");
   require(std::isfinite(params_.retryInterval) && params_.retryInterval >= 0.0, "retry interval must be >= 0");
-  require(finite(start) && world_.grid().pointIsFree(start), "start is outside the map or on an obstacle");
-  require(finite(goal) && world_.grid().pointIsFree(goal), "goal is outside the map or on an obstacle");
-  staticallyReachable_ = reachable(world_.grid(), cellOf(start), cellOf(goal));
+  require(finite(start) && map_.pointIsFree(start), "start is outside the map or on an obstacle");
+  require(finite(goal) && map_.pointIsFree(goal), "goal is outside the map or on an obstacle");
+  staticallyReachable_ = reachableForRobot(cellOf(start), cellOf(goal));
   // The planner searches the grid with the discs stamped on it (World::planningGrid).
   world_.setDynamicObstacles(discsAt(0.0), robot_.radius + params_.safetyMargin, {cellOf(start), cellOf(goal)});
   planner_ = makePlanner(algorithm_, world_, config_);
@@ -137,11 +158,19 @@ std::vector<Disc> Simulation::discsAt(double t) const {
   return out;
 }
 
+bool Simulation::reachableForRobot(Cell from, Cell to) const {
+  // On the inflated map, with the two end cells open as the planners' queries keep them.
+  OccupancyGrid g = world_.grid();
+  if (map_.free(from)) g.setBlocked(from.x, from.y, false);
+  if (map_.free(to)) g.setBlocked(to.x, to.y, false);
+  return reachable(g, from, to);
+}
+
 void Simulation::setGoal(const Vec2& goal) {
-  require(finite(goal) && world_.grid().pointIsFree(goal), "goal is outside the map or on an obstacle");
+  require(finite(goal) && map_.pointIsFree(goal), "goal is outside the map or on an obstacle");
   goal_ = goal;
   goalMoved_ = true;
-  staticallyReachable_ = reachable(world_.grid(), cellOf(position_), cellOf(goal));
+  staticallyReachable_ = reachableForRobot(cellOf(position_), cellOf(goal));
 }
 
 void Simulation::setMovingDisc(std::size_t index, const MovingDisc& disc) {
@@ -158,7 +187,7 @@ void Simulation::addMovingDisc(const MovingDisc& disc) {
 }
 
 double Simulation::staticClearance(const Vec2& p) const {
-  const OccupancyGrid& grid = world_.grid();
+  const OccupancyGrid& grid = map_;
   const Cell c = cellOf(p);
   double best = std::numeric_limits<double>::infinity();
   // Rings of cells around c; a cell of ring k is at least k - 1 from p (p lies in cell c).
@@ -280,7 +309,7 @@ SimulationStatus Simulation::step(double dt) {
   const std::vector<Disc> discs = discsAt(time_);
   if (plans_ == 0) {
     if (!staticallyReachable_) {
-      finish(SimulationStatus::NoPath, "the goal is not reachable from the start on the static map");
+      finish(SimulationStatus::NoPath, "the goal is not reachable from the start on the static map (for a robot of this radius)");
       return status_;
     }
     replan(discs);
@@ -353,7 +382,7 @@ void Simulation::evade(const std::vector<Disc>& ahead, double dt) {
     for (double fraction : {1.0, 0.5}) {
       const double a = 2.0 * kPi * k / 16.0;
       const Vec2 q = position_ + fraction * step * Vec2(std::cos(a), std::sin(a));
-      if (!world_.grid().pointIsFree(q) || !world_.grid().segmentIsFree(position_, q)) continue;
+      if (!map_.pointIsFree(q) || !map_.segmentIsFree(position_, q)) continue;
       if (staticClearance(q) < threshold) continue;
       const double c = discClearance(q, ahead);
       if (c > bestClearance + 1e-12) {

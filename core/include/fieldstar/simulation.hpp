@@ -42,6 +42,12 @@ Vec2 movingDiscPosition(const MovingDisc& disc, double t);
 /// The length of the polyline of `disc` [cells].
 double movingDiscPathLength(const MovingDisc& disc);
 
+/// `grid` as the planners of a robot of `radius` see it: every cell whose centre is nearer than
+/// radius + sqrt(2) to a blocked cell's centre or to the outside is blocked too, so every point
+/// of a free cell keeps the robot's disc off the blocked cells (the configuration space,
+/// conservatively; radius 0 changes nothing).
+OccupancyGrid inflateForRobot(const OccupancyGrid& grid, double radius);
+
 /// The simulation's settings (units: seconds and cells).
 struct SimulationParams {
   double dt = 0.05;       ///< tick length of run() [s]
@@ -116,8 +122,10 @@ class Simulation {
   std::vector<Disc> discsAt(double t) const;
   const SimulationParams& params() const { return params_; }
   Algorithm algorithm() const { return algorithm_; }
+  /// The planners' world: the map inflated for the robot (inflateForRobot) with the discs on top.
   const World& world() const { return world_; }
-  const OccupancyGrid& grid() const { return world_.grid(); }
+  /// The static map (what collisions and clearances are measured against).
+  const OccupancyGrid& grid() const { return map_; }
 
   /// One point per tick from t = 0.
   const std::vector<TrajectoryPoint>& trajectory() const { return trajectory_; }
@@ -160,6 +168,9 @@ class Simulation {
   /// Moves the robot at most speed * dt where it keeps the most clearance from `ahead`.
   void evade(const std::vector<Disc>& ahead, double dt);
 
+  bool reachableForRobot(Cell from, Cell to) const;
+
+  OccupancyGrid map_;
   World world_;
   RobotParams robot_;
   std::vector<MovingDisc> moving_;
