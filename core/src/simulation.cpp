@@ -348,7 +348,8 @@ SimulationStatus Simulation::step(double dt) {
       moved = true;
     }
   }
-  if (!moved) evade(ahead, dt);
+  // Without a way forward the robot waits, and steps aside only when a disc comes within the margin.
+  if (!moved && discClearance(position_, ahead) < params_.safetyMargin) evade(ahead, dt);
   time_ += dt;
   trajectory_.push_back({time_, position_});
   observe(discsAt(time_));
