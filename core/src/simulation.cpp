@@ -301,11 +301,14 @@ Vec2 Simulation::advanceAlongPlan(double distance, std::size_t& index) const {
 SimulationStatus Simulation::step(double dt) {
   if (finished()) return status_;
   require(std::isfinite(dt) && dt > 0.0, "dt " + num(dt) + " must be > 0");
-  dt = std::min(dt, params_.maxTime - time_);
-  if (!(dt > 0.0)) {
+  // The last tick ends exactly at maxTime (sums of dt drift: 10 x 0.1 is not 1.0).
+  const double remaining = params_.maxTime - time_, slack = 1e-9 * params_.maxTime;
+  if (!(remaining > slack)) {
     finish(SimulationStatus::Timeout, "max-time " + num(params_.maxTime) + " s reached");
     return status_;
   }
+  const bool lastTick = dt >= remaining - slack;
+  if (lastTick) dt = remaining;
   const std::vector<Disc> discs = discsAt(time_);
   if (plans_ == 0) {
     if (!staticallyReachable_) {
@@ -350,7 +353,7 @@ SimulationStatus Simulation::step(double dt) {
   }
   // Without a way forward the robot waits, and steps aside only when a disc comes within the margin.
   if (!moved && discClearance(position_, ahead) < params_.safetyMargin) evade(ahead, dt);
-  time_ += dt;
+  time_ = lastTick ? params_.maxTime : time_ + dt;
   trajectory_.push_back({time_, position_});
   observe(discsAt(time_));
   if (finished()) return status_;

@@ -543,3 +543,128 @@ TEST_CASE("bench --suite movingai: per map queries, reached, time and length rat
   requireUsageError("bench --suite movingai --maps /nonexistent-folder", {"--maps", "/nonexistent-folder"});
   requireUsageError("bench --suite movingai --no-bundled", {"no maps"});
 }
+
+// ---------------------------------------------------------------------------------------------
+// simulate: the robot among moving obstacles.
+
+namespace {
+
+/// The `simulate` JSON contract.
+void checkSimulateJson(const json& j) {
+  for (const char* key : {"status", "time", "trajectory", "replans", "min_clearance", "length", "events"})
+    REQUIRE(j.contains(key));
+  const std::set<std::string> statuses = {"reached", "collision", "timeout", "no_path"};
+  CHECK(statuses.count(j["status"].get<std::string>()) == 1);
+  REQUIRE(j["trajectory"].is_array());
+  REQUIRE(j["trajectory"].size() >= 1);
+  CHECK(j["trajectory"][0][0].get<double>() == 0.0);
+  double last = -1.0;
+  for (const json& p : j["trajectory"]) {
+    REQUIRE(p.size() == 3);
+    CHECK(p[0].get<double>() > last);
+    last = p[0].get<double>();
+  }
+  CHECK(last == Approx(j["time"].get<double>()));
+  int replanEvents = 0;
+  for (const json& e : j["events"]) {
+    REQUIRE(e.contains("type"));
+    if (e["type"] == "replan") {
+      ++replanEvents;
+      const std::set<std::string> reasons = {"blocked", "local_minimum", "goal_moved", "retry"};
+      CHECK(reasons.count(e["reason"].get<std::string>()) == 1);
+    }
+  }
+  CHECK(replanEvents == j["replans"].get<int>());
+}
+
+std::string corridorScenario(const std::string& robot, const std::string& moving) {
+  return R"({"name": "dead end", "map": {"width": 30, "height": 3, "obstacles": [{"rect": [0, 0, 29, 0]}, {"rect": [0, 2, 29, 2]}]},
+  "start": [3, 1], "goal": [28, 1],
+  "robot": )" + robot + R"(,
+  "moving": )" + moving + "}\n";
+}
+
+}  // namespace
+
+TEST_CASE("simulate on every dynamic built-in scenario reaches the goal without collision, exit 0", "[cli][simulate]") {
+  for (const char* name : {"moving_corridor", "moving_door", "moving_crowd"}) {
+    INFO(name);
+    const Run r = run(std::string("simulate --scenario ") + name);
+    INFO(r.err);
+    REQUIRE(r.code == 0);
+    const json j = json::parse(r.out);
+    checkSimulateJson(j);
+    CHECK(j["status"] == "reached");
+    CHECK(j["min_clearance"].get<double>() >= 0.0);
+    CHECK(j["length"].get<double>() > 0.0);
+    CHECK(j["algo"] == "hybrid");
+    // The robot moves at most speed * dt (4 * 0.05) per tick.
+    const json& tr = j["trajectory"];
+    for (std::size_t k = 1; k < tr.size(); ++k)
+      CHECK(std::hypot(tr[k][1].get<double>() - tr[k - 1][1].get<double>(), tr[k][2].get<double>() - tr[k - 1][2].get<double>()) <=
+            0.2 + 1e-3);
+  }
+  // The corridor's discs cross the route: the hybrid replans, and says why.
+  const json j = json::parse(run("simulate --scenario moving_corridor").out);
+  CHECK(j["replans"].get<int>() >= 1);
+}
+
+TEST_CASE("simulate: collision and timeout exit 1, and the flags reach the run", "[cli][simulate]") {
+  // A corridor one cell wide and a faster disc sweeping it: the robot cannot get by.
+  const std::string file = tmpPath("dead_end.json");
+  writeText(file, corridorScenario(R"({"radius": 0, "speed": 4})", R"([{"radius": 0.75, "path": [[27, 1], [0, 1]], "speed": 10}])"));
+  const Run c = run("simulate --algo astar --scenario " + quote(file));
+  INFO(c.err);
+  CHECK(c.code == 1);
+  const json cj = json::parse(c.out);
+  checkSimulateJson(cj);
+  CHECK(cj["status"] == "collision");
+  CHECK(cj["min_clearance"].get<double>() < 0.0);
+  // No time to get there: timeout; --dt sets the tick.
+  const Run t = run("simulate --scenario moving_crowd --max-time 1 --dt 0.1");
+  CHECK(t.code == 1);
+  const json tj = json::parse(t.out);
+  checkSimulateJson(tj);
+  CHECK(tj["status"] == "timeout");
+  CHECK(tj["time"].get<double>() == Approx(1.0));
+  CHECK(tj["trajectory"].size() == 11);
+  // A planner flag reaches the planner: A* with 4-connectivity.
+  const json a = json::parse(run("simulate --scenario moving_crowd --algo astar --connectivity 4").out);
+  CHECK(a["connectivity"] == 4);
+  CHECK(a["algo"] == "astar");
+  // A robot too wide for the one-cell corridor: no_path, exit 1.
+  const std::string wide = tmpPath("wide.json");
+  writeText(wide, corridorScenario(R"({"radius": 0.5})", "[]"));
+  const Run n = run("simulate --scenario " + quote(wide));
+  CHECK(n.code == 1);
+  CHECK(json::parse(n.out)["status"] == "no_path");
+}
+
+TEST_CASE("simulate text and svg formats", "[cli][simulate]") {
+  const Run t = run("simulate --scenario moving_door --format text");
+  REQUIRE(t.code == 0);
+  CHECK(t.out.find("status        reached") != std::string::npos);
+  CHECK(t.out.find("replans") != std::string::npos);
+  const Run s = run("simulate --scenario moving_corridor --format svg");
+  REQUIRE(s.code == 0);
+  CHECK(fieldstar::test::xmlWellFormednessError(s.out) == "");
+  CHECK(s.out.find("id=\"tracks\"") != std::string::npos);
+  CHECK(s.out.find("id=\"trajectory\"") != std::string::npos);
+}
+
+TEST_CASE("simulate: bad input exits 2 with a message naming it", "[cli][simulate]") {
+  requireUsageError("simulate --scenario moving_crowd --dt 0", {"--dt", "0"});
+  requireUsageError("simulate --scenario moving_crowd --dt abc", {"--dt", "abc"});
+  requireUsageError("simulate --scenario moving_crowd --max-time -3", {"--max-time", "-3"});
+  requireUsageError("simulate --scenario moving_crowd --dt 1e-9", {"ticks"});
+  requireUsageError("simulate --scenario moving_crowd --format png", {"--format", "png"});
+  requireUsageError("simulate --scenario no_such_scenario", {"unknown scenario"});
+  requireUsageError("simulate", {"--scenario"});
+  requireUsageError("simulate --scenario moving_crowd --repulsive-gain -1", {"repulsive-gain"});
+  const std::string file = tmpPath("bad_robot.json");
+  writeText(file, corridorScenario(R"({"radius": -1})", "[]"));
+  requireUsageError("simulate --scenario " + quote(file), {"bad_robot.json:3", "robot.radius", "-1"});
+  const std::string disc = tmpPath("bad_disc.json");
+  writeText(disc, corridorScenario("{}", R"([{"path": [[1, "x"]]}])"));
+  requireUsageError("simulate --scenario " + quote(disc), {"bad_disc.json:4", "moving[0].path[0][1]", "\"x\""});
+}
