@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <deque>
 #include <limits>
 #include <stdexcept>
@@ -145,6 +146,7 @@ Simulation::Simulation(OccupancyGrid grid, const Vec2& start, const Vec2& goal, 
   staticallyReachable_ = reachableForRobot(cellOf(start), cellOf(goal));
   // The planner searches the grid with the discs stamped on it (World::planningGrid).
   world_.setDynamicObstacles(discsAt(0.0), robot_.radius + params_.safetyMargin, {cellOf(start), cellOf(goal)});
+  world_.setMemoryLimitMB(params_.memoryLimitMB);
   planner_ = makePlanner(algorithm_, world_, config_);
   trajectory_.push_back({0.0, position_});
   minClearance_ = std::numeric_limits<double>::infinity();
@@ -258,15 +260,16 @@ bool Simulation::needsReplan(const std::vector<Disc>& discs, ReplanReason& reaso
     reason = ReplanReason::Retry;
     return true;
   }
-  // The path ahead, sampled every kLookAheadSpacing cells up to lookAhead.
+  // The path ahead, sampled every kLookAheadSpacing cells up to lookAhead (at most
+  // lookAhead / spacing + 1 samples, however long the segments).
   Vec2 p = position_;
   double travelled = 0.0;
   for (std::size_t i = planIndex_; i < plan_.size() && travelled <= params_.lookAhead; ++i) {
     const Vec2 d = plan_[i] - p;
     const double l = d.norm();
-    const int samples = std::max(1, int(std::ceil(std::min(l, params_.lookAhead + 1.0) / kLookAheadSpacing)));
-    for (int s = 1; s <= samples && travelled + l * s / samples <= params_.lookAhead + kLookAheadSpacing; ++s)
-      if (discClearance(p + d * (double(s) / samples), discs) < params_.safetyMargin) {
+    const double reach = std::min(l, params_.lookAhead - travelled);
+    for (double u = std::min(kLookAheadSpacing, l); l > 0.0 && u <= reach + 1e-12; u += kLookAheadSpacing)
+      if (discClearance(p + d * (u / l), discs) < params_.safetyMargin) {
         reason = ReplanReason::Blocked;
         return true;
       }
@@ -346,9 +349,9 @@ SimulationStatus Simulation::step(double dt) {
     const double now = discClearance(position_, ahead), then = discClearance(next, ahead);
     if (then >= params_.safetyMargin || then >= now) {
       length_ += (next - position_).norm();
+      moved = next != position_;  // at the end of a plan short of the goal it still may evade
       position_ = next;
       planIndex_ = index;
-      moved = true;
     }
   }
   // Without a way forward the robot waits, and steps aside only when a disc comes within the margin.

@@ -32,6 +32,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const auto& g = s.grid;
     if (g.width() <= 0 || g.height() <= 0) fsfuzz::fail("parseScenario returned an empty grid");
     if ((long long)g.cellCount() > limits.maxCells) fsfuzz::fail("parseScenario exceeded maxCells");
+    if (!(s.robot.radius >= 0.0) || !(s.robot.speed > 0.0)) fsfuzz::fail("parseScenario accepted a bad robot");
+    for (const auto& d : s.moving)
+      if (d.path.empty() || !(d.radius >= 0.0) || !(d.speed >= 0.0)) fsfuzz::fail("parseScenario accepted a bad moving disc");
     try {
       fieldstar::validate(s.config);  // a parsed config must be a valid one
     } catch (const std::invalid_argument& e) {

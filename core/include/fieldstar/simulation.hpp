@@ -60,6 +60,8 @@ struct SimulationParams {
   double safetyMargin = 0.5;
   /// After a replan that found no path (discs in the way), the next try waits this long [s].
   double retryInterval = 0.2;
+  /// The planners' memory budget (World::setMemoryLimitMB) [MB].
+  double memoryLimitMB = kDefaultMemoryLimitMB;
 };
 
 enum class SimulationStatus : std::uint8_t { Running, Reached, Collision, Timeout, NoPath };

@@ -197,6 +197,7 @@ std::vector<MovingDisc> movingDiscs(const Context& cx, const json& m) {
   if (m.size() > kMaxMovingObstacles)
     cx.fail("moving", "moving: " + std::to_string(m.size()) + " obstacles, more than " + std::to_string(kMaxMovingObstacles));
   std::vector<MovingDisc> out;
+  std::size_t points = 0;
   for (std::size_t i = 0; i < m.size(); ++i) {
     const json& o = m[i];
     const std::string at = "moving[" + std::to_string(i) + "]";
@@ -218,6 +219,9 @@ std::vector<MovingDisc> movingDiscs(const Context& cx, const json& m) {
     if (!path.is_array() || path.empty()) cx.fail("moving", at + ".path: " + shortDump(path) + " is not a non-empty array of [x, y]");
     if (path.size() > kMaxMovingPathPoints)
       cx.fail("moving", at + ".path: " + std::to_string(path.size()) + " points, more than " + std::to_string(kMaxMovingPathPoints));
+    points += path.size();
+    if (points > kMaxMovingPointsInAll)
+      cx.fail("moving", at + ".path: more than " + std::to_string(kMaxMovingPointsInAll) + " path points in all");
     for (std::size_t k = 0; k < path.size(); ++k) {
       const json& p = path[k];
       const std::string where = at + ".path[" + std::to_string(k) + "]";

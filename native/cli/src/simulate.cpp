@@ -40,6 +40,7 @@ int runSimulate(const SimulateOptions& o) {
   const Algorithm algo = parseAlgorithmFlag(o.planner.algo.empty() ? "hybrid" : o.planner.algo);
   requireMemoryFlag(o.maxMemoryMB);
   SimulationParams params;
+  params.memoryLimitMB = o.maxMemoryMB;
   if (!o.dt.empty()) params.dt = positiveSeconds("--dt", o.dt);
   if (!o.maxTime.empty()) params.maxTime = positiveSeconds("--max-time", o.maxTime);
   if (params.maxTime / params.dt > 2e6)

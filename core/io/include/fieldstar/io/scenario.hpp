@@ -50,9 +50,11 @@ struct Scenario {
   std::vector<MovingDisc> moving;   ///< moving obstacles of `simulate` (plan ignores them)
 };
 
-/// Most points of one moving obstacle's path, and most moving obstacles, a scenario may give.
+/// Most points of one moving obstacle's path, most moving obstacles, and most path points in all,
+/// a scenario may give (the simulation's cost per tick grows with them).
 constexpr std::size_t kMaxMovingPathPoints = 10000;
-constexpr std::size_t kMaxMovingObstacles = 10000;
+constexpr std::size_t kMaxMovingObstacles = 1000;
+constexpr std::size_t kMaxMovingPointsInAll = 100000;
 
 /// Returns the text of a file named in a scenario (relative path as written), or nullopt.
 using Resolver = std::function<std::optional<std::string>(const std::string& path)>;
