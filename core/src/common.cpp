@@ -194,10 +194,13 @@ const PlanResult& Planner::plan(const Query& query) {
 
 void Planner::debugDraw(DebugDraw& draw) const {
   const PlanResult& r = result();
-  for (const Segment& s : r.segments) {
-    const Color c = colorFor(s.algorithm);
-    for (int i = s.first; i < s.last && i + 1 < int(r.path.size()); ++i) draw.line(r.path[i], r.path[i + 1], c, 0.35f);
+  if (draw.wants(DebugLayer::Path)) {
+    for (const Segment& s : r.segments) {
+      const Color c = colorFor(s.algorithm);
+      for (int i = s.first; i < s.last && i + 1 < int(r.path.size()); ++i) draw.line(r.path[i], r.path[i + 1], c, 0.35f);
+    }
   }
+  if (!draw.wants(DebugLayer::Markers)) return;
   for (const Event& e : r.events) {
     if (e.type == EventType::LocalMinimum) draw.point(e.at, 1.2f, palette::localMinimum);
     if (e.type == EventType::BorderPoint) draw.point(e.at, 1.2f, palette::borderPoint);

@@ -95,6 +95,8 @@ void FusionPlanner::start(const Query& query) {
   doneIterations_ = 0;
   doneExpansions_ = 0;
   escapeExpansions_ = 0;
+  escapeBasin_.clear();
+  rawPath_.clear();
   hedgeStarted_ = hedgeWon_ = false;
   for (Planner* p : std::initializer_list<Planner*>{&apf_, &stretch_, &astar_}) p->setTermination(termination_);
   startApf(query.start);
@@ -116,6 +118,7 @@ void FusionPlanner::startAStar(const Vec2& from, Search search) {
   }
   search_ = search;
   currentMinimum_ = from;
+  escapeBasin_.clear();
   astar_.setFieldParams(config_.field);
   astar_.setEventSink(&forward_);
   escape_.lookForBorder = search == Search::Escape;
@@ -194,6 +197,7 @@ void FusionPlanner::onCertified() {
     return;
   }
   emitAs(EventType::HedgeWon, Algorithm::AStar, query_.start, double(hedge_.expansions()), query_.goal);
+  rawPath_ = raw > pathLength(path) ? hedgeRoute() : std::vector<Vec2>();
   result_.path = std::move(path);
   result_.segments = std::move(segments);
   result_.rawLength = raw;
@@ -212,6 +216,7 @@ void FusionPlanner::shorten() {
   const std::vector<int> kept = shortcutPath(*grid_, *distance_, result_.path, config_.fusion.shortcutClearance);
   if (kept.size() == result_.path.size()) return;
   const double raw = pathLength(result_.path);
+  rawPath_ = result_.path;
   applyShortcuts(kept, result_.path, result_.segments);
   result_.rawLength = raw;
   result_.length = pathLength(result_.path);
@@ -336,8 +341,9 @@ bool FusionPlanner::Escape::stopAt(std::uint32_t cell) {
   if (!lookForBorder) return false;
   const Cell c = f.basins_.cellAt(cell);
   const Vec2 p = centreOf(c);
-  if ((p - f.currentMinimum_).norm() < f.config_.modifiedAStar.minBorderDistance) return false;
   const std::uint32_t sink = f.basins_.sinkOf(cell);
+  if (sink == f.currentSink_) f.escapeBasin_.push_back(cell);
+  if ((p - f.currentMinimum_).norm() < f.config_.modifiedAStar.minBorderDistance) return false;
   if (sink != f.goalSink_) {
     if (f.isKnownSink(sink)) return false;
     const double progress = (f.currentMinimum_ - f.query_.goal).norm() -
@@ -497,8 +503,16 @@ std::string_view firstAStarEnd(const PlanResult& r) {
 }
 
 void FusionPlanner::debugDraw(DebugDraw& draw) const {
+  // Under the path: the basin cells the escape expanded and the path before shortening.
+  if (draw.wants(DebugLayer::Basin) && !escapeBasin_.empty()) {
+    const int w = grid_->width();
+    for (std::uint32_t i : escapeBasin_) draw.cell(Cell{int(i % std::uint32_t(w)), int(i / std::uint32_t(w))}, palette::basin);
+  }
+  if (draw.wants(DebugLayer::RawPath))
+    for (std::size_t i = 1; i < rawPath_.size(); ++i) draw.line(rawPath_[i - 1], rawPath_[i], palette::rawPath, 0.2f);
   Planner::debugDraw(draw);
-  if (const Planner* active = activePlanner()) {
+  const Planner* active = draw.wants(DebugLayer::Path) ? activePlanner() : nullptr;
+  if (active != nullptr) {
     const auto& path = active->result().path;
     Color c = colorFor(active->algorithm());
     c.a = 160;

@@ -215,3 +215,62 @@ TEST_CASE("robust results: raw_length before shortening, shortened and certified
   CHECK(p.rawLength == p.length);
   CHECK(p.length == Approx(r.rawLength));
 }
+
+namespace {
+// Counts what a planner draws, by kind and colour.
+struct DrawCounter : DebugDraw {
+  bool basinWanted = true, rawWanted = true;
+  std::size_t basinCells = 0, rawLines = 0, otherLines = 0;
+  bool wants(DebugLayer layer) const override {
+    return layer == DebugLayer::Basin ? basinWanted : layer == DebugLayer::RawPath ? rawWanted : true;
+  }
+  static bool same(Color a, Color b) { return a.r == b.r && a.g == b.g && a.b == b.b && a.a == b.a; }
+  void line(const Vec2&, const Vec2&, Color c, float) override { ++(same(c, palette::rawPath) ? rawLines : otherLines); }
+  void point(const Vec2&, float, Color) override {}
+  void cell(Cell, Color c) override { basinCells += same(c, palette::basin) ? 1 : 0; }
+};
+}  // namespace
+
+TEST_CASE("the demo's basin and raw-path layers: the escape's basin cells and the path before shortening", "[fusion][draw]") {
+  const auto s = scenario("utrap");
+  World w(s.grid, s.config.field);
+  PlannerConfig robust = s.config;
+  robust.fusion.hedgeRatio = 0.0;  // the escape alone: it ends at the border
+  FusionPlanner hybrid(w.grid(), w.distance(), robust);
+  const PlanResult& r = hybrid.plan(queryOf(s));
+  REQUIRE(r.status == Status::Reached);
+  REQUIRE(r.countEvents(EventType::BorderPoint) >= 1);
+  // Every cell of the basin layer drains into the last minimum escaped from, and is distinct.
+  const std::vector<std::uint32_t>& cells = hybrid.escapeBasin();
+  REQUIRE(!cells.empty());
+  Vec2 lastMinimum = Vec2::Zero();
+  for (const Event& e : r.events)
+    if (e.type == EventType::HandoffToAStar) lastMinimum = e.at;
+  BasinMap basins(w.grid());
+  basins.reset(PotentialField(w.distance(), robust.field, centreOf(s.goal)));
+  const std::uint32_t cup = basins.sinkOf(cellOf(lastMinimum));
+  for (std::uint32_t c : cells) CHECK(basins.sinkOf(c) == cup);
+  CHECK(std::set<std::uint32_t>(cells.begin(), cells.end()).size() == cells.size());
+  // The raw path is the path before shortening: its length is raw_length.
+  if (r.rawLength > r.length) {
+    REQUIRE(hybrid.rawPath().size() >= 2);
+    CHECK(pathLength(hybrid.rawPath()) == Approx(r.rawLength));
+  } else {
+    CHECK(hybrid.rawPath().empty());
+  }
+  DrawCounter all;
+  hybrid.debugDraw(all);
+  CHECK(all.basinCells == cells.size());
+  CHECK(all.rawLines == (hybrid.rawPath().empty() ? 0 : hybrid.rawPath().size() - 1));
+  CHECK(all.otherLines > 0);
+  DrawCounter none;
+  none.basinWanted = none.rawWanted = false;
+  hybrid.debugDraw(none);
+  CHECK(none.basinCells == 0);
+  CHECK(none.rawLines == 0);
+  CHECK(none.otherLines == all.otherLines);
+  // A new run starts with empty layers.
+  hybrid.reset(queryOf(s));
+  CHECK(hybrid.escapeBasin().empty());
+  CHECK(hybrid.rawPath().empty());
+}

@@ -169,6 +169,13 @@ TEST_CASE("URL options: bad values fall back to the defaults with one notice eac
   CHECK(good.layers.field == fieldstar::app::FieldLayer::Repulsive);
   CHECK(good.layers.arrows);
   CHECK_FALSE(good.layers.search);
+  CHECK_FALSE(good.layers.basin);
+  const AppOptions hybridLayers = parseQuery("layers=none,basin,raw");
+  CHECK(hybridLayers.layers.basin);
+  CHECK(hybridLayers.layers.raw);
+  CHECK_FALSE(hybridLayers.layers.path);
+  CHECK(fieldstar::app::layersToString(hybridLayers.layers) == "none,basin,raw");
+  CHECK(fieldstar::app::layersToString(AppOptions().layers) == "total,search,path,markers,basin,raw,legend");
   CHECK(parseQuery("speed=max").speedMax);
   CHECK(parseQuery("scenario=64room_000").scenario == "map:64room_000");
   CHECK(parseQuery("scenario=map%3Aarena").scenario == "map:arena");

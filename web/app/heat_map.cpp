@@ -111,6 +111,9 @@ void HeatMap::drawLayers(ItemRects& items) {
   check("path", l.path, "layer:path");
   check("markers", l.markers, "layer:markers");
   ImGui::SameLine();
+  check("basin", l.basin, "layer:basin");
+  ImGui::SameLine();
+  check("raw path", l.raw, "layer:raw");
   check("legend", l.legend, "layer:legend");
   setLayers(l);
 }
@@ -217,6 +220,9 @@ void HeatMap::drawLegend(const Layout& layout, bool runPathShown) {
     key(palette::localMinimum, "local minimum", true);
     ImGui::SameLine();
     key(palette::borderPoint, "border point", true);
+    key(palette::basin, "basin being escaped", false);
+    ImGui::SameLine();
+    key(palette::rawPath, "before shortening", false);
   }
   key(palette::start, "start", true);
   ImGui::SameLine();

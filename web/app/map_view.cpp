@@ -16,9 +16,17 @@ float dist2(ImVec2 a, ImVec2 b) { return (a.x - b.x) * (a.x - b.x) + (a.y - b.y)
 /// sub-pixel segments are merged so long paths stay cheap at low zoom.
 class ViewDraw : public DebugDraw {
  public:
-  ViewDraw(ImDrawList* dl, const View& view, bool lines, bool points) : dl_(dl), view_(view), lines_(lines), points_(points) {}
+  ViewDraw(ImDrawList* dl, const View& view, const Layers& layers) : dl_(dl), view_(view), layers_(layers) {}
+  bool wants(DebugLayer layer) const override {
+    switch (layer) {
+      case DebugLayer::Path: return layers_.path;
+      case DebugLayer::Markers: return layers_.markers;
+      case DebugLayer::Basin: return layers_.basin;
+      case DebugLayer::RawPath: return layers_.raw;
+    }
+    return true;
+  }
   void line(const Vec2& a, const Vec2& b, Color color, float widthCells) override {
-    if (!lines_) return;
     ImVec2 sa = view_.toScreen(a);
     const ImVec2 sb = view_.toScreen(b);
     const ImU32 col = toU32(color);
@@ -36,7 +44,6 @@ class ViewDraw : public DebugDraw {
     dl_->AddLine(sa, sb, col, t);
   }
   void point(const Vec2& p, float radiusCells, Color color) override {
-    if (!points_) return;
     const ImVec2 s = view_.toScreen(p);
     const float r = std::max(6.0f, radiusCells * view_.scale);
     dl_->AddCircleFilled(s, r, toU32(color));
@@ -49,7 +56,7 @@ class ViewDraw : public DebugDraw {
  private:
   ImDrawList* dl_;
   const View& view_;
-  bool lines_, points_;
+  const Layers& layers_;
   bool carry_ = false;
   ImVec2 carryStart_, carryEnd_;
   ImU32 carryColor_ = 0;
@@ -123,7 +130,7 @@ void MapView::draw(const Layers& layers) const {
   for (const MapOverlay* o : overlays_[int(MapOverlay::Depth::Field)]) o->drawOnMap(canvas);
   const auto& paths = overlays_[int(MapOverlay::Depth::Paths)];
   if (std::none_of(paths.begin(), paths.end(), [](const MapOverlay* o) { return o->replacesRunPath(); })) {
-    ViewDraw draw(dl, view_, layers.path, layers.markers);
+    ViewDraw draw(dl, view_, layers);
     session_.planner().debugDraw(draw);
   }
   for (const MapOverlay* o : paths) o->drawOnMap(canvas);

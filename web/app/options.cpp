@@ -289,6 +289,8 @@ std::string layersToString(const Layers& l) {
   if (l.search) s += ",search";
   if (l.path) s += ",path";
   if (l.markers) s += ",markers";
+  if (l.basin) s += ",basin";
+  if (l.raw) s += ",raw";
   if (l.legend) s += ",legend";
   return s;
 }
@@ -296,7 +298,7 @@ std::string layersToString(const Layers& l) {
 Layers parseLayers(std::string_view raw) {
   Layers l;
   l.field = FieldLayer::None;
-  l.arrows = l.search = l.path = l.markers = l.legend = false;
+  l.arrows = l.search = l.path = l.markers = l.basin = l.raw = l.legend = false;
   bool any = false;
   const std::string v = lower(std::string(raw));
   std::size_t pos = 0;
@@ -315,10 +317,12 @@ Layers parseLayers(std::string_view raw) {
     else if (item == "search") l.search = true;
     else if (item == "path") l.path = true;
     else if (item == "markers") l.markers = true;
+    else if (item == "basin") l.basin = true;
+    else if (item == "raw") l.raw = true;
     else if (item == "legend") l.legend = true;
-    else if (item == "all") { l.field = FieldLayer::Total; l.arrows = l.search = l.path = l.markers = l.legend = true; }
+    else if (item == "all") { l.field = FieldLayer::Total; l.arrows = l.search = l.path = l.markers = l.basin = l.raw = l.legend = true; }
     else throw std::invalid_argument("unknown layer " + shown(item) +
-                                     " (total, attractive, repulsive, none, arrows, search, path, markers, legend)");
+                                     " (total, attractive, repulsive, none, arrows, search, path, markers, basin, raw, legend)");
   }
   if (!any) throw std::invalid_argument("layers " + shown(std::string(raw)) + " names no layer");
   return l;

@@ -35,9 +35,11 @@ struct Layers {
   bool search = true;    ///< A* search area
   bool path = true;      ///< the path, coloured per segment
   bool markers = true;   ///< local minima, border points
+  bool basin = true;     ///< the hybrid's escape: the expanded cells of the current minimum's basin
+  bool raw = true;       ///< the hybrid's path before shortening (thin, grey)
   bool legend = true;    ///< colour legend
 };
-/// "total,search,path,markers,legend" style list (the `layers` URL parameter).
+/// "total,search,path,markers,basin,raw,legend" style list (the `layers` URL parameter).
 std::string layersToString(const Layers& layers);
 
 struct AppOptions {

@@ -23,6 +23,8 @@ constexpr Color searchArea{250, 170, 150, 150};  // light red: A* expanded cells
 constexpr Color localMinimum{255, 200, 0, 255};  // amber
 constexpr Color borderPoint{20, 200, 90, 255};   // green
 constexpr Color jumpPoint{255, 120, 0, 255};     // orange: JPS jump points
+constexpr Color basin{90, 220, 230, 110};        // translucent cyan: a local minimum's basin
+constexpr Color rawPath{235, 235, 235, 200};     // light grey: the path before shortening
 constexpr Color start{0, 170, 0, 255};
 constexpr Color goal{200, 0, 160, 255};
 constexpr Color obstacle{40, 40, 40, 255};
@@ -33,9 +35,19 @@ Color colorFor(Algorithm a);
 
 /// Minimal immediate-mode drawing interface (the recastnavigation duDebugDraw idea). Coordinates
 /// are in cells; the implementer maps them to pixels.
+/// What a planner draws, so that a viewer can switch parts off (the demo's layers).
+enum class DebugLayer : std::uint8_t {
+  Path,     ///< the path and its segments, the live sub-planner's path
+  Markers,  ///< local minima, border points
+  Basin,    ///< the hybrid's escape: the cells of the current minimum's basin it expanded
+  RawPath,  ///< the hybrid's path before shortening (when shortening changed it)
+};
+
 class DebugDraw {
  public:
   virtual ~DebugDraw() = default;
+  /// False: the planner skips that part (the default draws everything).
+  virtual bool wants(DebugLayer) const { return true; }
   virtual void line(const Vec2& a, const Vec2& b, Color color, float widthCells) = 0;
   virtual void point(const Vec2& p, float radiusCells, Color color) = 0;
   virtual void cell(Cell c, Color color) = 0;

@@ -44,6 +44,11 @@ class FusionPlanner : public Planner {
   std::uint32_t currentSink() const { return phase() == Phase::AStar ? currentSink_ : BasinMap::kNone; }
   /// Robust mode: the A* from the start that runs alongside the escapes (docs/algorithm.md).
   const GridSearch& hedge() const { return hedge_; }
+  /// Robust mode: the cells of the current (or last) minimum's basin that its escape expanded,
+  /// row-major indices in expansion order (drawn as the demo's basin layer).
+  const std::vector<std::uint32_t>& escapeBasin() const { return escapeBasin_; }
+  /// Robust mode: the path before shortening, when shortening changed it (else empty).
+  const std::vector<Vec2>& rawPath() const { return rawPath_; }
   /// Robust mode: expansions of the hedge in the current run (part of result().expansions).
   std::int64_t hedgeExpansions() const { return hedgeStarted_ ? hedge_.expansions() : 0; }
 
@@ -138,6 +143,8 @@ class FusionPlanner : public Planner {
   bool hedgeStarted_ = false;
   bool hedgeWon_ = false;
   std::int64_t escapeExpansions_ = 0;  // all escape and to-goal expansions of the run
+  std::vector<std::uint32_t> escapeBasin_;  // see escapeBasin()
+  std::vector<Vec2> rawPath_;               // see rawPath()
   std::int64_t doneIterations_ = 0;
   std::int64_t doneExpansions_ = 0;
 };
