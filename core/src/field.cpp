@@ -179,30 +179,57 @@ float DistanceField::gradientY(int x, int y) const {
   return (rho_[index(x, yp)] - rho_[index(x, ym)]) * sy;
 }
 
+DistanceField::Corners DistanceField::cornersOf(const Vec2& p) const {
+  const double px = std::clamp(p.x(), 0.0, double(width_ - 1));
+  const double py = std::clamp(p.y(), 0.0, double(height_ - 1));
+  Corners c;
+  c.x0 = clampToInt(std::floor(px), 0, width_ - 1);  // NaN: 0
+  c.y0 = clampToInt(std::floor(py), 0, height_ - 1);
+  c.x0 = std::min(c.x0, std::max(width_ - 2, 0));
+  c.y0 = std::min(c.y0, std::max(height_ - 2, 0));
+  c.x1 = std::min(c.x0 + 1, width_ - 1);
+  c.y1 = std::min(c.y0 + 1, height_ - 1);
+  const double fx = px - c.x0, fy = py - c.y0;
+  c.w00 = (1 - fx) * (1 - fy);
+  c.w10 = fx * (1 - fy);
+  c.w01 = (1 - fx) * fy;
+  c.w11 = fx * fy;
+  return c;
+}
+
+double DistanceField::rhoAt(const Corners& c) const {
+  return c.w00 * rho_[index(c.x0, c.y0)] + c.w10 * rho_[index(c.x1, c.y0)] + c.w01 * rho_[index(c.x0, c.y1)] +
+         c.w11 * rho_[index(c.x1, c.y1)];
+}
+
+Vec2 DistanceField::gradientAt(const Corners& c) const {
+  return Vec2(c.w00 * gradientX(c.x0, c.y0) + c.w10 * gradientX(c.x1, c.y0) + c.w01 * gradientX(c.x0, c.y1) +
+                  c.w11 * gradientX(c.x1, c.y1),
+              c.w00 * gradientY(c.x0, c.y0) + c.w10 * gradientY(c.x1, c.y0) + c.w01 * gradientY(c.x0, c.y1) +
+                  c.w11 * gradientY(c.x1, c.y1));
+}
+
 void DistanceField::sample(const Vec2& p, double& rho, Vec2& gradient) const {
   if (rho_.empty()) {
     rho = kFar;
     gradient.setZero();
     return;
   }
-  const double px = std::clamp(p.x(), 0.0, double(width_ - 1));
-  const double py = std::clamp(p.y(), 0.0, double(height_ - 1));
-  int x0 = clampToInt(std::floor(px), 0, width_ - 1), y0 = clampToInt(std::floor(py), 0, height_ - 1);  // NaN: 0
-  x0 = std::min(x0, std::max(width_ - 2, 0));
-  y0 = std::min(y0, std::max(height_ - 2, 0));
-  const int x1 = std::min(x0 + 1, width_ - 1), y1 = std::min(y0 + 1, height_ - 1);
-  const double fx = px - x0, fy = py - y0;
-  const double w00 = (1 - fx) * (1 - fy), w10 = fx * (1 - fy), w01 = (1 - fx) * fy, w11 = fx * fy;
-  const std::size_t i00 = index(x0, y0), i10 = index(x1, y0), i01 = index(x0, y1), i11 = index(x1, y1);
-  rho = w00 * rho_[i00] + w10 * rho_[i10] + w01 * rho_[i01] + w11 * rho_[i11];
-  gradient.x() = w00 * gradientX(x0, y0) + w10 * gradientX(x1, y0) + w01 * gradientX(x0, y1) + w11 * gradientX(x1, y1);
-  gradient.y() = w00 * gradientY(x0, y0) + w10 * gradientY(x1, y0) + w01 * gradientY(x0, y1) + w11 * gradientY(x1, y1);
+  const Corners c = cornersOf(p);
+  rho = rhoAt(c);
+  gradient = gradientAt(c);
 }
 
 double DistanceField::rho(const Vec2& p) const {
-  double r;
-  Vec2 g;
-  sample(p, r, g);
+  // Only rho: the gradient's central differences cost three times the interpolation.
+  return rho_.empty() ? double(kFar) : rhoAt(cornersOf(p));
+}
+
+double DistanceField::rho(const Vec2& p, Vec2* gradientWhenBelow, double below) const {
+  if (rho_.empty()) return kFar;
+  const Corners c = cornersOf(p);
+  const double r = rhoAt(c);
+  if (r < below) *gradientWhenBelow = gradientAt(c);
   return r;
 }
 
@@ -246,9 +273,9 @@ double PotentialField::repulsiveForRho(double rho) const {
 double PotentialField::repulsivePotential(const Vec2& p) const { return repulsiveForRho(distance_->rho(p)); }
 
 Vec2 PotentialField::repulsiveForce(const Vec2& p) const {
-  double rho;
-  Vec2 g;
-  distance_->sample(p, rho, g);
+  // The gradient only where the force is not zero (rho below the influence distance).
+  Vec2 g = Vec2::Zero();
+  const double rho = distance_->rho(p, &g, params_.influenceDistance);
   const double r = std::max(rho, params_.minimumDistance);
   if (r >= params_.influenceDistance) return Vec2::Zero();
   // F = -dU/drho * grad(rho) = eta (1/rho - 1/rho0) / rho^2 * grad(rho): away from the obstacle.

@@ -48,11 +48,22 @@ class DistanceField {
   Vec2 rhoGradient(const Vec2& p) const;
   /// rho and its gradient in one pass (the hot path of every APF step).
   void sample(const Vec2& p, double& rho, Vec2& gradient) const;
+  /// rho at `p`, and its gradient into `*gradientWhenBelow` only when rho < `below` (the same
+  /// values as sample()).
+  double rho(const Vec2& p, Vec2* gradientWhenBelow, double below) const;
 
  private:
   std::size_t index(int x, int y) const { return std::size_t(y) * std::size_t(width_) + std::size_t(x); }
   int width_ = 0;
   int height_ = 0;
+  /// The bilinear corners and weights of a point (clamped to the grid).
+  struct Corners {
+    int x0, y0, x1, y1;
+    double w00, w10, w01, w11;
+  };
+  Corners cornersOf(const Vec2& p) const;
+  double rhoAt(const Corners& c) const;
+  Vec2 gradientAt(const Corners& c) const;
   /// The gradient stored at cell (x, y) by central differences (the bilinear corners of sample()).
   float gradientX(int x, int y) const;
   float gradientY(int x, int y) const;
