@@ -539,6 +539,10 @@ TEST_CASE("bench --suite movingai: per map queries, reached, time and length rat
   CHECK(maps.count("64room_000") == 1);  // a map with a .scen
   CHECK(maps.count("maze-128-128-10") == 1);  // a map with seeded queries
   CHECK(b["total"]["queries"].get<int>() == 2 * int(b["maps"].size()));
+  // A folder holding the bundled maps again adds none of them twice.
+  const Run again = run("bench --suite movingai --queries 1 --repeat 1 --format json --maps " + quote(kAssets + "/maps"));
+  REQUIRE(again.code == 0);
+  CHECK(json::parse(again.out)["maps"].size() == b["maps"].size());
   requireUsageError("bench --suite moving", {"--suite", "moving"});
   requireUsageError("bench --suite movingai --maps /nonexistent-folder", {"--maps", "/nonexistent-folder"});
   requireUsageError("bench --suite movingai --no-bundled", {"no maps"});

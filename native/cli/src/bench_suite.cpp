@@ -237,7 +237,11 @@ int runBenchSuite(const BenchOptions& o) {
   std::vector<MapInput> maps;
   if (o.bundled) maps = bundledMaps();
   for (const std::string& dir : o.maps)
-    for (MapInput& m : folderMaps(dir, readLimitsFor(Algorithm::Hybrid, o.maxMemoryMB))) maps.push_back(std::move(m));
+    for (MapInput& m : folderMaps(dir, readLimitsFor(Algorithm::Hybrid, o.maxMemoryMB))) {
+      // A folder's copy of a map already in the suite (same name, same cells) is counted once.
+      const bool seen = std::any_of(maps.begin(), maps.end(), [&](const MapInput& k) { return k.name == m.name && k.grid == m.grid; });
+      if (!seen) maps.push_back(std::move(m));
+    }
   if (maps.empty()) throw UsageError("bench --suite movingai: no maps (--no-bundled needs --maps DIR)");
 
   Output output(o.output);
