@@ -70,13 +70,17 @@ target_link_options(fieldstar_web PRIVATE
   -sEXPORTED_RUNTIME_METHODS=UTF8ToString,stringToUTF8,lengthBytesUTF8
   "-sDEFAULT_LIBRARY_FUNCS_TO_INCLUDE=@${CMAKE_CURRENT_BINARY_DIR}/sdl2_js_funcs.json")
 
-# The page and the embedding example next to fieldstar.js / fieldstar.wasm.
+# The page, the custom element for other pages and the embedding example next to fieldstar.js /
+# fieldstar.wasm.
 set(_fs_site "${CMAKE_CURRENT_BINARY_DIR}/site")
-add_custom_command(OUTPUT "${_fs_site}/index.html" "${_fs_site}/embed-example.html"
+add_custom_command(OUTPUT "${_fs_site}/index.html" "${_fs_site}/embed-example.html" "${_fs_site}/fieldstar-embed.js"
   COMMAND ${CMAKE_COMMAND} -E make_directory "${_fs_site}"
   COMMAND ${CMAKE_COMMAND} -E copy_if_different "${CMAKE_CURRENT_SOURCE_DIR}/shell/index.html" "${_fs_site}/index.html"
+  COMMAND ${CMAKE_COMMAND} -E copy_if_different "${CMAKE_CURRENT_SOURCE_DIR}/fieldstar-embed.js" "${_fs_site}/fieldstar-embed.js"
   COMMAND ${CMAKE_COMMAND} -E copy_if_different "${PROJECT_SOURCE_DIR}/docs/embed-example.html" "${_fs_site}/embed-example.html"
-  DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/shell/index.html" "${PROJECT_SOURCE_DIR}/docs/embed-example.html"
-  COMMENT "web: copying index.html and embed-example.html")
-add_custom_target(fieldstar_web_site ALL DEPENDS "${_fs_site}/index.html" "${_fs_site}/embed-example.html")
+  DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/shell/index.html" "${CMAKE_CURRENT_SOURCE_DIR}/fieldstar-embed.js"
+          "${PROJECT_SOURCE_DIR}/docs/embed-example.html"
+  COMMENT "web: copying index.html, fieldstar-embed.js and embed-example.html")
+add_custom_target(fieldstar_web_site ALL DEPENDS "${_fs_site}/index.html" "${_fs_site}/embed-example.html"
+                  "${_fs_site}/fieldstar-embed.js")
 add_dependencies(fieldstar_web fieldstar_web_site)

@@ -1,10 +1,12 @@
-// fieldstar demo, browser build: the page (web/shell/index.html) passes its URL query as argv[1];
+// fieldstar demo, browser build: the page (web/shell/index.html) passes its URL query as argv[1],
+// its hash (a permalink, #s=...) as argv[2] and its URL without either as argv[3];
 // emscripten_set_main_loop_arg drives App::frame() once per animation frame. The JS API
-// (window.fieldstarReady -> {plan, state, load}) calls the exported functions below with the
+// (window.fieldstarReady -> {plan, state, load, permalink}) calls the exported functions below with the
 // pointer handed to Module.fieldstarAttach after the first frame; each returns a JSON string that
 // stays valid until the next call.
 #include "app.hpp"
 #include "host.hpp"
+#include "permalink.hpp"
 
 #include <emscripten.h>
 #include <emscripten/html5.h>
@@ -45,6 +47,9 @@ EMSCRIPTEN_KEEPALIVE const char* fs_state(void* demo) { return reply(demo, stati
 EMSCRIPTEN_KEEPALIVE const char* fs_plan(void* demo, const char* options) {
   return reply(demo, static_cast<WebDemo*>(demo)->app.planJson(options != nullptr ? options : ""));
 }
+EMSCRIPTEN_KEEPALIVE const char* fs_permalink(void* demo) {
+  return reply(demo, static_cast<WebDemo*>(demo)->app.permalink());
+}
 EMSCRIPTEN_KEEPALIVE const char* fs_load(void* demo, const char* options) {
   return reply(demo, static_cast<WebDemo*>(demo)->app.loadJson(options != nullptr ? options : ""));
 }
@@ -52,7 +57,8 @@ EMSCRIPTEN_KEEPALIVE const char* fs_load(void* demo, const char* options) {
 
 int main(int argc, char** argv) {
   const std::string query = argc > 1 ? argv[1] : "";
-  fieldstar::app::AppOptions options = fieldstar::app::parseQuery(query);
+  const std::string hash = argc > 2 ? argv[2] : "";
+  fieldstar::app::AppOptions options = fieldstar::app::parseStartup(query, hash);
   double cssW = 0, cssH = 0;
   emscripten_get_element_css_size("#canvas", &cssW, &cssH);
   fieldstar::app::HostOptions host;
@@ -61,6 +67,10 @@ int main(int argc, char** argv) {
   host.height = std::max(240, int(cssH));
   try {
     auto* demo = new WebDemo(host, std::move(options));  // lives as long as the page
+    if (argc > 3) demo->app.setPageUrl(argv[3]);
+    demo->app.setCopyHandler([](const std::string& text) {
+      EM_ASM({ if (Module.fieldstarCopy) Module.fieldstarCopy(UTF8ToString($0)); }, text.c_str());
+    });
     emscripten_set_main_loop_arg(frame, demo, 0, 1);
   } catch (const std::exception& e) {
     EM_ASM({ if (Module.fieldstarFail) Module.fieldstarFail(UTF8ToString($0)); }, e.what());

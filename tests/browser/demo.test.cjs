@@ -8,6 +8,7 @@
 'use strict';
 
 const fs = require('fs');
+const http = require('http');
 const { spawnSync } = require('child_process');
 const path = require('path');
 const zlib = require('zlib');
@@ -349,6 +350,143 @@ async function main() {
       await page.screenshot({ path: path.join(outDir, 'embed-example.png'), fullPage: true });
       allProblems.push(...problems);
       await page.close();
+    }
+
+    // 4a. Cross-origin: <fieldstar-view> on a page from another loopback port (another origin)
+    // scripts the demo through postMessage.
+    {
+      const demoUrl = new URL(base);
+      const hostHtml = `<!doctype html><meta charset="utf-8"><title>docs page</title>
+<script src="${demoUrl.href}fieldstar-embed.js"></script>
+<fieldstar-view id="view" src="${demoUrl.href}index.html" scenario="case2" algo="hybrid" ui="minimal" speed="max"
+                style="width:800px;height:500px"></fieldstar-view>`;
+      const server = http.createServer((req, res) => {
+        res.writeHead(200, { 'Content-Type': 'text/html; charset=utf-8' });
+        res.end(hostHtml);
+      });
+      await new Promise((resolve) => server.listen(0, '127.0.0.1', resolve));
+      const hostUrl = `http://127.0.0.1:${server.address().port}/docs.html`;
+      const page = await context.newPage();
+      const problems = watch(page, 'cross-origin');
+      try {
+        await page.goto(hostUrl, { waitUntil: 'load' });
+        check(new URL(hostUrl).origin !== demoUrl.origin, 'the docs page and the demo have different origins',
+          `${new URL(hostUrl).origin} vs ${demoUrl.origin}`);
+        const r = await page.evaluate(() => document.getElementById('view').ready.then(async (api) => {
+          const kinds = ['plan', 'state', 'load', 'permalink'].map((k) => typeof api[k]).join(',');
+          const sameOrigin = (() => { try { return typeof api.iframe.contentWindow.fieldstar; } catch (e) { return 'blocked'; } })();
+          const run = await api.plan({ scenario: 'case1', algo: 'apf' });
+          // A forged reply for the next request, from this page itself: the element must ignore it.
+          const next = api.plan({ scenario: 'case2', algo: 'hybrid', events: false });
+          window.postMessage({ fieldstar: 1, id: 3, result: 'forged' }, '*');
+          const hybrid = await next;
+          const error = await api.plan({ scenario: 'case1', algo: 'nope' }).then(() => '', (e) => e.message);
+          const state = await api.state();
+          const link = await api.permalink();
+          return { kinds, sameOrigin, run: { status: run.status, algo: run.algo, points: run.path.length },
+                   hybrid: typeof hybrid === 'object' ? hybrid.status : hybrid, error, ui: state.ui, scenario: state.scenario,
+                   algo: state.algo, link };
+        }), null);
+        check(r.kinds === 'function,function,function,function', '<fieldstar-view>.ready gives plan, state, load, permalink', r.kinds);
+        check(r.sameOrigin === 'blocked', 'the demo is cross-origin: contentWindow is closed to the docs page', r.sameOrigin);
+        check(r.run.status === 'reached' && r.run.algo === 'apf' && r.run.points > 1,
+          'plan() through <fieldstar-view> across origins answers with the run', `${r.run.status}, ${r.run.points} points`);
+        check(r.hybrid === 'reached', 'a forged reply from another window is ignored; the real answer arrives', r.hybrid);
+        check(/algo/.test(r.error), 'a bad option rejects the Promise with the page\'s message', r.error);
+        check(r.ui === 'minimal' && r.scenario === 'case2' && r.algo === 'hybrid',
+          'the element\'s attributes became the demo\'s URL parameters', `${r.ui}/${r.scenario}/${r.algo}`);
+        check(r.link.startsWith(`${demoUrl.href}index.html?ui=minimal#s=`), 'permalink() through the element', r.link.slice(0, 80));
+        await page.screenshot({ path: path.join(outDir, 'cross-origin.png') });
+      } finally {
+        allProblems.push(...problems);
+        await page.close();
+        server.close();
+      }
+    }
+
+    // 4b. Permalink: after a map edit (paint stroke) and a moved goal (mouse drag), "Copy link"
+    // gives a URL that, opened in a new page, runs the same plan.
+    {
+      const page = await context.newPage();
+      const problems = watch(page, 'permalink');
+      await page.goto(`${base}?scenario=case1&algo=hybrid&speed=max`, { waitUntil: 'load' });
+      await page.evaluate(() => window.fieldstarReady);
+      let s = await waitFinished(page, 30000);
+      const toScreen = (v, c) => [v.origin[0] + (c[0] + 0.5) * v.scale, v.origin[1] + (c[1] + 0.5) * v.scale];
+      const centre = (r) => [(r[0] + r[2]) / 2, (r[1] + r[3]) / 2];
+      const clickItem = async (name) => {
+        const st = await page.evaluate(() => window.fieldstar.state());
+        const at = centre(st.items[name]);
+        await page.mouse.move(at[0], at[1]);
+        await page.waitForTimeout(50);
+        await page.mouse.down();
+        await page.waitForTimeout(80);
+        await page.mouse.up();
+        await page.waitForTimeout(80);
+      };
+      // A wall across the path, a third of the way along it.
+      const p = s.result.path[Math.floor(s.result.path.length / 3)];
+      const blockedBefore = s.map.blocked;
+      await clickItem('tool:paint');
+      const a = toScreen(s.view, [Math.round(p[0]) - 8, Math.round(p[1])]), b = toScreen(s.view, [Math.round(p[0]) + 8, Math.round(p[1])]);
+      await page.mouse.move(a[0], a[1]);
+      await page.mouse.down();
+      await page.mouse.move(b[0], b[1], { steps: 8 });
+      await page.mouse.up();
+      await page.waitForTimeout(200);
+      await clickItem('tool:pan');
+      s = await waitFinished(page, 30000);
+      // The goal dragged to another free cell.
+      const from = toScreen(s.view, s.goal);
+      const target = [s.goal[0] - 40, s.goal[1] + 30];
+      const to = toScreen(s.view, target);
+      await page.mouse.move(from[0], from[1]);
+      await page.mouse.down();
+      await page.mouse.move(to[0], to[1], { steps: 6 });
+      await page.mouse.up();
+      await page.waitForTimeout(200);
+      const edited = await waitFinished(page, 30000);
+      check(edited.map.edits >= 1 && edited.map.blocked > blockedBefore && Math.abs(edited.goal[0] - target[0]) <= 1,
+        'permalink set-up: the map was painted and the goal moved', `edits ${edited.map.edits}, blocked ${blockedBefore} -> ${edited.map.blocked}, goal ${edited.goal}`);
+      await clickItem('copy-link');
+      const copied = await page.evaluate(() => window.fieldstar.state().last_copy);
+      const link = await page.evaluate(() => window.fieldstar.permalink());
+      check(copied.kind === 'link' && copied.text === link && link.startsWith(base) && /^[^?#]*#s=[A-Za-z0-9_-]+$/.test(link),
+        '"Copy link" produces the permalink() URL', `${link.length} characters`);
+      figures.permalink_chars = link.length;
+      await clickItem('copy-embed');
+      const embed = await page.evaluate(() => window.fieldstar.state().last_copy);
+      check(embed.kind === 'embed' && embed.text.includes(`<fieldstar-view src="${link}"`) && embed.text.includes('fieldstar-embed.js'),
+        '"Copy embed code" produces a <fieldstar-view> of the permalink', embed.text.slice(0, 60));
+      allProblems.push(...problems);
+      await page.close();
+
+      const again = await context.newPage();
+      const problems2 = watch(again, 'permalink-opened');
+      await again.goto(link.replace('#', '?speed=max#'), { waitUntil: 'load' });
+      await again.evaluate(() => window.fieldstarReady);
+      const r = await waitFinished(again, 30000);
+      const outcome = (x) => JSON.stringify({ status: x.result.status, length: x.result.length,
+        events: x.result.events.map((e) => [e.type, e.iteration, e.at]) });
+      check(r.finished && r.notices.length === 0 && r.map.blocked === edited.map.blocked &&
+        r.goal[0] === edited.goal[0] && r.goal[1] === edited.goal[1] && r.scenario === 'case1' && r.algo === 'hybrid',
+        'the permalink opens the edited map, the moved goal and the algorithm', `${r.scenario}/${r.algo}, blocked ${r.map.blocked}, goal ${r.goal}, ${r.notices}`);
+      check(outcome(r) === outcome(edited) && r.result.events.length === edited.result.events.length,
+        'the permalink reproduces the run: same status, length and events',
+        `${r.result.status}, length ${r.result.length.toFixed(2)}, ${r.result.events.length} events (${edited.result.status}, ${edited.result.length.toFixed(2)}, ${edited.result.events.length})`);
+      // A bad #s=: a visible notice, the defaults.
+      await again.goto(`${base}#s=!!not-a-permalink`, { waitUntil: 'load' });
+      await again.evaluate(() => window.fieldstarReady);
+      await again.waitForTimeout(400);
+      const bad = await again.evaluate(() => window.fieldstar.state());
+      check(bad.scenario === 'case2' && bad.notices.some((t) => /permalink/.test(t)), 'a bad #s= leaves a notice and the defaults',
+        bad.notices.join(' | '));
+      const shot = path.join(outDir, 'bad-permalink.png');
+      await again.screenshot({ path: shot });
+      const n = countNear(decodePng(fs.readFileSync(shot)), NOTICE_BG, 6);
+      check(n > 500, 'the bad-permalink notice is visible on the page', `${n} notice-coloured pixels`);
+      allProblems.push(...problems2);
+      await again.close();
     }
 
     // 5. No WebGL2: a clear message instead of a black page.

@@ -17,6 +17,8 @@ namespace {
 
 /// The compare rows' planner time per frame [ms] (as the run's "max" speed).
 constexpr double kCompareBudgetMs = 10.0;
+/// How long "link copied" shows under the copy buttons [frames]: about two seconds.
+constexpr std::int64_t kCopiedShownFrames = 120;
 
 Algorithm startAlgorithm(const AppOptions& options) {
   const AlgorithmEntry* a = findAlgorithm(options.algo);
@@ -167,6 +169,7 @@ void App::drawControlPanel(const Layout& layout) {
   run_.drawPickers(items_);
   run_.drawControls(items_);
   compare_.drawButton(items_);
+  drawShareButtons();
   if (ImGui::CollapsingHeader("Layers", ImGuiTreeNodeFlags_DefaultOpen)) heatMap_.drawLayers(items_);
   if (ImGui::CollapsingHeader("Edit the map", ImGuiTreeNodeFlags_DefaultOpen)) editor_.draw(items_, map_);
   if (ImGui::CollapsingHeader("Parameters")) parameters_.draw(items_);
@@ -179,6 +182,26 @@ void App::drawControlPanel(const Layout& layout) {
   }
   ImGui::PopItemWidth();
   ImGui::End();
+}
+
+void App::drawShareButtons() {
+  if (ImGui::Button("Copy link")) copy("link", permalink());
+  items_.track("copy-link");
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("A URL that opens this map, its edits, start, goal, algorithm and parameters");
+  ImGui::SameLine();
+  if (ImGui::Button("Copy embed code")) copy("embed", embedCode());
+  items_.track("copy-embed");
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("HTML for another page: <fieldstar-view> showing this state");
+  if (!lastCopyKind_.empty() && stats_.frames() - copiedAtFrame_ < kCopiedShownFrames)
+    ImGui::TextDisabled(lastCopyKind_ == "link" ? "link copied" : "embed code copied");
+}
+
+void App::copy(const std::string& kind, std::string text) {
+  if (copyHandler_) copyHandler_(text);
+  else SDL_SetClipboardText(text.c_str());
+  lastCopyKind_ = kind;
+  lastCopy_ = std::move(text);
+  copiedAtFrame_ = stats_.frames();
 }
 
 void App::drawBottomPanel(const Layout& layout) {

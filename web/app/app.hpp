@@ -37,6 +37,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -63,6 +64,18 @@ class App {
   /// Shows a query in the view (scenario, map, start, goal, algo, mode, parameters, speed,
   /// layers, autoplay/play, compare, ui) and restarts the animation; returns stateJson() or {"error"}.
   std::string loadJson(std::string_view optionsJson);
+  /// The URL that opens this state again: the page's URL, `?ui=minimal` when minimal, and the
+  /// hash `#s=...` (permalink.hpp).
+  std::string permalink() const;
+  /// The HTML that embeds this state in another page (fieldstar-embed.js and <fieldstar-view>).
+  std::string embedCode() const;
+  /// The page's URL without query and hash ("https://host/demo/index.html"); natively "index.html".
+  void setPageUrl(std::string url) { pageUrl_ = std::move(url); }
+  /// What "Copy link" / "Copy embed code" hand the text to (the browser's clipboard, SDL's).
+  void setCopyHandler(std::function<void(const std::string&)> handler) { copyHandler_ = std::move(handler); }
+  /// The last text a copy button produced ("" before any), and which one ("link", "embed").
+  const std::string& lastCopy() const { return lastCopy_; }
+  const std::string& lastCopyKind() const { return lastCopyKind_; }
 
   // ---- for tests and tools ---------------------------------------------------------------------
   using Rect = app::Rect;
@@ -102,6 +115,8 @@ class App {
   void drawControlPanel(const Layout& layout);
   void drawBottomPanel(const Layout& layout);
   void readFramebuffer(int width, int height);
+  void drawShareButtons();
+  void copy(const std::string& kind, std::string text);
 
   std::chrono::steady_clock::time_point startedAt_;  // for the start-up time
   SDL_Window* window_;
@@ -121,6 +136,10 @@ class App {
   bool captureRequested_ = false;
   Capture capture_;
   bool quit_ = false;
+  std::string pageUrl_ = "index.html";
+  std::function<void(const std::string&)> copyHandler_;
+  std::string lastCopy_, lastCopyKind_;
+  std::int64_t copiedAtFrame_ = 0;
 };
 
 }  // namespace fieldstar::app

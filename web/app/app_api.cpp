@@ -2,6 +2,7 @@
 // A run is written by fieldstar::io::planJson, the CLI's serialiser, so plan() and
 // `fieldstar plan --format json` give the same fields for the same query.
 #include "app.hpp"
+#include "permalink.hpp"
 #include "timing.hpp"
 
 #include "fieldstar/io/run_json.hpp"
@@ -84,6 +85,11 @@ std::string App::stateJson() const {
   j["frames"] = stats_.frames();
   j["perf"] = stats_.toJson(heatMap_.bench());
   j["compare"] = compare_.toJson();
+  j["last_copy"] = {{"kind", lastCopyKind_}, {"text", lastCopy_}};
+  Json items = Json::object();  // the controls as drawn in the last frame, for scripts that click them
+  for (const std::string& name : items_.names())
+    if (const Rect* rect = items_.find(name)) items[name] = {rect->x0, rect->y0, rect->x1, rect->y1};
+  j["items"] = std::move(items);
   return j.dump();
 }
 
@@ -135,6 +141,18 @@ std::string App::loadJson(std::string_view optionsJson) {
   } catch (const std::exception& e) {
     return errorJson(e);
   }
+}
+
+std::string App::permalink() const {
+  return pageUrl_ + (minimalUi_ ? "?ui=minimal" : "") + "#" +
+         encodePermalink(session_.scene(), session_.algorithm(), heatMap_.layers());
+}
+
+std::string App::embedCode() const {
+  const std::size_t slash = pageUrl_.rfind('/');
+  const std::string folder = slash == std::string::npos ? "" : pageUrl_.substr(0, slash + 1);
+  return "<script src=\"" + folder + "fieldstar-embed.js\"></script>\n<fieldstar-view src=\"" + permalink() +
+         "\" style=\"display:block;width:100%;height:480px\"></fieldstar-view>";
 }
 
 }  // namespace fieldstar::app

@@ -256,7 +256,9 @@ std::string urlDecode(std::string_view s) {
   return out;
 }
 
-std::string urlEncode(const std::string& v) {
+}  // namespace
+
+std::string queryEscape(const std::string& v) {
   static const char* hex = "0123456789ABCDEF";
   std::string out;
   for (char c : v) {
@@ -270,8 +272,6 @@ std::string urlEncode(const std::string& v) {
   }
   return out;
 }
-
-}  // namespace
 
 std::string_view fieldLayerName(FieldLayer layer) {
   switch (layer) {
@@ -376,7 +376,7 @@ AppOptions parseArguments(const std::vector<std::string>& args) {
   std::string query;
   auto add = [&](const std::string& k, const std::string& v) {
     if (!query.empty()) query += '&';
-    query += urlEncode(k) + "=" + urlEncode(v);
+    query += queryEscape(k) + "=" + queryEscape(v);
   };
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];

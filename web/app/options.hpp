@@ -40,6 +40,15 @@ struct Layers {
 /// "total,search,path,markers,legend" style list (the `layers` URL parameter).
 std::string layersToString(const Layers& layers);
 
+/// Map edits carried by a permalink: the cells that differ from a base map (the scenario's, or an
+/// all-free map of width x height for a map given to the API), as run lengths over the cells in
+/// row-major order, alternating unchanged / flipped, starting with unchanged.
+struct GridDiff {
+  int width = 0, height = 0;
+  bool fromEmpty = false;  ///< the base is an all-free map, not the scenario's
+  std::vector<std::uint64_t> runs;
+};
+
 struct AppOptions {
   std::string scenario = "case2";  ///< a built-in scenario id or "map:NAME" (bundled Moving AI map)
   std::string algo = "hybrid";     ///< a kAlgorithms id other than hybrid-paper (that sets mode)
@@ -59,6 +68,7 @@ struct AppOptions {
   /// plan(): the run stops with an error after this long, so the tab never freezes [ms].
   double timeLimitMs = 5000.0;
   Layers layers;
+  std::optional<GridDiff> gridDiff;  ///< from a permalink (#s=...): edits to the scenario's map
   std::set<std::string> given;     ///< the keys given (canonical: "algo" for "algorithm", ...)
   std::vector<std::string> notices;  ///< one line per bad value that was replaced by its default
 
@@ -76,6 +86,9 @@ AppOptions parseArguments(const std::vector<std::string>& args);
 /// The JS API's options: a JSON object's text ("" is {}). Throws std::invalid_argument naming the
 /// first unknown key or bad value.
 AppOptions parseOptionsJson(std::string_view text);
+
+/// Escapes a query value for parseQuery ('%', '&', '+', '=', '#').
+std::string queryEscape(const std::string& value);
 
 /// A layer list ("repulsive,arrows,path"); throws std::invalid_argument naming a bad item.
 Layers parseLayers(std::string_view text);

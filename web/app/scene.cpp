@@ -2,6 +2,7 @@
 #include "scene.hpp"
 
 #include "algorithms.hpp"
+#include "permalink.hpp"
 
 #include "fieldstar/assets.hpp"
 #include "fieldstar/io/movingai.hpp"
@@ -119,10 +120,37 @@ void applyParameters(PlannerConfig& config, const AppOptions& o) {
 
 Scene startupScene(const AppOptions& o, std::vector<std::string>& notices) {
   Scene scene;
-  try {
-    scene = loadScene(o.scenario);
-  } catch (const std::exception& e) {
-    notices.push_back(std::string("could not load scenario: ") + e.what());
+  bool loaded = false;
+  if (o.gridDiff && o.gridDiff->fromEmpty) {
+    // A permalink of a map given to the API: an all-free map with its cells flipped.
+    scene.id = "custom";
+    scene.description = "map from a permalink";
+    scene.grid = OccupancyGrid(o.gridDiff->width, o.gridDiff->height);
+    try {
+      applyGridDiff(scene.grid, *o.gridDiff);
+      if (!pickEndpoints(scene.grid, scene.start, scene.goal)) throw std::invalid_argument("permalink: the map has no two connected free cells");
+      loaded = true;
+    } catch (const std::exception& e) {
+      notices.push_back(std::string(e.what()) + ", showing case2");
+    }
+  } else {
+    try {
+      scene = loadScene(o.scenario);
+      loaded = true;
+    } catch (const std::exception& e) {
+      notices.push_back(std::string("could not load scenario: ") + e.what());
+    }
+    if (loaded && o.gridDiff) {
+      OccupancyGrid edited = scene.grid;
+      try {
+        applyGridDiff(edited, *o.gridDiff);
+        scene.grid = std::move(edited);
+      } catch (const std::exception& e) {
+        notices.push_back(std::string(e.what()) + ", showing the map unedited");
+      }
+    }
+  }
+  if (!loaded) {
     try {
       scene = loadScene("case2");
     } catch (const std::exception&) {

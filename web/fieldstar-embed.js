@@ -1,0 +1,127 @@
+// fieldstar-embed.js: <fieldstar-view>, the fieldstar demo in another page, from any origin.
+//
+//   <script src="https://example.org/fieldstar/fieldstar-embed.js"></script>
+//   <fieldstar-view src="https://example.org/fieldstar/index.html" scenario="case2" algo="hybrid"
+//                   ui="minimal" style="height:420px"></fieldstar-view>
+//   const api = await document.querySelector('fieldstar-view').ready;
+//   const run = await api.plan({scenario: 'case1', algo: 'apf'});   // run.status, run.length, ...
+//
+// The element makes an iframe of `src` (its hash, a permalink #s=..., is kept) with every other
+// attribute as a URL parameter (scenario, algo, mode, start, goal, ui, speed, layers, any planner
+// parameter by its CLI flag name). `element.ready` is a Promise of {plan(options), state(),
+// load(options), permalink()}, each returning a Promise; a failure rejects with the page's
+// message. It talks to the page with postMessage: requests {fieldstar: 1, id, method, options}
+// go to the iframe's origin only, and only replies from that window and that origin are read.
+// The message format is in docs/embedding.md, for pages that make their own iframe.
+(function () {
+  'use strict';
+  if (typeof window === 'undefined' || !window.customElements || window.customElements.get('fieldstar-view')) return;
+
+  // Attributes that are the element's own, not URL parameters.
+  var OWN = { src: 1, id: 1, 'class': 1, style: 1, title: 1, width: 1, height: 1, hidden: 1, slot: 1, tabindex: 1 };
+  // How long ready waits for the page to answer [ms]: the wasm download and start-up included.
+  var READY_TIMEOUT_MS = 120000;
+
+  function pageUrl(element) {
+    var src = element.getAttribute('src');
+    if (!src) throw new Error('<fieldstar-view> needs a src attribute (the URL of the demo\'s index.html)');
+    var url = new URL(src, document.baseURI);
+    for (var i = 0; i < element.attributes.length; ++i) {
+      var a = element.attributes[i];
+      if (OWN[a.name] || /^(on|aria-|data-)/.test(a.name)) continue;
+      url.searchParams.set(a.name, a.value);
+    }
+    return url;
+  }
+
+  class FieldstarView extends HTMLElement {
+    constructor() {
+      super();
+      var self = this;
+      this._pending = new Map();
+      this._nextId = 1;
+      this._frame = null;
+      this._origin = '';
+      this.ready = new Promise(function (resolve, reject) { self._resolveReady = resolve; self._rejectReady = reject; });
+      this.ready.catch(function () {});  // callers may still catch it
+      this._onMessage = this._onMessage.bind(this);
+    }
+
+    connectedCallback() {
+      if (this._frame) return;
+      var self = this;
+      var url;
+      try {
+        url = pageUrl(this);
+      } catch (e) {
+        this._rejectReady(e);
+        return;
+      }
+      this._origin = url.origin;
+      if (!this.style.display) this.style.display = 'block';
+      if (!this.style.height && !this.getAttribute('height')) this.style.height = '440px';
+      var frame = document.createElement('iframe');
+      frame.src = url.href;
+      frame.title = this.getAttribute('title') || 'fieldstar path planning demo';
+      frame.setAttribute('allow', 'clipboard-write');
+      frame.style.cssText = 'width:100%;height:100%;border:0;display:block;background:#1c1c21';
+      this._frame = frame;
+      window.addEventListener('message', this._onMessage);
+      this.appendChild(frame);
+      var timer = setTimeout(function () {
+        self._rejectReady(new Error('fieldstar: ' + url.href + ' did not answer within ' + READY_TIMEOUT_MS / 1000 + ' s'));
+      }, READY_TIMEOUT_MS);
+      // The page answers "ready" once its demo runs (or with the reason it cannot); ask on each load.
+      frame.addEventListener('load', function () {
+        self._call('ready').then(function () {
+          clearTimeout(timer);
+          self._resolveReady(self._api());
+        }, function (e) {
+          clearTimeout(timer);
+          self._rejectReady(e);
+        });
+      });
+    }
+
+    disconnectedCallback() {
+      window.removeEventListener('message', this._onMessage);
+      this._pending.forEach(function (p) { p.reject(new Error('fieldstar: the <fieldstar-view> was removed')); });
+      this._pending.clear();
+    }
+
+    _api() {
+      var self = this;
+      return {
+        plan: function (options) { return self._call('plan', options || {}); },
+        state: function () { return self._call('state'); },
+        load: function (options) { return self._call('load', options || {}); },
+        permalink: function () { return self._call('permalink'); },
+        iframe: self._frame
+      };
+    }
+
+    _call(method, options) {
+      var self = this;
+      return new Promise(function (resolve, reject) {
+        if (!self._frame || !self._frame.contentWindow) { reject(new Error('fieldstar: no iframe yet')); return; }
+        var id = self._nextId++;
+        self._pending.set(id, { resolve: resolve, reject: reject });
+        var message = { fieldstar: 1, id: id, method: method };
+        if (options !== undefined) message.options = options;
+        self._frame.contentWindow.postMessage(message, self._origin);
+      });
+    }
+
+    _onMessage(event) {
+      if (!this._frame || event.source !== this._frame.contentWindow || event.origin !== this._origin) return;
+      var m = event.data;
+      if (!m || typeof m !== 'object' || m.fieldstar !== 1 || !this._pending.has(m.id)) return;
+      var p = this._pending.get(m.id);
+      this._pending.delete(m.id);
+      if (typeof m.error === 'string') p.reject(new Error(m.error));
+      else p.resolve(m.result);
+    }
+  }
+
+  window.customElements.define('fieldstar-view', FieldstarView);
+})();
