@@ -68,6 +68,10 @@ int main(int argc, char** argv) {
   try {
     auto* demo = new WebDemo(host, std::move(options));  // lives as long as the page
     if (argc > 3) demo->app.setPageUrl(argv[3]);
+    demo->app.setExportHandler([](const std::string& kind, const std::string& text) {
+      EM_ASM({ if (Module.fieldstarDownload) Module.fieldstarDownload(UTF8ToString($0), UTF8ToString($1)); },
+             kind.c_str(), text.c_str());
+    });
     demo->app.setCopyHandler([](const std::string& text) {
       EM_ASM({ if (Module.fieldstarCopy) Module.fieldstarCopy(UTF8ToString($0)); }, text.c_str());
     });

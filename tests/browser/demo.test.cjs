@@ -458,6 +458,26 @@ async function main() {
       const embed = await page.evaluate(() => window.fieldstar.state().last_copy);
       check(embed.kind === 'embed' && embed.text.includes(`<fieldstar-view src="${link}"`) && embed.text.includes('fieldstar-embed.js'),
         '"Copy embed code" produces a <fieldstar-view> of the permalink', embed.text.slice(0, 60));
+      // Export: "Save JSON" downloads the run (state().result), "Save PNG" the canvas as drawn.
+      const download = async (name) => {
+        const [d] = await Promise.all([page.waitForEvent('download', { timeout: 20000 }), clickItem(name)]);
+        return { name: d.suggestedFilename(), bytes: fs.readFileSync(await d.path()) };
+      };
+      const json = await download('save-json');
+      const saved = JSON.parse(json.bytes.toString('utf8'));
+      check(json.name === 'fieldstar-run.json' && saved.status === edited.result.status && saved.length === edited.result.length &&
+        JSON.stringify(saved.events) === JSON.stringify(edited.result.events), '"Save JSON" downloads the run shown',
+        `${json.name}: ${saved.status}, length ${saved.length}, ${json.bytes.length} bytes`);
+      const png = await download('save-png');
+      const canvasSize = await page.evaluate(() => [document.getElementById('canvas').width, document.getElementById('canvas').height]);
+      let img = null;
+      try { img = decodePng(png.bytes); } catch (e) { img = null; }
+      const pngField = img ? VIRIDIS.reduce((n, c) => n + countNear(img, c, 10), 0) : 0;
+      check(png.name === 'fieldstar.png' && img && img.width === canvasSize[0] && img.height === canvasSize[1] && pngField > 1000,
+        '"Save PNG" downloads the canvas as drawn (its size, field colours present)',
+        img ? `${img.width}x${img.height}, ${pngField} field-coloured pixels` : `${png.name}: not a PNG`);
+      const exported = await page.evaluate(() => window.fieldstar.state().last_export);
+      check(exported.kind === 'png' && exported.count === 2, 'state().last_export counts the exports', JSON.stringify(exported));
       allProblems.push(...problems);
       await page.close();
 

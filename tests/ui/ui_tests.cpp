@@ -556,6 +556,11 @@ nlohmann::json runOutcome(const nlohmann::json& result) {
 }  // namespace
 
 TEST_CASE("Copy link after a map edit, a moved goal and a parameter change: the link opens the same run", "[ui][permalink]") {
+  // One window per process (GuiHost): the first App closes before the link is opened.
+  std::string link;
+  nlohmann::json before;
+  fieldstar::OccupancyGrid grid;
+  {
   Harness h("scenario=case2&algo=hybrid&speed=max");
   REQUIRE(h.runToEnd());
   // An edit: a wall across the path a third of the way along it.
@@ -573,10 +578,10 @@ TEST_CASE("Copy link after a map edit, a moved goal and a parameter change: the 
       nlohmann::json{{"goal", {goal.x, goal.y}}, {"repulsive-gain", 1234.5}, {"layers", "repulsive,arrows,path"}, {"speed", "max"}}.dump()));
   REQUIRE_FALSE(loaded.contains("error"));
   REQUIRE(h.runToEnd());
-  const nlohmann::json before = h.state();
+  before = h.state();
 
   h.click("copy-link");
-  const std::string link = h.app().lastCopy();
+  link = h.app().lastCopy();
   CHECK(h.app().lastCopyKind() == "link");
   CHECK(h.state()["last_copy"]["text"] == link);
   REQUIRE(link.rfind("index.html#s=", 0) == 0);
@@ -585,6 +590,8 @@ TEST_CASE("Copy link after a map edit, a moved goal and a parameter change: the 
   CHECK(h.app().lastCopyKind() == "embed");
   CHECK(h.app().lastCopy().find("<fieldstar-view src=\"" + link + "\"") != std::string::npos);
   CHECK(h.app().lastCopy().find("fieldstar-embed.js") != std::string::npos);
+  grid = h.app().world().grid();
+  }
 
   AppOptions o = fieldstar::app::parseStartup("speed=max", link.substr(link.find('#')));
   CHECK(o.notices.empty());
@@ -598,24 +605,33 @@ TEST_CASE("Copy link after a map edit, a moved goal and a parameter change: the 
   CHECK(after["parameters"] == before["parameters"]);
   CHECK(after["layers"] == "repulsive,arrows,path");
   CHECK(after["map"]["blocked"] == before["map"]["blocked"]);
-  CHECK(again.app().world().grid() == h.app().world().grid());
+  CHECK(again.app().world().grid() == grid);
   CHECK(runOutcome(after["result"]) == runOutcome(before["result"]));
   CHECK(after["result"]["events"] == before["result"]["events"]);
 }
 
 TEST_CASE("a permalink of a map given to the API (no scenario) opens the same map and run", "[ui][permalink]") {
-  Harness h("scenario=case1&speed=max");
-  const auto loaded = nlohmann::json::parse(h.app().loadJson(
-      R"({"map": {"width": 40, "height": 30, "obstacles": [{"rect": [18, 0, 21, 22]}]}, "start": [3, 3], "goal": [36, 3], "algo": "astar", "connectivity": 4})"));
-  REQUIRE_FALSE(loaded.contains("error"));
-  REQUIRE(h.runToEnd());
-  const std::string link = h.app().permalink();
+  std::string link;
+  nlohmann::json before;
+  fieldstar::OccupancyGrid grid;
+  {
+    Harness h("scenario=case1&speed=max");
+    const auto loaded = nlohmann::json::parse(h.app().loadJson(
+        R"({"map": {"width": 40, "height": 30, "obstacles": [{"rect": [18, 0, 21, 22]}]}, "start": [3, 3], "goal": [36, 3], "algo": "astar", "connectivity": 4})"));
+    REQUIRE_FALSE(loaded.contains("error"));
+    REQUIRE(h.runToEnd());
+    link = h.app().permalink();
+    before = h.state();
+    grid = h.app().world().grid();
+  }
   Harness again(fieldstar::app::parseStartup("", link.substr(link.find('#'))));
   REQUIRE(again.runToEnd());
   CHECK(again.app().notices().empty());
-  CHECK(again.app().world().grid() == h.app().world().grid());
+  CHECK(again.app().world().grid() == grid);
   CHECK(again.state()["algo"] == "astar");
-  CHECK(runOutcome(again.state()["result"]) == runOutcome(h.state()["result"]));
+  CHECK(again.state()["parameters"]["connectivity"] == "4");
+  CHECK(again.state()["scenario"] == "custom");
+  CHECK(runOutcome(again.state()["result"]) == runOutcome(before["result"]));
 }
 
 TEST_CASE("bad permalinks: a notice naming the problem and the defaults, never a crash", "[ui][permalink]") {

@@ -138,6 +138,10 @@ void App::frame() {
   glClear(GL_COLOR_BUFFER_BIT);
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
   figures.renderMs = msSince(tGl);
+  if (pngRequested_) {  // the drawing is complete and not yet swapped: the canvas can be read
+    pngRequested_ = false;
+    exportRun("png", "");
+  }
   if (captureRequested_) {
     captureRequested_ = false;
     readFramebuffer(fbw, fbh);
@@ -192,8 +196,21 @@ void App::drawShareButtons() {
   if (ImGui::Button("Copy embed code")) copy("embed", embedCode());
   items_.track("copy-embed");
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("HTML for another page: <fieldstar-view> showing this state");
+  if (ImGui::Button("Save PNG")) pngRequested_ = true;  // handed over once the frame is drawn
+  items_.track("save-png");
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("The picture as shown, as a PNG file");
+  ImGui::SameLine();
+  if (ImGui::Button("Save JSON")) exportRun("json", resultJson());
+  items_.track("save-json");
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("The run as fieldstar plan --format json writes it");
   if (!lastCopyKind_.empty() && stats_.frames() - copiedAtFrame_ < kCopiedShownFrames)
     ImGui::TextDisabled(lastCopyKind_ == "link" ? "link copied" : "embed code copied");
+}
+
+void App::exportRun(const std::string& kind, const std::string& text) {
+  if (exportHandler_) exportHandler_(kind, text);
+  lastExport_ = kind;
+  ++exports_;
 }
 
 void App::copy(const std::string& kind, std::string text) {

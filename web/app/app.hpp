@@ -69,10 +69,21 @@ class App {
   std::string permalink() const;
   /// The HTML that embeds this state in another page (fieldstar-embed.js and <fieldstar-view>).
   std::string embedCode() const;
+  /// The run on screen as plan() writes it (state().result).
+  std::string resultJson() const;
   /// The page's URL without query and hash ("https://host/demo/index.html"); natively "index.html".
   void setPageUrl(std::string url) { pageUrl_ = std::move(url); }
   /// What "Copy link" / "Copy embed code" hand the text to (the browser's clipboard, SDL's).
   void setCopyHandler(std::function<void(const std::string&)> handler) { copyHandler_ = std::move(handler); }
+  /// What "Save PNG" / "Save JSON" hand over: ("png", "") after the frame is drawn (the host reads
+  /// its canvas or framebuffer), ("json", the run as state().result) at once. Natively, without
+  /// a handler, the buttons only record lastExport().
+  void setExportHandler(std::function<void(const std::string& kind, const std::string& text)> handler) {
+    exportHandler_ = std::move(handler);
+  }
+  /// The last export ("png", "json"; "" before any) and its count.
+  const std::string& lastExport() const { return lastExport_; }
+  int exports() const { return exports_; }
   /// The last text a copy button produced ("" before any), and which one ("link", "embed").
   const std::string& lastCopy() const { return lastCopy_; }
   const std::string& lastCopyKind() const { return lastCopyKind_; }
@@ -140,6 +151,11 @@ class App {
   std::function<void(const std::string&)> copyHandler_;
   std::string lastCopy_, lastCopyKind_;
   std::int64_t copiedAtFrame_ = 0;
+  std::function<void(const std::string&, const std::string&)> exportHandler_;
+  std::string lastExport_;
+  int exports_ = 0;
+  bool pngRequested_ = false;
+  void exportRun(const std::string& kind, const std::string& text);
 };
 
 }  // namespace fieldstar::app

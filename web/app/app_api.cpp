@@ -86,6 +86,7 @@ std::string App::stateJson() const {
   j["perf"] = stats_.toJson(heatMap_.bench());
   j["compare"] = compare_.toJson();
   j["last_copy"] = {{"kind", lastCopyKind_}, {"text", lastCopy_}};
+  j["last_export"] = {{"kind", lastExport_}, {"count", exports_}};
   Json items = Json::object();  // the controls as drawn in the last frame, for scripts that click them
   for (const std::string& name : items_.names())
     if (const Rect* rect = items_.find(name)) items[name] = {rect->x0, rect->y0, rect->x1, rect->y1};
@@ -141,6 +142,10 @@ std::string App::loadJson(std::string_view optionsJson) {
   } catch (const std::exception& e) {
     return errorJson(e);
   }
+}
+
+std::string App::resultJson() const {
+  return runJson(session_.scene(), session_.world(), session_.algorithm(), session_.result()).dump();
 }
 
 std::string App::permalink() const {
