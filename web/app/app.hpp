@@ -14,7 +14,8 @@
 //   ParametersPanel  parameters_panel.hpp  a control per parameter-table row
 //   FrameStats       frame_stats.hpp     frame times, "Performance"
 //   Notices          notices.hpp         what the user should know
-// The JS API (stateJson, planJson, loadJson) is in app_api.cpp.
+// The JS API (stateJson, planJson, loadJson, permalink) is in app_api.cpp, the #s= format in
+// permalink.hpp.
 #pragma once
 
 #include "compare_run.hpp"
