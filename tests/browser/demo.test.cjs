@@ -494,6 +494,18 @@ async function main() {
       check(outcome(r) === outcome(edited) && r.result.events.length === edited.result.events.length,
         'the permalink reproduces the run: same status, length and events',
         `${r.result.status}, length ${r.result.length.toFixed(2)}, ${r.result.events.length} events (${edited.result.status}, ${edited.result.length.toFixed(2)}, ${edited.result.events.length})`);
+      // The same link put into the hash of a page already open (a hashchange, no navigation).
+      await again.goto(`${base}?scenario=case2&speed=max`, { waitUntil: 'load' });
+      await again.evaluate(() => window.fieldstarReady);
+      await again.evaluate((h) => { window.beforeHashChange = true; location.hash = h; }, link.slice(link.indexOf('#'))).catch(() => {});
+      for (let i = 0; i < 300; ++i) {  // until the reloaded page (without the marker) has its API: at most 30 s
+        const reloaded = await again.evaluate(() => !window.beforeHashChange && !!window.fieldstar).catch(() => false);
+        if (reloaded) break;
+        await again.waitForTimeout(100);
+      }
+      const r2 = await waitFinished(again, 30000);
+      check(r2.scenario === 'case1' && outcome(r2) === outcome(edited), 'a permalink hash set on an open page reloads it into the same run',
+        `${r2.scenario}, ${r2.result.status}, length ${r2.result.length.toFixed(2)}`);
       // A bad #s=: a visible notice, the defaults.
       await again.goto(`${base}#s=!!not-a-permalink`, { waitUntil: 'load' });
       await again.evaluate(() => window.fieldstarReady);
