@@ -4,11 +4,13 @@
 //                  [--ui full|minimal] [--layers total,arrows,...] [--autoplay 0|1] [--compare 1]
 //                  [--start X,Y] [--goal X,Y] [--repulsive-gain 1000 ...: any planner parameter]
 //                  ["scenario=case2&algo=apf"]              the page's URL parameters work too
+//                  [--permalink URL]                         a page's permalink (#s=...; "Copy link")
 //   tool options:  --size WxH  --gles | --gl  --frames N  --until-finished
 //                  --screenshot FILE.png  --state  --perf  --help
 // Headless: SDL_VIDEODRIVER=offscreen fieldstar-demo --until-finished --screenshot out.png
 #include "app.hpp"
 #include "host.hpp"
+#include "permalink.hpp"
 
 #include <stb_image_write.h>
 
@@ -42,6 +44,7 @@ void usage() {
       "  --frames N           quit after N frames\n"
       "  --until-finished     quit once the run has finished (and 5 more frames)\n"
       "  --screenshot FILE    write the last frame as PNG\n"
+      "  --permalink URL      open a page's permalink (its #s=...: map edits, start, goal, parameters)\n"
       "  --state              print the state JSON (as the JS API's state()) at the end\n"
       "  --perf               print frame-time figures at the end (with bench=1 / --bench 1 the heat\n"
       "                       map is rebuilt every frame)\n"
@@ -59,7 +62,7 @@ int main(int argc, char** argv) {
   host.preferGles = driver != nullptr && std::strcmp(driver, "offscreen") == 0;
   long frames = -1;
   bool untilFinished = false, printState = false, bench = false;
-  std::string screenshot;
+  std::string screenshot, permalink;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto value = [&]() -> std::string {
@@ -90,6 +93,10 @@ int main(int argc, char** argv) {
       screenshot = value();
     } else if (a == "--state") {
       printState = true;
+    } else if (a == "--permalink") {
+      const std::string v = value();
+      const std::size_t hash = v.find('#');
+      permalink = hash == std::string::npos ? v : v.substr(hash);
     } else if (a == "--perf") {
       bench = true;
     } else {
@@ -97,6 +104,11 @@ int main(int argc, char** argv) {
     }
   }
   fieldstar::app::AppOptions options = fieldstar::app::parseArguments(demoArgs);
+  if (!permalink.empty()) {
+    options = fieldstar::app::applyPermalink(std::move(options), permalink);
+    if (permalink.rfind("#s=", 0) != 0 && permalink.rfind("s=", 0) != 0)
+      options.notices.push_back("--permalink " + permalink.substr(0, 40) + " has no #s=..., ignored");
+  }
   for (const std::string& n : options.notices) std::fprintf(stderr, "fieldstar-demo: notice: %s\n", n.c_str());
   try {
     fieldstar::app::GuiHost gui(host);

@@ -252,10 +252,11 @@ Permalink decodePermalink(std::string_view hash) {
   return p;
 }
 
-AppOptions parseStartup(std::string_view query, std::string_view hash) {
+AppOptions parseStartup(std::string_view query, std::string_view hash) { return applyPermalink(parseQuery(query), hash); }
+
+AppOptions applyPermalink(AppOptions page, std::string_view hash) {
   if (!hash.empty() && hash.front() == '#') hash.remove_prefix(1);
-  if (hash.rfind("s=", 0) != 0) return parseQuery(query);
-  AppOptions page = parseQuery(query);
+  if (hash.rfind("s=", 0) != 0) return page;
   Permalink link;
   try {
     link = decodePermalink(hash);

@@ -32,6 +32,9 @@ Permalink decodePermalink(std::string_view hash);
 /// The page's start-up options: the URL query, then the permalink of the hash, whose values win.
 /// A bad hash leaves a notice and is ignored; a hash without "s=" is ignored.
 AppOptions parseStartup(std::string_view query, std::string_view hash);
+/// The same for options already read (the desktop program's command line): `page` with the
+/// permalink of `hash` applied.
+AppOptions applyPermalink(AppOptions page, std::string_view hash);
 
 /// Applies `diff` to `grid`. Throws std::invalid_argument when the sizes differ or the runs do
 /// not cover the map exactly.
