@@ -14,7 +14,8 @@
 //   ParametersPanel  parameters_panel.hpp  a control per parameter-table row
 //   FrameStats       frame_stats.hpp     frame times, "Performance"
 //   Notices          notices.hpp         what the user should know
-// The JS API (stateJson, planJson, loadJson) is in app_api.cpp.
+// The JS API (stateJson, planJson, loadJson, permalink) is in app_api.cpp, the #s= format in
+// permalink.hpp.
 #pragma once
 
 #include "compare_run.hpp"
@@ -37,6 +38,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -63,6 +65,29 @@ class App {
   /// Shows a query in the view (scenario, map, start, goal, algo, mode, parameters, speed,
   /// layers, autoplay/play, compare, ui) and restarts the animation; returns stateJson() or {"error"}.
   std::string loadJson(std::string_view optionsJson);
+  /// The URL that opens this state again: the page's URL, `?ui=minimal` when minimal, and the
+  /// hash `#s=...` (permalink.hpp).
+  std::string permalink() const;
+  /// The HTML that embeds this state in another page (fieldstar-embed.js and <fieldstar-view>).
+  std::string embedCode() const;
+  /// The run on screen as plan() writes it (state().result).
+  std::string resultJson() const;
+  /// The page's URL without query and hash ("https://host/demo/index.html"); natively "index.html".
+  void setPageUrl(std::string url) { pageUrl_ = std::move(url); }
+  /// What "Copy link" / "Copy embed code" hand the text to (the browser's clipboard, SDL's).
+  void setCopyHandler(std::function<void(const std::string&)> handler) { copyHandler_ = std::move(handler); }
+  /// What "Save PNG" / "Save JSON" hand over: ("png", "") after the frame is drawn (the host reads
+  /// its canvas or framebuffer), ("json", the run as state().result) at once. Natively, without
+  /// a handler, the buttons only record lastExport().
+  void setExportHandler(std::function<void(const std::string& kind, const std::string& text)> handler) {
+    exportHandler_ = std::move(handler);
+  }
+  /// The last export ("png", "json"; "" before any) and its count.
+  const std::string& lastExport() const { return lastExport_; }
+  int exports() const { return exports_; }
+  /// The last text a copy button produced ("" before any), and which one ("link", "embed").
+  const std::string& lastCopy() const { return lastCopy_; }
+  const std::string& lastCopyKind() const { return lastCopyKind_; }
 
   // ---- for tests and tools ---------------------------------------------------------------------
   using Rect = app::Rect;
@@ -102,6 +127,8 @@ class App {
   void drawControlPanel(const Layout& layout);
   void drawBottomPanel(const Layout& layout);
   void readFramebuffer(int width, int height);
+  void drawShareButtons();
+  void copy(const std::string& kind, std::string text);
 
   std::chrono::steady_clock::time_point startedAt_;  // for the start-up time
   SDL_Window* window_;
@@ -121,6 +148,15 @@ class App {
   bool captureRequested_ = false;
   Capture capture_;
   bool quit_ = false;
+  std::string pageUrl_ = "index.html";
+  std::function<void(const std::string&)> copyHandler_;
+  std::string lastCopy_, lastCopyKind_;
+  std::int64_t copiedAtFrame_ = 0;
+  std::function<void(const std::string&, const std::string&)> exportHandler_;
+  std::string lastExport_;
+  int exports_ = 0;
+  bool pngRequested_ = false;
+  void exportRun(const std::string& kind, const std::string& text);
 };
 
 }  // namespace fieldstar::app
