@@ -16,19 +16,23 @@ endif()
 catch_discover_tests(fieldstar_ui_tests
   PROPERTIES ENVIRONMENT "SDL_VIDEODRIVER=offscreen" LABELS ui TIMEOUT 300)
 
-# The desktop program opens a page's permalink (format version 1, docs/embedding.md "Permalinks"):
-# case1, A* with connectivity 4, a start and a goal, two layers and three cells flipped (Case I
+# The desktop program opens a page's permalink (format version 1, docs/embedding.md "Permalinks").
+# Under the sanitizers its exit unloads Mesa, whose process-long allocations LeakSanitizer then
+# reports from an unknown module; the App's own leaks are checked by fieldstar_ui_tests (which
+# pins the GL drivers), so leak checking is off for these two runs of the program.
+set(FIELDSTAR_DEMO_TEST_ENV "SDL_VIDEODRIVER=offscreen" "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+# The fixed link: case1, A* with connectivity 4, a start and a goal, two layers and three cells flipped (Case I
 # has 10766 blocked cells; the three were free).
 if(TARGET fieldstar-demo)
   add_test(NAME "demo: --permalink opens the state of a page's link"
            COMMAND fieldstar-demo --size 640x480 --until-finished --state --permalink
                    "index.html#s=AVNzY2VuYXJpbz1jYXNlMSZhbGdvPWFzdGFyJnN0YXJ0PTYwLDMwMCZnb2FsPTM5MCw2MCZsYXllcnM9dG90YWwscGF0aCZjb25uZWN0aXZpdHk9NAHMA-gCA_joAgPlpAc")
   set_tests_properties("demo: --permalink opens the state of a page's link" PROPERTIES
-    ENVIRONMENT "SDL_VIDEODRIVER=offscreen" LABELS ui TIMEOUT 300
+    ENVIRONMENT "${FIELDSTAR_DEMO_TEST_ENV}" LABELS ui TIMEOUT 300
     PASS_REGULAR_EXPRESSION "\"scenario\":\"case1\".*\"algo\":\"astar\".*\"layers\":\"total,path\",\"notices\":\\[\\],\"map\":{\"width\":460,\"height\":360,\"blocked\":10769,.*\"start\":\\[60,300\\],\"goal\":\\[390,60\\],\"parameters\":{.*\"connectivity\":\"4\"")
   add_test(NAME "demo: --permalink with a bad link says so and opens the defaults"
            COMMAND fieldstar-demo --size 640x480 --frames 3 --state --permalink "index.html#s=@@@")
   set_tests_properties("demo: --permalink with a bad link says so and opens the defaults" PROPERTIES
-    ENVIRONMENT "SDL_VIDEODRIVER=offscreen" LABELS ui TIMEOUT 300
+    ENVIRONMENT "${FIELDSTAR_DEMO_TEST_ENV}" LABELS ui TIMEOUT 300
     PASS_REGULAR_EXPRESSION "\"scenario\":\"case2\".*\"notices\":\\[\"permalink: character 1 is not base64url; the link is ignored\"\\]")
 endif()
