@@ -120,6 +120,8 @@ const std::vector<ParameterInfo>& parameterTable() {
                       if (v == 1.0) applyPaperMode(c);
                       else c.fusion.mode = FusionMode::Robust;
                     }},
+      FS_NUMBER("radius", "robot radius: every planner keeps the whole disc off obstacles and the map's edge",
+                "cells", K::Number, G::Footprint, 0.0, 1e3, footprint.radius),
       ParameterInfo{"connectivity", "A* neighbourhood: 4 or 8 cells", "choice", K::Choice, G::AStar, 0, 1, {"4", "8"},
                     [](const PlannerConfig& c) { return c.astar.connectivity == 4 ? 0.0 : 1.0; },
                     [](PlannerConfig& c, double v) { c.astar.connectivity = v == 0.0 ? 4 : 8; }},
@@ -284,6 +286,7 @@ void validateOne(const Params& params, Params PlannerConfig::*member, ParameterG
 }
 }  // namespace
 
+void validate(const FootprintParams& p) { validateOne(p, &PlannerConfig::footprint, G::Footprint); }
 void validate(const FieldParams& p) { validateOne(p, &PlannerConfig::field, G::Field); }
 void validate(const AStarParams& p) { validateOne(p, &PlannerConfig::astar, G::AStar); }
 void validate(const ApfParams& p) { validateOne(p, &PlannerConfig::apf, G::Apf); }
@@ -292,7 +295,7 @@ void validate(const ModifiedAStarParams& p) { validateOne(p, &PlannerConfig::mod
 void validate(const FusionParams& p) { validateOne(p, &PlannerConfig::fusion, G::Fusion); }
 
 void validate(const PlannerConfig& config) {
-  for (ParameterGroup g : {G::Fusion, G::AStar, G::Field, G::Apf, G::ModifiedApf, G::ModifiedAStar})
+  for (ParameterGroup g : {G::Fusion, G::AStar, G::Field, G::Apf, G::ModifiedApf, G::ModifiedAStar, G::Footprint})
     validateGroup(config, g);
 }
 

@@ -124,8 +124,16 @@ struct FusionParams {
   double shortcutClearance = 0.5;
 };
 
+/// The robot's footprint every planner plans for (docs/algorithm.md, "robot radius").
+struct FootprintParams {
+  /// A disc of this radius: no point of a path, nor of a segment between path points, comes closer
+  /// than this to an obstacle cell (a unit square) or to the map's edge; 0 plans for a point [cells].
+  double radius = 0.0;
+};
+
 /// Every parameter of every planner, as one definition.
 struct PlannerConfig {
+  FootprintParams footprint;
   FieldParams field;
   AStarParams astar;
   ApfParams apf;
@@ -152,6 +160,7 @@ inline FusionParams defaultFusionParams() { return FusionParams{}; }
 
 /// Each throws std::invalid_argument("parameter NAME: VALUE ...") naming the first value that is
 /// outside its range in the parameter table (or breaks a rule between two parameters).
+void validate(const FootprintParams& params);
 void validate(const FieldParams& params);
 void validate(const AStarParams& params);
 void validate(const ApfParams& params);
