@@ -15,7 +15,7 @@ namespace fieldstar {
 
 using namespace search_detail;
 
-GridSearch::GridSearch(const OccupancyGrid& grid) : grid_(&grid), width_(grid.width()), height_(grid.height()) {}
+GridSearch::GridSearch(const OccupancyGrid& grid) : grid_(&grid), losGrid_(&grid), width_(grid.width()), height_(grid.height()) {}
 
 void GridSearch::refresh() {
   if (ready_ && width_ == grid_->width() && height_ == grid_->height() && revision_ == grid_->revision() &&
@@ -60,7 +60,7 @@ void GridSearch::refresh() {
 bool GridSearch::lineOfSight(std::uint32_t a, std::uint32_t b) const {
   const Vec2 pa(double(a % std::uint32_t(width_)), double(a / std::uint32_t(width_)));
   const Vec2 pb(double(b % std::uint32_t(width_)), double(b / std::uint32_t(width_)));
-  return grid_->segmentIsFree(pa, pb);
+  return losGrid_->segmentIsFree(pa, pb);
 }
 
 void GridSearch::begin(Cell start, Cell goal, const AStarParams& params, bool anyAngle) {

@@ -1,5 +1,6 @@
 // fieldstar: names, palette and the Planner base helpers.
 #include "fieldstar/checked.hpp"
+#include "fieldstar/clearance.hpp"
 #include "fieldstar/debug_draw.hpp"
 #include "fieldstar/events.hpp"
 #include "fieldstar/planner.hpp"
@@ -7,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace fieldstar {
 
@@ -129,12 +131,35 @@ void Planner::reset(const Query& query) {
   result_.events = std::move(events);
   result_.events.clear();
   result_.algorithm = algorithm_;
-  const Status check = checkQuery(*grid_, query);
+  Status check = checkQuery(*grid_, query);
+  if (check == Status::Running && radius_ > 0.0) {
+    // The inflated grid vouches for the cells; a sub-cell point must itself keep the disc clear.
+    if (pointClearance(*map_, query.start, radius_) < radius_) check = Status::InvalidStart;
+    else if (pointClearance(*map_, query.goal, radius_) < radius_) check = Status::InvalidGoal;
+  }
   if (check != Status::Running) {
-    finish(check, invalidQueryMessage(check));
+    finish(check, radius_ > 0.0 ? footprintMessage(check) : invalidQueryMessage(check));
     return;
   }
   start(query);
+}
+
+std::string Planner::footprintMessage(Status s) const {
+  const bool isStart = s == Status::InvalidStart;
+  const Vec2& p = isStart ? query_.start : query_.goal;
+  if (!p.allFinite() || !map_->pointIsFree(p)) return invalidQueryMessage(s);
+  char text[320];
+  const double clearance = pointClearance(*map_, p);
+  const char* which = isStart ? "start" : "goal";
+  if (clearance < radius_)
+    std::snprintf(text, sizeof text, "%s (%g, %g) is %.4g from an obstacle or the map's edge, closer than the robot radius %g",
+                  which, p.x(), p.y(), clearance, radius_);
+  else
+    std::snprintf(text, sizeof text,
+                  "%s (%g, %g) is %.4g from an obstacle or the map's edge, but its cell comes closer than the robot "
+                  "radius %g (%s keeps every point of its cells clear; see docs/algorithm.md, \"robot radius\")",
+                  which, p.x(), p.y(), clearance, radius_, std::string(algorithmName(algorithm_)).c_str());
+  return text;
 }
 
 Status Planner::step(std::int64_t budget) {

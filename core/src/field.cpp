@@ -296,7 +296,7 @@ Vec2 PotentialField::attractiveForce(const Vec2& p) const {
 }
 
 double PotentialField::repulsiveForRho(double rho) const {
-  const double r = std::max(rho, params_.minimumDistance);
+  const double r = std::max(rho - params_.footprintRadius, params_.minimumDistance);
   if (r >= params_.influenceDistance) return 0.0;
   const double t = 1.0 / r - 1.0 / params_.influenceDistance;
   return 0.5 * params_.repulsiveGain * t * t;
@@ -307,8 +307,8 @@ double PotentialField::repulsivePotential(const Vec2& p) const { return repulsiv
 Vec2 PotentialField::repulsiveForce(const Vec2& p) const {
   // The gradient only where the force is not zero (rho below the influence distance).
   Vec2 g = Vec2::Zero();
-  const double rho = distance_->rho(p, &g, params_.influenceDistance);
-  const double r = std::max(rho, params_.minimumDistance);
+  const double rho = distance_->rho(p, &g, params_.influenceDistance + params_.footprintRadius);
+  const double r = std::max(rho - params_.footprintRadius, params_.minimumDistance);
   if (r >= params_.influenceDistance) return Vec2::Zero();
   // F = -dU/drho * grad(rho) = eta (1/rho - 1/rho0) / rho^2 * grad(rho): away from the obstacle.
   const double magnitude = params_.repulsiveGain * (1.0 / r - 1.0 / params_.influenceDistance) / (r * r);

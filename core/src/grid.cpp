@@ -22,6 +22,14 @@ void OccupancyGrid::setBlocked(int x, int y, bool isBlocked) {
   ++revision_;
 }
 
+void OccupancyGrid::assign(const OccupancyGrid& other) {
+  const std::uint64_t next = std::max(revision_, other.revision_) + 1;
+  width_ = other.width_;
+  height_ = other.height_;
+  cells_ = other.cells_;
+  revision_ = next;
+}
+
 void OccupancyGrid::fillRect(int x0, int y0, int x1, int y1, bool isBlocked) {
   ++revision_;
   if (x0 > x1) std::swap(x0, x1);

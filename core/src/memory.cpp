@@ -71,7 +71,10 @@ double memoryBytesPerCell(Algorithm a) {
 MemoryEstimate estimateMemory(Algorithm a, long long width, long long height, const PlannerConfig& config) {
   const double cells = double(std::max(0LL, width)) * double(std::max(0LL, height));
   MemoryEstimate e;
-  e.grid = saturate(cells * kGridBytes);
+  // A robot radius adds the inflated grids (centres, cells: 1 byte each), the distance transform
+  // they are built from (4 bytes, while building) and the copy made on the way (1 byte).
+  const double inflation = config.footprint.radius > 0.0 ? 7.0 : 0.0;
+  e.grid = saturate(cells * (kGridBytes + inflation));
   if (needsField(a)) e.field = saturate(cells * kFieldBytes);
   if (needsSearch(a)) {
     e.search = saturate(cells * searchBytesPerCell(a));

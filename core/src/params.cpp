@@ -33,6 +33,12 @@ std::string_view parameterKindName(ParameterKind kind) {
 
 PlannerConfig defaultPlannerConfig() { return PlannerConfig{}; }
 
+FieldParams fieldParamsFor(const PlannerConfig& config) {
+  FieldParams field = config.field;
+  field.footprintRadius = config.footprint.radius;
+  return field;
+}
+
 void applyPaperMode(PlannerConfig& config) {
   config.fusion.mode = FusionMode::Paper;
   config.modifiedApf.stallIterations = 0;

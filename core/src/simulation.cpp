@@ -147,6 +147,9 @@ Simulation::Simulation(OccupancyGrid grid, const Vec2& start, const Vec2& goal, 
   // The planner searches the grid with the discs stamped on it (World::planningGrid).
   world_.setDynamicObstacles(discsAt(0.0), robot_.radius + params_.safetyMargin, {cellOf(start), cellOf(goal)});
   world_.setMemoryLimitMB(params_.memoryLimitMB);
+  // The world's grid is already the robot's configuration space (inflateForRobot): the planners
+  // plan for its centre.
+  config_.footprint.radius = 0.0;
   planner_ = makePlanner(algorithm_, world_, config_);
   trajectory_.push_back({0.0, position_});
   minClearance_ = std::numeric_limits<double>::infinity();

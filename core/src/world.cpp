@@ -78,6 +78,21 @@ void World::setFieldParams(const FieldParams& field) {
   invalidate();
 }
 
+const OccupancyGrid& World::searchGrid(double radius, Inflation inflation) const {
+  const OccupancyGrid& base = planningGrid();
+  if (!(radius > 0.0)) return base;
+  Inflated& cache = inflated_[inflation == Inflation::Centres ? 0 : 1];
+  // A grid that is another object (setGrid) or was edited has another revision.
+  if (!cache.built || cache.radius != radius || cache.revision != base.revision() ||
+      cache.grid.width() != base.width() || cache.grid.height() != base.height()) {
+    cache.grid.assign(inflateForRadius(base, radius, inflation));
+    cache.radius = radius;
+    cache.revision = base.revision();
+    cache.built = true;
+  }
+  return cache.grid;
+}
+
 std::string World::sizeText() const { return std::to_string(grid_.width()) + "x" + std::to_string(grid_.height()); }
 
 void World::requireMemoryFor(Algorithm algorithm, const PlannerConfig& config) const {
@@ -87,20 +102,35 @@ void World::requireMemoryFor(Algorithm algorithm, const PlannerConfig& config) c
 
 std::unique_ptr<Planner> makePlanner(Algorithm algorithm, const World& world, const PlannerConfig& config) {
   world.requireMemoryFor(algorithm, config);
-  const OccupancyGrid& grid = world.planningGrid();  // the static map unless discs are stamped on it
+  validate(config.footprint);
+  const double radius = config.footprint.radius;
+  // The static map unless discs are stamped on it, inflated for the robot: over cell centres for
+  // the searches along centres, over whole cells for the planners whose points lie anywhere.
+  auto centres = [&]() -> const OccupancyGrid& { return world.searchGrid(radius, Inflation::Centres); };
+  auto cells = [&]() -> const OccupancyGrid& { return world.searchGrid(radius, Inflation::Cells); };
+  PlannerConfig c = config;
+  c.field = fieldParamsFor(config);
+  std::unique_ptr<Planner> planner;
   switch (algorithm) {
-    case Algorithm::AStar: return std::make_unique<AStarPlanner>(grid, config.astar);
-    case Algorithm::ThetaStar: return std::make_unique<ThetaStarPlanner>(grid, config.astar);
-    case Algorithm::Jps: return std::make_unique<JpsPlanner>(grid, config.astar);
-    case Algorithm::Apf: return std::make_unique<TraditionalApfPlanner>(grid, world.distance(), config.field, config.apf);
+    case Algorithm::AStar: planner = std::make_unique<AStarPlanner>(centres(), c.astar); break;
+    case Algorithm::ThetaStar: {
+      auto theta = std::make_unique<ThetaStarPlanner>(centres(), c.astar);
+      theta->setLineOfSightGrid(cells());  // a line between two clear centres may pass nearer a corner
+      planner = std::move(theta);
+      break;
+    }
+    case Algorithm::Jps: planner = std::make_unique<JpsPlanner>(centres(), c.astar); break;
+    case Algorithm::Apf: planner = std::make_unique<TraditionalApfPlanner>(cells(), world.distance(), c.field, c.apf); break;
     case Algorithm::ModifiedApf:
-      return std::make_unique<ModifiedApfPlanner>(grid, world.distance(), config.field, config.apf, config.modifiedApf);
+      planner = std::make_unique<ModifiedApfPlanner>(cells(), world.distance(), c.field, c.apf, c.modifiedApf);
+      break;
     case Algorithm::ModifiedAStar:
-      return std::make_unique<ModifiedAStarPlanner>(grid, world.distance(), config.field, config.astar,
-                                                    config.modifiedAStar);
-    case Algorithm::Hybrid: return std::make_unique<FusionPlanner>(grid, world.distance(), config);
+      planner = std::make_unique<ModifiedAStarPlanner>(cells(), world.distance(), c.field, c.astar, c.modifiedAStar);
+      break;
+    case Algorithm::Hybrid: planner = std::make_unique<FusionPlanner>(cells(), world.distance(), c); break;
   }
-  return nullptr;
+  if (planner != nullptr && radius > 0.0) planner->setFootprint(world.planningGrid(), radius);
+  return planner;
 }
 
 std::optional<Algorithm> parseAlgorithm(std::string_view name) {

@@ -488,6 +488,7 @@ TEST_CASE("plan --format json is the run serialiser's output (the page's too), f
     info.goal = s.goal;
     info.algorithm = q.algo;
     info.config = s.config;
+    info.grid = &world.grid();
     const json mine = json::parse(fieldstar::io::planJson(info, result).dump());
 
     CHECK(cli.size() == mine.size());
@@ -671,4 +672,58 @@ TEST_CASE("simulate: bad input exits 2 with a message naming it", "[cli][simulat
   const std::string disc = tmpPath("bad_disc.json");
   writeText(disc, corridorScenario("{}", R"([{"path": [[1, "x"]]}])"));
   requireUsageError("simulate --scenario " + quote(disc), {"bad_disc.json:4", "moving[0].path[0][1]", "\"x\""});
+}
+
+// The robot radius: every command takes --radius; the JSON says the radius and the path's clearance.
+TEST_CASE("plan --radius keeps the path that far from every obstacle; clearance and radius in the JSON", "[cli][radius]") {
+  for (const std::string algo : {"astar", "jps", "theta", "hybrid"}) {
+    INFO(algo);
+    const json point = planJson("--scenario case2 --algo " + algo, 0);
+    REQUIRE(point["radius"].get<double>() == 0.0);
+    REQUIRE(point["clearance"].is_number());
+    const json disc = planJson("--scenario case2 --algo " + algo + " --radius 1.5", 0);
+    REQUIRE(disc["radius"].get<double>() == 1.5);
+    CHECK(disc["clearance"].get<double>() >= 1.5 - 1e-6);
+    CHECK(disc["clearance"].get<double>() > point["clearance"].get<double>());  // the point's path hugs a wall
+    CHECK(disc["length"].get<double>() >= point["length"].get<double>() - 1e-9);
+  }
+  // A start closer than the radius to a wall: invalid_start, exit 2, and the message says why.
+  const std::string arena = quote(kAssets + "/maps/arena.map");
+  const Run near = run("plan --map " + arena + " --start 3,3 --goal 40,40 --algo astar --radius 3");
+  INFO(near.err);
+  CHECK(near.code == 2);
+  CHECK(near.err.find("invalid_start") != std::string::npos);
+  CHECK(near.err.find("closer than the robot radius 3") != std::string::npos);
+  requireUsageError("plan --scenario case2 --radius -1", {"--radius", "-1"});
+}
+
+TEST_CASE("batch, bench and simulate take --radius", "[cli][radius]") {
+  const std::string map = quote(kAssets + "/maps/64room_000.map"), scen = quote(kAssets + "/maps/64room_000.map.scen");
+  const Run b = run("batch --map " + map + " --scen " + scen + " --limit 20 --format json --radius 1");
+  INFO(b.err);
+  REQUIRE((b.code == 0 || b.code == 1));  // 1: some queries start or end too near a wall for the disc
+  int rows = 0, reached = 0;
+  for (const std::string& line : lines(b.out)) {
+    const json j = json::parse(line);
+    if (j.contains("summary")) {
+      CHECK(j["radius"].get<double>() == 1.0);
+      continue;
+    }
+    ++rows;
+    if (j["status"] == "reached") {
+      ++reached;
+      CHECK(j["clearance"].get<double>() >= 1.0 - 1e-6);
+    } else {
+      CHECK((j["status"] == "invalid_start" || j["status"] == "invalid_goal"));
+    }
+  }
+  CHECK(rows == 20);
+  CHECK(reached >= 10);
+  const Run bench = run("bench --scenario case2 --radius 1 --repeat 1");
+  INFO(bench.err);
+  CHECK(bench.code == 0);
+  const json sim = json::parse(run("simulate --scenario moving_corridor --radius 1.25").out);
+  CHECK(sim["robot"]["radius"].get<double>() == 1.25);
+  const json defaults = json::parse(run("simulate --scenario moving_corridor").out);
+  CHECK(defaults["robot"]["radius"].get<double>() == 0.5);  // the scenario's robot
 }

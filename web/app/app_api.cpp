@@ -33,6 +33,7 @@ Json runJson(const Scene& scene, const World& world, Algorithm algorithm, const 
   info.algorithm = algorithm;
   info.config = scene.config;
   info.fieldMs = world.fieldBuildMs();
+  info.grid = &world.grid();
   Json j = io::planJson(info, r, options);
   j["map"] = {{"width", info.width}, {"height", info.height}};
   return j;

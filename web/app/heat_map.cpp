@@ -33,7 +33,7 @@ void HeatMap::refresh() {
   const OccupancyGrid& grid = session_.world().grid();
   if (dirty_ || (bench_ && !computedThisFrame_) || image_.empty() || image_.width() != grid.width() ||
       image_.height() != grid.height()) {
-    image_.compute(session_.world(), session_.config().field, session_.query().goal, layers_.field);
+    image_.compute(session_.world(), fieldParamsFor(session_.config()), session_.query().goal, layers_.field);
     dirty_ = false;
     computedThisFrame_ = true;
   }
@@ -130,7 +130,7 @@ void HeatMap::drawArrows(const MapCanvas& canvas) const {
   const OccupancyGrid& grid = session_.world().grid();
   const View& view = canvas.view;
   ImDrawList* dl = canvas.drawList;
-  const PotentialField field(session_.world().distance(), session_.config().field, session_.query().goal);
+  const PotentialField field(session_.world().distance(), fieldParamsFor(session_.config()), session_.query().goal);
   int k = std::max(1, int(std::ceil(26.0f / view.scale)));
   const Vec2 c0 = view.toCell(ImVec2(canvas.area.x0, canvas.area.y0)), c1 = view.toCell(ImVec2(canvas.area.x1, canvas.area.y1));
   int x0 = std::max(0, int(std::floor(c0.x()))), y0 = std::max(0, int(std::floor(c0.y())));

@@ -61,6 +61,9 @@ class GridSearch {
   explicit GridSearch(const OccupancyGrid& grid);
 
   const OccupancyGrid& grid() const { return *grid_; }
+  /// The grid Lazy Theta*'s lines of sight are checked on (the same size as grid(); grid() until
+  /// set): a robot disc needs whole cells clear along a line, only centres along grid moves.
+  void setLineOfSightGrid(const OccupancyGrid& grid) { losGrid_ = &grid; }
   /// Starts a search; start and goal must be free cells. `anyAngle` selects Lazy Theta*.
   void begin(Cell start, Cell goal, const AStarParams& params, bool anyAngle);
   void begin(Cell start, Cell goal, const AStarParams& params, SearchKind kind);
@@ -131,6 +134,7 @@ class GridSearch {
   std::uint16_t closedStamp() const { return std::uint16_t(generation_ * 2u + 1u); }
 
   const OccupancyGrid* grid_;
+  const OccupancyGrid* losGrid_;
   int width_ = 0;
   int height_ = 0;
   double inverseWidth_ = 1.0;
@@ -172,6 +176,8 @@ class AStarPlanner : public Planner {
   AStarPlanner(const OccupancyGrid& grid, const AStarParams& params = defaultAStarParams());
   const GridSearch& search() const { return search_; }
   const AStarParams& params() const { return params_; }
+  /// See GridSearch::setLineOfSightGrid (Theta* for a robot disc).
+  void setLineOfSightGrid(const OccupancyGrid& grid) { search_.setLineOfSightGrid(grid); }
 
  protected:
   AStarPlanner(const OccupancyGrid& grid, const AStarParams& params, Algorithm tag, SearchKind kind);

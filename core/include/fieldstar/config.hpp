@@ -18,6 +18,9 @@ struct FieldParams {
   double influenceDistance = 8.0;    ///< rho0: obstacles further than this do not repel [cells]
   double minimumDistance = 0.25;     ///< rho is clamped to at least this, so U stays finite [cells]
   bool borderIsObstacle = true;      ///< the map border repels like a wall
+  /// rho is measured from the robot disc's edge (rho - this): FootprintParams::radius, copied in by
+  /// makePlanner (fieldParamsFor); not a parameter of its own [cells].
+  double footprintRadius = 0.0;
 };
 
 enum class Heuristic : std::uint8_t { Manhattan, Octile, Euclidean };
@@ -141,6 +144,9 @@ struct PlannerConfig {
   ModifiedAStarParams modifiedAStar;
   FusionParams fusion;
 };
+
+/// config.field with the robot's radius in it (what every planner's field uses).
+FieldParams fieldParamsFor(const PlannerConfig& config);
 
 /// The defaults (the values written above).
 PlannerConfig defaultPlannerConfig();

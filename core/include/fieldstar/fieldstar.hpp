@@ -18,6 +18,7 @@
 #include "fieldstar/params.hpp"
 #include "fieldstar/path.hpp"
 #include "fieldstar/simulation.hpp"
+#include "fieldstar/clearance.hpp"
 #include "fieldstar/planner.hpp"
 #include "fieldstar/types.hpp"
 #include "fieldstar/world.hpp"

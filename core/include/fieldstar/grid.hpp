@@ -39,6 +39,10 @@ class OccupancyGrid {
   void fillCircle(double cx, double cy, double radius, bool isBlocked = true);
   void fillSegment(const Vec2& a, const Vec2& b, double halfWidth, bool isBlocked = true);
 
+  /// Takes the size and cells of `other` with a revision newer than both (a cached copy that is
+  /// rebuilt in place stays distinguishable to the searches on it).
+  void assign(const OccupancyGrid& other);
+
   std::size_t blockedCount() const;
   const std::vector<std::uint8_t>& cells() const { return cells_; }
   /// Changes with every edit, so searches know when to refresh their copy of the grid.

@@ -92,6 +92,14 @@ class Planner {
   EventSink* eventSink() const { return sink_; }
   void setTermination(Termination termination) { termination_ = std::move(termination); }
   const Termination& termination() const { return termination_; }
+  /// Plans for a robot disc of `radius` on the inflated grid it was made with (makePlanner):
+  /// reset() then also refuses a start or goal point closer than `radius` to an obstacle of `map`
+  /// (the uninflated grid, which must outlive the planner) and says so.
+  void setFootprint(const OccupancyGrid& map, double radius) {
+    map_ = &map;
+    radius_ = radius;
+  }
+  double footprintRadius() const { return radius_; }
 
  protected:
   Planner(const OccupancyGrid& grid, Algorithm algorithm);
@@ -121,7 +129,10 @@ class Planner {
   Termination termination_;
 
  private:
+  std::string footprintMessage(Status s) const;
   Algorithm algorithm_;
+  const OccupancyGrid* map_ = nullptr;
+  double radius_ = 0.0;
 };
 
 /// Sum of the segment lengths of a polyline [cells].

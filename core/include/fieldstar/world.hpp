@@ -1,6 +1,7 @@
 // fieldstar: a map with its distance field, and a factory for every planner on it.
 #pragma once
 
+#include "fieldstar/clearance.hpp"
 #include "fieldstar/config.hpp"
 #include "fieldstar/field.hpp"
 #include "fieldstar/grid.hpp"
@@ -38,6 +39,11 @@ class World {
   /// The grid the planners search: grid() plus the stamped discs once setDynamicObstacles was called.
   const OccupancyGrid& planningGrid() const { return dynamic_ ? planning_ : grid_; }
 
+  /// The grid a planner for a robot disc of `radius` searches: planningGrid() inflated for it
+  /// (inflateForRadius, clearance.hpp); planningGrid() itself for radius 0. Cached per inflation
+  /// kind until the radius or the grid changes.
+  const OccupancyGrid& searchGrid(double radius, Inflation inflation) const;
+
   /// Time the last distance-field build took [ms]; 0 while no field has been needed.
   double fieldBuildMs() const { return fieldBuildMs_; }
 
@@ -65,6 +71,14 @@ class World {
   std::vector<Disc> discs_;
   OccupancyGrid planning_;
   std::vector<Cell> stamped_;
+  // searchGrid()'s cache, one per Inflation: a pure function of planningGrid() and the radius.
+  struct Inflated {
+    double radius = 0.0;
+    std::uint64_t revision = 0;  ///< planningGrid()'s revision it was built from
+    bool built = false;
+    OccupancyGrid grid;
+  };
+  mutable Inflated inflated_[2];
 };
 
 /// A planner of the given kind on `world` (which must outlive it). Algorithm::ModifiedAStar

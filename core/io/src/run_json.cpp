@@ -1,6 +1,8 @@
 // fieldstar::io: a run as JSON (see run_json.hpp for the fields).
 #include "fieldstar/io/run_json.hpp"
 
+#include "fieldstar/clearance.hpp"
+
 #include <cmath>
 
 namespace fieldstar::io {
@@ -25,6 +27,8 @@ Json build(const PlanResult& r, const RunInfo* info, const RunJsonOptions& optio
   j["status"] = text(statusName(r.status));
   j["length"] = r.length;
   j["raw_length"] = r.rawLength;
+  if (info != nullptr && info->grid != nullptr)
+    j["clearance"] = r.path.empty() ? Json(nullptr) : Json(roundTo(pathClearance(*info->grid, r.path), kPointDecimals + 2));
   j["time_ms"] = roundTo(r.elapsedMs, kTimeDecimals);
   if (info != nullptr) j["field_ms"] = roundTo(info->fieldMs, kTimeDecimals);
   j["expansions"] = r.expansions;
@@ -54,6 +58,7 @@ Json build(const PlanResult& r, const RunInfo* info, const RunJsonOptions& optio
   j["mode"] = text(fusionModeName(info->config.fusion.mode));
   j["connectivity"] = info->config.astar.connectivity;
   j["heuristic"] = text(heuristicName(info->config.astar.heuristic));
+  j["radius"] = info->config.footprint.radius;
   return j;
 }
 }  // namespace

@@ -34,6 +34,16 @@ struct Context {
 
 std::string shortDump(const json& v) { return shortJson(v, 60); }
 
+/// True when the parameters object sets `name` (either spelling, '-' or '_').
+bool findParameterIn(const json& parameters, std::string_view name) {
+  if (!parameters.is_object()) return false;
+  for (auto it = parameters.begin(); it != parameters.end(); ++it) {
+    const ParameterInfo* info = findParameter(it.key());
+    if (info != nullptr && info->name == name) return true;
+  }
+  return false;
+}
+
 double number(const Context& cx, const json& v, const std::string& key, const std::string& path) {
   if (!v.is_number()) cx.fail(key, path + ": " + shortDump(v) + " is not a number");
   const double d = v.get<double>();
@@ -292,7 +302,21 @@ Scenario parseScenario(std::string_view text, const std::string& source, const R
       cx.fail("parameters", e.what());
     }
   }
-  if (root.contains("robot")) s.robot = robotParams(cx, root["robot"]);
+  if (root.contains("robot")) {
+    s.robot = robotParams(cx, root["robot"]);
+    // A given radius is the disc every planner plans for (parameters.radius, if also given, must agree).
+    if (root["robot"].contains("radius")) {
+      const bool both = root.contains("parameters") && findParameterIn(root["parameters"], "radius");
+      if (both && s.config.footprint.radius != s.robot.radius)
+        cx.fail("robot", "robot.radius " + shortDump(root["robot"]["radius"]) + " and parameters.radius " +
+                             std::to_string(s.config.footprint.radius) + " disagree");
+      try {
+        setParameter(s.config, "radius", s.robot.radius);
+      } catch (const std::invalid_argument& e) {
+        cx.fail("robot", std::string("robot.radius: ") + e.what());
+      }
+    }
+  }
   if (root.contains("moving")) s.moving = movingDiscs(cx, root["moving"]);
   if (root.contains("expected")) {
     const json& e = root["expected"];

@@ -53,15 +53,20 @@ struct QueryOutcome {
   double elapsedMs = 0.0;
   std::int64_t expansions = 0;
   std::int64_t iterations = 0;
+  double clearance = 0.0;  ///< pathClearance on the uninflated map [cells]; +inf without a path
 };
+
+QueryOutcome outcomeOf(const PlanResult& r, const OccupancyGrid& map) {
+  return QueryOutcome{r.status, r.length, r.elapsedMs, r.expansions, r.iterations, pathClearance(map, r.path)};
+}
 
 /// Runs queries [0, count) on `planners.size()` threads, one planner each, taking queries in turn
 /// from a shared counter; `emit(k, outcome)` is called on the calling thread for k = 0, 1, ... in
 /// order, as soon as query k is done. Each query's result does not depend on the queries its
 /// planner ran before, so the output is the same for any number of threads.
 template <class Emit>
-void runInOrder(const std::vector<std::unique_ptr<Planner>>& planners, const std::vector<io::ScenQuery>& queries,
-                std::size_t count, Emit emit) {
+void runInOrder(const std::vector<std::unique_ptr<Planner>>& planners, const OccupancyGrid& map,
+                const std::vector<io::ScenQuery>& queries, std::size_t count, Emit emit) {
   std::vector<QueryOutcome> outcomes(count);
   std::vector<char> done(count, 0);
   std::mutex mutex;
@@ -73,7 +78,7 @@ void runInOrder(const std::vector<std::unique_ptr<Planner>>& planners, const std
       for (std::size_t k = next++; k < count; k = next++) {
         const io::ScenQuery& q = queries[k];
         const PlanResult& r = planner.plan(Query{centreOf(q.start), centreOf(q.goal)});
-        const QueryOutcome outcome{r.status, r.length, r.elapsedMs, r.expansions, r.iterations};
+        const QueryOutcome outcome = outcomeOf(r, map);
         std::lock_guard<std::mutex> lock(mutex);
         outcomes[k] = outcome;
         done[k] = 1;
@@ -90,7 +95,7 @@ void runInOrder(const std::vector<std::unique_ptr<Planner>>& planners, const std
     for (std::size_t k = 0; k < count; ++k) {
       const io::ScenQuery& q = queries[k];
       const PlanResult& r = planners[0]->plan(Query{centreOf(q.start), centreOf(q.goal)});
-      emit(k, QueryOutcome{r.status, r.length, r.elapsedMs, r.expansions, r.iterations});
+      emit(k, outcomeOf(r, map));
     }
     return;
   }
@@ -172,7 +177,7 @@ int runBatch(const BatchOptions& o) {
     out << format("%6s %-9s %-9s %-15s %12s %12s %10s %10s\n", "id", "start", "goal", "status", "length", "optimal",
                   "time_ms", "expansions");
   Progress progress(count);
-  runInOrder(planners, queries, count, [&](std::size_t k, const QueryOutcome& r) {
+  runInOrder(planners, world.grid(), queries, count, [&](std::size_t k, const QueryOutcome& r) {
     const io::ScenQuery& q = queries[k];
     const bool ok = r.status == Status::Reached;
     const bool off = !ok || std::abs(r.length - q.optimalLength) > kOptimumTolerance;
@@ -190,6 +195,7 @@ int runBatch(const BatchOptions& o) {
       j["goal"] = cellJson(q.goal);
       j["status"] = std::string(statusName(r.status));
       j["length"] = r.length;
+      j["clearance"] = std::isfinite(r.clearance) ? Json(roundTo(r.clearance, 6)) : Json(nullptr);
       j["optimal"] = q.optimalLength;
       j["time_ms"] = roundTo(r.elapsedMs, 6);
       j["expansions"] = r.expansions;
@@ -226,6 +232,7 @@ int runBatch(const BatchOptions& o) {
     s["algo"] = std::string(algorithmName(algo));
     s["connectivity"] = config.astar.connectivity;
     s["heuristic"] = std::string(heuristicName(config.astar.heuristic));
+    s["radius"] = config.footprint.radius;
     s["map"] = mapPath;
     s["scen"] = o.scen;
     s["size"] = Json::array({world.grid().width(), world.grid().height()});

@@ -93,6 +93,7 @@ int runPlan(const PlanOptions& o) {
   if (result.status == Status::InvalidStart || result.status == Status::InvalidGoal)
     throw UsageError(std::string(statusName(result.status)) + ": " + result.message);
 
+  info.grid = &world.grid();
   if (o.format == "json") {
     output.stream() << planJson(info, result).dump() << "\n";
   } else if (o.format == "text") {

@@ -58,6 +58,10 @@ int runSimulate(const SimulateOptions& o) {
   info.width = s.grid.width();
   info.height = s.grid.height();
   info.config = applyFlags(s.config, o.planner);
+  // --radius (or a radius from the scenario) is the robot's; without either the robot keeps its default.
+  const std::size_t radiusRow = std::size_t(findParameter("radius") - parameterTable().data());
+  const bool radiusFlag = radiusRow < o.planner.given.size() && o.planner.given[radiusRow];
+  if (radiusFlag || info.config.footprint.radius > 0.0) s.robot.radius = info.config.footprint.radius;
   requireFreeCell(s.grid, info.start, "start");
   requireFreeCell(s.grid, info.goal, "goal");
 

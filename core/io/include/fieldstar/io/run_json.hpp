@@ -3,9 +3,10 @@
 // names of statuses, algorithms, segments and events come from the core (statusName,
 // algorithmName, segmentName, eventName).
 //
-//   {"algo", "status", "length", "raw_length", "time_ms", "field_ms", "expansions", "path", "segments", "events",
-//    "iterations", "local_minima", "message", "scenario" | "map", "size", "start", "goal", "mode",
-//    "connectivity", "heuristic"}
+//   {"algo", "status", "length", "raw_length", "clearance", "time_ms", "field_ms", "expansions", "path",
+//    "segments", "events", "iterations", "local_minima", "message", "scenario" | "map", "size", "start",
+//    "goal", "mode", "connectivity", "heuristic", "radius"}
+// clearance is null for an empty path; it appears only when RunInfo::grid is given.
 // An event: {"type", "at", "iteration", "value", "algo" (the planner that emitted it), by type
 // "direction", "status", "to" (the other end, a point); then the additions the page has always
 // shown: "planner", "from", "handoff_to", "all_the_way", "ratio", "angle", "gain", "route_index",
@@ -36,6 +37,9 @@ struct RunInfo {
   Algorithm algorithm = Algorithm::Hybrid;
   PlannerConfig config;
   double fieldMs = 0.0;  ///< distance-field build time [ms]
+  /// The map the run was on (uninflated): with it, planJson writes `clearance`, the smallest
+  /// distance from the path to an obstacle cell or the map's edge (pathClearance) [cells].
+  const OccupancyGrid* grid = nullptr;
 };
 
 /// What to leave out (the page's plan() can skip the path and the events).

@@ -10,7 +10,8 @@
 //        | {"generator": "random", "width": W, "height": H, "density": 0.2, "seed": 7}
 //        | {"generator": "maze", "cols": C, "rows": R, "corridor": 4, "wall": 2, "seed": 3},
 //   "start": [x, y], "goal": [x, y],
-//   "robot": {"radius": 0.5, "speed": 4},                       (cells, cells/s; for simulate)
+//   "robot": {"radius": 0.5, "speed": 4},                       (cells, cells/s; for simulate; a given
+//                                                                radius is also every planner's `radius`)
 //   "moving": [{"radius": 1, "path": [[x, y], ...], "speed": 2}],  (ping-pong discs; simulate)
 //   "parameters": {"repulsive-gain": 500, "connectivity": 8, "heuristic": "octile", "mode": "robust", ...},
 //   "expected": {"astar": "reached", "apf": "local_minimum", "hybrid": "reached",
