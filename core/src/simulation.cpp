@@ -2,6 +2,8 @@
 // docs/algorithm.md, "Moving obstacles").
 #include "fieldstar/simulation.hpp"
 
+#include "fieldstar/clearance.hpp"
+
 #include "fieldstar/field.hpp"
 
 #include <algorithm>
@@ -192,22 +194,8 @@ void Simulation::addMovingDisc(const MovingDisc& disc) {
 }
 
 double Simulation::staticClearance(const Vec2& p) const {
-  const OccupancyGrid& grid = map_;
-  const Cell c = cellOf(p);
-  double best = std::numeric_limits<double>::infinity();
-  // Rings of cells around c; a cell of ring k is at least k - 1 from p (p lies in cell c).
-  for (int k = 0; k <= kClearanceRings; ++k) {
-    if (best <= double(k) - 1.0) break;
-    for (int y = c.y - k; y <= c.y + k; ++y)
-      for (int x = c.x - k; x <= c.x + k; ++x) {
-        if (std::max(std::abs(x - c.x), std::abs(y - c.y)) != k || !grid.blocked(x, y)) continue;
-        // Distance from p to the cell's square [x - 0.5, x + 0.5] x [y - 0.5, y + 0.5].
-        const double dx = std::max(std::abs(p.x() - x) - 0.5, 0.0), dy = std::max(std::abs(p.y() - y) - 0.5, 0.0);
-        best = std::min(best, std::hypot(dx, dy));
-      }
-  }
-  if (!std::isfinite(best)) best = double(kClearanceRings);
-  return best - robot_.radius;
+  // Far enough for every decision here: clearances beyond kClearanceRings cells count as that.
+  return pointClearance(map_, p, double(kClearanceRings)) - robot_.radius;
 }
 
 double Simulation::discClearance(const Vec2& p, const std::vector<Disc>& discs) const {
