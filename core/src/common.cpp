@@ -221,6 +221,12 @@ const PlanResult& Planner::plan(const Query& query) {
 void Planner::debugDraw(DebugDraw& draw) const {
   const PlanResult& r = result();
   if (draw.wants(DebugLayer::Path)) {
+    // A robot disc: the band it sweeps along the path, under the path, and the disc where it is.
+    if (radius_ > 0.0 && !r.path.empty()) {
+      const float width = float(2.0 * radius_);
+      for (std::size_t i = 1; i < r.path.size(); ++i) draw.line(r.path[i - 1], r.path[i], palette::footprint, width);
+      draw.point(r.path.back(), float(radius_), palette::footprint);
+    }
     for (const Segment& s : r.segments) {
       const Color c = colorFor(s.algorithm);
       for (int i = s.first; i < s.last && i + 1 < int(r.path.size()); ++i) draw.line(r.path[i], r.path[i + 1], c, 0.35f);

@@ -216,3 +216,42 @@ TEST_CASE("the field measures rho from the disc's edge") {
   config.footprint.radius = 1.5;
   REQUIRE(fieldParamsFor(config).footprintRadius == 1.5);
 }
+
+namespace {
+struct FootprintCounter : DebugDraw {
+  int bands = 0, discs = 0;
+  float width = 0.0f, radius = 0.0f;
+  static bool isFootprint(Color c) {
+    return c.r == palette::footprint.r && c.g == palette::footprint.g && c.b == palette::footprint.b &&
+           c.a == palette::footprint.a;
+  }
+  void line(const Vec2&, const Vec2&, Color color, float w) override {
+    if (isFootprint(color)) ++bands, width = w;
+  }
+  void point(const Vec2&, float r, Color color) override {
+    if (isFootprint(color)) ++discs, radius = r;
+  }
+  void cell(Cell, Color) override {}
+};
+}  // namespace
+
+TEST_CASE("a planner for a disc draws the band the disc sweeps and the disc itself") {
+  const auto s = fstest::scenario("case2");
+  const World world(s.grid, s.config.field);
+  PlannerConfig config = s.config;
+  config.footprint.radius = 1.5;
+  const auto planner = makePlanner(Algorithm::AStar, world, config);
+  const PlanResult& r = planner->plan(fstest::queryOf(s));
+  REQUIRE(r.status == Status::Reached);
+  FootprintCounter drawn;
+  planner->debugDraw(drawn);
+  CHECK(drawn.bands == int(r.path.size()) - 1);
+  CHECK(drawn.width == 3.0f);
+  CHECK(drawn.discs == 1);
+  CHECK(drawn.radius == 1.5f);
+  const auto point = makePlanner(Algorithm::AStar, world, s.config);
+  point->plan(fstest::queryOf(s));
+  FootprintCounter none;
+  point->debugDraw(none);
+  CHECK(none.bands + none.discs == 0);
+}

@@ -25,6 +25,7 @@ constexpr Color borderPoint{20, 200, 90, 255};   // green
 constexpr Color jumpPoint{255, 120, 0, 255};     // orange: JPS jump points
 constexpr Color basin{90, 220, 230, 110};        // translucent cyan: a local minimum's basin
 constexpr Color rawPath{235, 235, 235, 200};     // light grey: the path before shortening
+constexpr Color footprint{60, 140, 255, 45};     // faint blue: the robot disc swept along the path
 constexpr Color start{0, 170, 0, 255};
 constexpr Color goal{200, 0, 160, 255};
 constexpr Color obstacle{40, 40, 40, 255};
