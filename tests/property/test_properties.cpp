@@ -18,6 +18,7 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <limits>
 #include <sstream>
 #include <string>
 
@@ -211,4 +212,54 @@ TEST_CASE("random trap maps: start equal to goal, endpoints outside the map or N
       CHECK(run(*p, Query{Vec2(std::nan(""), 2), centreOf(m.goal)}).status == Status::InvalidStart);
     }
   }
+}
+
+TEST_CASE("random trap maps with a robot radius: optimal on the inflated grid, clear by the radius", "[property]") {
+  // Every fifth map of the main test, radius 0.5 to 1.55 cells.
+  const int maps = std::max(1, mapCount() / 5);
+  int astarReached = 0, hybridReached = 0, invalid = 0;
+  double smallestMargin = std::numeric_limits<double>::infinity();  // clearance - radius over all paths
+  for (int i = 0; i < maps; ++i) {
+    const std::uint64_t seed = std::uint64_t(i) * 5;
+    const fsref::TrapMap m = fsref::trapMap(seed);
+    INFO(describe(seed, m));
+    PlannerConfig config = defaultPlannerConfig();
+    config.footprint.radius = 0.5 + 0.35 * double(i % 4);
+    const double radius = config.footprint.radius;
+    INFO("radius " << radius);
+    World world(m.grid, config.field);
+    const Query q{centreOf(m.start), centreOf(m.goal)};
+    const OccupancyGrid inflated = inflateForRadius(m.grid, radius, Inflation::Centres);
+    const auto astar = makePlanner(Algorithm::AStar, world, config);
+    const PlanResult a = run(*astar, q);
+    if (inflated.blocked(m.start) || inflated.blocked(m.goal)) {
+      CHECK((a.status == Status::InvalidStart || a.status == Status::InvalidGoal));
+      ++invalid;
+      continue;
+    }
+    const double optimum = fsref::dijkstra(inflated, m.start, m.goal, 8);
+    REQUIRE(a.status == (std::isfinite(optimum) ? Status::Reached : Status::NoPath));
+    const auto jps = makePlanner(Algorithm::Jps, world, config);
+    const PlanResult j = run(*jps, q);
+    CHECK(j.status == a.status);
+    if (a.status == Status::Reached) {
+      ++astarReached;
+      CHECK(a.length == Approx(optimum).margin(1e-6));
+      CHECK(j.length == Approx(optimum).margin(1e-6));
+      smallestMargin = std::min({smallestMargin, pathClearance(m.grid, a.path) - radius, pathClearance(m.grid, j.path) - radius});
+    }
+    const auto hybrid = makePlanner(Algorithm::Hybrid, world, config);
+    const PlanResult h = run(*hybrid, q);
+    CHECK(isFinished(h.status));
+    CHECK(h.status != Status::Timeout);
+    if (h.status == Status::Reached) {
+      ++hybridReached;
+      smallestMargin = std::min(smallestMargin, pathClearance(m.grid, h.path) - radius);
+    }
+    CHECK(smallestMargin >= -1e-9);
+  }
+  WARN("radius maps " << maps << ": A* reached " << astarReached << ", hybrid reached " << hybridReached
+                      << ", start or goal too near a wall " << invalid << ", smallest clearance - radius "
+                      << smallestMargin);
+  CHECK(astarReached > maps / 4);
 }
