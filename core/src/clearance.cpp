@@ -106,9 +106,9 @@ double segmentClearance(const OccupancyGrid& grid, const Vec2& a, const Vec2& b,
   return best;
 }
 
-double pathClearance(const OccupancyGrid& grid, const std::vector<Vec2>& path) {
+double pathClearance(const OccupancyGrid& grid, const std::vector<Vec2>& path, double limit) {
   if (path.empty()) return std::numeric_limits<double>::infinity();
-  double best = pointClearance(grid, path.front());
+  double best = pointClearance(grid, path.front(), limit);
   for (std::size_t i = 1; i < path.size() && best > 0.0; ++i) best = segmentClearance(grid, path[i - 1], path[i], best);
   return best;
 }
@@ -137,6 +137,7 @@ OccupancyGrid inflateForRadius(const OccupancyGrid& grid, double radius, Inflati
         // (the square holds the disc of radius h and lies in the one of radius h sqrt 2).
         const double d = std::sqrt(double(squared[grid.index(x, y)]));
         if (d - h < radius) block = true;
+        else if (d - h * std::sqrt(2.0) < radius && radius > kExactInflationRadius) block = true;
         else if (d - h * std::sqrt(2.0) < radius) {
           for (int dy = -window; dy <= window && !block; ++dy)
             for (int dx = -window; dx <= window && !block; ++dx)

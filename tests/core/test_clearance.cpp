@@ -255,3 +255,24 @@ TEST_CASE("a planner for a disc draws the band the disc sweeps and the disc itse
   point->debugDraw(none);
   CHECK(none.bands + none.discs == 0);
 }
+
+TEST_CASE("clearance stays bounded work: the reported value is capped, large radii inflate conservatively") {
+  // A path far from everything on an open map reports the cap instead of scanning the whole map
+  // for each piece.
+  const OccupancyGrid open(1200, 1200);
+  CHECK(pathClearance(open, {Vec2(400, 400), Vec2(800, 800)}, kReportedClearanceLimit) == kReportedClearanceLimit);
+  CHECK(pathClearance(open, {Vec2(5, 400), Vec2(800, 800)}, kReportedClearanceLimit) == Approx(5.5));
+  // Beyond kExactInflationRadius the undecided band is blocked: a superset of the exact answer.
+  OccupancyGrid g = randomClutter(90, 80, 0.002, 5);
+  const double radius = kExactInflationRadius + 3.3;
+  for (const Inflation inflation : {Inflation::Centres, Inflation::Cells}) {
+    const OccupancyGrid fast = inflateForRadius(g, radius, inflation), exact = bruteInflate(g, radius, inflation);
+    int extra = 0;
+    for (int y = 0; y < g.height(); ++y)
+      for (int x = 0; x < g.width(); ++x) {
+        if (exact.blocked(x, y)) REQUIRE(fast.blocked(x, y));
+        extra += fast.blocked(x, y) && !exact.blocked(x, y) ? 1 : 0;
+      }
+    CHECK(extra < int(g.cellCount()) / 20);  // a thin band
+  }
+}

@@ -31,9 +31,17 @@ double pointClearance(const OccupancyGrid& grid, const Vec2& p,
 /// The same for every point of the segment a-b (the smallest distance over it) [cells].
 double segmentClearance(const OccupancyGrid& grid, const Vec2& a, const Vec2& b,
                         double limit = std::numeric_limits<double>::infinity());
-/// The smallest clearance over every point and segment of a path (JSON `clearance`); +infinity
-/// for an empty path [cells].
-double pathClearance(const OccupancyGrid& grid, const std::vector<Vec2>& path);
+/// The smallest clearance over every point and segment of a path, capped at `limit` (the work
+/// grows with the square of the distance scanned); +infinity for an empty path [cells].
+double pathClearance(const OccupancyGrid& grid, const std::vector<Vec2>& path,
+                     double limit = std::numeric_limits<double>::infinity());
+/// The cap of the reported `clearance` (JSON of plan and batch): a path farther than this from
+/// every obstacle reports this [cells].
+constexpr double kReportedClearanceLimit = 256.0;
+/// Above this radius inflateForRadius blocks the cells its distance-transform bounds leave
+/// undecided instead of checking each exactly (the check costs the square of the radius per
+/// cell): conservative by at most 0.21 cells (centres) or 0.41 cells (cells) [cells].
+constexpr double kExactInflationRadius = 16.0;
 
 /// Which points of a cell must keep the disc clear for the cell to stay free.
 enum class Inflation : std::uint8_t {
@@ -42,7 +50,7 @@ enum class Inflation : std::uint8_t {
 };
 /// `grid` with every cell blocked that a disc of `radius` could not occupy (see above); the grid
 /// itself for radius 0. Built from the exact distance transform, with an exact local check of the
-/// cells whose bounds from it do not decide.
+/// cells whose bounds from it do not decide (up to kExactInflationRadius).
 OccupancyGrid inflateForRadius(const OccupancyGrid& grid, double radius, Inflation inflation);
 
 }  // namespace fieldstar

@@ -28,7 +28,7 @@ Json build(const PlanResult& r, const RunInfo* info, const RunJsonOptions& optio
   j["length"] = r.length;
   j["raw_length"] = r.rawLength;
   if (info != nullptr && info->grid != nullptr)
-    j["clearance"] = r.path.empty() ? Json(nullptr) : Json(roundTo(pathClearance(*info->grid, r.path), kPointDecimals + 2));
+    j["clearance"] = r.path.empty() ? Json(nullptr) : Json(roundTo(pathClearance(*info->grid, r.path, kReportedClearanceLimit), kPointDecimals + 2));
   j["time_ms"] = roundTo(r.elapsedMs, kTimeDecimals);
   if (info != nullptr) j["field_ms"] = roundTo(info->fieldMs, kTimeDecimals);
   j["expansions"] = r.expansions;

@@ -57,7 +57,7 @@ struct QueryOutcome {
 };
 
 QueryOutcome outcomeOf(const PlanResult& r, const OccupancyGrid& map) {
-  return QueryOutcome{r.status, r.length, r.elapsedMs, r.expansions, r.iterations, pathClearance(map, r.path)};
+  return QueryOutcome{r.status, r.length, r.elapsedMs, r.expansions, r.iterations, pathClearance(map, r.path, kReportedClearanceLimit)};
 }
 
 /// Runs queries [0, count) on `planners.size()` threads, one planner each, taking queries in turn
