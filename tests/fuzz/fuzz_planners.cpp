@@ -5,7 +5,8 @@
 //   (missing bytes are free cells).
 // Checks: no crash; every Reached path valid; A* length == reference Dijkstra; A* Reached iff
 // Dijkstra finite; robust hybrid Reached whenever A* Reached (and never when A* has no path);
-// Theta* Reached iff A* Reached.
+// Theta* Reached iff A* Reached; with a robot radius (flags bits 4-5) every path keeps it and A*
+// reaches iff Dijkstra does on the inflated grid.
 #include "fuzz_common.hpp"
 #include "reference.hpp"
 
@@ -108,5 +109,27 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const PlanResult& p = paperHybrid.plan(q);
   requireValid(g, p, q, "paper hybrid");
   if (!isFinished(p.status)) fsfuzz::fail("paper hybrid did not finish");
+
+  // A robot disc (flags bits 4-5): every path keeps the radius from every obstacle and the edge,
+  // and A* reaches exactly when Dijkstra on the centre-inflated grid does.
+  if (const int pick = (flags >> 4) & 3; pick != 0) {
+    PlannerConfig disc = defaultPlannerConfig();
+    disc.footprint.radius = pick == 1 ? 0.5 : pick == 2 ? 0.9 : 1.4;
+    const double radius = disc.footprint.radius;
+    const OccupancyGrid inflated = inflateForRadius(g, radius, Inflation::Centres);
+    for (const Algorithm algo : {Algorithm::AStar, Algorithm::Jps, Algorithm::ThetaStar, Algorithm::Hybrid}) {
+      const auto planner = makePlanner(algo, world, disc);
+      const PlanResult& r = planner->plan(q);
+      if (r.status == Status::InvalidStart || r.status == Status::InvalidGoal) continue;
+      if (r.status == Status::Reached && pathClearance(g, r.path) < radius - 1e-9) {
+        std::fprintf(stderr, "%s with radius %g: path clearance %.9f\n", std::string(algorithmName(algo)).c_str(), radius,
+                     pathClearance(g, r.path));
+        std::abort();
+      }
+      if (algo == Algorithm::AStar &&
+          (r.status == Status::Reached) != std::isfinite(fsref::dijkstra(inflated, s, t, 8)))
+        fsfuzz::fail("A* with a radius disagrees with Dijkstra on the inflated grid");
+    }
+  }
   return 0;
 }
