@@ -37,6 +37,14 @@ void require(bool ok, const std::string& what) {
   if (!ok) throw std::invalid_argument(what);
 }
 
+// The same checks for the constructor's discs and the ones set or added later (the demo's edits).
+void requireGoodDisc(const MovingDisc& d) {
+  require(std::isfinite(d.radius) && d.radius >= 0.0, "moving radius " + num(d.radius) + " must be >= 0");
+  require(std::isfinite(d.speed) && d.speed >= 0.0, "moving speed " + num(d.speed) + " must be >= 0");
+  require(!d.path.empty(), "a moving obstacle needs at least one path point");
+  for (const Vec2& p : d.path) require(finite(p), "moving path point is not finite");
+}
+
 // 4-connected flood fill: with no corner cutting, 8-connected reachability is the same.
 bool reachable(const OccupancyGrid& grid, Cell from, Cell to) {
   if (grid.blocked(from) || grid.blocked(to)) return false;
@@ -128,12 +136,7 @@ Simulation::Simulation(OccupancyGrid grid, const Vec2& start, const Vec2& goal, 
       config_(config), params_(params), position_(start), goal_(goal) {
   require(std::isfinite(robot_.radius) && robot_.radius >= 0.0, "robot.radius " + num(robot_.radius) + " must be >= 0");
   require(std::isfinite(robot_.speed) && robot_.speed > 0.0, "robot.speed " + num(robot_.speed) + " must be > 0");
-  for (const MovingDisc& d : moving_) {
-    require(std::isfinite(d.radius) && d.radius >= 0.0, "moving radius " + num(d.radius) + " must be >= 0");
-    require(std::isfinite(d.speed) && d.speed >= 0.0, "moving speed " + num(d.speed) + " must be >= 0");
-    require(!d.path.empty(), "a moving obstacle needs at least one path point");
-    for (const Vec2& p : d.path) require(finite(p), "moving path point is not finite");
-  }
+  for (const MovingDisc& d : moving_) requireGoodDisc(d);
   require(std::isfinite(params_.dt) && params_.dt > 0.0, "dt " + num(params_.dt) + " must be > 0");
   require(std::isfinite(params_.maxTime) && params_.maxTime > 0.0, "max-time " + num(params_.maxTime) + " must be > 0");
   require(params_.maxTime / params_.dt <= kMaxTicks,
@@ -177,15 +180,13 @@ void Simulation::setGoal(const Vec2& goal) {
 
 void Simulation::setMovingDisc(std::size_t index, const MovingDisc& disc) {
   require(index < moving_.size(), "no moving obstacle " + std::to_string(index));
-  require(!disc.path.empty() && std::isfinite(disc.radius) && disc.radius >= 0.0 && std::isfinite(disc.speed) &&
-              disc.speed >= 0.0,
-          "bad moving obstacle");
+  requireGoodDisc(disc);
   moving_[index] = disc;
 }
 
 void Simulation::addMovingDisc(const MovingDisc& disc) {
+  requireGoodDisc(disc);  // before it joins: a refused disc leaves the list as it was
   moving_.push_back(disc);
-  setMovingDisc(moving_.size() - 1, disc);
 }
 
 double Simulation::staticClearance(const Vec2& p) const {

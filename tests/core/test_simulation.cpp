@@ -5,6 +5,7 @@
 
 #include "fieldstar/io/scenario.hpp"
 
+#include <cmath>
 #include <string>
 
 using namespace fieldstar;
@@ -150,6 +151,34 @@ TEST_CASE("a goal that moves is a reason to replan", "[simulation][replan]") {
   REQUIRE(sim.run() == SimulationStatus::Reached);
   CHECK(sim.position() == Vec2(26, 26));
   CHECK(sim.replans() == 1);
+}
+
+TEST_CASE("a disc moved onto the path mid-run is a reason to replan; a bad disc changes nothing", "[simulation][replan]") {
+  // The demo drags and adds discs while the run goes on (setMovingDisc, addMovingDisc).
+  OccupancyGrid g(40, 21);
+  Simulation sim(g, Vec2(2, 10), Vec2(37, 10), RobotParams{}, {disc(1.5, {Vec2(20, 2)}, 0.0)}, Algorithm::Hybrid,
+                 defaultPlannerConfig());
+  for (int k = 0; k < 10; ++k) sim.step(0.05);
+  REQUIRE(sim.status() == SimulationStatus::Running);
+  REQUIRE(sim.replans() == 0);
+  // Into the straight route, 4 cells ahead of the robot (at about x = 4): inside the look-ahead.
+  sim.setMovingDisc(0, disc(1.5, {Vec2(8, 10)}, 0.0));
+  CHECK(sim.discsAt(sim.time())[0].centre == Vec2(8, 10));
+  sim.step(0.05);
+  CHECK(replanEvents(sim, ReplanReason::Blocked) == 1);
+  // Refused: nothing changes.
+  CHECK_THROWS_WITH(sim.addMovingDisc(disc(-1.0, {Vec2(30, 10)}, 0.0)), Catch::Contains("moving radius"));
+  CHECK_THROWS_WITH(sim.addMovingDisc(disc(1.0, {}, 0.0)), Catch::Contains("at least one path point"));
+  CHECK_THROWS_WITH(sim.setMovingDisc(0, disc(1.0, {Vec2(std::nan(""), 1)}, 0.0)), Catch::Contains("not finite"));
+  CHECK_THROWS_WITH(sim.setMovingDisc(3, disc(1.0, {Vec2(30, 10)}, 0.0)), Catch::Contains("no moving obstacle 3"));
+  REQUIRE(sim.moving().size() == 1);
+  CHECK(sim.moving()[0].path.front() == Vec2(8, 10));
+  // Added: a second disc, moving, taken into account from the next tick on.
+  sim.addMovingDisc(disc(1.0, {Vec2(30, 4), Vec2(30, 16)}, 2.0));
+  REQUIRE(sim.moving().size() == 2);
+  CHECK(sim.discsAt(sim.time()).size() == 2);
+  REQUIRE(sim.run() == SimulationStatus::Reached);
+  CHECK(sim.minClearance() >= 0.0);
 }
 
 TEST_CASE("traditional APF stuck in a trap replans for its local minimum and times out", "[simulation][replan]") {

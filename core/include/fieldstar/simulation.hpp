@@ -109,7 +109,8 @@ class Simulation {
   /// Moves the goal (the next tick replans with GoalMoved).
   void setGoal(const Vec2& goal);
   /// Replaces moving obstacle `index` or appends one (the demo drags and adds them); takes effect
-  /// at the next tick.
+  /// at the next tick, which replans if the disc is now in the way. A bad disc or index throws
+  /// std::invalid_argument (as the constructor's checks) and changes nothing.
   void setMovingDisc(std::size_t index, const MovingDisc& disc);
   void addMovingDisc(const MovingDisc& disc);
 
