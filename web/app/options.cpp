@@ -200,8 +200,8 @@ void apply(AppOptions& o, const std::string& key, const json& v) {
     if (u != "full" && u != "minimal") throw Problem{"ui " + shown(v) + " is not full or minimal", ", using full"};
     o.minimalUi = u == "minimal";
     o.given.insert("ui");
-  } else if (key == "compare" || key == "bench" || key == "path" || key == "events") {
-    bool& flag = key == "compare" ? o.compare : key == "bench" ? o.bench : key == "path" ? o.path : o.events;
+  } else if (key == "compare" || key == "bench" || key == "path" || key == "events" || key == "simulate") {
+    bool& flag = key == "compare" ? o.compare : key == "bench" ? o.bench : key == "path" ? o.path : key == "events" ? o.events : o.simulate;
     flag = boolean(v, key, "");
     o.given.insert(key);
   } else if (key == "time_limit_ms") {

@@ -7,7 +7,7 @@
 // Keys: scenario, map, start, goal (X,Y or [x, y]), algo (algorithm), mode, every planner
 // parameter by its CLI flag name (repulsive-gain, connectivity, heuristic, ...; see
 // fieldstar::parameterTable()), parameters ({name: value}, JS API), autoplay (play), speed, ui,
-// layers, compare, bench, path and events (plan(): leave them out of the answer).
+// layers, compare, bench, simulate, path and events (plan(): leave them out of the answer).
 #pragma once
 
 #include "fieldstar/types.hpp"
@@ -65,6 +65,9 @@ struct AppOptions {
   bool minimalUi = false;
   bool compare = false;
   bool bench = false;              ///< rebuild the field texture every frame (frame-time measurement)
+  /// Run the robot among the moving obstacles (simulation_view.hpp); when not given, on exactly
+  /// when the scenario has moving obstacles.
+  bool simulate = false;
   bool path = true;                ///< plan(): include the path
   bool events = true;              ///< plan(): include the events
   /// plan(): the run stops with an error after this long, so the tab never freezes [ms].

@@ -276,7 +276,8 @@ AppOptions applyPermalink(AppOptions page, std::string_view hash) {
   if (page.has("ui")) o.minimalUi = page.minimalUi;
   if (page.has("compare")) o.compare = page.compare;
   if (page.has("bench")) o.bench = page.bench;
-  for (const char* key : {"autoplay", "speed", "ui", "compare", "bench"})
+  if (page.has("simulate")) o.simulate = page.simulate;
+  for (const char* key : {"autoplay", "speed", "ui", "compare", "bench", "simulate"})
     if (page.has(key)) o.given.insert(key);
   o.notices.insert(o.notices.begin(), page.notices.begin(), page.notices.end());
   return o;

@@ -108,6 +108,8 @@ Scene loadScene(const std::string& rawId) {
   s.goal = sc.goal;
   s.config = sc.config;
   s.expectedMinMinima = sc.expected.hybridMinLocalMinima;
+  s.robot = sc.robot;
+  s.moving = std::move(sc.moving);
   return s;
 }
 

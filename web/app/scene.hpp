@@ -20,6 +20,8 @@ struct Scene {
   Cell start, goal;
   PlannerConfig config = defaultPlannerConfig();
   int expectedMinMinima = -1;  ///< from the scenario's "expected" block, -1 when not stated
+  RobotParams robot;               ///< the scenario's "robot" (the simulation's; defaults for maps)
+  std::vector<MovingDisc> moving;  ///< the scenario's "moving" obstacles (simulation_view.hpp)
 };
 
 /// Loads a scene by id ("case2", "map:arena"; see resolveScenarioId). Throws std::runtime_error
