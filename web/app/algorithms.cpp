@@ -1,6 +1,8 @@
 // fieldstar demo: algorithm ids and labels.
 #include "algorithms.hpp"
 
+#include "fieldstar/simulation.hpp"
+
 #include <cctype>
 
 namespace fieldstar::app {
@@ -55,6 +57,7 @@ std::string eventLabel(const Event& e) {
     case EventType::SegmentJoined: return "segment (" + std::string(segmentName(e.algorithm)) + ")";
     case EventType::Oscillation: return "oscillation";
     case EventType::Finished: return "finished";
+    case EventType::Replan: return "replan (" + std::string(replanReasonName(ReplanReason(int(e.value)))) + ")";
     default: return std::string(eventName(e.type));
   }
 }

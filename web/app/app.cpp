@@ -39,18 +39,22 @@ App::App(SDL_Window* window, AppOptions options)
       minimalUi_(options.minimalUi),
       notices_(options.notices),
       session_(notices_, startScene(options, notices_), startAlgorithm(options)),
-      run_(session_, options.speed, options.speedMax),
+      simulation_(session_, notices_, options.has("simulate") ? std::optional<bool>(options.simulate) : std::nullopt),
+      run_(session_, simulation_, options.speed, options.speedMax),
       editor_(session_, notices_),
       map_(session_, editor_),
       heatMap_(session_, options.layers, options.bench),
       compare_(session_),
       timeline_(session_, map_),
       parameters_(session_, notices_) {
-  for (SessionObserver* o : std::initializer_list<SessionObserver*>{&run_, &editor_, &map_, &heatMap_, &compare_, &timeline_})
+  for (SessionObserver* o : std::initializer_list<SessionObserver*>{&run_, &editor_, &map_, &heatMap_, &compare_, &timeline_, &simulation_})
     session_.addObserver(o);
   map_.addOverlay(&heatMap_, MapOverlay::Depth::Field);
   map_.addOverlay(&compare_, MapOverlay::Depth::Paths);
   map_.addOverlay(&timeline_, MapOverlay::Depth::Top);
+  map_.addOverlay(&simulation_, MapOverlay::Depth::Paths);
+  map_.setInput(&simulation_);
+  timeline_.setSimulation(&simulation_);
   session_.setPlaying(options.autoplay);
   if (options.compare) compare_.start();
   stats_.setStartupMs(msSince(startedAt_));
@@ -127,6 +131,7 @@ void App::frame() {
   run_.drawStatusOverlay(items_, layout);
   if (heatMap_.layers().legend) heatMap_.drawLegend(layout, !compare_.active());
   notices_.draw(items_, layout);
+  simulation_.sync();  // a restart from this frame's controls shows in state() at once
   ImGui::Render();
   figures.uiMs = msSince(tUi);
 

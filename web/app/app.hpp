@@ -11,6 +11,7 @@
 //   HeatMap          heat_map.hpp        field image + texture, layers, arrows, legend
 //   CompareRun       compare_run.hpp     every algorithm on the map, the table
 //   Timeline         timeline.hpp        the run's events, strip and table
+//   SimulationView   simulation_view.hpp the robot among moving obstacles (fieldstar::Simulation)
 //   ParametersPanel  parameters_panel.hpp  a control per parameter-table row
 //   FrameStats       frame_stats.hpp     frame times, "Performance"
 //   Notices          notices.hpp         what the user should know
@@ -29,6 +30,7 @@
 #include "run_controls.hpp"
 #include "scene.hpp"
 #include "session.hpp"
+#include "simulation_view.hpp"
 #include "timeline.hpp"
 #include "ui.hpp"
 
@@ -120,6 +122,8 @@ class App {
   std::string firstAStarEnd() const { return session_.firstAStarEnd(); }
   using Perf = app::Perf;
   const Perf& perf() const { return stats_.perf(); }
+  /// The robot among moving obstacles (its Simulation is nullptr while it is off).
+  const SimulationView& simulation() const { return simulation_; }
 
  private:
   void processEvents();
@@ -137,6 +141,7 @@ class App {
   Notices notices_;
   // The parts. The session goes first: the others refer to it.
   Session session_;
+  SimulationView simulation_;
   RunControls run_;
   MapEditor editor_;
   MapView map_;

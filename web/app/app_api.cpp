@@ -85,6 +85,7 @@ std::string App::stateJson() const {
   j["frames"] = stats_.frames();
   j["perf"] = stats_.toJson(heatMap_.bench());
   j["compare"] = compare_.toJson();
+  j["simulation"] = simulation_.toJson();
   j["last_copy"] = {{"kind", lastCopyKind_}, {"text", lastCopy_}};
   j["last_export"] = {{"kind", lastExport_}, {"count", exports_}};
   Json items = Json::object();  // the controls as drawn in the last frame, for scripts that click them
@@ -135,6 +136,8 @@ std::string App::loadJson(std::string_view optionsJson) {
     if (o.has("speed")) run_.setSpeed(o.speedMax ? run_.speed() : o.speed, o.speedMax);
     if (o.has("bench")) heatMap_.setBench(o.bench);
     if (o.has("ui")) minimalUi_ = o.minimalUi;
+    if (o.has("simulate")) simulation_.setActive(o.simulate);
+    simulation_.sync();
     session_.setPlaying(o.has("autoplay") ? o.autoplay : true);
     if (o.has("compare") ? o.compare : wasCompare) compare_.start();
     else compare_.stop();

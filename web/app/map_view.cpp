@@ -165,6 +165,8 @@ void MapView::onMouseDown(const SDL_MouseButtonEvent& e) {
       drag_ = Drag::Goal;
     } else if (near(session_.scene().start)) {
       drag_ = Drag::Start;
+    } else if (input_ != nullptr && input_->mapPress(view_.toCell(mouse_), mouse_, view_)) {
+      drag_ = Drag::Input;
     } else if (!editor_.painting()) {
       drag_ = Drag::Pan;
     } else {
@@ -188,6 +190,7 @@ void MapView::onMouseMove(int x, int y) {
       autoFit_ = false;
       break;
     case Drag::Stroke: editor_.strokeTo(view_.toCell(now)); break;
+    case Drag::Input: input_->mapDrag(view_.toCell(now)); break;
     case Drag::Start:
     case Drag::Goal: {
       const Cell c = cellOf(view_.toCell(now));
@@ -206,6 +209,7 @@ void MapView::onMouseMove(int x, int y) {
 
 void MapView::onMouseUp(const SDL_MouseButtonEvent& e) {
   mouse_ = ImVec2(float(e.x), float(e.y));
+  if (drag_ == Drag::Input) input_->mapRelease();
   drag_ = Drag::None;
 }
 

@@ -46,6 +46,16 @@ class MapOverlay {
   virtual bool replacesRunPath() const { return false; }
 };
 
+/// A part that may take a left press on the map before it pans or paints (the simulation's discs);
+/// when it does, it gets the drag and the release.
+class MapInput {
+ public:
+  virtual ~MapInput() = default;
+  virtual bool mapPress(const Vec2& cell, ImVec2 screen, const View& view) = 0;
+  virtual void mapDrag(const Vec2& cell) = 0;
+  virtual void mapRelease() = 0;
+};
+
 /// A polyline with runs of sub-pixel segments merged (long paths stay cheap at low zoom).
 void drawPath(ImDrawList* dl, const View& view, const std::vector<Vec2>& path, int first, int last, ImU32 color, float width);
 
@@ -54,6 +64,8 @@ class MapView : public SessionObserver {
   MapView(Session& session, MapEditor& editor);
   /// Overlays are not owned; drawn in the order added within their depth.
   void addOverlay(MapOverlay* overlay, MapOverlay::Depth depth);
+  /// Not owned; asked after the start and the goal, before pan and paint.
+  void setInput(MapInput* input) { input_ = input; }
   /// Sets the map area for this frame (and fits the view when asked to or when the area changed).
   void layout(const Layout& layout);
   void draw(const Layers& layers) const;
@@ -82,7 +94,7 @@ class MapView : public SessionObserver {
   }
 
  private:
-  enum class Drag : std::uint8_t { None, Pan, Stroke, Start, Goal };
+  enum class Drag : std::uint8_t { None, Pan, Stroke, Start, Goal, Input };
   void zoomAt(ImVec2 screen, float factor);
   void fitView();
   void drawMarkers(ImDrawList* dl) const;
@@ -90,6 +102,7 @@ class MapView : public SessionObserver {
   Session& session_;
   MapEditor& editor_;
   std::vector<MapOverlay*> overlays_[3];
+  MapInput* input_ = nullptr;
   View view_;
   Rect area_{0, 0, 1, 1};
   ImVec2 lastSize_ = ImVec2(0, 0);

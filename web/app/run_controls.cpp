@@ -35,8 +35,8 @@ const char* phaseLabel(FusionPlanner::Phase phase) {
 
 std::string scenarioLabel(const std::string& id) { return id.rfind("map:", 0) == 0 ? "map: " + id.substr(4) : id; }
 
-RunControls::RunControls(Session& session, double speed, bool speedMax)
-    : session_(session), speed_(speed), speedMax_(speedMax) {}
+RunControls::RunControls(Session& session, SimulationView& simulation, double speed, bool speedMax)
+    : session_(session), simulation_(simulation), speed_(speed), speedMax_(speedMax) {}
 
 std::int64_t RunControls::workBudget() {
   workCarry_ += speed_ * (session_.aStarPhase() ? kExpansionsPerStep : 1.0);
@@ -63,8 +63,9 @@ void RunControls::advance() {
       }
     }
   }
+  if (simulation_.active()) simulation_.advance(speed_, speedMax_, session_.playing(), stepRequested_);
   stepRequested_ = false;
-  if (session_.finished()) session_.setPlaying(false);
+  if (done()) session_.setPlaying(false);
 }
 
 void RunControls::togglePlay() {
@@ -72,12 +73,12 @@ void RunControls::togglePlay() {
     session_.setPlaying(false);
     return;
   }
-  if (session_.finished()) session_.restart();
+  if (done()) session_.restart();
   session_.setPlaying(true);
 }
 
 void RunControls::stepOnce() {
-  if (session_.finished()) session_.restart();
+  if (done()) session_.restart();
   session_.setPlaying(false);
   stepRequested_ = true;
 }
@@ -137,7 +138,8 @@ void RunControls::drawControls(ItemRects& items) {
   items.track("reset");
   float speed = float(speed_);
   ImGui::BeginDisabled(speedMax_);
-  if (ImGui::SliderFloat("Speed", &speed, 0.1f, 2000.0f, "%.1f steps/frame", ImGuiSliderFlags_Logarithmic))
+  if (ImGui::SliderFloat("Speed", &speed, 0.1f, 2000.0f, simulation_.active() ? "%.1fx real time" : "%.1f steps/frame",
+                         ImGuiSliderFlags_Logarithmic))
     speed_ = double(speed);
   items.track("speed");
   ImGui::EndDisabled();
@@ -145,10 +147,15 @@ void RunControls::drawControls(ItemRects& items) {
     ImGui::SetTooltip("APF steps per frame; A* expands %.0fx as many cells per frame", kExpansionsPerStep);
   ImGui::Checkbox("max speed (10 ms of planning per frame)", &speedMax_);
   items.track("speed-max");
+  simulation_.drawControls(items);
 
   // The status of the run.
   const PlanResult& r = session_.result();
   ImGui::Separator();
+  if (simulation_.active()) {
+    simulation_.drawStatus(session_.playing());
+    return;
+  }
   const Color sc = r.status == Status::Reached ? Color{120, 230, 120, 255}
                    : r.status == Status::Running ? Color{230, 230, 230, 255}
                                                  : Color{255, 170, 90, 255};
@@ -171,8 +178,11 @@ void RunControls::drawStatusOverlay(ItemRects& items, const Layout& layout) {
   const PlanResult& r = session_.result();
   ImGui::Text("%s  |  %s  |  %s", scenarioLabel(session_.scene().id).c_str(), algorithmEntryLabel(session_.algorithmId()),
               std::string(statusName(r.status)).c_str());
-  ImGui::Text("length %.1f  |  %d local minima  |  %lld expansions  |  %.2f ms", r.length, r.localMinimumCount(),
-              (long long)r.expansions, r.elapsedMs);
+  if (simulation_.active())
+    ImGui::TextUnformatted(simulation_.statusLine().c_str());
+  else
+    ImGui::Text("length %.1f  |  %d local minima  |  %lld expansions  |  %.2f ms", r.length, r.localMinimumCount(),
+                (long long)r.expansions, r.elapsedMs);
   if (layout.minimal) {
     if (ImGui::SmallButton(session_.playing() ? "Pause" : "Play")) togglePlay();
     items.track("play");

@@ -5,6 +5,7 @@
 #pragma once
 
 #include "session.hpp"
+#include "simulation_view.hpp"
 #include "ui.hpp"
 
 #include <SDL.h>
@@ -13,7 +14,8 @@ namespace fieldstar::app {
 
 class RunControls : public SessionObserver {
  public:
-  RunControls(Session& session, double speed, bool speedMax);
+  /// While `simulation` is active, play / step / reset and the speed drive it too.
+  RunControls(Session& session, SimulationView& simulation, double speed, bool speedMax);
 
   /// Advances the run by this frame's budget (bounded in time: a huge speed never freezes the page).
   void advance();
@@ -40,7 +42,10 @@ class RunControls : public SessionObserver {
 
  private:
   std::int64_t workBudget();
+  /// Nothing left to play: the run (and the simulation, when active) finished.
+  bool done() const { return session_.finished() && (!simulation_.active() || simulation_.finished()); }
   Session& session_;
+  SimulationView& simulation_;
   double speed_;
   bool speedMax_;
   bool stepRequested_ = false;

@@ -20,6 +20,7 @@ ImU32 eventColor(EventType t) {
     case EventType::RepulsiveGainChanged: return IM_COL32(190, 120, 255, 255);
     case EventType::Oscillation: return IM_COL32(120, 200, 255, 255);
     case EventType::Finished: return IM_COL32(255, 255, 255, 255);
+    case EventType::Replan: return IM_COL32(255, 105, 180, 255);
     default: return IM_COL32(200, 200, 200, 160);
   }
 }
@@ -27,17 +28,22 @@ ImU32 eventColor(EventType t) {
 
 void Timeline::select(int index) {
   selected_ = index;
-  view_.centreOn(session_.result().events[std::size_t(index)].at);
+  view_.centreOn(events()[std::size_t(index)].at);
 }
 
 void Timeline::draw(ItemRects& items) {
   const ImGuiIO& io = ImGui::GetIO();
   const PlanResult& r = session_.result();
-  const auto& events = r.events;
-  const auto& times = session_.eventTimesMs();
+  const bool simulated = this->simulated();
+  const auto& events = this->events();
+  // Planner time [ms] of each event; simulated time [s] while the robot is simulated.
+  const auto& times = simulated ? simulation_->eventTimes() : session_.eventTimesMs();
   ImGui::Text("%zu events", events.size());
   ImGui::SameLine();
-  ImGui::TextDisabled("(iteration = APF steps + A* expansions so far; click an event to centre the view on it)");
+  if (simulated)
+    ImGui::TextDisabled("(along simulated time; every plan's events and the replans with their reason; a replan's iteration is its tick)");
+  else
+    ImGui::TextDisabled("(iteration = APF steps + A* expansions so far; click an event to centre the view on it)");
 
   // The strip: one tick per event along the run's work.
   const float stripH = 26.0f;
@@ -51,15 +57,21 @@ void Timeline::draw(ItemRects& items) {
   dl->AddRectFilled(p0, ImVec2(p0.x + stripW, p0.y + stripH), IM_COL32(40, 40, 46, 255), 3.0f);
   double total = double(std::max<std::int64_t>(1, r.iterations + r.expansions));
   for (const Event& e : events) total = std::max(total, double(e.iteration));
-  const float progress = float(double(r.iterations + r.expansions) / total);
+  float progress = float(double(r.iterations + r.expansions) / total);
+  if (simulated) {  // the strip is the run's time so far
+    total = std::max(simulation_->simulation() != nullptr ? simulation_->simulation()->time() : 0.0, 1e-9);
+    progress = 1.0f;
+  }
   dl->AddRectFilled(ImVec2(p0.x, p0.y + stripH - 4), ImVec2(p0.x + stripW * progress, p0.y + stripH), IM_COL32(120, 120, 140, 255));
   int hovered = -1;
   float bestDx = 6.0f;
   for (std::size_t i = 0; i < events.size(); ++i) {
     const Event& e = events[i];
-    const float x = p0.x + 4.0f + (stripW - 8.0f) * float(double(e.iteration) / total);
+    const double along = simulated ? (i < times.size() ? times[i] : 0.0) : double(e.iteration);
+    const float x = p0.x + 4.0f + (stripW - 8.0f) * float(along / total);
     const bool major = e.type == EventType::LocalMinimum || e.type == EventType::HandoffToAStar ||
-                       e.type == EventType::HandoffToApf || e.type == EventType::BorderPoint || e.type == EventType::Finished;
+                       e.type == EventType::HandoffToApf || e.type == EventType::BorderPoint ||
+                       e.type == EventType::Finished || e.type == EventType::Replan;
     const float top = major ? p0.y + 2.0f : p0.y + 10.0f;
     dl->AddLine(ImVec2(x, top), ImVec2(x, p0.y + stripH - 5.0f), eventColor(e.type), int(i) == selected_ ? 4.0f : 2.0f);
     if (stripHovered && std::abs(io.MousePos.x - x) < bestDx) {
@@ -79,7 +91,7 @@ void Timeline::draw(ItemRects& items) {
     ImGui::TableSetupScrollFreeze(0, 1);
     ImGui::TableSetupColumn("#", ImGuiTableColumnFlags_WidthFixed, 36.0f);
     ImGui::TableSetupColumn("iteration", ImGuiTableColumnFlags_WidthFixed, 70.0f);
-    ImGui::TableSetupColumn("time [ms]", ImGuiTableColumnFlags_WidthFixed, 70.0f);
+    ImGui::TableSetupColumn(simulated ? "time [s]" : "time [ms]", ImGuiTableColumnFlags_WidthFixed, 70.0f);
     ImGui::TableSetupColumn("event");
     ImGui::TableSetupColumn("planner", ImGuiTableColumnFlags_WidthFixed, 95.0f);
     ImGui::TableSetupColumn("position", ImGuiTableColumnFlags_WidthFixed, 110.0f);
@@ -120,6 +132,7 @@ void Timeline::draw(ItemRects& items) {
           case EventType::HedgeWon: ImGui::Text("%.0f expansions", e.value); break;
           case EventType::Descent: ImGui::Text("down to (%.1f, %.1f)", e.to.x(), e.to.y()); break;
           case EventType::Shortened: ImGui::Text("%.1f cells shorter", e.value); break;
+          case EventType::Replan: ImGui::Text("%s", std::string(replanReasonName(ReplanReason(int(e.value)))).c_str()); break;
           default: break;
         }
       }
@@ -129,7 +142,7 @@ void Timeline::draw(ItemRects& items) {
 }
 
 void Timeline::drawOnMap(const MapCanvas& canvas) const {
-  const auto& events = session_.result().events;
+  const auto& events = this->events();
   if (selected_ < 0 || selected_ >= int(events.size())) return;
   const ImVec2 s = canvas.view.toScreen(events[std::size_t(selected_)].at);
   const float t = float(ImGui::GetTime());

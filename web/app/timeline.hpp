@@ -1,10 +1,12 @@
 // fieldstar demo: the handoff timeline: every event of the run on a strip along the run's work
 // and in a table (iteration, planner time, type, planner, position, value); clicking one selects
-// it, centres the map on it and marks it there.
+// it, centres the map on it and marks it there. While the robot is simulated, the simulation's
+// events (every plan's and the replans, with their reason) along simulated time instead.
 #pragma once
 
 #include "map_view.hpp"
 #include "session.hpp"
+#include "simulation_view.hpp"
 #include "ui.hpp"
 
 namespace fieldstar::app {
@@ -13,6 +15,8 @@ class Timeline : public SessionObserver, public MapOverlay {
  public:
   Timeline(const Session& session, MapView& view) : session_(session), view_(view) {}
   int selected() const { return selected_; }
+  /// Not owned; its events are shown while it is active.
+  void setSimulation(const SimulationView* simulation) { simulation_ = simulation; }
   void draw(ItemRects& items);
 
   // MapOverlay: the selected event's marker.
@@ -21,7 +25,10 @@ class Timeline : public SessionObserver, public MapOverlay {
 
  private:
   void select(int index);
+  bool simulated() const { return simulation_ != nullptr && simulation_->active(); }
+  const std::vector<Event>& events() const { return simulated() ? simulation_->events() : session_.result().events; }
   const Session& session_;
+  const SimulationView* simulation_ = nullptr;
   MapView& view_;
   int selected_ = -1;
 };
