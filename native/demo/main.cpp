@@ -42,7 +42,7 @@ void usage() {
       "  --size WxH           window size (default 1280x800)\n"
       "  --gles / --gl        prefer an OpenGL ES 3.0 / OpenGL 3.3 core context\n"
       "  --frames N           quit after N frames\n"
-      "  --until-finished     quit once the run has finished (and 5 more frames)\n"
+      "  --until-finished     quit once the run (and the simulation, when on) has finished (and 5 more frames)\n"
       "  --screenshot FILE    write the last frame as PNG\n"
       "  --permalink URL      open a page's permalink (its #s=...: map edits, start, goal, parameters)\n"
       "  --state              print the state JSON (as the JS API's state()) at the end\n"
@@ -135,7 +135,7 @@ int main(int argc, char** argv) {
         ui += p.uiMs;
         ++counted;
       }
-      if (untilFinished && after < 0 && app.finished()) after = 6;
+      if (untilFinished && after < 0 && app.finished() && app.simulation().finished()) after = 6;
       if (after > 0 && --after == 0) break;
     }
     if (!screenshot.empty()) {

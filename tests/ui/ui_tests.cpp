@@ -813,6 +813,30 @@ TEST_CASE("dragging a moving obstacle shifts its path and the run goes on; the t
   CHECK(simulationOf(h.app()).finished());
 }
 
+TEST_CASE("dragging the goal during a simulation hands it to the running robot, which replans for it", "[ui][simulate][edit]") {
+  Harness h("scenario=moving_corridor&autoplay=0");
+  for (int k = 0; k < 4; ++k) h.click("step");
+  h.frames(1);
+  REQUIRE(simulationOf(h.app()).time() > 0.0);
+  const fieldstar::Cell goal = h.app().scene().goal, target{goal.x - 4, goal.y - 3};
+  REQUIRE(h.app().world().grid().free(target));
+  const ImVec2 from = h.app().view().toScreen(fieldstar::centreOf(goal)), to = h.app().view().toScreen(fieldstar::centreOf(target));
+  h.drag({from, ImVec2(0.5f * (from.x + to.x), 0.5f * (from.y + to.y)), to});
+  REQUIRE(h.app().scene().goal == target);
+  // Driving to the new goal; that it is the same run, not one from t = 0, shows in its goal_moved
+  // replan below (a fresh run's first plan is no replan).
+  CHECK(simulationOf(h.app()).goal() == fieldstar::centreOf(target));
+  h.click("speed-max");
+  if (!h.app().playing()) h.click("play");
+  REQUIRE(h.runToEnd());
+  const fieldstar::Simulation& sim = simulationOf(h.app());
+  CHECK(sim.status() == fieldstar::SimulationStatus::Reached);
+  CHECK(sim.position() == fieldstar::centreOf(target));
+  CHECK(std::any_of(sim.events().begin(), sim.events().end(), [](const fieldstar::SimulationEvent& e) {
+    return e.event.type == fieldstar::EventType::Replan && fieldstar::ReplanReason(int(e.event.value)) == fieldstar::ReplanReason::GoalMoved;
+  }));
+}
+
 #ifdef FIELDSTAR_CLI_PATH
 namespace {
 nlohmann::json cliSimulate(const std::string& args) {
