@@ -854,14 +854,21 @@ nlohmann::json cliSimulate(const std::string& args) {
 }
 }  // namespace
 
-TEST_CASE("moving_corridor played in the demo ends as `fieldstar simulate` does, field by field", "[ui][simulate][cli]") {
-  for (const char* scenario : {"moving_corridor", "moving_door"}) {
-    INFO(scenario);
-    Harness h(std::string("scenario=") + scenario + "&speed=max");
+TEST_CASE("moving scenarios played in the demo end as `fieldstar simulate` ends them, field by field", "[ui][simulate][cli]") {
+  // The URL's query and the CLI's flags for the same run (a planner radius is the robot's in both).
+  const std::vector<std::pair<std::string, std::string>> runs = {
+      {"scenario=moving_corridor", "--scenario moving_corridor"},
+      {"scenario=moving_door", "--scenario moving_door"},
+      {"scenario=moving_corridor&radius=0.8", "--scenario moving_corridor --radius 0.8"},
+  };
+  for (const auto& [query, args] : runs) {
+    INFO(query << " vs fieldstar simulate " << args);
+    Harness h(query + "&speed=max");
+    REQUIRE(h.app().notices().empty());
     REQUIRE(h.state()["simulation"]["active"] == true);
     REQUIRE(h.runToEnd());
     const nlohmann::json page = h.state()["simulation"];
-    const nlohmann::json cli = cliSimulate(std::string("--scenario ") + scenario);
+    const nlohmann::json cli = cliSimulate(args);
     CHECK(page["finished"] == true);
     CHECK(page["status"] == cli["status"]);
     CHECK(page["replans"] == cli["replans"]);

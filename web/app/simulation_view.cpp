@@ -79,8 +79,12 @@ void SimulationView::rebuild() {
   const Scene& scene = session_.scene();
   SimulationParams params;
   params.memoryLimitMB = kPageMemoryLimitMB;
+  // As `fieldstar simulate` (native/cli/src/simulate.cpp): a planner radius (the `radius` parameter)
+  // is the robot's; without one the robot keeps the scenario's.
+  RobotParams robot = scene.robot;
+  if (scene.config.footprint.radius > 0.0) robot.radius = scene.config.footprint.radius;
   try {
-    sim_ = std::make_unique<Simulation>(scene.grid, centreOf(scene.start), centreOf(scene.goal), scene.robot, moving_,
+    sim_ = std::make_unique<Simulation>(scene.grid, centreOf(scene.start), centreOf(scene.goal), robot, moving_,
                                         session_.algorithm(), scene.config, params);
     builtStart_ = scene.start;
   } catch (const std::exception& e) {
