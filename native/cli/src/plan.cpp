@@ -25,23 +25,6 @@ bool pathExists(const std::string& path) {
   return ::stat(path.c_str(), &st) == 0;
 }
 
-/// Collects the A* search area (NodeExpanded events) for the SVG.
-class ExpansionCollector : public EventSink {
- public:
-  explicit ExpansionCollector(const OccupancyGrid& grid) : grid_(grid), cells_(grid.cellCount(), 0) {}
-  void onEvent(const Event& e) override {
-    if (e.type != EventType::NodeExpanded) return;
-    const Cell c = cellOf(e.at);
-    if (grid_.inBounds(c)) cells_[grid_.index(c.x, c.y)] = 1;
-  }
-  bool wantsHighVolume() const override { return true; }
-  std::vector<std::uint8_t>& cells() { return cells_; }
-
- private:
-  const OccupancyGrid& grid_;
-  std::vector<std::uint8_t> cells_;
-};
-
 }  // namespace
 
 int runPlan(const PlanOptions& o) {
@@ -98,12 +81,8 @@ int runPlan(const PlanOptions& o) {
   } else if (o.format == "text") {
     writePlanText(output.stream(), info, result);
   } else {
-    // Re-run with a sink that wants the high-volume events, for the search area (the planners are
-    // deterministic; the timed result above stays free of the sink's overhead).
-    ExpansionCollector collector(world.grid());
+    // The search area from a second run (searchAreaOf): the timed result above stays sink-free.
     const auto drawn = makePlanner(algo, world, info.config);
-    drawn->setEventSink(&collector);
-    drawn->plan(query);
     SvgScene scene;
     scene.grid = &world.grid();
     scene.distance = &world.distance();
@@ -111,17 +90,9 @@ int runPlan(const PlanOptions& o) {
     scene.start = query.start;
     scene.goal = query.goal;
     scene.result = &result;
-    scene.expanded = std::move(collector.cells());
-    const std::string where = !info.scenario.empty() ? info.scenario : info.map.substr(info.map.find_last_of('/') + 1);
-    scene.title = where + ": " + std::string(algorithmName(algo)) +
-                  (algo == Algorithm::Hybrid ? " (" + modeName(info.config) + " mode)" : std::string()) + ", " +
-                  std::string(statusName(result.status));
-    scene.subtitle = format("length %.1f cells, %d local minima, %lld A* expansions, %lld APF steps, %.2f ms; "
-                            "%dx%d, start (%d,%d), goal (%d,%d), %d-connected %s",
-                            result.length, result.localMinimumCount(), (long long)result.expansions, (long long)result.iterations,
-                            result.elapsedMs, info.width, info.height, info.start.x, info.start.y, info.goal.x,
-                            info.goal.y, info.config.astar.connectivity,
-                            std::string(heuristicName(info.config.astar.heuristic)).c_str());
+    scene.expanded = searchAreaOf(*drawn, query);
+    scene.title = planFigureTitle(info, result);
+    scene.subtitle = planFigureSubtitle(info, result);
     output.stream() << renderSvg(scene);
   }
   output.finish();

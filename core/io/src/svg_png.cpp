@@ -1,13 +1,13 @@
-// fieldstar CLI: PNG encoding for the SVG heat map (stb_image_write, Debian libstb-dev) and base64.
+// fieldstar::io: PNG encoding for the SVG heat map (stb_image_write, Debian libstb-dev) and base64.
 #define STB_IMAGE_WRITE_IMPLEMENTATION
 #define STB_IMAGE_WRITE_STATIC
 #include <stb/stb_image_write.h>
 
-#include "svg.hpp"
+#include "fieldstar/io/svg.hpp"
 
 #include <stdexcept>
 
-namespace fieldstar::cli {
+namespace fieldstar::io {
 
 namespace {
 void append(void* context, void* data, int size) {
@@ -52,4 +52,4 @@ std::string encodePngBase64(int width, int height, int channels, const std::vect
   return base64(png);
 }
 
-}  // namespace fieldstar::cli
+}  // namespace fieldstar::io

@@ -1,19 +1,35 @@
-// fieldstar CLI: SVG figures. Everything is laid out in pixels (the map is scaled so its longer side
+// fieldstar::io: SVG figures (the CLI's plan/simulate --format svg, the demo's "Save SVG"). Everything is laid out in pixels (the map is scaled so its longer side
 // is 800 px); the heat map and the search area are embedded PNGs, one pixel per cell, so the file
 // stays small whatever the path looks like.
-#include "svg.hpp"
-
-#include "common.hpp"
+#include "fieldstar/io/svg.hpp"
 
 #include "fieldstar/colormap.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <cstdarg>
+#include <cstdio>
 #include <sstream>
 
-namespace fieldstar::cli {
+namespace fieldstar::io {
 
 namespace {
+
+std::string format(const char* fmt, ...) __attribute__((format(printf, 1, 2)));
+std::string format(const char* fmt, ...) {
+  va_list args;
+  va_start(args, fmt);
+  char small[256];
+  const int n = std::vsnprintf(small, sizeof small, fmt, args);
+  va_end(args);
+  if (n < 0) return {};
+  if (std::size_t(n) < sizeof small) return std::string(small, std::size_t(n));
+  std::string out(std::size_t(n), '\0');
+  va_start(args, fmt);
+  std::vsnprintf(out.data(), out.size() + 1, fmt, args);
+  va_end(args);
+  return out;
+}
 
 constexpr double kMapPixels = 800.0;  // longer map side [px]
 constexpr double kMargin = 12.0;
@@ -408,4 +424,52 @@ std::string renderSimulationSvg(const SimulationSvgScene& s) {
   return out.str();
 }
 
-}  // namespace fieldstar::cli
+namespace {
+class SearchAreaSink : public EventSink {
+ public:
+  explicit SearchAreaSink(const OccupancyGrid& grid) : grid_(grid), cells_(grid.cellCount(), 0) {}
+  void onEvent(const Event& e) override {
+    if (e.type != EventType::NodeExpanded) return;
+    const Cell c = cellOf(e.at);
+    if (grid_.inBounds(c)) cells_[grid_.index(c.x, c.y)] = 1;
+  }
+  bool wantsHighVolume() const override { return true; }
+  std::vector<std::uint8_t>& cells() { return cells_; }
+
+ private:
+  const OccupancyGrid& grid_;
+  std::vector<std::uint8_t> cells_;
+};
+}  // namespace
+
+std::vector<std::uint8_t> searchAreaOf(Planner& planner, const Query& query, std::int64_t work) {
+  SearchAreaSink sink(planner.grid());
+  EventSink* const previous = planner.eventSink();
+  planner.setEventSink(&sink);
+  planner.reset(query);
+  for (std::int64_t done = 0; !planner.finished() && done < work;) {
+    planner.step(work - done);  // at most that much counted work
+    // Phase changes do no counted work but cost a unit: the loop ends all the same.
+    done = std::max(planner.result().iterations + planner.result().expansions, done + 1);
+  }
+  planner.setEventSink(previous);
+  return std::move(sink.cells());
+}
+
+std::string planFigureTitle(const RunInfo& info, const PlanResult& result) {
+  const std::string where = !info.scenario.empty() ? info.scenario : info.map.substr(info.map.find_last_of('/') + 1);
+  return where + ": " + std::string(algorithmName(info.algorithm)) +
+         (info.algorithm == Algorithm::Hybrid ? " (" + std::string(fusionModeName(info.config.fusion.mode)) + " mode)"
+                                              : std::string()) +
+         ", " + std::string(statusName(result.status));
+}
+
+std::string planFigureSubtitle(const RunInfo& info, const PlanResult& result) {
+  return format("length %.1f cells, %d local minima, %lld A* expansions, %lld APF steps, %.2f ms; "
+                "%dx%d, start (%d,%d), goal (%d,%d), %d-connected %s",
+                result.length, result.localMinimumCount(), (long long)result.expansions, (long long)result.iterations,
+                result.elapsedMs, info.width, info.height, info.start.x, info.start.y, info.goal.x, info.goal.y,
+                info.config.astar.connectivity, std::string(heuristicName(info.config.astar.heuristic)).c_str());
+}
+
+}  // namespace fieldstar::io
