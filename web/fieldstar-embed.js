@@ -9,7 +9,7 @@
 // The element makes an iframe of `src` (its hash, a permalink #s=..., is kept) with every other
 // attribute as a URL parameter (scenario, algo, mode, start, goal, ui, speed, layers, any planner
 // parameter by its CLI flag name). `element.ready` is a Promise of {plan(options), state(),
-// load(options), permalink()}, each returning a Promise; a failure rejects with the page's
+// load(options), permalink(), replay(iteration)}, each returning a Promise; a failure rejects with the page's
 // message. It talks to the page with postMessage: requests {fieldstar: 1, id, method, options}
 // go to the iframe's origin only, and only replies from that window and that origin are read.
 // The message format is in docs/embedding.md, for pages that make their own iframe.
@@ -96,6 +96,7 @@
         state: function () { return self._call('state'); },
         load: function (options) { return self._call('load', options || {}); },
         permalink: function () { return self._call('permalink'); },
+        replay: function (iteration) { return self._call('replay', iteration === undefined ? null : iteration); },
         iframe: self._frame
       };
     }

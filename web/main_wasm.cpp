@@ -1,7 +1,7 @@
 // fieldstar demo, browser build: the page (web/shell/index.html) passes its URL query as argv[1],
 // its hash (a permalink, #s=...) as argv[2] and its URL without either as argv[3];
 // emscripten_set_main_loop_arg drives App::frame() once per animation frame. The JS API
-// (window.fieldstarReady -> {plan, state, load, permalink}) calls the exported functions below with the
+// (window.fieldstarReady -> {plan, state, load, permalink, replay}) calls the exported functions below with the
 // pointer handed to Module.fieldstarAttach after the first frame; each returns a JSON string that
 // stays valid until the next call.
 #include "app.hpp"
@@ -12,8 +12,10 @@
 #include <emscripten/html5.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <exception>
 #include <string>
+#include <string_view>
 
 namespace {
 
@@ -52,6 +54,16 @@ EMSCRIPTEN_KEEPALIVE const char* fs_permalink(void* demo) {
 }
 EMSCRIPTEN_KEEPALIVE const char* fs_load(void* demo, const char* options) {
   return reply(demo, static_cast<WebDemo*>(demo)->app.loadJson(options != nullptr ? options : ""));
+}
+/// The replay slider's iteration (-1: the run as it ended); returns state().
+EMSCRIPTEN_KEEPALIVE const char* fs_replay(void* demo, double iteration) {
+  const double k = iteration >= 0.0 && iteration < 9.0e18 ? iteration : -1.0;
+  return reply(demo, static_cast<WebDemo*>(demo)->app.replayJson(std::int64_t(k)));
+}
+/// A file dropped on the page (web/shell/index.html reads it): `size` bytes at `bytes`.
+EMSCRIPTEN_KEEPALIVE int fs_load_file(void* demo, const char* name, const char* bytes, int size) {
+  const std::string_view data(bytes, bytes != nullptr && size > 0 ? std::size_t(size) : 0);
+  return static_cast<WebDemo*>(demo)->app.loadFile(name != nullptr ? name : "", data) ? 1 : 0;
 }
 }
 

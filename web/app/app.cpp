@@ -45,11 +45,14 @@ App::App(SDL_Window* window, AppOptions options)
       heatMap_(session_, options.layers, options.bench),
       compare_(session_),
       timeline_(session_, map_),
+      replay_(session_, heatMap_, heatMap_.layers()),
+      touch_(map_),
       parameters_(session_, notices_) {
-  for (SessionObserver* o : std::initializer_list<SessionObserver*>{&run_, &editor_, &map_, &heatMap_, &compare_, &timeline_})
+  for (SessionObserver* o : std::initializer_list<SessionObserver*>{&run_, &editor_, &map_, &heatMap_, &compare_, &timeline_, &replay_})
     session_.addObserver(o);
   map_.addOverlay(&heatMap_, MapOverlay::Depth::Field);
   map_.addOverlay(&compare_, MapOverlay::Depth::Paths);
+  map_.addOverlay(&replay_, MapOverlay::Depth::Paths);
   map_.addOverlay(&timeline_, MapOverlay::Depth::Top);
   session_.setPlaying(options.autoplay);
   if (options.compare) compare_.start();
@@ -69,9 +72,28 @@ void App::processEvents() {
         if (ev.window.event == SDL_WINDOWEVENT_CLOSE) quit_ = true;
         if (ev.window.event == SDL_WINDOWEVENT_LEAVE) map_.onLeave();
         break;
-      case SDL_MOUSEBUTTONDOWN: map_.onMouseDown(ev.button); break;
-      case SDL_MOUSEBUTTONUP: map_.onMouseUp(ev.button); break;
-      case SDL_MOUSEMOTION: map_.onMouseMove(ev.motion.x, ev.motion.y); break;
+      // SDL's mouse events made from a finger are for ImGui only: the map has the finger's own.
+      case SDL_MOUSEBUTTONDOWN:
+        if (ev.button.which != SDL_TOUCH_MOUSEID) map_.onMouseDown(ev.button);
+        break;
+      case SDL_MOUSEBUTTONUP:
+        if (ev.button.which != SDL_TOUCH_MOUSEID) map_.onMouseUp(ev.button);
+        break;
+      case SDL_MOUSEMOTION:
+        if (ev.motion.which != SDL_TOUCH_MOUSEID) map_.onMouseMove(ev.motion.x, ev.motion.y);
+        break;
+      case SDL_FINGERDOWN:
+      case SDL_FINGERMOTION:
+      case SDL_FINGERUP: {
+        int w = 0, h = 0;
+        SDL_GetWindowSize(window_, &w, &h);
+        touch_.onFinger(ev.tfinger, ImVec2(float(w), float(h)));
+        break;
+      }
+      case SDL_DROPFILE:
+        onDropFile(ev.drop.file);
+        SDL_free(ev.drop.file);
+        break;
       case SDL_MOUSEWHEEL: map_.onWheel(ev.wheel); break;
       case SDL_KEYDOWN: onKey(ev.key); break;
       default: break;
@@ -98,6 +120,8 @@ void App::frame() {
   heatMap_.refresh();   // before the planner runs: its NodeExpanded events paint into the image
   const auto tPlanner = Clock::now();
   run_.advance();
+  replay_.advance();
+  timeline_.setReplay(replay_.active() ? replay_.eventRow() : -1, replay_.active() ? replay_.iteration() : -1);
   compare_.advance(kCompareBudgetMs);
   figures.plannerMs = msSince(tPlanner);
   heatMap_.updateTexture();
@@ -172,6 +196,7 @@ void App::drawControlPanel(const Layout& layout) {
   ImGui::PushItemWidth(-90.0f);
   run_.drawPickers(items_);
   run_.drawControls(items_);
+  replay_.draw(items_);
   compare_.drawButton(items_);
   drawShareButtons();
   if (ImGui::CollapsingHeader("Layers", ImGuiTreeNodeFlags_DefaultOpen)) heatMap_.drawLayers(items_);
@@ -199,6 +224,10 @@ void App::drawShareButtons() {
   if (ImGui::Button("Save PNG")) pngRequested_ = true;  // handed over once the frame is drawn
   items_.track("save-png");
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("The picture as shown, as a PNG file");
+  ImGui::SameLine();
+  if (ImGui::Button("Save SVG")) exportRun("svg", svgFigure());
+  items_.track("save-svg");
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("The run's figure as fieldstar plan --format svg draws it");
   ImGui::SameLine();
   if (ImGui::Button("Save JSON")) exportRun("json", resultJson());
   items_.track("save-json");

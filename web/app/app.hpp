@@ -11,6 +11,8 @@
 //   HeatMap          heat_map.hpp        field image + texture, layers, arrows, legend
 //   CompareRun       compare_run.hpp     every algorithm on the map, the table
 //   Timeline         timeline.hpp        the run's events, strip and table
+//   Replay           replay.hpp          the slider: the run as it was at an iteration
+//   TouchInput       touch.hpp           one finger drags an end or pans, two pinch-zoom
 //   ParametersPanel  parameters_panel.hpp  a control per parameter-table row
 //   FrameStats       frame_stats.hpp     frame times, "Performance"
 //   Notices          notices.hpp         what the user should know
@@ -26,10 +28,12 @@
 #include "notices.hpp"
 #include "options.hpp"
 #include "parameters_panel.hpp"
+#include "replay.hpp"
 #include "run_controls.hpp"
 #include "scene.hpp"
 #include "session.hpp"
 #include "timeline.hpp"
+#include "touch.hpp"
 #include "ui.hpp"
 
 #include "fieldstar/fieldstar.hpp"
@@ -72,17 +76,27 @@ class App {
   std::string embedCode() const;
   /// The run on screen as plan() writes it (state().result).
   std::string resultJson() const;
+  /// The run's SVG figure, as `fieldstar plan --format svg` draws it (fieldstar/io/svg.hpp).
+  std::string svgFigure() const;
+  /// Shows the run as it was at iteration `k` (replay.hpp; the run is finished first); k < 0 or
+  /// past the end: the run as it ended. Returns stateJson().
+  std::string replayJson(std::int64_t k);
+  /// Loads a file dropped on the page or the window (.map, .pgm, .png, scenario .json): on
+  /// success the map is shown and played; otherwise a notice names the file and the problem.
+  /// Returns false on failure.
+  bool loadFile(const std::string& name, std::string_view bytes);
   /// The page's URL without query and hash ("https://host/demo/index.html"); natively "index.html".
   void setPageUrl(std::string url) { pageUrl_ = std::move(url); }
   /// What "Copy link" / "Copy embed code" hand the text to (the browser's clipboard, SDL's).
   void setCopyHandler(std::function<void(const std::string&)> handler) { copyHandler_ = std::move(handler); }
-  /// What "Save PNG" / "Save JSON" hand over: ("png", "") after the frame is drawn (the host reads
-  /// its canvas or framebuffer), ("json", the run as state().result) at once. Natively, without
+  /// What "Save PNG" / "Save SVG" / "Save JSON" hand over: ("png", "") after the frame is drawn
+  /// (the host reads its canvas or framebuffer), ("svg", svgFigure()) and ("json", the run as
+  /// state().result) at once. Natively, without
   /// a handler, the buttons only record lastExport().
   void setExportHandler(std::function<void(const std::string& kind, const std::string& text)> handler) {
     exportHandler_ = std::move(handler);
   }
-  /// The last export ("png", "json"; "" before any) and its count.
+  /// The last export ("png", "svg", "json"; "" before any) and its count.
   const std::string& lastExport() const { return lastExport_; }
   int exports() const { return exports_; }
   /// The last text a copy button produced ("" before any), and which one ("link", "embed").
@@ -129,6 +143,7 @@ class App {
   void readFramebuffer(int width, int height);
   void drawShareButtons();
   void copy(const std::string& kind, std::string text);
+  void onDropFile(const char* path);
 
   std::chrono::steady_clock::time_point startedAt_;  // for the start-up time
   SDL_Window* window_;
@@ -143,6 +158,8 @@ class App {
   HeatMap heatMap_;
   CompareRun compare_;
   Timeline timeline_;
+  Replay replay_;
+  TouchInput touch_;
   ParametersPanel parameters_;
   FrameStats stats_;
   bool captureRequested_ = false;

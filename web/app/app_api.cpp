@@ -87,6 +87,8 @@ std::string App::stateJson() const {
   j["compare"] = compare_.toJson();
   j["last_copy"] = {{"kind", lastCopyKind_}, {"text", lastCopy_}};
   j["last_export"] = {{"kind", lastExport_}, {"count", exports_}};
+  j["replay"] = replay_.toJson();
+  j["touch"] = touch_.toJson();
   Json items = Json::object();  // the controls as drawn in the last frame, for scripts that click them
   for (const std::string& name : items_.names())
     if (const Rect* rect = items_.find(name)) items[name] = {rect->x0, rect->y0, rect->x1, rect->y1};

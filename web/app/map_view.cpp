@@ -78,6 +78,11 @@ void drawPath(ImDrawList* dl, const View& view, const std::vector<Vec2>& path, i
   }
 }
 
+void drawRun(const MapCanvas& canvas, const Planner& planner, const Layers& layers) {
+  ViewDraw draw(canvas.drawList, canvas.view, layers);
+  planner.debugDraw(draw);
+}
+
 MapView::MapView(Session& session, MapEditor& editor) : session_(session), editor_(editor) {}
 
 void MapView::addOverlay(MapOverlay* overlay, MapOverlay::Depth depth) { overlays_[int(depth)].push_back(overlay); }
@@ -129,10 +134,8 @@ void MapView::draw(const Layers& layers) const {
   const MapCanvas canvas{dl, view_, area_};
   for (const MapOverlay* o : overlays_[int(MapOverlay::Depth::Field)]) o->drawOnMap(canvas);
   const auto& paths = overlays_[int(MapOverlay::Depth::Paths)];
-  if (std::none_of(paths.begin(), paths.end(), [](const MapOverlay* o) { return o->replacesRunPath(); })) {
-    ViewDraw draw(dl, view_, layers);
-    session_.planner().debugDraw(draw);
-  }
+  if (std::none_of(paths.begin(), paths.end(), [](const MapOverlay* o) { return o->replacesRunPath(); }))
+    drawRun(canvas, session_.planner(), layers);
   for (const MapOverlay* o : paths) o->drawOnMap(canvas);
   drawMarkers(dl);
   for (const MapOverlay* o : overlays_[int(MapOverlay::Depth::Top)]) o->drawOnMap(canvas);
@@ -156,14 +159,10 @@ void MapView::onMouseDown(const SDL_MouseButtonEvent& e) {
   mouse_ = ImVec2(float(e.x), float(e.y));
   if (drag_ != Drag::None || ImGui::GetIO().WantCaptureMouse || !area_.contains(mouse_)) return;
   if (e.button == SDL_BUTTON_LEFT) {
-    const float grab = std::max(10.0f, view_.scale * 1.6f);
-    auto near = [&](Cell c) {
-      const ImVec2 s = view_.toScreen(centreOf(c));
-      return std::hypot(s.x - mouse_.x, s.y - mouse_.y) <= grab;
-    };
-    if (near(session_.scene().goal)) {
+    const char end = endAt(mouse_);
+    if (end == 'g') {
       drag_ = Drag::Goal;
-    } else if (near(session_.scene().start)) {
+    } else if (end == 's') {
       drag_ = Drag::Start;
     } else if (!editor_.painting()) {
       drag_ = Drag::Pan;
@@ -182,26 +181,39 @@ void MapView::onMouseMove(int x, int y) {
   const ImVec2 delta(now.x - mouse_.x, now.y - mouse_.y);
   mouse_ = now;
   switch (drag_) {
-    case Drag::Pan:
-      view_.origin.x += delta.x;
-      view_.origin.y += delta.y;
-      autoFit_ = false;
-      break;
+    case Drag::Pan: panBy(delta); break;
     case Drag::Stroke: editor_.strokeTo(view_.toCell(now)); break;
     case Drag::Start:
-    case Drag::Goal: {
-      const Cell c = cellOf(view_.toCell(now));
-      const Scene& scene = session_.scene();
-      const Cell target = drag_ == Drag::Start ? scene.start : scene.goal;
-      const Cell other = drag_ == Drag::Start ? scene.goal : scene.start;
-      if (session_.world().grid().free(c) && c != target && c != other) {
-        if (drag_ == Drag::Start) session_.moveStart(c);
-        else session_.moveGoal(c);
-      }
-      break;
-    }
+    case Drag::Goal: dragEndTo(drag_ == Drag::Start ? 's' : 'g', now); break;
     case Drag::None: break;
   }
+}
+
+char MapView::endAt(ImVec2 p) const {
+  const float grab = std::max(10.0f, view_.scale * 1.6f);
+  auto near = [&](Cell c) {
+    const ImVec2 s = view_.toScreen(centreOf(c));
+    return std::hypot(s.x - p.x, s.y - p.y) <= grab;
+  };
+  if (near(session_.scene().goal)) return 'g';
+  if (near(session_.scene().start)) return 's';
+  return 0;
+}
+
+void MapView::dragEndTo(char end, ImVec2 p) {
+  const Cell c = cellOf(view_.toCell(p));
+  const Scene& scene = session_.scene();
+  const Cell target = end == 's' ? scene.start : scene.goal;
+  const Cell other = end == 's' ? scene.goal : scene.start;
+  if (!session_.world().grid().free(c) || c == target || c == other) return;
+  if (end == 's') session_.moveStart(c);
+  else session_.moveGoal(c);
+}
+
+void MapView::panBy(ImVec2 delta) {
+  view_.origin.x += delta.x;
+  view_.origin.y += delta.y;
+  autoFit_ = false;
 }
 
 void MapView::onMouseUp(const SDL_MouseButtonEvent& e) {

@@ -48,6 +48,8 @@ class MapOverlay {
 
 /// A polyline with runs of sub-pixel segments merged (long paths stay cheap at low zoom).
 void drawPath(ImDrawList* dl, const View& view, const std::vector<Vec2>& path, int first, int last, ImU32 color, float width);
+/// A planner's own debugDraw() (path, markers) on the map, with the shown layers.
+void drawRun(const MapCanvas& canvas, const Planner& planner, const Layers& layers);
 
 class MapView : public SessionObserver {
  public:
@@ -77,13 +79,21 @@ class MapView : public SessionObserver {
   /// F fit, +/- zoom.
   bool onKey(SDL_Keycode key);
 
+  // For touch input (touch.hpp), in screen px.
+  /// Which end is under `s`: 'g' goal, 's' start (as the mouse grabs them), 0 neither.
+  char endAt(ImVec2 s) const;
+  /// Moves the start ('s') or the goal ('g') to the free cell under `s`.
+  void dragEndTo(char end, ImVec2 s);
+  void panBy(ImVec2 delta);
+  /// Zooms by `factor` keeping the map point under `s` in place.
+  void zoomAt(ImVec2 screen, float factor);
+
   void problemChanged(ProblemChange change) override {
     if (change == ProblemChange::NewScene) autoFit_ = true;
   }
 
  private:
   enum class Drag : std::uint8_t { None, Pan, Stroke, Start, Goal };
-  void zoomAt(ImVec2 screen, float factor);
   void fitView();
   void drawMarkers(ImDrawList* dl) const;
 

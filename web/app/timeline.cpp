@@ -53,6 +53,10 @@ void Timeline::draw(ItemRects& items) {
   for (const Event& e : events) total = std::max(total, double(e.iteration));
   const float progress = float(double(r.iterations + r.expansions) / total);
   dl->AddRectFilled(ImVec2(p0.x, p0.y + stripH - 4), ImVec2(p0.x + stripW * progress, p0.y + stripH), IM_COL32(120, 120, 140, 255));
+  if (replayIteration_ >= 0) {  // the replay's cursor
+    const float x = p0.x + 4.0f + (stripW - 8.0f) * float(double(replayIteration_) / total);
+    dl->AddTriangleFilled(ImVec2(x - 5, p0.y), ImVec2(x + 5, p0.y), ImVec2(x, p0.y + 7), IM_COL32(255, 255, 255, 255));
+  }
   int hovered = -1;
   float bestDx = 6.0f;
   for (std::size_t i = 0; i < events.size(); ++i) {
@@ -87,6 +91,9 @@ void Timeline::draw(ItemRects& items) {
     ImGui::TableHeadersRow();
     ImGuiListClipper clipper;
     clipper.Begin(int(events.size()));
+    const bool scrollToReplay = replayScroll_ && replayRow_ >= 0 && replayRow_ < int(events.size());
+    if (scrollToReplay) clipper.ForceDisplayRangeByIndices(replayRow_, replayRow_ + 1);
+    replayScroll_ = false;
     while (clipper.Step()) {
       for (int i = clipper.DisplayStart; i < clipper.DisplayEnd; ++i) {
         const Event& e = events[std::size_t(i)];
@@ -94,7 +101,8 @@ void Timeline::draw(ItemRects& items) {
         ImGui::TableNextColumn();
         char id[32];
         std::snprintf(id, sizeof id, "%d", i);
-        if (ImGui::Selectable(id, selected_ == i, ImGuiSelectableFlags_SpanAllColumns)) select(i);
+        if (ImGui::Selectable(id, selected_ == i || replayRow_ == i, ImGuiSelectableFlags_SpanAllColumns)) select(i);
+        if (scrollToReplay && i == replayRow_) ImGui::SetScrollHereY(0.5f);
         items.track(std::string("event:") + id);
         ImGui::TableNextColumn();
         ImGui::Text("%lld", (long long)e.iteration);

@@ -18,12 +18,23 @@ class Timeline : public SessionObserver, public MapOverlay {
   // MapOverlay: the selected event's marker.
   void drawOnMap(const MapCanvas& canvas) const override;
   void runRestarted() override { selected_ = -1; }
+  /// The replay's event row (highlighted and scrolled to when it changes) and iteration (a cursor
+  /// on the strip); row -1 and iteration -1 when not replaying (replay.hpp).
+  void setReplay(int row, std::int64_t iteration) {
+    replayScroll_ = replayScroll_ || row != replayRow_;
+    replayRow_ = row;
+    replayIteration_ = iteration;
+  }
+  int replayRow() const { return replayRow_; }
 
  private:
   void select(int index);
   const Session& session_;
   MapView& view_;
   int selected_ = -1;
+  int replayRow_ = -1;
+  std::int64_t replayIteration_ = -1;
+  bool replayScroll_ = false;
 };
 
 }  // namespace fieldstar::app
