@@ -58,8 +58,10 @@ async function main() {
       check(r.replay.active && r.replay.iteration === k && r.replay.reached === k && r.replay.event === row,
         'replay(k) shows the run at iteration k and the row of the event at or before it',
         `k ${k} of ${r.replay.iterations}, row ${r.replay.event} (${row})`);
-      check(r.replay.path_points < end.result.path.length && r.searched_cells < end.searched_cells,
-        'at k the path and the search area are as they were', `${r.replay.path_points} of ${end.result.path.length} points, ` +
+      // (The hybrid shortens its path at the end: the path at k has other points, not fewer.)
+      check(r.replay.path_points !== end.result.path.length && r.searched_cells < end.searched_cells &&
+        Math.hypot(r.replay.path_end[0] - events[handoff].at[0], r.replay.path_end[1] - events[handoff].at[1]) < 1.5,
+        'at k the path (ending at the hand-off) and the search area are as they were', `${r.replay.path_points} of ${end.result.path.length} points, ` +
         `${r.searched_cells} of ${end.searched_cells} cells searched`);
       check(r.status === end.status && r.result.length === end.result.length && r.result.expansions === end.result.expansions,
         'while replaying the final figures show', `${r.status}, length ${r.result.length.toFixed(1)}`);
@@ -76,14 +78,44 @@ async function main() {
         await page.mouse.down();
         await page.mouse.move((slider[0] + slider[2]) / 2, y, { steps: 6 });
         await page.mouse.up();
-        const s1 = await waitFor(page, (s) => s.replay.active && s.replay.reached === s.replay.iteration, 10000);
+        // The replayed run's first state at or after the iteration (the hybrid counts a hedge
+        // search's expansions when it takes them: its work can jump past an iteration).
+        const s1 = await waitFor(page, (s) => s.replay.active && s.replay.reached >= s.replay.iteration, 10000);
         const frac = s1.replay.iteration / s1.replay.iterations;
-        check(s1.replay.active && frac > 0.3 && frac < 0.7 && s1.replay.reached === s1.replay.iteration,
+        check(s1.replay.active && frac > 0.3 && frac < 0.7 && s1.replay.reached >= s1.replay.iteration,
           'dragging the slider scrubs the run to about the middle', `iteration ${s1.replay.iteration} of ${s1.replay.iterations}`);
         await page.screenshot({ path: path.join(outDir, 'replay.png') });
       }
-      // Through the postMessage protocol too (the page answers its parent only): covered by the
-      // element test of demo.test.cjs for the other methods; here the method list.
+      await page.close();
+    }
+
+    // 1b. replay over the postMessage protocol (what <fieldstar-view>.replay() sends): the parent
+    // page of embed-example.html asks its iframe.
+    {
+      const page = await context.newPage();
+      watch(page, 'replay-message', problems);
+      await page.goto(`${base}embed-example.html`, { waitUntil: 'load' });
+      const reply = await page.evaluate(() => new Promise((resolve) => {
+        const frame = document.querySelector('iframe');
+        const ask = (id, method, options) => frame.contentWindow.postMessage({ fieldstar: 1, id, method, options }, location.origin);
+        const answers = {};
+        window.addEventListener('message', (e) => {
+          if (e.source !== frame.contentWindow || !e.data || e.data.fieldstar !== 1) return;
+          answers[e.data.id] = e.data;
+          if (e.data.id === 'ready') { ask('at', 'replay', 40); }
+          else if (e.data.id === 'at') { ask('end', 'replay', null); }
+          else if (e.data.id === 'end') { resolve(answers); }
+        });
+        const poll = setInterval(() => {
+          if (answers.ready) { clearInterval(poll); return; }
+          ask('ready', 'ready');
+        }, 300);
+        setTimeout(() => resolve(answers), 30000);
+      }));
+      const at = reply.at && reply.at.result, back = reply.end && reply.end.result;
+      check(!!at && at.replay.active && at.replay.iteration === 40 && at.finished && !!back && !back.replay.active,
+        'replay over postMessage: the iteration, then null for the run as it ended',
+        at ? `iteration ${at.replay.iteration} of ${at.replay.iterations}, then active ${back && back.replay.active}` : JSON.stringify(reply).slice(0, 120));
       await page.close();
     }
 
