@@ -18,6 +18,9 @@ struct FieldParams {
   double influenceDistance = 8.0;    ///< rho0: obstacles further than this do not repel [cells]
   double minimumDistance = 0.25;     ///< rho is clamped to at least this, so U stays finite [cells]
   bool borderIsObstacle = true;      ///< the map border repels like a wall
+  /// rho is measured from the robot disc's edge (rho - this): FootprintParams::radius, copied in by
+  /// makePlanner (fieldParamsFor); not a parameter of its own [cells].
+  double footprintRadius = 0.0;
 };
 
 enum class Heuristic : std::uint8_t { Manhattan, Octile, Euclidean };
@@ -124,8 +127,16 @@ struct FusionParams {
   double shortcutClearance = 0.5;
 };
 
+/// The robot's footprint every planner plans for (docs/algorithm.md, "robot radius").
+struct FootprintParams {
+  /// A disc of this radius: no point of a path, nor of a segment between path points, comes closer
+  /// than this to an obstacle cell (a unit square) or to the map's edge; 0 plans for a point [cells].
+  double radius = 0.0;
+};
+
 /// Every parameter of every planner, as one definition.
 struct PlannerConfig {
+  FootprintParams footprint;
   FieldParams field;
   AStarParams astar;
   ApfParams apf;
@@ -133,6 +144,9 @@ struct PlannerConfig {
   ModifiedAStarParams modifiedAStar;
   FusionParams fusion;
 };
+
+/// config.field with the robot's radius in it (what every planner's field uses).
+FieldParams fieldParamsFor(const PlannerConfig& config);
 
 /// The defaults (the values written above).
 PlannerConfig defaultPlannerConfig();
@@ -152,6 +166,7 @@ inline FusionParams defaultFusionParams() { return FusionParams{}; }
 
 /// Each throws std::invalid_argument("parameter NAME: VALUE ...") naming the first value that is
 /// outside its range in the parameter table (or breaks a rule between two parameters).
+void validate(const FootprintParams& params);
 void validate(const FieldParams& params);
 void validate(const AStarParams& params);
 void validate(const ApfParams& params);
