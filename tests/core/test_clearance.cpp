@@ -216,3 +216,63 @@ TEST_CASE("the field measures rho from the disc's edge") {
   config.footprint.radius = 1.5;
   REQUIRE(fieldParamsFor(config).footprintRadius == 1.5);
 }
+
+namespace {
+struct FootprintCounter : DebugDraw {
+  int bands = 0, discs = 0;
+  float width = 0.0f, radius = 0.0f;
+  static bool isFootprint(Color c) {
+    return c.r == palette::footprint.r && c.g == palette::footprint.g && c.b == palette::footprint.b &&
+           c.a == palette::footprint.a;
+  }
+  void line(const Vec2&, const Vec2&, Color color, float w) override {
+    if (isFootprint(color)) ++bands, width = w;
+  }
+  void point(const Vec2&, float r, Color color) override {
+    if (isFootprint(color)) ++discs, radius = r;
+  }
+  void cell(Cell, Color) override {}
+};
+}  // namespace
+
+TEST_CASE("a planner for a disc draws the band the disc sweeps and the disc itself") {
+  const auto s = fstest::scenario("case2");
+  const World world(s.grid, s.config.field);
+  PlannerConfig config = s.config;
+  config.footprint.radius = 1.5;
+  const auto planner = makePlanner(Algorithm::AStar, world, config);
+  const PlanResult& r = planner->plan(fstest::queryOf(s));
+  REQUIRE(r.status == Status::Reached);
+  FootprintCounter drawn;
+  planner->debugDraw(drawn);
+  CHECK(drawn.bands == int(r.path.size()) - 1);
+  CHECK(drawn.width == 3.0f);
+  CHECK(drawn.discs == 1);
+  CHECK(drawn.radius == 1.5f);
+  const auto point = makePlanner(Algorithm::AStar, world, s.config);
+  point->plan(fstest::queryOf(s));
+  FootprintCounter none;
+  point->debugDraw(none);
+  CHECK(none.bands + none.discs == 0);
+}
+
+TEST_CASE("clearance stays bounded work: the reported value is capped, large radii inflate conservatively") {
+  // A path far from everything on an open map reports the cap instead of scanning the whole map
+  // for each piece.
+  const OccupancyGrid open(1200, 1200);
+  CHECK(pathClearance(open, {Vec2(400, 400), Vec2(800, 800)}, kReportedClearanceLimit) == kReportedClearanceLimit);
+  CHECK(pathClearance(open, {Vec2(5, 400), Vec2(800, 800)}, kReportedClearanceLimit) == Approx(5.5));
+  // Beyond kExactInflationRadius the undecided band is blocked: a superset of the exact answer.
+  OccupancyGrid g = randomClutter(90, 80, 0.002, 5);
+  const double radius = kExactInflationRadius + 3.3;
+  for (const Inflation inflation : {Inflation::Centres, Inflation::Cells}) {
+    const OccupancyGrid fast = inflateForRadius(g, radius, inflation), exact = bruteInflate(g, radius, inflation);
+    int extra = 0;
+    for (int y = 0; y < g.height(); ++y)
+      for (int x = 0; x < g.width(); ++x) {
+        if (exact.blocked(x, y)) REQUIRE(fast.blocked(x, y));
+        extra += fast.blocked(x, y) && !exact.blocked(x, y) ? 1 : 0;
+      }
+    CHECK(extra < int(g.cellCount()) / 20);  // a thin band
+  }
+}
