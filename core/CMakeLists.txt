@@ -1,7 +1,7 @@
 # fieldstar::core: grid, field and planners. No SDL, ImGui, GL or file-system dependency.
 add_library(fieldstar_core STATIC
   src/basins.cpp src/big_alloc.cpp src/common.cpp src/grid.cpp src/field.cpp src/astar.cpp src/jps.cpp src/memory.cpp
-  src/apf.cpp src/modified_astar.cpp src/fusion.cpp src/params.cpp src/path.cpp src/world.cpp src/simulation.cpp src/generate.cpp src/colormap.cpp)
+  src/apf.cpp src/modified_astar.cpp src/fusion.cpp src/params.cpp src/path.cpp src/world.cpp src/simulation.cpp src/generate.cpp src/colormap.cpp src/costs.cpp)
 add_library(fieldstar::core ALIAS fieldstar_core)
 # The field build's sqrt per cell vectorises only when sqrt need not set errno (nothing reads it).
 if(NOT MSVC)
@@ -16,9 +16,14 @@ target_compile_features(fieldstar_core PUBLIC cxx_std_17)
 # fieldstar::io: readers for Moving AI maps and scenarios, PGM images and scenario JSON files, and
 # the one JSON writer of a run (run_json.hpp, whose interface is nlohmann::json: a PUBLIC dependency).
 add_library(fieldstar_io STATIC io/src/movingai.cpp io/src/pgm.cpp io/src/scenario.cpp io/src/files.cpp
-  io/src/json.cpp io/src/run_json.cpp)
+  io/src/json.cpp io/src/run_json.cpp io/src/costmap.cpp)
 add_library(fieldstar::io ALIAS fieldstar_io)
 set_target_properties(fieldstar_io PROPERTIES EXPORT_NAME io OUTPUT_NAME fieldstar_io POSITION_INDEPENDENT_CODE ON)
 target_include_directories(fieldstar_io PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/io/include> $<INSTALL_INTERFACE:include>)
 target_link_libraries(fieldstar_io PUBLIC fieldstar_core nlohmann_json::nlohmann_json PRIVATE $<BUILD_INTERFACE:fieldstar_warnings>)
+# stb_image (Debian libstb-dev) decodes PNG cost maps; its directory alone, so that the wasm build
+# sees no other host header. Third-party code: compiled without the project's warnings.
+find_path(FIELDSTAR_STB_IMAGE_DIR stb_image.h PATHS /usr/include/stb NO_DEFAULT_PATH NO_CMAKE_FIND_ROOT_PATH REQUIRED)
+target_include_directories(fieldstar_io PRIVATE $<BUILD_INTERFACE:${FIELDSTAR_STB_IMAGE_DIR}>)
+set_source_files_properties(io/src/costmap.cpp PROPERTIES COMPILE_OPTIONS "-w")

@@ -1,5 +1,6 @@
 // fieldstar: names, palette and the Planner base helpers.
 #include "fieldstar/checked.hpp"
+#include "fieldstar/costs.hpp"
 #include "fieldstar/debug_draw.hpp"
 #include "fieldstar/events.hpp"
 #include "fieldstar/planner.hpp"
@@ -181,6 +182,7 @@ void Planner::finish(Status s, std::string message) {
   result_.status = s;
   result_.message = std::move(message);
   result_.length = pathLength(result_.path);
+  result_.cost = costs_ != nullptr ? pathCost(result_.path, costs_) : result_.length;
   if (!(result_.rawLength > result_.length)) result_.rawLength = result_.length;  // set above only when shortened
   emit(EventType::Finished, result_.path.empty() ? query_.start : result_.path.back(), double(int(s)));
 }

@@ -68,11 +68,15 @@ double memoryBytesPerCell(Algorithm a) {
   return b;
 }
 
-MemoryEstimate estimateMemory(Algorithm a, long long width, long long height, const PlannerConfig& config) {
+MemoryEstimate estimateMemory(Algorithm a, long long width, long long height, const PlannerConfig& config, bool terrain) {
   const double cells = double(std::max(0LL, width)) * double(std::max(0LL, height));
   MemoryEstimate e;
   e.grid = saturate(cells * kGridBytes);
-  if (needsField(a)) e.field = saturate(cells * kFieldBytes);
+  const bool inflate = config.costs.inflationRadius > 0.0;
+  if (needsField(a) || inflate) e.field = saturate(cells * kFieldBytes);  // inflation reads rho
+  if (terrain || inflate)
+    e.costs = saturate(cells * (double(CostMap::bytesPerCell()) * (terrain ? 2.0 : 1.0) +
+                                searchesOf(a) * double(GridSearch::costedBytesPerCell())));
   if (needsSearch(a)) {
     e.search = saturate(cells * searchBytesPerCell(a));
     e.path = saturate(cells * kPathCellsPerCell * bytesPerRoutePoint(a));
@@ -94,7 +98,7 @@ MemoryEstimate estimateMemory(Algorithm a, long long width, long long height, co
 
 std::uint64_t MemoryEstimate::total() const {
   std::uint64_t sum = 0;
-  for (std::uint64_t part : {grid, field, search, path, history})
+  for (std::uint64_t part : {grid, field, search, path, history, costs})
     sum = part > std::numeric_limits<std::uint64_t>::max() - sum ? std::numeric_limits<std::uint64_t>::max() : sum + part;
   return sum;
 }
@@ -107,6 +111,7 @@ std::string MemoryEstimate::describe(double limitMB) const {
   if (search) s += ", search " + mb(search);
   if (path) s += ", path " + mb(path);
   if (history) s += ", APF history " + mb(history);
+  if (costs) s += ", costs " + mb(costs);
   return s + ")";
 }
 

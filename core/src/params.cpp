@@ -122,6 +122,13 @@ const std::vector<ParameterInfo>& parameterTable() {
                     }},
       FS_NUMBER("radius", "robot radius: every planner keeps the whole disc off obstacles and the map's edge",
                 "cells", K::Number, G::Footprint, 0.0, 1e3, footprint.radius),
+      FS_NUMBER("inflation-radius",
+                "grid searches: cells closer than this to an obstacle cost more (nav2's inflation layer); 0 = off",
+                "cells", K::Number, G::Costs, 0.0, 1e3, costs.inflationRadius),
+      FS_NUMBER("cost-scaling", "inflation cost fall-off beyond the robot radius: 1 + (max-cost - 1) exp(-K (d - radius))",
+                "1/cells", K::Number, G::Costs, 0.0, 1e3, costs.costScaling),
+      FS_NUMBER("max-cost", "inflation cost at the robot radius (open ground costs 1)", "1", K::Number, G::Costs, 1.0,
+                255.0, costs.maxCost),
       ParameterInfo{"connectivity", "A* neighbourhood: 4 or 8 cells", "choice", K::Choice, G::AStar, 0, 1, {"4", "8"},
                     [](const PlannerConfig& c) { return c.astar.connectivity == 4 ? 0.0 : 1.0; },
                     [](PlannerConfig& c, double v) { c.astar.connectivity = v == 0.0 ? 4 : 8; }},
@@ -287,6 +294,7 @@ void validateOne(const Params& params, Params PlannerConfig::*member, ParameterG
 }  // namespace
 
 void validate(const FootprintParams& p) { validateOne(p, &PlannerConfig::footprint, G::Footprint); }
+void validate(const CostParams& p) { validateOne(p, &PlannerConfig::costs, G::Costs); }
 void validate(const FieldParams& p) { validateOne(p, &PlannerConfig::field, G::Field); }
 void validate(const AStarParams& p) { validateOne(p, &PlannerConfig::astar, G::AStar); }
 void validate(const ApfParams& p) { validateOne(p, &PlannerConfig::apf, G::Apf); }
@@ -295,7 +303,7 @@ void validate(const ModifiedAStarParams& p) { validateOne(p, &PlannerConfig::mod
 void validate(const FusionParams& p) { validateOne(p, &PlannerConfig::fusion, G::Fusion); }
 
 void validate(const PlannerConfig& config) {
-  for (ParameterGroup g : {G::Fusion, G::AStar, G::Field, G::Apf, G::ModifiedApf, G::ModifiedAStar, G::Footprint})
+  for (ParameterGroup g : {G::Fusion, G::AStar, G::Field, G::Apf, G::ModifiedApf, G::ModifiedAStar, G::Footprint, G::Costs})
     validateGroup(config, g);
 }
 

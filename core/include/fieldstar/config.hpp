@@ -131,9 +131,21 @@ struct FootprintParams {
   double radius = 0.0;
 };
 
+/// The inflation cost layer (after nav2's inflation layer): cells near obstacles cost more, so
+/// the grid searches keep away from walls but may still pass a narrow door (fieldstar/costs.hpp).
+struct CostParams {
+  /// Cells closer than this to an obstacle surface get an inflation cost; 0 switches it off [cells].
+  double inflationRadius = 0.0;
+  /// How fast the inflation cost falls off with distance beyond the robot radius [1/cells].
+  double costScaling = 1.0;
+  /// The inflation cost at (or within) the robot radius [1 = open ground].
+  double maxCost = 20.0;
+};
+
 /// Every parameter of every planner, as one definition.
 struct PlannerConfig {
   FootprintParams footprint;
+  CostParams costs;
   FieldParams field;
   AStarParams astar;
   ApfParams apf;
@@ -161,6 +173,7 @@ inline FusionParams defaultFusionParams() { return FusionParams{}; }
 /// Each throws std::invalid_argument("parameter NAME: VALUE ...") naming the first value that is
 /// outside its range in the parameter table (or breaks a rule between two parameters).
 void validate(const FootprintParams& params);
+void validate(const CostParams& params);
 void validate(const FieldParams& params);
 void validate(const AStarParams& params);
 void validate(const ApfParams& params);

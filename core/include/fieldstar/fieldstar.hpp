@@ -6,6 +6,7 @@
 #include "fieldstar/astar.hpp"
 #include "fieldstar/basins.hpp"
 #include "fieldstar/config.hpp"
+#include "fieldstar/costs.hpp"
 #include "fieldstar/debug_draw.hpp"
 #include "fieldstar/events.hpp"
 #include "fieldstar/field.hpp"

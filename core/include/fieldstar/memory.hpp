@@ -23,6 +23,7 @@ struct MemoryEstimate {
   std::uint64_t search = 0;    ///< A* per-cell search records
   std::uint64_t path = 0;      ///< route and path, at most one point per two cells
   std::uint64_t history = 0;   ///< APF path and events at the iteration bound
+  std::uint64_t costs = 0;     ///< terrain and combined cost layers (2 bytes per cell each), costed g (8 per search)
   std::uint64_t total() const;  ///< the sum (saturating)
   /// "needs N MB, limit M MB (grid a, distance field b, ...)"; `limitMB` as given.
   std::string describe(double limitMB) const;
@@ -33,7 +34,10 @@ struct MemoryEstimate {
 double memoryBytesPerCell(Algorithm algorithm);
 
 /// Estimate for `algorithm` with `config` on a width x height map.
-MemoryEstimate estimateMemory(Algorithm algorithm, long long width, long long height, const PlannerConfig& config);
+/// With `terrain` (a terrain cost layer is loaded) or inflation on (config.costs), the cost layers,
+/// the costed searches' g and (inflation) the distance field count too.
+MemoryEstimate estimateMemory(Algorithm algorithm, long long width, long long height, const PlannerConfig& config,
+                              bool terrain = false);
 
 /// Thrown when a run would exceed its budget. what(): "WHAT needs N MB, limit M MB (...)".
 class MemoryLimitError : public std::runtime_error {

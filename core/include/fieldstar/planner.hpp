@@ -18,6 +18,7 @@
 
 namespace fieldstar {
 
+class CostMap;
 class DebugDraw;
 
 /// A contiguous run of path points made by one algorithm: path[first..last], inclusive.
@@ -35,6 +36,7 @@ struct PlanResult {
   std::vector<Segment> segments;   ///< cover the path; consecutive segments share their joint
   double length = 0.0;             ///< Euclidean length of `path` [cells]
   double rawLength = 0.0;          ///< length before the hybrid's shortening (= length otherwise) [cells]
+  double cost = 0.0;               ///< pathCost of `path` under the planner's costs (= length without) [cost x cells]
   std::int64_t iterations = 0;     ///< APF steps (all phases, for the hybrid)
   std::int64_t expansions = 0;     ///< A* / Theta* node expansions (all phases)
   double elapsedMs = 0.0;          ///< time spent inside plan()/step() [ms]
@@ -92,6 +94,11 @@ class Planner {
   EventSink* eventSink() const { return sink_; }
   void setTermination(Termination termination) { termination_ = std::move(termination); }
   const Termination& termination() const { return termination_; }
+  /// Terrain costs (fieldstar/costs.hpp; not owned; nullptr = uniform, the default), taken at
+  /// the next reset(). The grid searches (A*, and JPS and Theta* as costed A*, modified A*, the
+  /// hybrid's escapes and hedge) minimise the cost; every planner reports it (PlanResult::cost).
+  void setCosts(const CostMap* costs) { costs_ = costs; }
+  const CostMap* costs() const { return costs_; }
 
  protected:
   Planner(const OccupancyGrid& grid, Algorithm algorithm);
@@ -119,6 +126,7 @@ class Planner {
   PlanResult result_;
   EventSink* sink_ = nullptr;
   Termination termination_;
+  const CostMap* costs_ = nullptr;
 
  private:
   Algorithm algorithm_;

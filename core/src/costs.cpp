@@ -1,0 +1,153 @@
+// fieldstar: terrain and inflation costs (fieldstar/costs.hpp).
+#include "fieldstar/costs.hpp"
+
+#include "fieldstar/field.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+namespace fieldstar {
+
+CostMap::CostMap(int width, int height) : width_(width), height_(height) {
+  if (width <= 0 || height <= 0)
+    throw std::invalid_argument("cost map size " + std::to_string(width) + "x" + std::to_string(height) + " must be positive");
+  raw_.assign(std::size_t(width) * std::size_t(height), std::uint16_t(kScale));
+}
+
+std::uint16_t quantizeCost(double cost) {
+  if (!(cost >= CostMap::kMinCost && cost <= CostMap::kMaxCost))
+    throw std::invalid_argument("cost " + std::to_string(cost) + " is outside [1, " + std::to_string(CostMap::kMaxCost) + "]");
+  return std::uint16_t(std::lround(cost * double(CostMap::kScale)));
+}
+
+void CostMap::setCost(std::size_t i, double cost) {
+  raw_.at(i) = quantizeCost(cost);
+  ++revision_;
+}
+
+void CostMap::setWall(std::size_t i) {
+  raw_.at(i) = 0;
+  ++revision_;
+}
+
+void CostMap::fillRect(int x0, int y0, int x1, int y1, double cost) {
+  const std::uint16_t r = quantizeCost(cost);
+  const int xa = std::max(0, std::min(x0, x1)), xb = std::min(width_ - 1, std::max(x0, x1));
+  const int ya = std::max(0, std::min(y0, y1)), yb = std::min(height_ - 1, std::max(y0, y1));
+  for (int y = ya; y <= yb; ++y)
+    for (int x = xa; x <= xb; ++x) raw_[index(x, y)] = r;
+  ++revision_;
+}
+
+std::uint16_t CostMap::minRaw() const {
+  if (minRevision_ != revision_) {
+    std::uint16_t m = std::numeric_limits<std::uint16_t>::max();
+    bool any = false;
+    for (const std::uint16_t r : raw_)
+      if (r != 0) m = std::min(m, r), any = true;
+    minRaw_ = any ? m : std::uint16_t(kScale);
+    minRevision_ = revision_;
+  }
+  return minRaw_;
+}
+
+CostMap CostMap::fromGrey(int width, int height, const std::vector<std::uint16_t>& grey, unsigned maxval) {
+  CostMap out(width, height);
+  if (grey.size() != out.cellCount()) throw std::invalid_argument("grey image size does not match its dimensions");
+  if (maxval == 0 || double(maxval) > kMaxCost * kScale)
+    throw std::invalid_argument("maxval " + std::to_string(maxval) + " is outside [1, 65535]");
+  for (std::size_t i = 0; i < grey.size(); ++i) {
+    const unsigned v = grey[i];
+    if (v > maxval) throw std::invalid_argument("value " + std::to_string(v) + " exceeds maxval " + std::to_string(maxval));
+    // maxval / v in fixed point, rounded; a very dark grey of a 16-bit image saturates at kMaxCost.
+    out.raw_[i] = v == 0 ? 0
+                         : std::uint16_t(std::min<std::uint64_t>((std::uint64_t(maxval) * kScale + v / 2) / v, 65535));
+  }
+  ++out.revision_;
+  return out;
+}
+
+double inflationCost(double d, const CostParams& params, double robotRadius) {
+  if (!(d < params.inflationRadius)) return 1.0;
+  const double c = 1.0 + (params.maxCost - 1.0) * std::exp(-params.costScaling * (d - robotRadius));
+  return std::min(c, params.maxCost);
+}
+
+CostMap combineCosts(const CostMap* terrain, const OccupancyGrid& grid, const DistanceField* distance,
+                     const CostParams& params, double robotRadius) {
+  CostMap out = terrain != nullptr ? *terrain : CostMap(grid.width(), grid.height());
+  if (out.width() != grid.width() || out.height() != grid.height())
+    throw std::invalid_argument("cost map " + std::to_string(out.width()) + "x" + std::to_string(out.height()) +
+                                " does not match the " + std::to_string(grid.width()) + "x" +
+                                std::to_string(grid.height()) + " map");
+  const bool inflate = params.inflationRadius > 0.0 && distance != nullptr;
+  for (int y = 0; y < grid.height(); ++y)
+    for (int x = 0; x < grid.width(); ++x) {
+      const std::size_t i = out.index(x, y);
+      if (grid.blocked(x, y)) {
+        out.setWall(i);
+        continue;
+      }
+      if (out.wall(i)) out.setCost(i, 1.0);  // a wall of the terrain that the grid left free
+      if (!inflate) continue;
+      const std::uint16_t r = quantizeCost(inflationCost(double(distance->rhoAt(x, y)), params, robotRadius));
+      if (r > out.raw(i)) out.setCost(i, double(r) / double(CostMap::kScale));
+    }
+  return out;
+}
+
+void blockWalls(OccupancyGrid& grid, const CostMap& costs) {
+  if (costs.width() != grid.width() || costs.height() != grid.height())
+    throw std::invalid_argument("cost map " + std::to_string(costs.width()) + "x" + std::to_string(costs.height()) +
+                                " does not match the " + std::to_string(grid.width()) + "x" +
+                                std::to_string(grid.height()) + " map");
+  for (int y = 0; y < grid.height(); ++y)
+    for (int x = 0; x < grid.width(); ++x)
+      if (costs.wall(costs.index(x, y)) && !grid.blocked(x, y)) grid.setBlocked(x, y, true);
+}
+
+namespace {
+double cellCost(const CostMap& costs, double px, double py) {
+  const int x = int(std::floor(px + 0.5)), y = int(std::floor(py + 0.5));
+  if (x < 0 || y < 0 || x >= costs.width() || y >= costs.height()) return 1.0;
+  const std::size_t i = costs.index(x, y);
+  return costs.wall(i) ? 1.0 : costs.cost(i);
+}
+}  // namespace
+
+double pathCost(const std::vector<Vec2>& path, const CostMap* costs) {
+  double total = 0.0;
+  std::vector<double> cuts;
+  for (std::size_t k = 0; k + 1 < path.size(); ++k) {
+    const Vec2 a = path[k], b = path[k + 1];
+    const double len = (b - a).norm();
+    if (costs == nullptr || !(len > 0.0) || !std::isfinite(len)) {
+      if (std::isfinite(len)) total += len;
+      continue;
+    }
+    // The parameters where the segment crosses a cell edge (x or y = n + 0.5), then each piece at
+    // the cost of the cell holding its midpoint. Bounded by the cells the segment spans.
+    cuts.assign({0.0, 1.0});
+    const double dims[2] = {double(costs->width()), double(costs->height())};
+    for (int axis = 0; axis < 2; ++axis) {
+      const double from = a[axis], to = b[axis];
+      if (from == to) continue;
+      // Only edges within the map matter: every cell beyond costs 1, so no cut is needed there.
+      const double lo = std::max(std::min(from, to), -1.0), hi = std::min(std::max(from, to), dims[axis] + 1.0);
+      for (double e = std::floor(lo - 0.5) + 1.5; e < hi; e += 1.0) cuts.push_back((e - from) / (to - from));
+    }
+    std::sort(cuts.begin(), cuts.end());
+    for (std::size_t c = 0; c + 1 < cuts.size(); ++c) {
+      const double t0 = cuts[c], t1 = cuts[c + 1];
+      if (!(t1 > t0)) continue;
+      const double tm = 0.5 * (t0 + t1);
+      total += (t1 - t0) * len * cellCost(*costs, a.x() + tm * (b.x() - a.x()), a.y() + tm * (b.y() - a.y()));
+    }
+  }
+  return total;
+}
+
+}  // namespace fieldstar
