@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+#include <string>
 
 namespace fieldstar {
 
@@ -71,6 +73,23 @@ void GridSearch::begin(Cell start, Cell goal, const AStarParams& params, SearchK
   refresh();
   params_ = params;
   kind_ = kind;
+  costed_ = costs_ != nullptr;
+  heuristicScale_ = 1;
+  unit_ = double(kStraight);
+  if (costed_) {
+    if (costs_->width() != width_ || costs_->height() != height_)
+      throw std::invalid_argument("cost map " + std::to_string(costs_->width()) + "x" + std::to_string(costs_->height()) +
+                                  " does not match the " + std::to_string(width_) + "x" + std::to_string(height_) +
+                                  " map");
+    if (kind_ == SearchKind::JumpPoint) {  // JPS's pruning needs uniform costs: A* on its terms
+      params_.connectivity = 8;
+      params_.heuristic = Heuristic::Octile;
+    }
+    kind_ = SearchKind::AStar;
+    if (costG_.size() != gs_.size()) costG_.resize(gs_.size());  // written before read
+    heuristicScale_ = 2u * std::uint64_t(costs_->minRaw());
+    unit_ = double(kStraight) * 2.0 * double(CostMap::kScale);
+  }
   if (++generation_ > kMaxGeneration) {  // the 16-bit stamps would wrap: forget every old stamp
     for (std::uint64_t& word : gs_) word = packGs(gOf(word), 0);
     generation_ = 1;
@@ -89,6 +108,7 @@ void GridSearch::begin(Cell start, Cell goal, const AStarParams& params, SearchK
   reachedCell_ = goalCell_;
   if (kind_ == SearchKind::JumpPoint && !jumpGridReady_) buildJumpGrid();
   gs_[startCell_] = packGs(0, openStamp());
+  if (costed_) costG_[startCell_] = 0;
   parent_[startCell_] = startCell_;
   if (startCell_ == goalCell_) {
     found_ = true;
@@ -96,16 +116,26 @@ void GridSearch::begin(Cell start, Cell goal, const AStarParams& params, SearchK
   }
   std::uint64_t h;
   switch (kind_ == SearchKind::JumpPoint ? Heuristic::Octile : params_.heuristic) {
-    case Heuristic::Manhattan: h = heuristicAt<Heuristic::Manhattan>(start.x, start.y); break;
-    case Heuristic::Octile: h = heuristicAt<Heuristic::Octile>(start.x, start.y); break;
-    default: h = heuristicAt<Heuristic::Euclidean>(start.x, start.y); break;
+    case Heuristic::Manhattan:
+      h = costed_ ? heuristicAt<Heuristic::Manhattan, true>(start.x, start.y) : heuristicAt<Heuristic::Manhattan>(start.x, start.y);
+      break;
+    case Heuristic::Octile:
+      h = costed_ ? heuristicAt<Heuristic::Octile, true>(start.x, start.y) : heuristicAt<Heuristic::Octile>(start.x, start.y);
+      break;
+    default:
+      h = costed_ ? heuristicAt<Heuristic::Euclidean, true>(start.x, start.y) : heuristicAt<Heuristic::Euclidean>(start.x, start.y);
+      break;
   }
   OpenList(*this).push(h, tieOf(h), startCell_);
 }
 
-template <int Connectivity, Heuristic H, bool Report>
+template <int Connectivity, Heuristic H, bool Report, bool Costed>
 Status GridSearch::runAStar(std::int64_t budget, EventSink* sink, Algorithm tag, ExpansionTest* stopAt) {
+  // Costed (fieldstar/costs.hpp): g in costG_, a move costs stepCost * (raw a + raw b), and the
+  // goal ends the search when expanded (generating it no longer proves it optimal).
   std::uint64_t* gs = gs_.data();
+  std::uint64_t* costG = Costed ? costG_.data() : nullptr;
+  const std::uint16_t* raw = Costed ? costs_->rawCells().data() : nullptr;
   std::uint32_t* parents = parent_.data();
   std::uint32_t* heapPos = heapPos_.data();
   const std::uint8_t* moves = moves_.data();
@@ -122,8 +152,14 @@ Status GridSearch::runAStar(std::int64_t budget, EventSink* sink, Algorithm tag,
     if (open.empty()) return Status::NoPath;
     lastF_ = open.topF();
     const std::uint32_t cur = open.pop();
-    const std::uint64_t gcur = gOf(gs[cur]);
-    gs[cur] = packGs(gcur, closed);
+    std::uint64_t gcur;
+    if constexpr (Costed) {
+      gcur = costG[cur];
+      gs[cur] = packGs(0, closed);
+    } else {
+      gcur = gOf(gs[cur]);
+      gs[cur] = packGs(gcur, closed);
+    }
     ++expansions_;
     const std::uint32_t cyu = cur / w;
     const int cy = int(cyu), cx = int(cur - cyu * w);
@@ -140,6 +176,12 @@ Status GridSearch::runAStar(std::int64_t budget, EventSink* sink, Algorithm tag,
       reachedCell_ = cur;
       return Status::Reached;
     }
+    if constexpr (Costed) {
+      if (cur == goalCell_) {
+        found_ = true;
+        return Status::Reached;
+      }
+    }
     std::uint32_t mask = moves[cur] & moveMask;
     while (mask != 0) {
       const int d = __builtin_ctz(mask);
@@ -147,22 +189,32 @@ Status GridSearch::runAStar(std::int64_t budget, EventSink* sink, Algorithm tag,
       const std::uint32_t nb = std::uint32_t(std::int64_t(cur) + offset[d]);
       const std::uint16_t st = stampOf(gs[nb]);
       if (st == closed) continue;
-      const std::uint64_t gNew = gcur + stepCost[d];
+      std::uint64_t gNew;
+      if constexpr (Costed) gNew = gcur + stepCost[d] * (std::uint64_t(raw[cur]) + raw[nb]);
+      else gNew = gcur + stepCost[d];
       if (st == opened) {
-        const std::uint64_t gOld = gOf(gs[nb]);
+        const std::uint64_t gOld = Costed ? costG[nb] : gOf(gs[nb]);
         if (gNew >= gOld) continue;
-        gs[nb] = packGs(gNew, opened);
+        if constexpr (Costed) costG[nb] = gNew;
+        else gs[nb] = packGs(gNew, opened);
         parents[nb] = cur;
         const std::uint64_t hw = open.fAt(heapPos[nb]) - gOld;
         open.siftUp(heapPos[nb], gNew + hw, tieOf(hw), nb);
       } else {
-        const std::uint64_t hw = heuristicAt<H>(cx + kMoveDx[d], cy + kMoveDy[d]);
-        gs[nb] = packGs(gNew, opened);
+        const std::uint64_t hw = heuristicAt<H, Costed>(cx + kMoveDx[d], cy + kMoveDy[d]);
+        if constexpr (Costed) {
+          costG[nb] = gNew;
+          gs[nb] = packGs(0, opened);
+        } else {
+          gs[nb] = packGs(gNew, opened);
+        }
         parents[nb] = cur;
         open.push(gNew + hw, tieOf(hw), nb);
-        if (nb == goalCell_) {  // generated: no path can beat it (see the class comment)
-          found_ = true;
-          return Status::Reached;
+        if constexpr (!Costed) {
+          if (nb == goalCell_) {  // generated: no path can beat it (see the class comment)
+            found_ = true;
+            return Status::Reached;
+          }
         }
       }
     }
@@ -321,26 +373,33 @@ Status GridSearch::run(std::int64_t budget, EventSink* sink, Algorithm tag, Expa
                       : runLazyTheta<Heuristic::Euclidean, false>(budget, sink, tag, stopAt);
     }
   }
+  return costed_ ? dispatchAStar<true>(budget, sink, tag, stopAt, report)
+                 : dispatchAStar<false>(budget, sink, tag, stopAt, report);
+}
+
+template <bool Costed>
+Status GridSearch::dispatchAStar(std::int64_t budget, EventSink* sink, Algorithm tag, ExpansionTest* stopAt,
+                                 bool report) {
   const bool eight = params_.connectivity == 8;
-  switch (h) {
+  switch (params_.heuristic) {
     case Heuristic::Manhattan:
       if (eight)
-        return report ? runAStar<8, Heuristic::Manhattan, true>(budget, sink, tag, stopAt)
-                      : runAStar<8, Heuristic::Manhattan, false>(budget, sink, tag, stopAt);
-      return report ? runAStar<4, Heuristic::Manhattan, true>(budget, sink, tag, stopAt)
-                    : runAStar<4, Heuristic::Manhattan, false>(budget, sink, tag, stopAt);
+        return report ? runAStar<8, Heuristic::Manhattan, true, Costed>(budget, sink, tag, stopAt)
+                      : runAStar<8, Heuristic::Manhattan, false, Costed>(budget, sink, tag, stopAt);
+      return report ? runAStar<4, Heuristic::Manhattan, true, Costed>(budget, sink, tag, stopAt)
+                    : runAStar<4, Heuristic::Manhattan, false, Costed>(budget, sink, tag, stopAt);
     case Heuristic::Octile:
       if (eight)
-        return report ? runAStar<8, Heuristic::Octile, true>(budget, sink, tag, stopAt)
-                      : runAStar<8, Heuristic::Octile, false>(budget, sink, tag, stopAt);
-      return report ? runAStar<4, Heuristic::Octile, true>(budget, sink, tag, stopAt)
-                    : runAStar<4, Heuristic::Octile, false>(budget, sink, tag, stopAt);
+        return report ? runAStar<8, Heuristic::Octile, true, Costed>(budget, sink, tag, stopAt)
+                      : runAStar<8, Heuristic::Octile, false, Costed>(budget, sink, tag, stopAt);
+      return report ? runAStar<4, Heuristic::Octile, true, Costed>(budget, sink, tag, stopAt)
+                    : runAStar<4, Heuristic::Octile, false, Costed>(budget, sink, tag, stopAt);
     default:
       if (eight)
-        return report ? runAStar<8, Heuristic::Euclidean, true>(budget, sink, tag, stopAt)
-                      : runAStar<8, Heuristic::Euclidean, false>(budget, sink, tag, stopAt);
-      return report ? runAStar<4, Heuristic::Euclidean, true>(budget, sink, tag, stopAt)
-                    : runAStar<4, Heuristic::Euclidean, false>(budget, sink, tag, stopAt);
+        return report ? runAStar<8, Heuristic::Euclidean, true, Costed>(budget, sink, tag, stopAt)
+                      : runAStar<8, Heuristic::Euclidean, false, Costed>(budget, sink, tag, stopAt);
+      return report ? runAStar<4, Heuristic::Euclidean, true, Costed>(budget, sink, tag, stopAt)
+                    : runAStar<4, Heuristic::Euclidean, false, Costed>(budget, sink, tag, stopAt);
   }
 }
 
@@ -417,7 +476,8 @@ std::vector<Cell> GridSearch::route() const {
 }
 
 double GridSearch::routeCost() const {
-  return found_ ? double(gOf(gs_[reachedCell_])) / double(kStraight) : std::numeric_limits<double>::infinity();
+  if (!found_) return std::numeric_limits<double>::infinity();
+  return double(costed_ ? costG_[reachedCell_] : gOf(gs_[reachedCell_])) / unit_;
 }
 
 bool GridSearch::expanded(std::size_t i) const {
@@ -439,6 +499,7 @@ ThetaStarPlanner::ThetaStarPlanner(const OccupancyGrid& grid, const AStarParams&
     : AStarPlanner(grid, params, Algorithm::ThetaStar, SearchKind::LazyTheta) {}
 
 void AStarPlanner::start(const Query& query) {
+  search_.setCosts(costs_);
   search_.begin(cellOf(query.start), cellOf(query.goal), params_, kind_);
 }
 

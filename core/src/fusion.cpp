@@ -1,6 +1,7 @@
 // fieldstar: the fusion paper's fusion manager (section 2.3), paper and robust modes.
 #include "fieldstar/fusion.hpp"
 
+#include "fieldstar/costs.hpp"
 #include "fieldstar/debug_draw.hpp"
 #include "fieldstar/path.hpp"
 
@@ -98,6 +99,10 @@ void FusionPlanner::start(const Query& query) {
   escapeBasin_.clear();
   rawPath_.clear();
   hedgeStarted_ = hedgeWon_ = false;
+  // With costs every A* part minimises the cost: the escapes and the hedge (the APF descent
+  // itself stays cost-blind, docs/algorithm.md "Terrain costs").
+  astar_.setCosts(costs_);
+  hedge_.setCosts(costs_);
   for (Planner* p : std::initializer_list<Planner*>{&apf_, &stretch_, &astar_}) p->setTermination(termination_);
   startApf(query.start);
 }
@@ -162,8 +167,12 @@ void FusionPlanner::complete(const std::string& message, bool certify) {
             config_.fusion.lengthBound < 1e6;
   if (certify) {
     // The straight line is a lower bound of every route: most open-map paths are proved at once.
-    const double lowerBound = std::max((query_.goal - query_.start).norm(), hedgeStarted_ ? hedge_.lastExpandedF() : 0.0);
-    if (result_.length > config_.fusion.lengthBound * lowerBound) {
+    // Under costs the straight line times the cheapest cell bounds every route's cost.
+    const double cheapest = costs_ != nullptr ? double(costs_->minRaw()) / double(CostMap::kScale) : 1.0;
+    const double lowerBound =
+        std::max((query_.goal - query_.start).norm() * cheapest, hedgeStarted_ ? hedge_.lastExpandedF() : 0.0);
+    certifyMeasure_ = measureOf(result_.path);
+    if (certifyMeasure_ > config_.fusion.lengthBound * lowerBound) {
       message_ = message;
       if (!hedgeStarted_) {
         hedge_.begin(cellOf(query_.start), cellOf(query_.goal), config_.astar, false);
@@ -178,7 +187,7 @@ void FusionPlanner::complete(const std::string& message, bool certify) {
 
 bool FusionPlanner::Certify::stopAt(std::uint32_t) {
   const FusionPlanner& f = *owner;
-  return f.result_.length <= f.config_.fusion.lengthBound * f.hedge_.lastExpandedF();
+  return f.certifyMeasure_ <= f.config_.fusion.lengthBound * f.hedge_.lastExpandedF();
 }
 
 void FusionPlanner::onCertified() {
@@ -192,7 +201,7 @@ void FusionPlanner::onCertified() {
   std::vector<Segment> segments = {Segment{Algorithm::AStar, 0, int(path.size()) - 1}};
   const double raw = pathLength(path);
   if (config_.fusion.shortenPath) applyShortcuts(shortcutPath(*grid_, *distance_, path, config_.fusion.shortcutClearance), path, segments);
-  if (pathLength(path) >= result_.length) {
+  if (measureOf(path) >= certifyMeasure_) {
     finish(Status::Reached, message_);
     return;
   }
@@ -202,6 +211,10 @@ void FusionPlanner::onCertified() {
   result_.segments = std::move(segments);
   result_.rawLength = raw;
   finish(Status::Reached, "goal reached (by the A* from the start: it proved the hybrid's path too long)");
+}
+
+double FusionPlanner::measureOf(const std::vector<Vec2>& path) const {
+  return costs_ != nullptr ? pathCost(path, costs_) : pathLength(path);
 }
 
 std::vector<Vec2> FusionPlanner::hedgeRoute() const {

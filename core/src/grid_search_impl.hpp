@@ -55,7 +55,7 @@ inline std::uint64_t euclideanCost(int dx, int dy) {
 
 namespace fieldstar {
 
-template <Heuristic H>
+template <Heuristic H, bool Costed>
 FIELDSTAR_HOT_INLINE std::uint64_t GridSearch::heuristicAt(int x, int y) const {
   using namespace search_detail;
   const std::uint32_t dx = std::uint32_t(std::abs(x - goalX_)), dy = std::uint32_t(std::abs(y - goalY_));
@@ -68,6 +68,8 @@ FIELDSTAR_HOT_INLINE std::uint64_t GridSearch::heuristicAt(int x, int y) const {
     // Rounded down: never above the octile cost, so it stays consistent with the step costs.
     h = std::uint64_t(std::sqrt(double(dx) * dx + double(dy) * dy) * double(kStraight));
   }
+  // Costed: every move costs at least its length times the cheapest cell (both ends count half).
+  if constexpr (Costed) h *= heuristicScale_;
   if (params_.heuristicWeight != 1.0) h = std::uint64_t(double(h) * params_.heuristicWeight);
   return h;
 }

@@ -46,6 +46,7 @@ ModifiedAStarPlanner::ModifiedAStarPlanner(const OccupancyGrid& grid, const Dist
 void ModifiedAStarPlanner::start(const Query& query) {
   route_.clear();
   candidates_.clear();
+  search_.setCosts(costs_);
   search_.begin(cellOf(query.start), cellOf(query.goal), astar_, false);
 }
 

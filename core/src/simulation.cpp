@@ -414,4 +414,10 @@ SimulationStatus Simulation::run() {
   return status_;
 }
 
+void Simulation::setCosts(CostMap terrain) {
+  world_.setCosts(std::move(terrain));  // a new grid when it has walls: the discs are stamped again
+  world_.setDynamicObstacles(discsAt(time_), robot_.radius + params_.safetyMargin, {cellOf(position_), cellOf(goal_)});
+  planner_ = makePlanner(algorithm_, world_, config_);
+}
+
 }  // namespace fieldstar

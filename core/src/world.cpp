@@ -81,12 +81,53 @@ void World::setFieldParams(const FieldParams& field) {
 std::string World::sizeText() const { return std::to_string(grid_.width()) + "x" + std::to_string(grid_.height()); }
 
 void World::requireMemoryFor(Algorithm algorithm, const PlannerConfig& config) const {
-  requireMemory(estimateMemory(algorithm, grid_.width(), grid_.height(), config), memoryLimitMB_,
+  requireMemory(estimateMemory(algorithm, grid_.width(), grid_.height(), config, !terrain_.empty()), memoryLimitMB_,
                 std::string(algorithmName(algorithm)) + " on a " + sizeText() + " map");
 }
 
+void World::setCosts(CostMap terrain) {
+  if (!terrain.empty()) {
+    OccupancyGrid grid = grid_;
+    blockWalls(grid, terrain);  // checks the size
+    if (!(grid == grid_)) setGrid(std::move(grid));
+  }
+  terrain_ = std::move(terrain);
+  combinedReady_ = false;
+}
+
+const CostMap* World::planningCosts(const PlannerConfig& config) const {
+  const bool inflate = config.costs.inflationRadius > 0.0;
+  if (terrain_.empty() && !inflate) return nullptr;
+  const OccupancyGrid& grid = planningGrid();
+  const CostParams& p = config.costs;
+  const bool same = combinedReady_ && combinedGridRevision_ == grid.revision() &&
+                    combinedTerrainRevision_ == terrain_.revision() && combinedRadius_ == config.footprint.radius &&
+                    combinedParams_.inflationRadius == p.inflationRadius &&
+                    combinedParams_.costScaling == p.costScaling && combinedParams_.maxCost == p.maxCost;
+  if (!same) {
+    combined_ = combineCosts(terrainCosts(), grid, inflate ? &distance() : nullptr, p, config.footprint.radius);
+    combinedReady_ = true;
+    combinedGridRevision_ = grid.revision();
+    combinedTerrainRevision_ = terrain_.revision();
+    combinedRadius_ = config.footprint.radius;
+    combinedParams_ = p;
+  }
+  return &combined_;
+}
+
+namespace {
+std::unique_ptr<Planner> makeUncostedPlanner(Algorithm algorithm, const World& world, const PlannerConfig& config);
+}  // namespace
+
 std::unique_ptr<Planner> makePlanner(Algorithm algorithm, const World& world, const PlannerConfig& config) {
   world.requireMemoryFor(algorithm, config);
+  std::unique_ptr<Planner> planner = makeUncostedPlanner(algorithm, world, config);
+  if (planner != nullptr) planner->setCosts(world.planningCosts(config));
+  return planner;
+}
+
+namespace {
+std::unique_ptr<Planner> makeUncostedPlanner(Algorithm algorithm, const World& world, const PlannerConfig& config) {
   const OccupancyGrid& grid = world.planningGrid();  // the static map unless discs are stamped on it
   switch (algorithm) {
     case Algorithm::AStar: return std::make_unique<AStarPlanner>(grid, config.astar);
@@ -102,6 +143,7 @@ std::unique_ptr<Planner> makePlanner(Algorithm algorithm, const World& world, co
   }
   return nullptr;
 }
+}  // namespace
 
 std::optional<Algorithm> parseAlgorithm(std::string_view name) {
   for (Algorithm a : {Algorithm::AStar, Algorithm::Apf, Algorithm::ModifiedApf, Algorithm::ModifiedAStar,

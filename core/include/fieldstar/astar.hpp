@@ -12,6 +12,7 @@
 #include "fieldstar/config.hpp"
 #include "fieldstar/grid.hpp"
 #include "fieldstar/big_alloc.hpp"
+#include "fieldstar/costs.hpp"
 #include "fieldstar/planner.hpp"
 
 #include <cstdint>
@@ -61,6 +62,17 @@ class GridSearch {
   explicit GridSearch(const OccupancyGrid& grid);
 
   const OccupancyGrid& grid() const { return *grid_; }
+  /// Terrain costs (fieldstar/costs.hpp; not owned, same size as the grid; nullptr: uniform, the
+  /// default). Taken at the next begin(). With costs a move costs its length times the mean of its
+  /// two cells' costs, the heuristic is scaled by the smallest cell cost (still admissible), the
+  /// search stops when the goal is expanded, and g lives in a separate 64-bit array; JPS and Lazy
+  /// Theta* run this costed A* instead (JPS's pruning and Theta*'s straight-line costs assume
+  /// uniform costs): kind() then says AStar. Without costs nothing changes: the uniform loops
+  /// are separate instantiations.
+  void setCosts(const CostMap* costs) { costs_ = costs; }
+  const CostMap* costs() const { return costs_; }
+  /// True when the current search runs under costs.
+  bool costed() const { return costed_; }
   /// Starts a search; start and goal must be free cells. `anyAngle` selects Lazy Theta*.
   void begin(Cell start, Cell goal, const AStarParams& params, bool anyAngle);
   void begin(Cell start, Cell goal, const AStarParams& params, SearchKind kind);
@@ -76,8 +88,8 @@ class GridSearch {
   /// True once run() returned Reached.
   bool found() const { return found_; }
   /// g + weight * h of the cell expanded last: with weight 1 and a consistent heuristic, a lower
-  /// bound on the cost of any route to the goal not found yet [cells].
-  double lastExpandedF() const { return double(lastF_) / double(kStraightCost); }
+  /// bound on the cost of any route to the goal not found yet [cells; cost x cells with costs].
+  double lastExpandedF() const { return double(lastF_) / unit_; }
   /// Cells from the start to the cell the search ended at (after Reached): every cell for A* and
   /// JPS (a JPS route is the jump points joined by their straight and diagonal runs), the
   /// turning points for Theta*.
@@ -88,7 +100,7 @@ class GridSearch {
   std::vector<Cell> chain() const;
   /// The cell the search ended at: the goal, or the cell `stopAt` accepted.
   Cell reachedCell() const { return Cell{int(reachedCell_ % std::uint32_t(width_)), int(reachedCell_ / std::uint32_t(width_))}; }
-  /// Cost of the found route [cells].
+  /// Cost of the found route [cells; cost x cells with costs, = pathCost of the route].
   double routeCost() const;
   /// True when cell index i was expanded in the current search (for drawing the search area).
   bool expanded(std::size_t i) const;
@@ -100,6 +112,8 @@ class GridSearch {
   /// stamp, parent, heap position, legal moves. The open list stays far smaller than the map
   /// (measured in docs/robustness.md) and JPS's bit rows take 2 bits a cell: neither has a term.
   static std::size_t bytesPerCell() { return sizeof(std::uint64_t) + 2 * sizeof(std::uint32_t) + sizeof(std::uint8_t); }
+  /// What a costed search adds: its 64-bit g per cell [bytes per cell].
+  static std::size_t costedBytesPerCell() { return sizeof(std::uint64_t); }
 
  private:
   struct HeapItem {
@@ -109,7 +123,7 @@ class GridSearch {
   };
   // The search loops, one instantiation per connectivity, heuristic and event reporting, so
   // nothing in them is decided at run time (defined in astar.cpp and jps.cpp).
-  template <int Connectivity, Heuristic H, bool Report>
+  template <int Connectivity, Heuristic H, bool Report, bool Costed>
   Status runAStar(std::int64_t budget, EventSink* sink, Algorithm tag, ExpansionTest* stopAt);
   template <Heuristic H, bool Report>
   Status runLazyTheta(std::int64_t budget, EventSink* sink, Algorithm tag, ExpansionTest* stopAt);
@@ -120,8 +134,10 @@ class GridSearch {
   void refresh();
   void buildJumpGrid();
   void pullString();
-  template <Heuristic H>
+  template <Heuristic H, bool Costed = false>
   std::uint64_t heuristicAt(int x, int y) const;
+  template <bool Costed>
+  Status dispatchAStar(std::int64_t budget, EventSink* sink, Algorithm tag, ExpansionTest* stopAt, bool report);
   struct OpenList;  // the heap, worked on through local copies of its pointer and size
   bool lineOfSight(std::uint32_t a, std::uint32_t b) const;
   /// The row of cell index i without a division: (i + 0.5) / width lies at least 0.5 / width
@@ -146,6 +162,13 @@ class GridSearch {
   CellArray<std::uint32_t> parent_;   ///< written before read: left uninitialised
   CellArray<std::uint32_t> heapPos_;  ///< the same
   CellArray<std::uint8_t> moves_;  ///< per cell, bit d set when move d is legal (see astar.cpp)
+  // Costs: g of the costed search [units of 1 / (2 kScale kStraightCost) cost x cells], the
+  // stamps staying in gs_; allocated on the first costed search.
+  CellArray<std::uint64_t> costG_;
+  const CostMap* costs_ = nullptr;
+  bool costed_ = false;
+  std::uint64_t heuristicScale_ = 1;  ///< 2 * the smallest raw cell cost (costed), else 1
+  double unit_ = double(kStraightCost);  ///< cost units per cell of route cost
   std::vector<HeapItem> heap_;  ///< storage of the heap (its size is the capacity)
   std::uint32_t heapSize_ = 0;
   // Jump Point Search: the free cells as bits (1 = free) with a blocked border, row by row and

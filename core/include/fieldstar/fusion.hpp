@@ -141,6 +141,9 @@ class FusionPlanner : public Planner {
   Search search_ = Search::Escape;
   GridSearch hedge_;  // robust: A* from the start, advanced by the escapes
   bool hedgeStarted_ = false;
+  // What the certificate bounds: the path's length, or its cost under costs (pathCost) [cells].
+  double certifyMeasure_ = 0.0;
+  double measureOf(const std::vector<Vec2>& path) const;
   bool hedgeWon_ = false;
   std::int64_t escapeExpansions_ = 0;  // all escape and to-goal expansions of the run
   std::vector<std::uint32_t> escapeBasin_;  // see escapeBasin()

@@ -106,6 +106,10 @@ class Simulation {
   /// Ticks of params().dt until the run ends (at most ceil(maxTime / dt) + 1 ticks).
   SimulationStatus run();
 
+  /// Terrain costs for the planners (World::setCosts: same size as the map, else
+  /// std::invalid_argument; its walls become planning obstacles). Replaces the planner, so call it
+  /// before the first tick.
+  void setCosts(CostMap terrain);
   /// Moves the goal (the next tick replans with GoalMoved).
   void setGoal(const Vec2& goal);
   /// Replaces moving obstacle `index` or appends one (the demo drags and adds them); takes effect

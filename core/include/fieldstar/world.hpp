@@ -2,6 +2,7 @@
 #pragma once
 
 #include "fieldstar/config.hpp"
+#include "fieldstar/costs.hpp"
 #include "fieldstar/field.hpp"
 #include "fieldstar/grid.hpp"
 #include "fieldstar/memory.hpp"
@@ -38,6 +39,16 @@ class World {
   /// The grid the planners search: grid() plus the stamped discs once setDynamicObstacles was called.
   const OccupancyGrid& planningGrid() const { return dynamic_ ? planning_ : grid_; }
 
+  /// Terrain costs (fieldstar/costs.hpp), same size as the grid (else std::invalid_argument): their
+  /// walls become blocked cells of grid(); an empty CostMap removes the terrain (its walls stay).
+  void setCosts(CostMap terrain);
+  const CostMap* terrainCosts() const { return terrain_.empty() ? nullptr : &terrain_; }
+  /// The cost layer the planners get from makePlanner: terrain and inflation (config.costs,
+  /// config.footprint.radius) combined by combineCosts, built on first use and cached until the
+  /// map, the terrain or those parameters change; nullptr when there is neither terrain nor
+  /// inflation (the uniform searches run unchanged).
+  const CostMap* planningCosts(const PlannerConfig& config) const;
+
   /// Time the last distance-field build took [ms]; 0 while no field has been needed.
   double fieldBuildMs() const { return fieldBuildMs_; }
 
@@ -65,6 +76,14 @@ class World {
   std::vector<Disc> discs_;
   OccupancyGrid planning_;
   std::vector<Cell> stamped_;
+  // Costs: the terrain, and the cached combined layer with what it was built from.
+  CostMap terrain_;
+  mutable CostMap combined_;
+  mutable bool combinedReady_ = false;
+  mutable CostParams combinedParams_;
+  mutable double combinedRadius_ = 0.0;
+  mutable std::uint64_t combinedGridRevision_ = 0;
+  mutable std::uint64_t combinedTerrainRevision_ = 0;
 };
 
 /// A planner of the given kind on `world` (which must outlive it). Algorithm::ModifiedAStar
