@@ -9,7 +9,7 @@ endforeach()
 
 # The fuzz targets' committed corpora (tests/fuzz/corpus/NAME) replayed through the same entry
 # points by every build: a finding of scripts/fuzz becomes a corpus file and so a regression test.
-foreach(target movingai_map movingai_scen pgm scenario planners)
+foreach(target movingai_map movingai_scen pgm costmap scenario planners)
   add_executable(fieldstar_fuzz_replay_${target} fuzz/fuzz_${target}.cpp fuzz/replay_main.cpp)
   target_include_directories(fieldstar_fuzz_replay_${target} PRIVATE fuzz property)
   target_link_libraries(fieldstar_fuzz_replay_${target} PRIVATE fieldstar::core fieldstar::io fieldstar_warnings)

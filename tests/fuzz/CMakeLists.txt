@@ -34,7 +34,7 @@ foreach(lib fieldstar_core fieldstar_io)
   target_compile_options(${lib} PRIVATE ${FIELDSTAR_FUZZ_FLAGS} -fsanitize=fuzzer-no-link)
 endforeach()
 
-foreach(target movingai_map movingai_scen pgm scenario planners)
+foreach(target movingai_map movingai_scen pgm costmap scenario planners)
   add_executable(fuzz_${target} fuzz_${target}.cpp)
   target_include_directories(fuzz_${target} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}" "${CMAKE_CURRENT_SOURCE_DIR}/../property")
   target_compile_options(fuzz_${target} PRIVATE ${FIELDSTAR_FUZZ_FLAGS} -fsanitize=fuzzer)

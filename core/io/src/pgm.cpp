@@ -34,10 +34,12 @@ struct Tokens {
 };
 }  // namespace
 
-OccupancyGrid parsePgm(std::string_view bytes, const std::string& source, double freeThreshold, const ReadLimits& limits) {
+namespace {
+// The one PGM parser: begin(width, height, maxval) once the header and the limits are checked
+// (and, for P2, the pixel count), then put(index, value) per pixel; allocation is begin's.
+template <class Begin, class Put>
+void readPgm(std::string_view bytes, const std::string& source, const ReadLimits& limits, Begin begin, Put put) {
   if (bytes.empty()) throw ReadError(source, 0, "empty file");
-  if (!(freeThreshold >= 0.0 && freeThreshold <= 1.0))
-    throw ReadError(source, 0, "free threshold " + std::to_string(freeThreshold) + " must be in [0, 1]");
   Tokens t{bytes};
   const std::string_view magic = t.next();
   if (magic != "P2" && magic != "P5") throw ReadError(source, 1, "not a PGM file: magic " + detail::quote(magic) + " is not P2 or P5");
@@ -58,7 +60,6 @@ OccupancyGrid parsePgm(std::string_view bytes, const std::string& source, double
   const long long w = dims[0], h = dims[1], maxval = dims[2];
   if (const std::string problem = detail::gridSizeProblem(limits, w, h, "image"); !problem.empty())
     throw ReadError(source, t.line, problem);
-  const double threshold = freeThreshold * double(maxval);
   if (magic == "P5") {
     if (t.pos >= bytes.size()) throw ReadError(source, t.line, "file ends before the pixel data");
     const std::size_t dataStart = t.pos + 1;  // exactly one whitespace byte after maxval
@@ -67,26 +68,28 @@ OccupancyGrid parsePgm(std::string_view bytes, const std::string& source, double
     if (bytes.size() < dataStart || bytes.size() - dataStart < need)
       throw ReadError(source, t.line, "truncated pixel data: " + std::to_string(bytes.size() - std::min(bytes.size(), dataStart)) +
                                           " bytes, expected " + std::to_string(need));
-    OccupancyGrid grid(static_cast<int>(w), static_cast<int>(h));
+    begin(int(w), int(h), unsigned(maxval));
     const auto* p = reinterpret_cast<const unsigned char*>(bytes.data() + dataStart);
     for (long long i = 0; i < w * h; ++i) {
       const unsigned v = bpp == 1 ? p[i] : (unsigned(p[2 * i]) << 8) | p[2 * i + 1];
       if (v > unsigned(maxval))
-        throw ReadError(source, 0, "pixel " + std::to_string(i) + " value " + std::to_string(v) + " exceeds maxval " + std::to_string(maxval));
-      if (double(v) < threshold) grid.setBlocked(int(i % w), int(i / w));
+        throw ReadError(source, 0, "pixel " + std::to_string(i) + " (x " + std::to_string(i % w) + ", y " + std::to_string(i / w) +
+                                       ", byte offset " + std::to_string(dataStart + std::size_t(i) * bpp) + ") value " +
+                                       std::to_string(v) + " exceeds maxval " + std::to_string(maxval));
+      put(std::size_t(i), v);
     }
-    return grid;
+    return;
   }
   {
     // P2: count the pixel tokens that are there before allocating (a 22-byte header must not cost
-    // the grid it asks for).
+    // the image it asks for).
     Tokens count = t;
     long long found = 0;
     while (found < w * h && !count.next().empty()) ++found;
     if (found < w * h)
       throw ReadError(source, count.line, "truncated pixel data: " + std::to_string(found) + " of " + std::to_string(w * h) + " pixels");
   }
-  OccupancyGrid grid(static_cast<int>(w), static_cast<int>(h));
+  begin(int(w), int(h), unsigned(maxval));
   for (long long i = 0; i < w * h; ++i) {
     const std::string_view tok = t.next();
     if (tok.empty())
@@ -94,8 +97,42 @@ OccupancyGrid parsePgm(std::string_view bytes, const std::string& source, double
     const auto v = detail::parseInteger(tok);
     if (!v || *v < 0 || *v > maxval)
       throw ReadError(source, t.line, "pixel value " + detail::quote(tok) + " is not in [0, " + std::to_string(maxval) + "]");
-    if (double(*v) < threshold) grid.setBlocked(int(i % w), int(i / w));
+    put(std::size_t(i), unsigned(*v));
   }
+}
+}  // namespace
+
+GreyImage parsePgmGrey(std::string_view bytes, const std::string& source, const ReadLimits& limits) {
+  GreyImage image;
+  readPgm(
+      bytes, source, limits,
+      [&](int w, int h, unsigned maxval) {
+        image.width = w;
+        image.height = h;
+        image.maxval = maxval;
+        image.values.resize(std::size_t(w) * std::size_t(h));
+      },
+      [&](std::size_t i, unsigned v) { image.values[i] = std::uint16_t(v); });
+  return image;
+}
+
+OccupancyGrid parsePgm(std::string_view bytes, const std::string& source, double freeThreshold, const ReadLimits& limits) {
+  if (bytes.empty()) throw ReadError(source, 0, "empty file");
+  if (!(freeThreshold >= 0.0 && freeThreshold <= 1.0))
+    throw ReadError(source, 0, "free threshold " + std::to_string(freeThreshold) + " must be in [0, 1]");
+  OccupancyGrid grid;
+  double threshold = 0.0;
+  std::size_t w = 1;
+  readPgm(
+      bytes, source, limits,
+      [&](int width, int height, unsigned maxval) {
+        grid = OccupancyGrid(width, height);
+        threshold = freeThreshold * double(maxval);
+        w = std::size_t(width);
+      },
+      [&](std::size_t i, unsigned v) {
+        if (double(v) < threshold) grid.setBlocked(int(i % w), int(i / w));
+      });
   return grid;
 }
 

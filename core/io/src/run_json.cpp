@@ -25,6 +25,7 @@ Json build(const PlanResult& r, const RunInfo* info, const RunJsonOptions& optio
   j["status"] = text(statusName(r.status));
   j["length"] = r.length;
   j["raw_length"] = r.rawLength;
+  j["cost"] = r.cost;
   j["time_ms"] = roundTo(r.elapsedMs, kTimeDecimals);
   if (info != nullptr) j["field_ms"] = roundTo(info->fieldMs, kTimeDecimals);
   j["expansions"] = r.expansions;

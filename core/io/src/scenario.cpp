@@ -4,6 +4,7 @@
 #include "fieldstar/checked.hpp"
 #include "fieldstar/generate.hpp"
 #include "fieldstar/io/json.hpp"
+#include "fieldstar/io/costmap.hpp"
 #include "fieldstar/io/movingai.hpp"
 #include "fieldstar/io/pgm.hpp"
 #include "fieldstar/params.hpp"
@@ -236,6 +237,54 @@ std::vector<MovingDisc> movingDiscs(const Context& cx, const json& m) {
   return out;
 }
 
+// "costs": {"file": F, "regions": [...]} or [regions...]; each region {"rect": [x0,y0,x1,y1], "cost": c}.
+CostMap terrainCosts(const Context& cx, const json& v, const OccupancyGrid& grid, const Resolver& resolve,
+                     const ReadLimits& limits) {
+  const json* regions = nullptr;
+  CostMap costs(grid.width(), grid.height());
+  if (v.is_array()) {
+    regions = &v;
+  } else if (v.is_object()) {
+    for (auto it = v.begin(); it != v.end(); ++it)
+      if (it.key() != "file" && it.key() != "regions") cx.fail("costs", "costs: unknown field '" + it.key() + "'");
+    if (v.contains("file")) {
+      if (!v["file"].is_string()) cx.fail("costs", "costs.file: " + shortDump(v["file"]) + " is not a string");
+      const std::string path = v["file"].get<std::string>();
+      std::optional<std::string> content;
+      try {
+        if (resolve) content = resolve(path);
+      } catch (const ReadError& e) {
+        cx.fail("costs", std::string("costs.file: ") + e.what());
+      }
+      if (!content) cx.fail("costs", "costs.file: cannot read '" + path + "'");
+      costs = parseCostMap(*content, path, limits);
+      if (costs.width() != grid.width() || costs.height() != grid.height())
+        cx.fail("costs", "costs.file: " + path + " is " + std::to_string(costs.width()) + "x" + std::to_string(costs.height()) +
+                             ", the map " + std::to_string(grid.width()) + "x" + std::to_string(grid.height()));
+    }
+    if (v.contains("regions")) regions = &v["regions"];
+  } else {
+    cx.fail("costs", "costs: " + shortDump(v) + " is neither an object nor an array of regions");
+  }
+  if (regions == nullptr) return costs;
+  if (!regions->is_array()) cx.fail("costs", "costs.regions: " + shortDump(*regions) + " is not an array");
+  if (regions->size() > kMaxMovingObstacles * 10) cx.fail("costs", "costs: more than 10000 regions");
+  for (std::size_t k = 0; k < regions->size(); ++k) {
+    const json& r = (*regions)[k];
+    const std::string at = "costs[" + std::to_string(k) + "]";
+    if (!r.is_object() || !r.contains("rect") || !r.contains("cost"))
+      cx.fail("costs", at + ": " + shortDump(r) + " is not {\"rect\": [x0, y0, x1, y1], \"cost\": c}");
+    const json& rect = r["rect"];
+    if (!rect.is_array() || rect.size() != 4) cx.fail("costs", at + ".rect: " + shortDump(rect) + " is not [x0, y0, x1, y1]");
+    long long c[4];
+    for (int i = 0; i < 4; ++i) c[i] = integer(cx, rect[std::size_t(i)], "costs", at + ".rect", -(1LL << 30), 1LL << 30);
+    const double cost = number(cx, r["cost"], "costs", at + ".cost");
+    if (!(cost >= 1.0 && cost <= 255.0)) cx.fail("costs", at + ".cost: " + shortDump(r["cost"]) + " must be in [1, 255]");
+    costs.fillRect(int(c[0]), int(c[1]), int(c[2]), int(c[3]), cost);
+  }
+  return costs;
+}
+
 }  // namespace
 
 OccupancyGrid parseMapFile(std::string_view content, const std::string& source, const ReadLimits& limits) {
@@ -291,6 +340,12 @@ Scenario parseScenario(std::string_view text, const std::string& source, const R
     } catch (const std::invalid_argument& e) {
       cx.fail("parameters", e.what());
     }
+  }
+  if (root.contains("costs")) {
+    s.costs = terrainCosts(cx, root["costs"], s.grid, resolve, limits);
+    for (const auto& [what, c] : {std::pair<const char*, Cell>{"start", s.start}, {"goal", s.goal}})
+      if (s.costs.wall(s.costs.index(c.x, c.y)))
+        cx.fail("costs", std::string(what) + " [" + std::to_string(c.x) + "," + std::to_string(c.y) + "] is on a wall of the costs");
   }
   if (root.contains("robot")) s.robot = robotParams(cx, root["robot"]);
   if (root.contains("moving")) s.moving = movingDiscs(cx, root["moving"]);

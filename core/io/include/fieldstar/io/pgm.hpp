@@ -5,10 +5,23 @@
 #include "fieldstar/grid.hpp"
 #include "fieldstar/io/read_error.hpp"
 
+#include <cstdint>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace fieldstar::io {
+
+/// A grey image as read: row-major values 0..maxval.
+struct GreyImage {
+  int width = 0;
+  int height = 0;
+  unsigned maxval = 255;
+  std::vector<std::uint16_t> values;
+};
+
+/// The pixels of a P2 / P5 file; the same checks and errors as parsePgm (limits before allocating).
+GreyImage parsePgmGrey(std::string_view bytes, const std::string& source, const ReadLimits& limits = {});
 
 /// A pixel is blocked when value / maxval < `freeThreshold` (0.5 by default: dark = occupied).
 OccupancyGrid parsePgm(std::string_view bytes, const std::string& source, double freeThreshold = 0.5,

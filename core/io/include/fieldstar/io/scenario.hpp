@@ -10,6 +10,9 @@
 //        | {"generator": "random", "width": W, "height": H, "density": 0.2, "seed": 7}
 //        | {"generator": "maze", "cols": C, "rows": R, "corridor": 4, "wall": 2, "seed": 3},
 //   "start": [x, y], "goal": [x, y],
+//   "costs": {"file": "terrain.pgm", "regions": [{"rect": [x0,y0,x1,y1], "cost": 4}]}
+//          | [{"rect": [x0,y0,x1,y1], "cost": 4}, ...]    (terrain costs, fieldstar/costs.hpp;
+//            the file is a PGM or PNG of the map's size; regions paint over it, cost in [1, 255])
 //   "robot": {"radius": 0.5, "speed": 4},                       (cells, cells/s; for simulate)
 //   "moving": [{"radius": 1, "path": [[x, y], ...], "speed": 2}],  (ping-pong discs; simulate)
 //   "parameters": {"repulsive-gain": 500, "connectivity": 8, "heuristic": "octile", "mode": "robust", ...},
@@ -19,6 +22,7 @@
 #pragma once
 
 #include "fieldstar/config.hpp"
+#include "fieldstar/costs.hpp"
 #include "fieldstar/grid.hpp"
 #include "fieldstar/io/read_error.hpp"
 #include "fieldstar/simulation.hpp"
@@ -48,6 +52,7 @@ struct Scenario {
   ExpectedOutcome expected;
   RobotParams robot;                ///< the robot of `simulate` (defaults when not given)
   std::vector<MovingDisc> moving;   ///< moving obstacles of `simulate` (plan ignores them)
+  CostMap costs;                    ///< terrain costs (\"costs\"); empty when not given
 };
 
 /// Most points of one moving obstacle's path, most moving obstacles, and most path points in all,
