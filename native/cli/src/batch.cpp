@@ -152,6 +152,16 @@ int runBatch(const BatchOptions& o) {
   // search buffers. The planners are made here, so a distance field is built before any thread.
   World world(std::move(grid), config.field);
   world.setMemoryLimitMB(o.maxMemoryMB);
+  applyCostsFlag(world, o.costs, limits);
+  if (!o.costs.empty())  // the cost map's walls may cover a query's cells
+    for (std::size_t k = 0; k < count; ++k) {
+      try {
+        requireFreeCell(world.grid(), queries[k].start, "start");
+        requireFreeCell(world.grid(), queries[k].goal, "goal");
+      } catch (const UsageError& e) {
+        throw UsageError(o.scen + ":" + std::to_string(queries[k].line) + ": " + e.what() + " (a wall of " + o.costs + ")");
+      }
+    }
   const std::size_t plannerCount = std::max<std::size_t>(1, std::min(jobs, count));
   {
     // Each thread's planner holds its own search and path: the budget counts them all.

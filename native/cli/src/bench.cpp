@@ -131,6 +131,8 @@ CaseResult measureCase(const std::string& name, const BenchOptions& o) {
                    std::string(heuristicName(config.astar.heuristic));
   World world(std::move(s.grid), config.field);
   world.setMemoryLimitMB(o.maxMemoryMB);  // makePlanner refuses a row over the budget
+  if (o.costs.empty() && !s.costs.empty()) world.setCosts(s.costs);
+  applyCostsFlag(world, o.costs, io::ReadLimits{});
   world.distance();  // build the field once, outside every timed row
   c.fieldMs = world.fieldBuildMs();
   const Query query{centreOf(c.start), centreOf(c.goal)};
@@ -264,6 +266,8 @@ int runBench(const BenchOptions& o) {
   if (o.format != "text" && o.format != "json") throw UsageError("--format '" + o.format + "': must be text or json");
   if (o.repeat < 1 || o.repeat > 100000) throw UsageError("--repeat '" + std::to_string(o.repeat) + "': must be 1 to 100000");
   requireMemoryFlag(o.maxMemoryMB);
+  if (!o.costs.empty() && (!o.suite.empty() || o.scenario == "all"))
+    throw UsageError("--costs " + o.costs + ": needs a single --scenario NAME (the cost map is of one map's size)");
   if (!o.suite.empty()) return runBenchSuite(o);
   std::vector<std::string> names;
   if (o.scenario == "all") {

@@ -16,6 +16,7 @@ struct PlanOptions {
   PlannerFlags planner;
   std::string scenario;  ///< built-in name or a scenario .json file
   std::string map;       ///< Moving AI .map or PGM
+  std::string costs;     ///< --costs: a terrain cost map (PGM or PNG) of the map's size
   std::string start;     ///< "X,Y"
   std::string goal;
   std::string format = "json";  ///< json | text | svg
@@ -27,6 +28,7 @@ int runPlan(const PlanOptions& options);
 struct BatchOptions {
   PlannerFlags planner;
   std::string map;
+  std::string costs;  ///< --costs: a terrain cost map (PGM or PNG) of the map's size
   std::string scen;
   long limit = -1;  ///< -1: every query
   std::string format = "json";  ///< json | text
@@ -40,6 +42,7 @@ int runBatch(const BatchOptions& options);
 struct BenchOptions {
   PlannerFlags planner;           ///< on top of each case's or map's own configuration
   std::string scenario = "all";   ///< case1 | case2 | all (= the paper's two cases) | any built-in
+  std::string costs;              ///< --costs: a terrain cost map for a single --scenario
   std::string suite;              ///< "movingai": hybrid vs 8-connected A* on every map (bench_suite.cpp)
   std::vector<std::string> maps;  ///< suite: extra folders of .map files (with .map.scen where there is one)
   bool bundled = true;            ///< suite: include the maps bundled in assets/maps
@@ -62,6 +65,7 @@ io::ReadLimits readLimitsFor(Algorithm algorithm, double maxMemoryMB);
 struct SimulateOptions {
   PlannerFlags planner;
   std::string scenario;         ///< built-in name or a scenario .json file (with "robot" and "moving")
+  std::string costs;            ///< --costs: a terrain cost map (PGM or PNG) of the map's size
   std::string dt;               ///< tick [s], text until checked (default 0.05)
   std::string maxTime;          ///< [s] (default 60)
   std::string format = "json";  ///< json | text | svg

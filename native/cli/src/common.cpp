@@ -1,6 +1,8 @@
 // fieldstar CLI: shared helpers.
 #include "common.hpp"
 
+#include "fieldstar/io/costmap.hpp"
+
 #include <unistd.h>
 
 #include <cerrno>
@@ -91,6 +93,16 @@ void requireFreeCell(const OccupancyGrid& grid, Cell c, const std::string& what)
     throw UsageError(what + " " + cellText(c) + " is outside the " + std::to_string(grid.width()) + "x" +
                      std::to_string(grid.height()) + " map");
   if (grid.blocked(c)) throw UsageError(what + " " + cellText(c) + " is on an obstacle");
+}
+
+void applyCostsFlag(World& world, const std::string& path, const io::ReadLimits& limits) {
+  if (path.empty()) return;
+  CostMap costs = io::loadCostMap(path, limits);
+  try {
+    world.setCosts(std::move(costs));
+  } catch (const std::invalid_argument& e) {
+    throw UsageError("--costs " + path + ": " + e.what());
+  }
 }
 
 int exitCodeFor(Status s) {

@@ -46,6 +46,10 @@ Cell parseCellFlag(const std::string& flag, const std::string& value);
 /// Throws UsageError when `c` is outside `grid` or blocked; `what` is "start" or "goal".
 void requireFreeCell(const OccupancyGrid& grid, Cell c, const std::string& what);
 
+/// `--costs FILE`: reads the cost map (PGM or PNG, fieldstar/io/costmap.hpp) into `world`; a size
+/// that does not match the map is a UsageError naming the flag and the file. "" does nothing.
+void applyCostsFlag(World& world, const std::string& path, const io::ReadLimits& limits);
+
 /// Exit code for a finished run.
 int exitCodeFor(Status s);
 /// "fusion manager (robust)" style label of the configuration used.

@@ -74,6 +74,7 @@ int run(int argc, char** argv) {
   planCmd->add_option("--scenario", plan.scenario, "a built-in scenario (see `fieldstar scenarios`) or a scenario .json file")
       ->type_name("NAME");
   planCmd->add_option("--map", plan.map, "a Moving AI .map or a PGM image")->type_name("FILE");
+  planCmd->add_option("--costs", plan.costs, "terrain costs: a PGM or PNG of the map's size; grey 0 is a wall, grey g costs 255 / g (white 1); the grid searches minimise the cost")->type_name("FILE");
   planCmd->add_option("--start", plan.start, "start cell X,Y (x = column, y = row); overrides the scenario's")
       ->type_name("X,Y");
   planCmd->add_option("--goal", plan.goal, "goal cell X,Y; overrides the scenario's")->type_name("X,Y");
@@ -85,6 +86,7 @@ int run(int argc, char** argv) {
   BatchOptions batch;
   CLI::App* batchCmd = app.add_subcommand("batch", "Run every query of a Moving AI scenario file (.map.scen, version 1)");
   batchCmd->add_option("--map", batch.map, "the Moving AI .map (default: the .scen name without .scen)")->type_name("FILE");
+  batchCmd->add_option("--costs", batch.costs, "terrain costs: a PGM or PNG of the map's size; grey 0 is a wall, grey g costs 255 / g (white 1); the grid searches minimise the cost")->type_name("FILE");
   batchCmd->add_option("--scen", batch.scen, "the Moving AI .map.scen")->type_name("FILE")->required();
   batchCmd->add_option("--limit", batch.limit, "run only the first N queries")->type_name("N");
   batchCmd->add_option("--format", batch.format, "json | text (default json: one line per query, then a summary line)")
@@ -101,6 +103,7 @@ int run(int argc, char** argv) {
   CLI::App* benchCmd = app.add_subcommand("bench", "The paper's Table 6 (Case, Algorithm, Time, Distance): ours beside the paper's");
   benchCmd->add_option("--scenario", bench.scenario, "case1 | case2 | all (the paper's two cases; default all) or any built-in")
       ->type_name("NAME");
+  benchCmd->add_option("--costs", bench.costs, "terrain costs: a PGM or PNG of the map's size; grey 0 is a wall, grey g costs 255 / g (white 1); the grid searches minimise the cost" " (one --scenario only)")->type_name("FILE");
   benchCmd->add_option("--suite", bench.suite,
                        "movingai: the hybrid against 8-connected A* on every bundled Moving AI map (and --maps): "
                        "queries, reached, time ratio, length / optimal")
@@ -125,6 +128,7 @@ int run(int argc, char** argv) {
                   "replanning when needed; exit 0 reached without collision, 1 otherwise");
   simulateCmd->add_option("--scenario", simulate.scenario, "a built-in scenario (see `fieldstar scenarios`) or a scenario .json file")
       ->type_name("NAME");
+  simulateCmd->add_option("--costs", simulate.costs, "terrain costs: a PGM or PNG of the map's size; grey 0 is a wall, grey g costs 255 / g (white 1); the grid searches minimise the cost")->type_name("FILE");
   simulateCmd->add_option("--dt", simulate.dt, "tick length [s] (default 0.05)")->type_name("S");
   simulateCmd->add_option("--max-time", simulate.maxTime, "the run ends with timeout at this time [s] (default 60)")->type_name("S");
   simulateCmd->add_option("--format", simulate.format, "json | text | svg (default json)")->type_name("FORMAT");

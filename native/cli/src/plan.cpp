@@ -55,6 +55,7 @@ int runPlan(const PlanOptions& o) {
   RunInfo info;
   info.algorithm = algo;
   OccupancyGrid grid;
+  CostMap scenarioCosts;  // the scenario's "costs"; --costs replaces them
   PlannerConfig base = defaultPlannerConfig();
   if (!o.scenario.empty() && !o.map.empty()) throw UsageError("give either --scenario or --map, not both");
   if (!o.scenario.empty()) {
@@ -63,6 +64,7 @@ int runPlan(const PlanOptions& o) {
     else s = io::loadScenarioFile(o.scenario, limits);
     info.scenario = o.scenario;
     grid = std::move(s.grid);
+    scenarioCosts = std::move(s.costs);
     base = s.config;
     info.start = s.start;
     info.goal = s.goal;
@@ -85,6 +87,10 @@ int runPlan(const PlanOptions& o) {
 
   World world(std::move(grid), info.config.field);
   world.setMemoryLimitMB(o.maxMemoryMB);
+  if (o.costs.empty() && !scenarioCosts.empty()) world.setCosts(std::move(scenarioCosts));
+  applyCostsFlag(world, o.costs, limits);
+  requireFreeCell(world.grid(), info.start, "start");  // a wall of the cost map may cover it
+  requireFreeCell(world.grid(), info.goal, "goal");
   const Query query{centreOf(info.start), centreOf(info.goal)};
   // Refuses a run over the budget before allocating; builds the field if the planner needs it.
   const auto planner = makePlanner(algo, world, info.config);

@@ -4,6 +4,7 @@
 #include "svg.hpp"
 
 #include "fieldstar/assets.hpp"
+#include "fieldstar/io/costmap.hpp"
 #include "fieldstar/io/files.hpp"
 
 #include <sys/stat.h>
@@ -66,8 +67,17 @@ int runSimulate(const SimulateOptions& o) {
   try {
     sim = std::make_unique<Simulation>(std::move(s.grid), centreOf(info.start), centreOf(info.goal), s.robot,
                                        std::move(s.moving), algo, info.config, params);
+    if (o.costs.empty() && !s.costs.empty()) sim->setCosts(std::move(s.costs));
   } catch (const std::invalid_argument& e) {
     throw UsageError(o.scenario + ": " + e.what());
+  }
+  if (!o.costs.empty()) {
+    CostMap costs = io::loadCostMap(o.costs, readLimitsFor(algo, o.maxMemoryMB));
+    try {
+      sim->setCosts(std::move(costs));
+    } catch (const std::invalid_argument& e) {
+      throw UsageError("--costs " + o.costs + ": " + e.what());
+    }
   }
   sim->run();
 
