@@ -672,3 +672,42 @@ TEST_CASE("simulate: bad input exits 2 with a message naming it", "[cli][simulat
   writeText(disc, corridorScenario("{}", R"([{"path": [[1, "x"]]}])"));
   requireUsageError("simulate --scenario " + quote(disc), {"bad_disc.json:4", "moving[0].path[0][1]", "\"x\""});
 }
+
+TEST_CASE("plan --costs: the JSON cost beside the length, A* around dear terrain, bad cost maps exit 2", "[cli][costs]") {
+  // A 20x9 open map; the cost map makes the column band x = 8..11 cost 5 except the top row.
+  std::string map = "P2\n20 9\n255\n", costs = "P2\n20 9\n255\n";
+  for (int y = 0; y < 9; ++y) {
+    for (int x = 0; x < 20; ++x) {
+      map += "255 ";
+      costs += (x >= 8 && x <= 11 && y > 0) ? "51 " : "255 ";
+    }
+    map += "\n";
+    costs += "\n";
+  }
+  const std::string mapPath = tmpPath("open.pgm"), costPath = tmpPath("band.pgm");
+  writeText(mapPath, map);
+  writeText(costPath, costs);
+  const std::string base = "--algo astar --map " + quote(mapPath) + " --start 0,8 --goal 19,8";
+  const json plain = planJson(base, 0);
+  CHECK(plain["cost"].get<double>() == Approx(plain["length"].get<double>()));
+  const json costed = planJson(base + " --costs " + quote(costPath), 0);
+  const double cost = costed["cost"].get<double>(), length = costed["length"].get<double>();
+  CHECK(length > plain["length"].get<double>());  // the detour over the cheap top row
+  CHECK(cost < 5.0 * plain["length"].get<double>());
+  CHECK(cost >= length);
+  bool viaTop = false;
+  for (const json& p : costed["path"]) viaTop = viaTop || (p[0].get<double>() == 10.0 && p[1].get<double>() == 0.0);
+  CHECK(viaTop);
+  // Inflation flags come from the parameter table.
+  const json inflated = planJson(base + " --inflation-radius 3 --cost-scaling 0.5 --max-cost 10", 0);
+  CHECK(inflated["cost"].get<double>() > inflated["length"].get<double>());
+
+  requireUsageError("plan " + base + " --costs " + quote(tmpPath("missing.pgm")), {"missing.pgm"});
+  const std::string small = tmpPath("small.pgm");
+  writeText(small, "P2\n2 2\n255\n255 255 255 255\n");
+  requireUsageError("plan " + base + " --costs " + quote(small), {"--costs", "small.pgm", "2x2", "20x9"});
+  const std::string broken = tmpPath("broken.pgm");
+  writeText(broken, "P2\n20 9\n255\n1 2 x\n");
+  requireUsageError("plan " + base + " --costs " + quote(broken), {"broken.pgm:4", "'x'"});
+  requireUsageError("plan " + base + " --max-cost 0.5", {"max-cost", "0.5"});
+}

@@ -1,0 +1,16 @@
+// Test helper: PNG images in memory through stb_image_write (Debian libstb-dev), for the cost-map
+// reader tests. Third-party code: this file is compiled without the project's warnings.
+#define STB_IMAGE_WRITE_IMPLEMENTATION
+#define STB_IMAGE_WRITE_STATIC
+#include <stb/stb_image_write.h>
+
+#include <string>
+#include <vector>
+
+std::string pngOf(int w, int h, int channels, const std::vector<unsigned char>& pixels) {
+  std::string out;
+  stbi_write_png_to_func(
+      [](void* context, void* data, int size) { static_cast<std::string*>(context)->append(static_cast<char*>(data), std::size_t(size)); },
+      &out, w, h, channels, pixels.data(), w * channels);
+  return out;
+}

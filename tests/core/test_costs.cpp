@@ -1,0 +1,160 @@
+// Terrain costs: the CostMap, pathCost, the world's cost layers and the cost-map readers (PGM and
+// PNG) with their errors.
+#include "fieldstar/fieldstar.hpp"
+#include "fieldstar/io/costmap.hpp"
+#include "fieldstar/io/pgm.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <string>
+
+using namespace fieldstar;
+using fieldstar::io::ReadError;
+
+std::string pngOf(int w, int h, int channels, const std::vector<unsigned char>& pixels);
+
+namespace {
+
+
+std::string errorOf(const std::string& bytes, const io::ReadLimits& limits = {}) {
+  try {
+    io::parseCostMap(bytes, "terrain.pgm", limits);
+  } catch (const ReadError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+
+}  // namespace
+
+TEST_CASE("cost map: fixed point, walls, the grey rule and the cheapest cell", "[costs]") {
+  CostMap c(4, 3);
+  CHECK(c.cost(0) == 1.0);
+  CHECK(c.minRaw() == CostMap::kScale);
+  c.setCost(5, 2.5);
+  CHECK(c.cost(5) == 2.5);
+  c.setCost(6, 1.0 + 1.0 / 3.0);  // rounded to 1/256
+  CHECK(std::abs(c.cost(6) - 4.0 / 3.0) <= 0.5 / CostMap::kScale);
+  CHECK_THROWS_AS(c.setCost(1, 0.5), std::invalid_argument);
+  CHECK_THROWS_AS(c.setCost(1, std::nan("")), std::invalid_argument);
+  CHECK_THROWS_AS(c.setCost(1, 300.0), std::invalid_argument);
+  for (std::size_t i = 0; i < c.cellCount(); ++i)
+    if (i != 5) c.setCost(i, 3.0);
+  CHECK(c.minRaw() == std::uint16_t(2.5 * CostMap::kScale));
+  const CostMap g = CostMap::fromGrey(3, 1, {0, 255, 128}, 255);
+  CHECK(g.wall(0));
+  CHECK(g.cost(1) == 1.0);
+  CHECK(std::abs(g.cost(2) - 255.0 / 128.0) <= 0.5 / CostMap::kScale);
+  CHECK(CostMap::fromGrey(1, 1, {1}, 255).cost(0) == 255.0);
+}
+
+TEST_CASE("pathCost integrates the cell costs along a polyline", "[costs]") {
+  CostMap c(5, 5);
+  c.setCost(c.index(1, 0), 3.0);
+  // A straight move: half in each cell.
+  CHECK(pathCost({Vec2(0, 0), Vec2(1, 0)}, &c) == Approx(2.0));
+  CHECK(pathCost({Vec2(0, 0), Vec2(2, 0)}, &c) == Approx(0.5 + 3.0 + 0.5));
+  // A diagonal move through the corner point: half of sqrt 2 in each end cell.
+  CHECK(pathCost({Vec2(0, 1), Vec2(1, 0)}, &c) == Approx(std::sqrt(2.0) * 2.0));
+  CHECK(pathCost({Vec2(0, 0), Vec2(1, 0)}, nullptr) == Approx(1.0));
+  // Outside the map: cost 1; NaN points add nothing.
+  CHECK(pathCost({Vec2(-10, 0), Vec2(-5, 0)}, &c) == Approx(5.0));
+  CHECK(pathCost({Vec2(0, 0), Vec2(std::nan(""), 0)}, &c) == 0.0);
+}
+
+TEST_CASE("world: terrain walls block cells, the combined layer is cached and refused on size", "[costs]") {
+  World world(OccupancyGrid(6, 4));
+  CHECK(world.planningCosts(defaultPlannerConfig()) == nullptr);  // no costs: uniform searches
+  CostMap t(6, 4);
+  t.setWall(t.index(2, 1));
+  t.setCost(t.index(3, 1), 7.0);
+  world.setCosts(t);
+  CHECK(world.grid().blocked(2, 1));
+  const CostMap* layer = world.planningCosts(defaultPlannerConfig());
+  REQUIRE(layer != nullptr);
+  CHECK(layer->cost(3, 1) == 7.0);
+  CHECK(layer == world.planningCosts(defaultPlannerConfig()));
+  CHECK_THROWS_AS(world.setCosts(CostMap(5, 4)), std::invalid_argument);
+  const auto astar = makePlanner(Algorithm::AStar, world, defaultPlannerConfig());
+  CHECK(astar->costs() == layer);
+  // The memory estimate counts the cost layers and the costed g.
+  const MemoryEstimate plain = estimateMemory(Algorithm::AStar, 100, 100, defaultPlannerConfig());
+  const MemoryEstimate costed = estimateMemory(Algorithm::AStar, 100, 100, defaultPlannerConfig(), true);
+  CHECK(plain.costs == 0);
+  CHECK(costed.costs == 100 * 100 * (2 * 2 + 8));
+}
+
+TEST_CASE("inflation keeps a path off the walls but lets it through a one-cell door", "[costs]") {
+  // A wall across the map with a door of one cell at x = 10.
+  OccupancyGrid g(21, 21);
+  g.fillRect(0, 10, 20, 10);
+  g.setBlocked(10, 10, false);
+  World world(g);
+  PlannerConfig config = defaultPlannerConfig();
+  config.costs.inflationRadius = 4.0;
+  config.costs.costScaling = 1.0;
+  config.costs.maxCost = 20.0;
+  const auto astar = makePlanner(Algorithm::AStar, world, config);
+  const PlanResult& r = astar->plan(Query{Vec2(2, 2), Vec2(18, 18)});
+  REQUIRE(r.status == Status::Reached);
+  bool throughDoor = false;
+  for (const Vec2& p : r.path) throughDoor = throughDoor || (p.x() == 10 && p.y() == 10);
+  CHECK(throughDoor);
+  CHECK(r.cost > r.length);
+  // Without inflation the route hugs the wall; with it, the points before the door stay farther.
+  const auto plain = makePlanner(Algorithm::AStar, world, defaultPlannerConfig());  // no layer: uniform
+  const PlanResult& u = plain->plan(Query{Vec2(2, 2), Vec2(18, 18)});
+  REQUIRE(u.status == Status::Reached);
+  CHECK(u.cost == Approx(u.length));
+  auto clearance = [&](const std::vector<Vec2>& path) {
+    double sum = 0.0;
+    for (const Vec2& p : path) sum += world.distance().rhoAt(int(p.x()), int(p.y()));
+    return sum / double(path.size());
+  };
+  CHECK(clearance(r.path) > clearance(u.path));
+}
+
+TEST_CASE("cost map readers: PGM P2 and P5, PNG grey and colour", "[costs][io]") {
+  const CostMap p2 = io::parseCostMap("P2\n3 1\n255\n0 255 51\n", "a.pgm");
+  CHECK(p2.width() == 3);
+  CHECK(p2.wall(0));
+  CHECK(p2.cost(1) == 1.0);
+  CHECK(p2.cost(2) == 5.0);
+  const CostMap p5 = io::parseCostMap(std::string("P5\n2 1\n255\n") + char(255) + char(85), "b.pgm");
+  CHECK(p5.cost(1) == 3.0);
+  const CostMap png = io::parseCostMap(pngOf(3, 2, 1, {255, 0, 51, 255, 255, 85}), "c.png");
+  CHECK(png.width() == 3);
+  CHECK(png.height() == 2);
+  CHECK(png.wall(1));
+  CHECK(png.cost(2) == 5.0);
+  CHECK(png.cost(5) == 3.0);
+  const CostMap rgb = io::parseCostMap(pngOf(1, 1, 3, {51, 51, 51}), "d.png");
+  CHECK(rgb.cost(0) == 5.0);
+  // The writer's round trip.
+  CHECK(io::parseCostMap(io::formatCostPgm(p2), "e.pgm") == p2);
+}
+
+TEST_CASE("cost map readers: errors name the file, the line or offset and the value", "[costs][io]") {
+  CHECK(contains(errorOf(""), "terrain.pgm: empty file"));
+  CHECK(contains(errorOf("hello"), "neither PNG nor PGM"));
+  CHECK(contains(errorOf("P2\n2 x\n255\n"), "terrain.pgm:2: height 'x' is not a number"));
+  CHECK(contains(errorOf("P2\n2 1\n255\n1 300\n"), "pixel value '300' is not in [0, 255]"));
+  CHECK(contains(errorOf("P2\n2 2\n255\n1 3\n"), "truncated pixel data: 2 of 4 pixels"));
+  CHECK(contains(errorOf(std::string("P5\n2 1\n100\n") + char(5) + char(200)), "pixel 1 (x 1, y 0, byte offset 12) value 200 exceeds maxval 100"));
+  CHECK(contains(errorOf("P5\n100000 1\n255\n"), "width '100000' exceeds the limit"));
+  io::ReadLimits small;
+  small.maxCells = 4;
+  CHECK(contains(errorOf("P2\n3 3\n255\n", small), "exceeds the limit of 4 cells"));
+  // PNG: a broken signature tail, a truncated file, a header asking for too much.
+  std::string png = pngOf(3, 2, 1, {255, 0, 51, 255, 255, 85});
+  CHECK(contains(errorOf(png.substr(0, 20)), "bad PNG header"));
+  CHECK(contains(errorOf(png.substr(0, png.size() - 20)), "bad PNG data"));
+  std::string huge = png;
+  huge[16] = 0, huge[17] = 0, huge[18] = 0x7f, huge[19] = 0;  // IHDR width 32512
+  huge[20] = 0, huge[21] = 0, huge[22] = 0x7f, huge[23] = 0;  // and height
+  CHECK(contains(errorOf(huge, small), "exceeds the limit of 4 cells"));
+  CHECK(contains(errorOf(huge), "cells"));  // 1.03 G cells: over the default limit too
+}

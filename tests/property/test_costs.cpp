@@ -1,0 +1,153 @@
+// Terrain costs on seeded random trap maps: A* (4- and 8-connected) under costs finds the cost of
+// a reference Dijkstra in doubles (relative 1e-9: the search adds integers whose only rounding is
+// the diagonal, sqrt 2 to 5.4e-11 a step), and reports it as PlanResult::cost; JPS and Theta*
+// run the costed A*; the hybrid's A* parts use the costs. Inflation: monotone in cost-scaling.
+#include "reference.hpp"
+
+#include "fieldstar/fieldstar.hpp"
+#include "fieldstar/path.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <string>
+
+using namespace fieldstar;
+
+namespace {
+
+// Patches of cost 1..40 over a cost-1 ground, and per-cell noise in a quarter of the cells.
+CostMap randomCosts(const OccupancyGrid& g, std::uint64_t seed) {
+  SplitMix64 rng(seed ^ 0xC057C057ull);
+  CostMap c(g.width(), g.height());
+  const int patches = int(rng.below(8));
+  for (int k = 0; k < patches; ++k) {
+    const int x0 = int(rng.below(std::uint64_t(g.width()))), y0 = int(rng.below(std::uint64_t(g.height())));
+    const int x1 = x0 + int(rng.below(20)), y1 = y0 + int(rng.below(20));
+    c.fillRect(x0, y0, x1, y1, 1.0 + 39.0 * rng.uniform());
+  }
+  for (std::size_t i = 0; i < c.cellCount(); ++i)
+    if (rng.below(4) == 0) c.setCost(i, 1.0 + 9.0 * rng.uniform());
+  return c;
+}
+
+bool close(double a, double b) {
+  if (std::isinf(a) || std::isinf(b)) return a == b;
+  return std::abs(a - b) <= 1e-9 * std::max(1.0, std::abs(b));
+}
+
+}  // namespace
+
+TEST_CASE("costs: A*, JPS and Theta* under random terrain costs equal a reference Dijkstra", "[property][costs]") {
+  constexpr int kMaps = 300;
+  int reached = 0;
+  for (int seed = 0; seed < kMaps; ++seed) {
+    const fsref::TrapMap m = fsref::trapMap(std::uint64_t(seed) + 7000, 20, 50);
+    const CostMap costs = randomCosts(m.grid, std::uint64_t(seed));
+    const Query q{centreOf(m.start), centreOf(m.goal)};
+    for (int connectivity : {4, 8}) {
+      AStarParams p;
+      p.connectivity = connectivity;
+      p.heuristic = connectivity == 4 ? Heuristic::Manhattan : Heuristic::Octile;
+      const double expected = fsref::costedDijkstra(m.grid, costs, m.start, m.goal, connectivity);
+      AStarPlanner astar(m.grid, p);
+      astar.setCosts(&costs);
+      const PlanResult& r = astar.plan(q);
+      INFO("seed " << seed << ", " << connectivity << "-connected, expected " << expected);
+      REQUIRE((r.status == Status::Reached) == std::isfinite(expected));
+      if (r.status != Status::Reached) continue;
+      ++reached;
+      REQUIRE(astar.search().costed());
+      REQUIRE(close(astar.search().routeCost(), expected));
+      REQUIRE(close(r.cost, expected));  // pathCost of the route: the line integral
+      REQUIRE(validatePath(m.grid, r.path, q.start, q.goal).valid);
+      if (connectivity == 8) {
+        JpsPlanner jps(m.grid, p);
+        jps.setCosts(&costs);
+        REQUIRE(jps.plan(q).status == Status::Reached);
+        REQUIRE(jps.search().kind() == SearchKind::AStar);  // JPS runs the costed A*
+        REQUIRE(close(jps.result().cost, expected));
+        ThetaStarPlanner theta(m.grid, p);
+        theta.setCosts(&costs);
+        REQUIRE(theta.plan(q).status == Status::Reached);
+        REQUIRE(close(theta.result().cost, expected));
+      }
+    }
+  }
+  REQUIRE(reached > kMaps);  // most maps connect start and goal
+}
+
+TEST_CASE("costs: uniform cost 1 gives the uncosted A*'s lengths; the heuristic weight 0 is Dijkstra", "[property][costs]") {
+  for (int seed = 0; seed < 100; ++seed) {
+    const fsref::TrapMap m = fsref::trapMap(std::uint64_t(seed) + 9100, 20, 50);
+    const CostMap ones(m.grid.width(), m.grid.height());
+    const Query q{centreOf(m.start), centreOf(m.goal)};
+    AStarPlanner plain(m.grid);
+    AStarPlanner costed(m.grid);
+    costed.setCosts(&ones);
+    const PlanResult& a = plain.plan(q);
+    const PlanResult& b = costed.plan(q);
+    INFO("seed " << seed);
+    REQUIRE(a.status == b.status);
+    if (a.status != Status::Reached) continue;
+    REQUIRE(close(plain.search().routeCost(), costed.search().routeCost()));
+    REQUIRE(close(a.cost, a.length));  // without costs the cost is the length
+    REQUIRE(close(b.cost, a.length));
+  }
+}
+
+TEST_CASE("costs: the hybrid's A* parts use the costs and its cost is reported", "[property][costs]") {
+  int compared = 0;
+  for (int seed = 0; seed < 60; ++seed) {
+    const fsref::TrapMap m = fsref::trapMap(std::uint64_t(seed) + 9300, 20, 50);
+    CostMap costs = randomCosts(m.grid, std::uint64_t(seed) + 1);
+    World world(m.grid);
+    world.setCosts(costs);
+    PlannerConfig config = defaultPlannerConfig();
+    const auto hybrid = makePlanner(Algorithm::Hybrid, world, config);
+    REQUIRE(hybrid->costs() != nullptr);
+    const Query q{centreOf(m.start), centreOf(m.goal)};
+    const PlanResult& r = hybrid->plan(q);
+    const double best = fsref::costedDijkstra(m.grid, *world.planningCosts(config), m.start, m.goal, 8);
+    INFO("seed " << seed);
+    REQUIRE((r.status == Status::Reached) == std::isfinite(best));
+    if (r.status != Status::Reached) continue;
+    REQUIRE(close(r.cost, pathCost(r.path, world.planningCosts(config))));
+    // Any-angle segments may cut a grid route's cost a little; never far below the optimum.
+    REQUIRE(r.cost >= 0.7 * best);
+    ++compared;
+  }
+  REQUIRE(compared > 30);
+}
+
+TEST_CASE("costs: inflation never rises with a larger cost-scaling and is maxCost within the radius", "[property][costs]") {
+  for (int seed = 0; seed < 40; ++seed) {
+    const fsref::TrapMap m = fsref::trapMap(std::uint64_t(seed) + 9500, 20, 50);
+    const DistanceField field(m.grid);
+    CostParams p;
+    p.inflationRadius = 6.0;
+    p.maxCost = 30.0;
+    const double radius = 0.25 * double(seed % 5);
+    CostMap previous;
+    for (double k : {0.0, 0.1, 0.5, 1.0, 2.0, 5.0, 20.0, 1000.0}) {
+      p.costScaling = k;
+      const CostMap c = combineCosts(nullptr, m.grid, &field, p, radius);
+      for (int y = 0; y < m.grid.height(); ++y)
+        for (int x = 0; x < m.grid.width(); ++x) {
+          const std::size_t i = c.index(x, y);
+          INFO("seed " << seed << ", K " << k << ", cell " << x << "," << y);
+          if (m.grid.blocked(x, y)) {
+            REQUIRE(c.wall(i));
+            continue;
+          }
+          const double d = field.rhoAt(x, y);
+          REQUIRE(c.cost(i) >= 1.0);
+          REQUIRE(c.cost(i) <= p.maxCost);
+          if (d >= p.inflationRadius) REQUIRE(c.cost(i) == 1.0);
+          if (d < p.inflationRadius && d <= radius) REQUIRE(c.cost(i) == p.maxCost);
+          if (!previous.empty()) REQUIRE(c.raw(i) <= previous.raw(i));
+        }
+      previous = c;
+    }
+  }
+}
