@@ -145,6 +145,8 @@ Status GridSearch::runAStar(std::int64_t budget, EventSink* sink, Algorithm tag,
   constexpr std::uint64_t stepCost[8] = {kStraight, kStraight, kStraight, kStraight,
                                          kDiagonal, kDiagonal, kDiagonal, kDiagonal};
   constexpr std::uint32_t moveMask = Connectivity == 4 ? 0x0fu : 0xffu;
+  // Costed h is 2 kScale times larger: shifted so that the 32-bit tie still orders far cells.
+  constexpr int kCostedTieShift = 9;
   const std::uint16_t opened = openStamp(), closed = closedStamp();
   OpenList open(*this);
   const std::int64_t maxExpansions = params_.maxExpansions;
@@ -199,7 +201,7 @@ Status GridSearch::runAStar(std::int64_t budget, EventSink* sink, Algorithm tag,
         else gs[nb] = packGs(gNew, opened);
         parents[nb] = cur;
         const std::uint64_t hw = open.fAt(heapPos[nb]) - gOld;
-        open.siftUp(heapPos[nb], gNew + hw, tieOf(hw), nb);
+        open.siftUp(heapPos[nb], gNew + hw, tieOf(Costed ? hw >> kCostedTieShift : hw), nb);
       } else {
         const std::uint64_t hw = heuristicAt<H, Costed>(cx + kMoveDx[d], cy + kMoveDy[d]);
         if constexpr (Costed) {
@@ -209,7 +211,7 @@ Status GridSearch::runAStar(std::int64_t budget, EventSink* sink, Algorithm tag,
           gs[nb] = packGs(gNew, opened);
         }
         parents[nb] = cur;
-        open.push(gNew + hw, tieOf(hw), nb);
+        open.push(gNew + hw, tieOf(Costed ? hw >> kCostedTieShift : hw), nb);
         if constexpr (!Costed) {
           if (nb == goalCell_) {  // generated: no path can beat it (see the class comment)
             found_ = true;

@@ -694,7 +694,7 @@ TEST_CASE("plan --costs: the JSON cost beside the length, A* around dear terrain
   const double cost = costed["cost"].get<double>(), length = costed["length"].get<double>();
   CHECK(length > plain["length"].get<double>());  // the detour over the cheap top row
   CHECK(cost < 5.0 * plain["length"].get<double>());
-  CHECK(cost >= length);
+  CHECK(cost == Approx(length));  // the top row is all open ground
   bool viaTop = false;
   for (const json& p : costed["path"]) viaTop = viaTop || (p[0].get<double>() == 10.0 && p[1].get<double>() == 0.0);
   CHECK(viaTop);
@@ -707,7 +707,9 @@ TEST_CASE("plan --costs: the JSON cost beside the length, A* around dear terrain
   writeText(small, "P2\n2 2\n255\n255 255 255 255\n");
   requireUsageError("plan " + base + " --costs " + quote(small), {"--costs", "small.pgm", "2x2", "20x9"});
   const std::string broken = tmpPath("broken.pgm");
-  writeText(broken, "P2\n20 9\n255\n1 2 x\n");
-  requireUsageError("plan " + base + " --costs " + quote(broken), {"broken.pgm:4", "'x'"});
+  std::string bad = "P2\n20 9\n255\n";
+  for (int k = 0; k < 180; ++k) bad += k == 42 ? "x\n" : "255\n";
+  writeText(broken, bad);
+  requireUsageError("plan " + base + " --costs " + quote(broken), {"broken.pgm:46", "'x'"});
   requireUsageError("plan " + base + " --max-cost 0.5", {"max-cost", "0.5"});
 }

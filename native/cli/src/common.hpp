@@ -2,6 +2,7 @@
 #pragma once
 
 #include "fieldstar/fieldstar.hpp"
+#include "fieldstar/io/read_error.hpp"
 #include "fieldstar/io/run_json.hpp"
 
 #include <cstdint>
