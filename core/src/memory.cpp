@@ -71,9 +71,13 @@ double memoryBytesPerCell(Algorithm a) {
 MemoryEstimate estimateMemory(Algorithm a, long long width, long long height, const PlannerConfig& config, bool terrain) {
   const double cells = double(std::max(0LL, width)) * double(std::max(0LL, height));
   MemoryEstimate e;
-  e.grid = saturate(cells * kGridBytes);
+  // A robot radius adds the inflated grids (centres, cells: 1 byte each), the distance transform
+  // they are built from (4 bytes, while building) and the copy made on the way (1 byte).
+  const double inflation = config.footprint.radius > 0.0 ? 7.0 : 0.0;
+  e.grid = saturate(cells * (kGridBytes + inflation));
+  if (needsField(a)) e.field = saturate(cells * kFieldBytes);
   const bool inflate = config.costs.inflationRadius > 0.0;
-  if (needsField(a) || inflate) e.field = saturate(cells * kFieldBytes);  // inflation reads rho
+  if (inflate) e.field = saturate(cells * kFieldBytes);  // the inflation cost reads rho
   if (terrain || inflate)
     e.costs = saturate(cells * (double(CostMap::bytesPerCell()) * (terrain ? 2.0 : 1.0) +
                                 searchesOf(a) * double(GridSearch::costedBytesPerCell())));

@@ -99,6 +99,14 @@ class Planner {
   /// hybrid's escapes and hedge) minimise the cost; every planner reports it (PlanResult::cost).
   void setCosts(const CostMap* costs) { costs_ = costs; }
   const CostMap* costs() const { return costs_; }
+  /// Plans for a robot disc of `radius` on the inflated grid it was made with (makePlanner):
+  /// reset() then also refuses a start or goal point closer than `radius` to an obstacle of `map`
+  /// (the uninflated grid, which must outlive the planner) and says so.
+  void setFootprint(const OccupancyGrid& map, double radius) {
+    map_ = &map;
+    radius_ = radius;
+  }
+  double footprintRadius() const { return radius_; }
 
  protected:
   Planner(const OccupancyGrid& grid, Algorithm algorithm);
@@ -129,7 +137,10 @@ class Planner {
   const CostMap* costs_ = nullptr;
 
  private:
+  std::string footprintMessage(Status s) const;
   Algorithm algorithm_;
+  const OccupancyGrid* map_ = nullptr;
+  double radius_ = 0.0;
 };
 
 /// Sum of the segment lengths of a polyline [cells].

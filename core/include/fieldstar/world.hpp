@@ -1,6 +1,7 @@
 // fieldstar: a map with its distance field, and a factory for every planner on it.
 #pragma once
 
+#include "fieldstar/clearance.hpp"
 #include "fieldstar/config.hpp"
 #include "fieldstar/costs.hpp"
 #include "fieldstar/field.hpp"
@@ -48,6 +49,10 @@ class World {
   /// map, the terrain or those parameters change; nullptr when there is neither terrain nor
   /// inflation (the uniform searches run unchanged).
   const CostMap* planningCosts(const PlannerConfig& config) const;
+  /// The grid a planner for a robot disc of `radius` searches: planningGrid() inflated for it
+  /// (inflateForRadius, clearance.hpp); planningGrid() itself for radius 0. Cached per inflation
+  /// kind until the radius or the grid changes.
+  const OccupancyGrid& searchGrid(double radius, Inflation inflation) const;
 
   /// Time the last distance-field build took [ms]; 0 while no field has been needed.
   double fieldBuildMs() const { return fieldBuildMs_; }
@@ -84,6 +89,14 @@ class World {
   mutable double combinedRadius_ = 0.0;
   mutable std::uint64_t combinedGridRevision_ = 0;
   mutable std::uint64_t combinedTerrainRevision_ = 0;
+  // searchGrid()'s cache, one per Inflation: a pure function of planningGrid() and the radius.
+  struct Inflated {
+    double radius = 0.0;
+    std::uint64_t revision = 0;  ///< planningGrid()'s revision it was built from
+    bool built = false;
+    OccupancyGrid grid;
+  };
+  mutable Inflated inflated_[2];
 };
 
 /// A planner of the given kind on `world` (which must outlive it). Algorithm::ModifiedAStar

@@ -13,7 +13,8 @@
 //   "costs": {"file": "terrain.pgm", "regions": [{"rect": [x0,y0,x1,y1], "cost": 4}]}
 //          | [{"rect": [x0,y0,x1,y1], "cost": 4}, ...]    (terrain costs, fieldstar/costs.hpp;
 //            the file is a PGM or PNG of the map's size; regions paint over it, cost in [1, 255])
-//   "robot": {"radius": 0.5, "speed": 4},                       (cells, cells/s; for simulate)
+//   "robot": {"radius": 0.5, "speed": 4},                       (cells, cells/s; for simulate; a given
+//                                                                radius is also every planner's `radius`)
 //   "moving": [{"radius": 1, "path": [[x, y], ...], "speed": 2}],  (ping-pong discs; simulate)
 //   "parameters": {"repulsive-gain": 500, "connectivity": 8, "heuristic": "octile", "mode": "robust", ...},
 //   "expected": {"astar": "reached", "apf": "local_minimum", "hybrid": "reached",
