@@ -96,8 +96,38 @@ const OccupancyGrid& World::searchGrid(double radius, Inflation inflation) const
 std::string World::sizeText() const { return std::to_string(grid_.width()) + "x" + std::to_string(grid_.height()); }
 
 void World::requireMemoryFor(Algorithm algorithm, const PlannerConfig& config) const {
-  requireMemory(estimateMemory(algorithm, grid_.width(), grid_.height(), config), memoryLimitMB_,
+  requireMemory(estimateMemory(algorithm, grid_.width(), grid_.height(), config, !terrain_.empty()), memoryLimitMB_,
                 std::string(algorithmName(algorithm)) + " on a " + sizeText() + " map");
+}
+
+void World::setCosts(CostMap terrain) {
+  if (!terrain.empty()) {
+    OccupancyGrid grid = grid_;
+    blockWalls(grid, terrain);  // checks the size
+    if (!(grid == grid_)) setGrid(std::move(grid));
+  }
+  terrain_ = std::move(terrain);
+  combinedReady_ = false;
+}
+
+const CostMap* World::planningCosts(const PlannerConfig& config) const {
+  const bool inflate = config.costs.inflationRadius > 0.0;
+  if (terrain_.empty() && !inflate) return nullptr;
+  const OccupancyGrid& grid = planningGrid();
+  const CostParams& p = config.costs;
+  const bool same = combinedReady_ && combinedGridRevision_ == grid.revision() &&
+                    combinedTerrainRevision_ == terrain_.revision() && combinedRadius_ == config.footprint.radius &&
+                    combinedParams_.inflationRadius == p.inflationRadius &&
+                    combinedParams_.costScaling == p.costScaling && combinedParams_.maxCost == p.maxCost;
+  if (!same) {
+    combined_ = combineCosts(terrainCosts(), grid, inflate ? &distance() : nullptr, p, config.footprint.radius);
+    combinedReady_ = true;
+    combinedGridRevision_ = grid.revision();
+    combinedTerrainRevision_ = terrain_.revision();
+    combinedRadius_ = config.footprint.radius;
+    combinedParams_ = p;
+  }
+  return &combined_;
 }
 
 std::unique_ptr<Planner> makePlanner(Algorithm algorithm, const World& world, const PlannerConfig& config) {
@@ -130,6 +160,7 @@ std::unique_ptr<Planner> makePlanner(Algorithm algorithm, const World& world, co
     case Algorithm::Hybrid: planner = std::make_unique<FusionPlanner>(cells(), world.distance(), c); break;
   }
   if (planner != nullptr && radius > 0.0) planner->setFootprint(world.planningGrid(), radius);
+  if (planner != nullptr) planner->setCosts(world.planningCosts(config));  // nullptr: uniform
   return planner;
 }
 

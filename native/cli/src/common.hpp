@@ -2,6 +2,7 @@
 #pragma once
 
 #include "fieldstar/fieldstar.hpp"
+#include "fieldstar/io/read_error.hpp"
 #include "fieldstar/io/run_json.hpp"
 
 #include <cstdint>
@@ -45,6 +46,10 @@ bool parseDouble(const std::string& text, double& out);
 Cell parseCellFlag(const std::string& flag, const std::string& value);
 /// Throws UsageError when `c` is outside `grid` or blocked; `what` is "start" or "goal".
 void requireFreeCell(const OccupancyGrid& grid, Cell c, const std::string& what);
+
+/// `--costs FILE`: reads the cost map (PGM or PNG, fieldstar/io/costmap.hpp) into `world`; a size
+/// that does not match the map is a UsageError naming the flag and the file. "" does nothing.
+void applyCostsFlag(World& world, const std::string& path, const io::ReadLimits& limits);
 
 /// Exit code for a finished run.
 int exitCodeFor(Status s);
