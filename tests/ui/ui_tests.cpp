@@ -1231,7 +1231,8 @@ TEST_CASE("a dropped .map, .pgm, .png or scenario .json loads; a bad file leaves
   s = h.state();
   REQUIRE(s["notices"].size() == 3);
   CHECK(s["notices"][0].get<std::string>().find("broken.map") != std::string::npos);
-  CHECK(s["notices"][1].get<std::string>().find("could not load photo.png: not a PNG") != std::string::npos);
+  CHECK(s["notices"][1].get<std::string>().find("could not load photo.png: photo.png") != std::string::npos);
+  CHECK(s["notices"][1].get<std::string>().find("bad PNG header") != std::string::npos);  // the cost-map reader's decoder
   CHECK(s["notices"][2].get<std::string>().find("notes.txt: not a .map, .pgm, .png or scenario .json file") != std::string::npos);
   CHECK(h.app().world().grid().width() == 4);
 }

@@ -9,5 +9,5 @@ add_library(fieldstar_app STATIC
 target_include_directories(fieldstar_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fieldstar_app
   PUBLIC fieldstar_core fieldstar_io fieldstar_assets fieldstar_ui_deps nlohmann_json::nlohmann_json
-  PRIVATE fieldstar_warnings fieldstar_stb)
+  PRIVATE fieldstar_warnings)
 target_compile_features(fieldstar_app PUBLIC cxx_std_17)

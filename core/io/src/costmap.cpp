@@ -36,7 +36,9 @@ CostMap fromImage(const GreyImage& image, const std::string& source) {
   }
 }
 
-CostMap parsePng(std::string_view bytes, const std::string& source, const ReadLimits& limits) {
+}  // namespace
+
+GreyImage parsePngGrey(std::string_view bytes, const std::string& source, const ReadLimits& limits) {
   if (bytes.size() > std::size_t(std::numeric_limits<int>::max()))
     throw ReadError(source, 0, "PNG of " + std::to_string(bytes.size()) + " bytes is too large");
   const auto* data = reinterpret_cast<const stbi_uc*>(bytes.data());
@@ -66,9 +68,13 @@ CostMap parsePng(std::string_view bytes, const std::string& source, const ReadLi
   if (lw != w || lh != h) throw ReadError(source, 0, "PNG size changed between header and data");
   image.width = w;
   image.height = h;
-  return fromImage(image, source);
+  return image;
 }
 
+namespace {
+CostMap parsePng(std::string_view bytes, const std::string& source, const ReadLimits& limits) {
+  return fromImage(parsePngGrey(bytes, source, limits), source);
+}
 }  // namespace
 
 CostMap parseCostMap(std::string_view bytes, const std::string& source, const ReadLimits& limits) {

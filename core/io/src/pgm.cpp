@@ -144,4 +144,13 @@ std::string formatPgm(const OccupancyGrid& grid) {
   return out;
 }
 
+OccupancyGrid occupancyFromGrey(const GreyImage& image, double freeThreshold) {
+  OccupancyGrid grid(image.width, image.height);
+  const double threshold = freeThreshold * double(image.maxval);
+  for (std::size_t i = 0; i < image.values.size() && i < grid.cellCount(); ++i)
+    if (double(image.values[i]) < threshold)
+      grid.setBlocked(int(i % std::size_t(image.width)), int(i / std::size_t(image.width)));
+  return grid;
+}
+
 }  // namespace fieldstar::io

@@ -4,12 +4,17 @@
 #pragma once
 
 #include "fieldstar/costs.hpp"
+#include "fieldstar/io/pgm.hpp"
 #include "fieldstar/io/read_error.hpp"
 
 #include <string>
 #include <string_view>
 
 namespace fieldstar::io {
+
+/// The grey pixels of a PNG (8- or 16-bit; colour turned grey by stb's luma, alpha ignored); the
+/// limits checked from the header before stb allocates; errors name the source and the problem.
+GreyImage parsePngGrey(std::string_view bytes, const std::string& source, const ReadLimits& limits = {});
 
 /// PNG when the bytes start with the PNG signature, else PGM. Limits (ReadLimits) are checked
 /// from the header before any pixel is allocated; every error names the source, the line or byte

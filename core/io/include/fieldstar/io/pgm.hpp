@@ -27,6 +27,10 @@ GreyImage parsePgmGrey(std::string_view bytes, const std::string& source, const 
 OccupancyGrid parsePgm(std::string_view bytes, const std::string& source, double freeThreshold = 0.5,
                        const ReadLimits& limits = {});
 
+/// The occupancy of a grey image by parsePgm's rule (blocked when value / maxval < freeThreshold),
+/// for images read another way (a PNG through parsePngGrey).
+OccupancyGrid occupancyFromGrey(const GreyImage& image, double freeThreshold = 0.5);
+
 /// Binary P5, free = 255, blocked = 0.
 std::string formatPgm(const OccupancyGrid& grid);
 
