@@ -34,5 +34,7 @@ endforeach()
 target_include_directories(fieldstar_stb SYSTEM INTERFACE "${CMAKE_CURRENT_BINARY_DIR}/stb")
 target_link_libraries(fieldstar_io PRIVATE $<BUILD_INTERFACE:fieldstar_stb>)
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-  set_source_files_properties(io/src/svg_png.cpp io/src/costmap.cpp PROPERTIES COMPILE_OPTIONS "-w")
+  # stb passes a null pointer with a zero length to memcpy on an empty PNG chunk (harmless, but
+  # UBSan's nonnull-attribute check aborts on it): that one check is off for its two files.
+  set_source_files_properties(io/src/svg_png.cpp io/src/costmap.cpp PROPERTIES COMPILE_OPTIONS "-w;-fno-sanitize=nonnull-attribute")
 endif()
