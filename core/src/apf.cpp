@@ -54,7 +54,7 @@ ApfPlannerBase::ApfPlannerBase(const OccupancyGrid& grid, const DistanceField& d
 }
 
 void ApfPlannerBase::start(const Query& query) {
-  field_ = PotentialField(*distance_, fieldParams_, query.goal);
+  field_ = PotentialField(*distance_, fieldParams_, query.goal).withCosts(costs());
   result_.path.push_back(query.start);
   result_.segments = {Segment{algorithm(), 0, 0}};
   bestPotential_ = field_.potential(query.start);

@@ -12,9 +12,7 @@ constexpr double kInvSqrt2 = 0.70710678118654752;
 BasinMap::BasinMap(const OccupancyGrid& grid) : grid_(&grid), width_(grid.width()) {}
 
 void BasinMap::reset(const PotentialField& field) {
-  distance_ = &field.distance();
-  params_ = field.params();
-  goal_ = field.goal();
+  field_ = field;
   if (sink_.size() != grid_->cellCount() || width_ != grid_->width()) {
     width_ = grid_->width();
     sink_.assign(grid_->cellCount(), kNone);
@@ -29,19 +27,7 @@ void BasinMap::reset(const PotentialField& field) {
 }
 
 double BasinMap::potentialAt(std::uint32_t cell) const {
-  const int x = int(cell % std::uint32_t(width_)), y = int(cell / std::uint32_t(width_));
-  // The field's own formulas at the cell centre (PotentialField without the bilinear sample).
-  const double dx = double(x) - goal_.x(), dy = double(y) - goal_.y();
-  const double d = std::sqrt(dx * dx + dy * dy);
-  const double xi = params_.attractiveGain, ds = params_.attractiveDistance;
-  const double attractive = d <= ds ? 0.5 * xi * d * d : ds * xi * d - 0.5 * xi * ds * ds;
-  const double rho = std::max(double(distance_->rhoAt(x, y)), params_.minimumDistance);
-  double repulsive = 0.0;
-  if (rho < params_.influenceDistance) {
-    const double t = 1.0 / rho - 1.0 / params_.influenceDistance;
-    repulsive = 0.5 * params_.repulsiveGain * t * t;
-  }
-  return attractive + repulsive;
+  return field_->potentialAtCell(int(cell % std::uint32_t(width_)), int(cell / std::uint32_t(width_)));
 }
 
 std::uint32_t BasinMap::downhill(std::uint32_t cell) const {
@@ -73,7 +59,7 @@ std::uint32_t BasinMap::downhill(std::uint32_t cell) const {
 }
 
 std::uint32_t BasinMap::sinkOf(std::uint32_t cell) {
-  if (distance_ == nullptr || cell >= sink_.size() || grid_->cells()[cell] != 0) return kNone;
+  if (!field_ || cell >= sink_.size() || grid_->cells()[cell] != 0) return kNone;
   walk_.clear();
   std::uint32_t c = cell;
   std::uint32_t sink = kNone;
@@ -101,7 +87,7 @@ std::uint32_t BasinMap::sinkOf(std::uint32_t cell) {
 
 std::vector<Cell> BasinMap::descent(Cell from) {
   std::vector<Cell> out;
-  if (!grid_->inBounds(from) || grid_->blocked(from) || distance_ == nullptr) return out;
+  if (!grid_->inBounds(from) || grid_->blocked(from) || !field_) return out;
   std::uint32_t c = index(from);
   for (std::size_t guard = 0; guard <= sink_.size(); ++guard) {
     out.push_back(cellAt(c));

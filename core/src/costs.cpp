@@ -118,35 +118,35 @@ double cellCost(const CostMap& costs, double px, double py) {
 }
 }  // namespace
 
+double segmentCost(const Vec2& a, const Vec2& b, const CostMap* costs) {
+  const double len = (b - a).norm();
+  if (!std::isfinite(len)) return 0.0;
+  if (costs == nullptr || !(len > 0.0)) return len;
+  // The parameters where the segment crosses a cell edge (x or y = n + 0.5), then each piece at
+  // the cost of the cell holding its midpoint. Bounded by the cells the segment spans.
+  std::vector<double> cuts{0.0, 1.0};
+  const double dims[2] = {double(costs->width()), double(costs->height())};
+  for (int axis = 0; axis < 2; ++axis) {
+    const double from = a[axis], to = b[axis];
+    if (from == to) continue;
+    // Only edges within the map matter: every cell beyond costs 1, so no cut is needed there.
+    const double lo = std::max(std::min(from, to), -1.0), hi = std::min(std::max(from, to), dims[axis] + 1.0);
+    for (double e = std::floor(lo - 0.5) + 1.5; e < hi; e += 1.0) cuts.push_back((e - from) / (to - from));
+  }
+  std::sort(cuts.begin(), cuts.end());
+  double total = 0.0;
+  for (std::size_t c = 0; c + 1 < cuts.size(); ++c) {
+    const double t0 = cuts[c], t1 = cuts[c + 1];
+    if (!(t1 > t0)) continue;
+    const double tm = 0.5 * (t0 + t1);
+    total += (t1 - t0) * len * cellCost(*costs, a.x() + tm * (b.x() - a.x()), a.y() + tm * (b.y() - a.y()));
+  }
+  return total;
+}
+
 double pathCost(const std::vector<Vec2>& path, const CostMap* costs) {
   double total = 0.0;
-  std::vector<double> cuts;
-  for (std::size_t k = 0; k + 1 < path.size(); ++k) {
-    const Vec2 a = path[k], b = path[k + 1];
-    const double len = (b - a).norm();
-    if (costs == nullptr || !(len > 0.0) || !std::isfinite(len)) {
-      if (std::isfinite(len)) total += len;
-      continue;
-    }
-    // The parameters where the segment crosses a cell edge (x or y = n + 0.5), then each piece at
-    // the cost of the cell holding its midpoint. Bounded by the cells the segment spans.
-    cuts.assign({0.0, 1.0});
-    const double dims[2] = {double(costs->width()), double(costs->height())};
-    for (int axis = 0; axis < 2; ++axis) {
-      const double from = a[axis], to = b[axis];
-      if (from == to) continue;
-      // Only edges within the map matter: every cell beyond costs 1, so no cut is needed there.
-      const double lo = std::max(std::min(from, to), -1.0), hi = std::min(std::max(from, to), dims[axis] + 1.0);
-      for (double e = std::floor(lo - 0.5) + 1.5; e < hi; e += 1.0) cuts.push_back((e - from) / (to - from));
-    }
-    std::sort(cuts.begin(), cuts.end());
-    for (std::size_t c = 0; c + 1 < cuts.size(); ++c) {
-      const double t0 = cuts[c], t1 = cuts[c + 1];
-      if (!(t1 > t0)) continue;
-      const double tm = 0.5 * (t0 + t1);
-      total += (t1 - t0) * len * cellCost(*costs, a.x() + tm * (b.x() - a.x()), a.y() + tm * (b.y() - a.y()));
-    }
-  }
+  for (std::size_t k = 0; k + 1 < path.size(); ++k) total += segmentCost(path[k], path[k + 1], costs);
   return total;
 }
 

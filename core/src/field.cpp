@@ -1,9 +1,13 @@
 // fieldstar: distance transform and Khatib's potential field.
 #include "fieldstar/field.hpp"
 
+#include "fieldstar/costs.hpp"
+
 #include "fieldstar/checked.hpp"
 
 #include <algorithm>
+#include <stdexcept>
+#include <string>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -278,7 +282,60 @@ PotentialField::PotentialField(const DistanceField& distance, const FieldParams&
 PotentialField PotentialField::withRepulsiveScale(double factor) const {
   FieldParams p = params_;
   p.repulsiveGain *= factor;
-  return PotentialField(*distance_, p, goal_);
+  return PotentialField(*distance_, p, goal_).withCosts(costs_);
+}
+
+PotentialField PotentialField::withCosts(const CostMap* costs) const {
+  if (costs != nullptr && (costs->width() != distance_->width() || costs->height() != distance_->height()))
+    throw std::invalid_argument("PotentialField::withCosts: the cost layer is " + std::to_string(costs->width()) + "x" +
+                                std::to_string(costs->height()) + ", the field " + std::to_string(distance_->width()) +
+                                "x" + std::to_string(distance_->height()));
+  PotentialField f = *this;
+  f.costs_ = costs;
+  return f;
+}
+
+double PotentialField::sampleCost(const Vec2& p, Vec2* gradient) const {
+  const int w = costs_->width(), h = costs_->height();
+  const double px = std::clamp(p.x(), 0.0, double(w - 1)), py = std::clamp(p.y(), 0.0, double(h - 1));
+  const int x0 = std::min(clampToInt(std::floor(px), 0, w - 1), std::max(w - 2, 0));
+  const int y0 = std::min(clampToInt(std::floor(py), 0, h - 1), std::max(h - 2, 0));
+  const int x1 = std::min(x0 + 1, w - 1), y1 = std::min(y0 + 1, h - 1);
+  const double fx = px - x0, fy = py - y0;
+  double c[4] = {costs_->cost(x0, y0), costs_->cost(x1, y0), costs_->cost(x0, y1), costs_->cost(x1, y1)};
+  double dearest = 0.0;
+  for (double v : c) dearest = std::max(dearest, v);
+  if (dearest == 0.0) dearest = 1.0;  // all four corners walls: no slope
+  for (double& v : c)
+    if (v == 0.0) v = dearest;
+  if (gradient != nullptr) {
+    // The exact derivative of the bilinear patch (zero along an axis the map is one cell wide in).
+    *gradient = Vec2(x1 > x0 ? (1 - fy) * (c[1] - c[0]) + fy * (c[3] - c[2]) : 0.0,
+                     y1 > y0 ? (1 - fx) * (c[2] - c[0]) + fx * (c[3] - c[1]) : 0.0);
+  }
+  return (1 - fx) * (1 - fy) * c[0] + fx * (1 - fy) * c[1] + (1 - fx) * fy * c[2] + fx * fy * c[3];
+}
+
+double PotentialField::costPotential(const Vec2& p) const {
+  return hasCostTerm() ? params_.costGain * (sampleCost(p, nullptr) - 1.0) : 0.0;
+}
+
+Vec2 PotentialField::costForce(const Vec2& p) const {
+  if (!hasCostTerm()) return Vec2::Zero();
+  Vec2 g = Vec2::Zero();
+  sampleCost(p, &g);
+  return -params_.costGain * g;
+}
+
+double PotentialField::costPotentialAtCell(int x, int y) const {
+  if (!hasCostTerm()) return 0.0;
+  const double c = costs_->cost(x, y);
+  return c > 0.0 ? params_.costGain * (c - 1.0) : 0.0;
+}
+
+double PotentialField::potentialAtCell(int x, int y) const {
+  return attractivePotential(Vec2(double(x), double(y))) + repulsiveForRho(distance_->rhoAt(x, y)) +
+         costPotentialAtCell(x, y);
 }
 
 double PotentialField::attractivePotential(const Vec2& p) const {

@@ -99,10 +99,12 @@ void FusionPlanner::start(const Query& query) {
   escapeBasin_.clear();
   rawPath_.clear();
   hedgeStarted_ = hedgeWon_ = false;
-  // With costs every A* part minimises the cost: the escapes and the hedge (the APF descent
-  // itself stays cost-blind, docs/algorithm.md "Terrain costs").
+  // With costs every A* part minimises the cost (the escapes and the hedge) and the APF parts
+  // descend the cost potential too (cost-gain; docs/algorithm.md "Terrain costs").
   astar_.setCosts(costs_);
   hedge_.setCosts(costs_);
+  apf_.setCosts(costs_);
+  stretch_.setCosts(costs_);
   for (Planner* p : std::initializer_list<Planner*>{&apf_, &stretch_, &astar_}) p->setTermination(termination_);
   startApf(query.start);
 }
@@ -200,7 +202,7 @@ void FusionPlanner::onCertified() {
   std::vector<Vec2> path = hedgeRoute();
   std::vector<Segment> segments = {Segment{Algorithm::AStar, 0, int(path.size()) - 1}};
   const double raw = pathLength(path);
-  if (config_.fusion.shortenPath) applyShortcuts(shortcutPath(*grid_, *distance_, path, config_.fusion.shortcutClearance), path, segments);
+  if (config_.fusion.shortenPath) applyShortcuts(shortcutPath(*grid_, *distance_, path, config_.fusion.shortcutClearance, costs_), path, segments);
   if (measureOf(path) >= certifyMeasure_) {
     finish(Status::Reached, message_);
     return;
@@ -226,7 +228,7 @@ std::vector<Vec2> FusionPlanner::hedgeRoute() const {
 }
 
 void FusionPlanner::shorten() {
-  const std::vector<int> kept = shortcutPath(*grid_, *distance_, result_.path, config_.fusion.shortcutClearance);
+  const std::vector<int> kept = shortcutPath(*grid_, *distance_, result_.path, config_.fusion.shortcutClearance, costs_);
   if (kept.size() == result_.path.size()) return;
   const double raw = pathLength(result_.path);
   rawPath_ = result_.path;
@@ -301,7 +303,7 @@ void FusionPlanner::onLocalMinimum(const Vec2& m) {
   if (!known) minima_.push_back(m);
   if (robust()) {
     if (!basinsReady_) {
-      basins_.reset(PotentialField(*distance_, config_.field, query_.goal));
+      basins_.reset(PotentialField(*distance_, config_.field, query_.goal).withCosts(costs_));
       goalSink_ = basins_.sinkOf(cellOf(query_.goal));
       basinsReady_ = true;
     }
@@ -364,7 +366,7 @@ bool FusionPlanner::Escape::stopAt(std::uint32_t cell) {
     if (progress < f.config_.fusion.minimumProgress) return false;
   }
   // Algorithm 2's direction test, as in the paper: the field leads toward the goal here.
-  const Vec2 force = PotentialField(*f.distance_, f.config_.field, f.query_.goal).force(p);
+  const Vec2 force = PotentialField(*f.distance_, f.config_.field, f.query_.goal).withCosts(f.costs_).force(p);
   return directionScore(force, f.query_.goal - p) >= f.config_.modifiedAStar.borderMinScore;
 }
 

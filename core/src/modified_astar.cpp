@@ -68,7 +68,7 @@ void ModifiedAStarPlanner::advance(std::int64_t budget) {
   } else {
     // Algorithm 2 on each route point, before the route is used: the first point outside the
     // local-minimum area (the field direction agrees with the goal direction) is the border.
-    const PotentialField field(*distance_, fieldParams_, query_.goal);
+    const PotentialField field = PotentialField(*distance_, fieldParams_, query_.goal).withCosts(costs());
     for (int i = 1; i + 1 < int(route_.size()); ++i) {
       const Vec2& p = route_[std::size_t(i)];
       if ((p - query_.start).norm() < params_.minBorderDistance) continue;

@@ -43,6 +43,7 @@ void applyPaperMode(PlannerConfig& config) {
   config.fusion.mode = FusionMode::Paper;
   config.modifiedApf.stallIterations = 0;
   config.fusion.shortenPath = false;
+  config.field.costGain = 0.0;  // the paper's field knows no terrain costs
 }
 
 PlannerConfig paperPlannerConfig() {
@@ -153,6 +154,8 @@ const std::vector<ParameterInfo>& parameterTable() {
       FS_NUMBER("minimum-distance", "rho is clamped to at least this (must be below influence)", "cells", K::Number,
                 G::Field, 1e-6, 1e3, field.minimumDistance),
       FS_BOOL("border-is-obstacle", "the map border repels like a wall", Field, field.borderIsObstacle),
+      FS_NUMBER("cost-gain", "APF: terrain cost as potential k_c (c - 1), so the descent slides off dear cells; 0 = cost-blind",
+                "1", K::Number, G::Field, 0.0, 1e9, field.costGain),
       FS_NUMBER("step", "APF step length", "cells", K::Number, G::Apf, 1e-3, 100.0, apf.stepLength),
       FS_NUMBER("max-iterations", "APF iteration bound per run", "steps", K::Integer, G::Apf, 1, 1e9, apf.maxIterations),
       FS_NUMBER("goal-tolerance", "APF reaches the goal within this distance", "cells", K::Number, G::Apf, 1e-6, 1e6,

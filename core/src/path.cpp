@@ -1,6 +1,8 @@
 // fieldstar: path validation.
 #include "fieldstar/path.hpp"
 
+#include "fieldstar/costs.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -60,7 +62,7 @@ bool keepsClearance(const DistanceField& distance, const Vec2& a, const Vec2& b,
 }  // namespace
 
 std::vector<int> shortcutPath(const OccupancyGrid& grid, const DistanceField& distance, const std::vector<Vec2>& path,
-                              double clearance) {
+                              double clearance, const CostMap* costs) {
   std::vector<int> kept;
   const int n = int(path.size());
   if (n == 0) return kept;
@@ -68,12 +70,25 @@ std::vector<int> shortcutPath(const OccupancyGrid& grid, const DistanceField& di
   // of the points it replaces, capped by the parameter.
   std::vector<double> rho(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) rho[std::size_t(i)] = distance.rho(path[std::size_t(i)]);
+  // With costs: along[i] = the path's cost from path[0] to path[i], so a stretch's cost is a difference.
+  std::vector<double> along;
+  if (costs != nullptr) {
+    along.assign(std::size_t(n), 0.0);
+    for (int i = 1; i < n; ++i)
+      along[std::size_t(i)] = along[std::size_t(i) - 1] + segmentCost(path[std::size_t(i) - 1], path[std::size_t(i)], costs);
+  }
   auto sees = [&](int anchor, int j, double replaced) {
     const Vec2& a = path[std::size_t(anchor)];
     const Vec2& b = path[std::size_t(j)];
     if (!grid.segmentIsFree(a, b)) return false;
     const double required = std::min(replaced, clearance);
-    return required <= 0.0 || keepsClearance(distance, a, b, required);
+    if (required > 0.0 && !keepsClearance(distance, a, b, required)) return false;
+    // A relative 1e-12 slack: a straight stretch of the path is its own shortcut.
+    if (costs != nullptr) {
+      const double replacedCost = along[std::size_t(j)] - along[std::size_t(anchor)];
+      if (segmentCost(a, b, costs) > replacedCost * (1.0 + 1e-12)) return false;
+    }
+    return true;
   };
   // Visibility along a path is nearly monotone (once a corner hides the path it stays hidden), so
   // the farthest visible point is found by doubling the reach, then halving the gap; a short

@@ -1,5 +1,6 @@
 // Terrain costs: the CostMap, pathCost, the world's cost layers and the cost-map readers (PGM and
 // PNG) with their errors.
+#include "fieldstar/assets.hpp"
 #include "fieldstar/fieldstar.hpp"
 #include "fieldstar/io/costmap.hpp"
 #include "fieldstar/io/pgm.hpp"
@@ -157,4 +158,73 @@ TEST_CASE("cost map readers: errors name the file, the line or offset and the va
   huge[20] = 0, huge[21] = 0, huge[22] = 0x7f, huge[23] = 0;  // and height
   CHECK(contains(errorOf(huge, small), "exceeds the limit of 4 cells"));
   CHECK(contains(errorOf(huge), "cells"));  // 1.03 G cells: over the default limit too
+}
+
+TEST_CASE("the cost potential: k_c (c - 1) between cell centres, its force, walls without a slope", "[costs][field]") {
+  // Cost 1 for x <= 4, cost 5 for x >= 5, a wall cell at (8, 2) inside the dear half.
+  OccupancyGrid g(12, 6);
+  CostMap costs(12, 6);
+  costs.fillRect(5, 0, 11, 5, 5.0);
+  costs.setWall(costs.index(8, 2));
+  g.setBlocked(8, 2);
+  const DistanceField distance(g);
+  FieldParams params;
+  params.costGain = 3.0;
+  const PotentialField plain(distance, params, Vec2(0, 3));
+  const PotentialField field = plain.withCosts(&costs);
+  CHECK(plain.costPotential(Vec2(7, 3)) == 0.0);
+  CHECK(plain.costForce(Vec2(4.5, 3)) == Vec2::Zero());
+  CHECK(field.costPotential(Vec2(2, 3)) == Approx(0.0));
+  CHECK(field.costPotential(Vec2(7, 3)) == Approx(3.0 * 4.0));
+  CHECK(field.costPotential(Vec2(4.5, 3)) == Approx(3.0 * 2.0));  // halfway between cost 1 and 5
+  CHECK(field.costPotentialAtCell(7, 3) == Approx(12.0));
+  CHECK(field.costPotentialAtCell(8, 2) == 0.0);  // a wall has no cost potential of its own
+  // Across the edge the force pushes back toward the cheap side, -k_c grad c = -3 (4, 0).
+  const Vec2 f = field.costForce(Vec2(4.5, 3.2));
+  CHECK(f.x() == Approx(-12.0));
+  CHECK(f.y() == Approx(0.0).margin(1e-12));
+  // Next to the wall, in uniformly dear terrain, the wall corner takes the dearest free cost: no slope.
+  CHECK(field.costForce(Vec2(8.4, 2.6)).norm() == Approx(0.0).margin(1e-12));
+  // The force is minus the gradient of the potential within a cell patch (central differences).
+  for (const Vec2& p : {Vec2(4.3, 1.7), Vec2(4.8, 4.2), Vec2(6.5, 2.5)}) {
+    const double h = 1e-5;
+    const Vec2 numeric(-(field.costPotential(p + Vec2(h, 0)) - field.costPotential(p - Vec2(h, 0))) / (2 * h),
+                       -(field.costPotential(p + Vec2(0, h)) - field.costPotential(p - Vec2(0, h))) / (2 * h));
+    INFO("at " << p.x() << ", " << p.y());
+    CHECK(field.costForce(p).x() == Approx(numeric.x()).margin(1e-6));
+    CHECK(field.costForce(p).y() == Approx(numeric.y()).margin(1e-6));
+  }
+  // The total potential and force include the term; gain 0 switches it off.
+  CHECK(field.potential(Vec2(7, 3)) == Approx(plain.potential(Vec2(7, 3)) + 12.0));
+  params.costGain = 0.0;
+  CHECK(PotentialField(distance, params, Vec2(0, 3)).withCosts(&costs).costPotential(Vec2(7, 3)) == 0.0);
+  const CostMap small(3, 3);
+  CHECK_THROWS_WITH(plain.withCosts(&small), Catch::Contains("the cost layer is 3x3, the field 12x6"));
+}
+
+TEST_CASE("cost gain: the modified APF turns back at a dear swamp instead of wading through", "[costs][field]") {
+  const io::Scenario s = assets::loadScenario("swamp");
+  World world(s.grid);
+  world.setCosts(s.costs);
+  const Query q{centreOf(s.start), centreOf(s.goal)};
+  PlannerConfig blind = defaultPlannerConfig();
+  blind.field.costGain = 0.0;
+  const PlanResult wading = makePlanner(Algorithm::ModifiedApf, world, blind)->plan(q);
+  const PlanResult careful = makePlanner(Algorithm::ModifiedApf, world, defaultPlannerConfig())->plan(q);
+  // Cost-blind, the descent walks the straight line through the swamp (cost 8 a cell).
+  REQUIRE(wading.status == Status::Reached);
+  CHECK(wading.cost > 3.0 * wading.length);
+  // With the default gain it stops at the swamp's edge: a local minimum the hybrid hands to A*.
+  REQUIRE(careful.status == Status::LocalMinimum);
+  CHECK(careful.path.back().x() < 50.0);
+  CHECK(careful.cost == Approx(careful.length));
+  // Paper mode keeps the paper's cost-blind field.
+  CHECK(paperPlannerConfig().field.costGain == 0.0);
+  // The hybrid and A* both go round; the hybrid's shortened path costs no more than A*'s.
+  const PlanResult astar = makePlanner(Algorithm::AStar, world, defaultPlannerConfig())->plan(q);
+  const PlanResult hybrid = makePlanner(Algorithm::Hybrid, world, defaultPlannerConfig())->plan(q);
+  REQUIRE(astar.status == Status::Reached);
+  REQUIRE(hybrid.status == Status::Reached);
+  CHECK(astar.cost < 1.1 * astar.length);
+  CHECK(hybrid.cost <= astar.cost + 1e-9);
 }

@@ -151,3 +151,36 @@ TEST_CASE("costs: inflation never rises with a larger cost-scaling and is maxCos
     }
   }
 }
+
+TEST_CASE("costs: shortcuts under costs never make a path dearer (the cost-blind ones do)", "[property][costs]") {
+  int shortened = 0, dearerWhenBlind = 0, routes = 0;
+  for (int seed = 0; seed < 200; ++seed) {
+    const fsref::TrapMap m = fsref::trapMap(std::uint64_t(seed) + 9700, 20, 50);
+    const CostMap costs = randomCosts(m.grid, std::uint64_t(seed) + 3);
+    const Query q{centreOf(m.start), centreOf(m.goal)};
+    // A cost-blind grid route through the terrain: its corners are what a shortcut may cut.
+    AStarPlanner astar(m.grid);
+    const PlanResult& r = astar.plan(q);
+    if (r.status != Status::Reached || r.path.size() < 3) continue;
+    ++routes;
+    const DistanceField distance(m.grid);
+    auto costOf = [&](const std::vector<int>& kept) {
+      std::vector<Vec2> path;
+      for (int i : kept) path.push_back(r.path[std::size_t(i)]);
+      REQUIRE(validatePath(m.grid, path, q.start, q.goal).valid);
+      return pathCost(path, &costs);
+    };
+    const double before = pathCost(r.path, &costs);
+    const std::vector<int> aware = shortcutPath(m.grid, distance, r.path, 0.0, &costs);
+    const std::vector<int> blind = shortcutPath(m.grid, distance, r.path, 0.0);
+    INFO("seed " << seed);
+    REQUIRE(costOf(aware) <= before * (1.0 + 1e-9));
+    if (aware.size() < r.path.size()) ++shortened;
+    if (costOf(blind) > before * (1.0 + 1e-9)) ++dearerWhenBlind;
+  }
+  REQUIRE(routes > 120);
+  CHECK(shortened > routes / 2);  // the rule still shortens most paths
+  CHECK(dearerWhenBlind > 0);     // and it matters: length-only shortcuts raise some costs
+  WARN("shortcuts: " << routes << " routes, " << shortened << " shortened under costs, " << dearerWhenBlind
+                     << " made dearer by cost-blind shortcuts");
+}

@@ -12,6 +12,7 @@
 #include "fieldstar/grid.hpp"
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 namespace fieldstar {
@@ -22,7 +23,7 @@ class BasinMap {
 
   explicit BasinMap(const OccupancyGrid& grid);
   /// Forgets every label and takes the field whose basins are asked for next (its goal and gains
-  /// are copied; its DistanceField must outlive the queries). No allocation after the first call
+  /// are copied; its DistanceField and cost layer must outlive the queries). No allocation after the first call
   /// on a grid of the same size.
   void reset(const PotentialField& field);
 
@@ -45,9 +46,7 @@ class BasinMap {
   std::uint32_t downhill(std::uint32_t cell) const;
 
   const OccupancyGrid* grid_;
-  const DistanceField* distance_ = nullptr;
-  FieldParams params_;
-  Vec2 goal_ = Vec2::Zero();
+  std::optional<PotentialField> field_;  // the field of the last reset()
   int width_ = 0;
   std::vector<std::uint32_t> sink_;   // valid where stamp_ == generation_
   std::vector<std::uint32_t> stamp_;

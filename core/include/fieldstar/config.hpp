@@ -18,6 +18,9 @@ struct FieldParams {
   double influenceDistance = 8.0;    ///< rho0: obstacles further than this do not repel [cells]
   double minimumDistance = 0.25;     ///< rho is clamped to at least this, so U stays finite [cells]
   bool borderIsObstacle = true;      ///< the map border repels like a wall
+  /// k_c: terrain cost as potential, U_c = k_c (c - 1) with c the bilinearly sampled cost layer;
+  /// 0 (paper mode) leaves the descent cost-blind. No effect without costs [potential per cost].
+  double costGain = 10.0;
   /// rho is measured from the robot disc's edge (rho - this): FootprintParams::radius, copied in by
   /// makePlanner (fieldParamsFor); not a parameter of its own [cells].
   double footprintRadius = 0.0;

@@ -98,5 +98,7 @@ void blockWalls(OccupancyGrid& grid, const CostMap& costs);
 /// (x, y)); without costs, its length [cost x cells]. Walls and cells outside count as cost 1
 /// (a valid path never enters them).
 double pathCost(const std::vector<Vec2>& path, const CostMap* costs);
+/// pathCost of the one segment a-b [cost x cells].
+double segmentCost(const Vec2& a, const Vec2& b, const CostMap* costs);
 
 }  // namespace fieldstar

@@ -20,6 +20,8 @@
 
 namespace fieldstar {
 
+class CostMap;
+
 /// A disc obstacle that is not in the grid (a moving obstacle where it is now) [cells].
 struct Disc {
   Vec2 centre = Vec2::Zero();
@@ -105,22 +107,42 @@ class PotentialField {
   PotentialField withGoal(const Vec2& goal) const { return PotentialField(*distance_, params_, goal); }
   /// The same field with the repulsive gain multiplied by `factor`.
   PotentialField withRepulsiveScale(double factor) const;
+  /// The same field with terrain costs (not owned; nullptr = none): the cost potential
+  /// k_c (c - 1), docs/algorithm.md "Terrain costs". Grid size must match the distance field's.
+  PotentialField withCosts(const CostMap* costs) const;
+  const CostMap* costs() const { return costs_; }
 
   double attractivePotential(const Vec2& p) const;
   double repulsivePotential(const Vec2& p) const;
-  double potential(const Vec2& p) const { return attractivePotential(p) + repulsivePotential(p); }
+  /// k_c (c(p) - 1), c sampled bilinearly between cell centres (a wall corner takes the dearest
+  /// free corner's cost, so walls add no slope of their own); 0 without costs.
+  double costPotential(const Vec2& p) const;
+  double potential(const Vec2& p) const { return attractivePotential(p) + repulsivePotential(p) + costPotential(p); }
+  /// The potential at the centre of cell (x, y), with rho and the cost read at the cell itself
+  /// (no interpolation): the basin labels and the heat map use it.
+  double potentialAtCell(int x, int y) const;
   /// Forces are minus the gradients.
   Vec2 attractiveForce(const Vec2& p) const;
   Vec2 repulsiveForce(const Vec2& p) const;
-  Vec2 force(const Vec2& p) const { return attractiveForce(p) + repulsiveForce(p); }
+  Vec2 costForce(const Vec2& p) const;
+  Vec2 force(const Vec2& p) const {
+    const Vec2 f = attractiveForce(p) + repulsiveForce(p);
+    return hasCostTerm() ? Vec2(f + costForce(p)) : f;
+  }
 
   /// Repulsive potential for a given rho (the heat map evaluates it per cell).
   double repulsiveForRho(double rho) const;
+  /// The cost potential of one cell: k_c (c - 1), 0 for a wall or without costs.
+  double costPotentialAtCell(int x, int y) const;
 
  private:
+  bool hasCostTerm() const { return costs_ != nullptr && params_.costGain > 0.0; }
+  /// The bilinear cost sample at p and its gradient (walls as described at costPotential).
+  double sampleCost(const Vec2& p, Vec2* gradient) const;
   const DistanceField* distance_;
   FieldParams params_;
   Vec2 goal_;
+  const CostMap* costs_ = nullptr;
 };
 
 }  // namespace fieldstar

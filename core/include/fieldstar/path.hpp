@@ -9,6 +9,8 @@
 
 namespace fieldstar {
 
+class CostMap;
+
 struct PathCheck {
   bool valid = true;
   int index = -1;       ///< the first offending point (or segment start)
@@ -31,7 +33,9 @@ double segmentClearance(const DistanceField& distance, const Vec2& a, const Vec2
 /// min(clearance of the points it replaces, `clearance`) [cells], so it never passes closer to an
 /// obstacle than both the path it replaces and the parameter. Returns the indices of the kept
 /// points (first and last always kept); the shortened path is path[kept[0]], path[kept[1]], ...
+/// With terrain costs (not null) a shortcut must also cost no more than the stretch it replaces
+/// (pathCost), so the shortened path is never dearer than the original.
 std::vector<int> shortcutPath(const OccupancyGrid& grid, const DistanceField& distance, const std::vector<Vec2>& path,
-                              double clearance);
+                              double clearance, const CostMap* costs = nullptr);
 
 }  // namespace fieldstar
