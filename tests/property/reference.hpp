@@ -17,10 +17,11 @@
 namespace fsref {
 using namespace fieldstar;
 
-/// Shortest path cost from s to t: 1 per straight step, sqrt(2) per diagonal (8-connected only),
-/// no corner cutting (both orthogonal neighbours of a diagonal step free). Infinity if unreachable
-/// or if s or t is blocked.
-inline double dijkstra(const OccupancyGrid& g, Cell s, Cell t, int connectivity) {
+/// Shortest path cost from s to t under terrain costs (fieldstar/costs.hpp), in doubles: a move
+/// costs its length (1, or sqrt(2) diagonally, 8-connected only) times the mean of its two cells'
+/// costs; no costs (nullptr) = cost 1 everywhere. No corner cutting (both orthogonal neighbours of
+/// a diagonal step free). Infinity if unreachable or if s or t is blocked.
+inline double costedDijkstra(const OccupancyGrid& g, const CostMap* c, Cell s, Cell t, int connectivity) {
   const double inf = std::numeric_limits<double>::infinity();
   if (g.blocked(s) || g.blocked(t)) return inf;
   const int w = g.width();
@@ -42,8 +43,9 @@ inline double dijkstra(const OccupancyGrid& g, Cell s, Cell t, int connectivity)
         if (diagonal && connectivity == 4) continue;
         if (g.blocked(x + dx, y + dy)) continue;
         if (diagonal && (g.blocked(x + dx, y) || g.blocked(x, y + dy))) continue;
-        const double nd = d + (diagonal ? std::sqrt(2.0) : 1.0);
         const std::size_t ni = g.index(x + dx, y + dy);
+        const double step = diagonal ? std::sqrt(2.0) : 1.0;
+        const double nd = d + (c == nullptr ? step : step * 0.5 * (c->cost(i) + c->cost(ni)));
         if (nd < dist[ni]) {
           dist[ni] = nd;
           open.push({nd, ni});
@@ -52,40 +54,13 @@ inline double dijkstra(const OccupancyGrid& g, Cell s, Cell t, int connectivity)
   }
   return inf;
 }
-
-/// The same Dijkstra under terrain costs (fieldstar/costs.hpp), in doubles: a move costs its length
-/// times the mean of its two cells' costs.
 inline double costedDijkstra(const OccupancyGrid& g, const CostMap& c, Cell s, Cell t, int connectivity) {
-  const double inf = std::numeric_limits<double>::infinity();
-  if (g.blocked(s) || g.blocked(t)) return inf;
-  const int w = g.width();
-  std::vector<double> dist(g.cellCount(), inf);
-  using Item = std::pair<double, std::size_t>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
-  dist[g.index(s.x, s.y)] = 0.0;
-  open.push({0.0, g.index(s.x, s.y)});
-  while (!open.empty()) {
-    const auto [d, i] = open.top();
-    open.pop();
-    if (d > dist[i]) continue;
-    const int x = int(i % std::size_t(w)), y = int(i / std::size_t(w));
-    if (x == t.x && y == t.y) return d;
-    for (int dy = -1; dy <= 1; ++dy)
-      for (int dx = -1; dx <= 1; ++dx) {
-        if (dx == 0 && dy == 0) continue;
-        const bool diagonal = dx != 0 && dy != 0;
-        if (diagonal && connectivity == 4) continue;
-        if (g.blocked(x + dx, y + dy)) continue;
-        if (diagonal && (g.blocked(x + dx, y) || g.blocked(x, y + dy))) continue;
-        const std::size_t ni = g.index(x + dx, y + dy);
-        const double nd = d + (diagonal ? std::sqrt(2.0) : 1.0) * 0.5 * (c.cost(i) + c.cost(ni));
-        if (nd < dist[ni]) {
-          dist[ni] = nd;
-          open.push({nd, ni});
-        }
-      }
-  }
-  return inf;
+  return costedDijkstra(g, &c, s, t, connectivity);
+}
+
+/// The uniform-cost Dijkstra: A*'s optimum without terrain costs.
+inline double dijkstra(const OccupancyGrid& g, Cell s, Cell t, int connectivity) {
+  return costedDijkstra(g, nullptr, s, t, connectivity);
 }
 
 /// A U-shaped cup centred at (cx, cy), `size` cells across, walls `thick` cells, open toward

@@ -96,6 +96,38 @@ void polyline(std::ostringstream& out, const Layout& L, const std::vector<Vec2>&
   out << "\"/>\n";
 }
 
+// The document's opening: XML prolog, the svg element of totalW x totalH, title, description,
+// `defs` (may be empty), the white page and the two heading lines.
+void openDocument(std::ostringstream& out, double totalW, double totalH, const std::string& title,
+                  const std::string& subtitle, const std::string& defs, double ox) {
+  out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+  out << "<svg xmlns=\"http://www.w3.org/2000/svg\" xmlns:xlink=\"http://www.w3.org/1999/xlink\" version=\"1.1\" width=\""
+      << std::lround(totalW) << "\" height=\"" << std::lround(totalH) << "\" viewBox=\"0 0 " << num(totalW) << " "
+      << num(totalH) << "\" font-family=\"DejaVu Sans, Helvetica, Arial, sans-serif\">\n";
+  out << "<title>" << xmlEscape(title) << "</title>\n";
+  out << "<desc>" << xmlEscape(subtitle) << "</desc>\n";
+  out << defs;
+  out << "<rect x=\"0\" y=\"0\" width=\"" << num(totalW) << "\" height=\"" << num(totalH) << "\" fill=\"#ffffff\"/>\n";
+  text(out, ox, 20.0, title, 15.0, " font-weight=\"bold\"");
+  text(out, ox, 38.0, subtitle, kFont);
+}
+
+// A map-sized pixel image (pixelated, PNG of `channels` 3 or 4) as <image id=...>.
+void mapImage(std::ostringstream& out, const Layout& L, const char* id, int iw, int ih, int channels,
+              const std::vector<std::uint8_t>& pixels) {
+  out << "<image id=\"" << id << "\" x=\"" << num(L.ox) << "\" y=\"" << num(L.oy) << "\" width=\"" << num(L.mapW())
+      << "\" height=\"" << num(L.mapH())
+      << "\" preserveAspectRatio=\"none\" image-rendering=\"optimizeSpeed\" style=\"image-rendering:pixelated\""
+      << " xlink:href=\"data:image/png;base64," << encodePngBase64(iw, ih, channels, pixels) << "\"/>\n";
+}
+
+// The map's frame.
+void mapFrame(std::ostringstream& out, const Layout& L) {
+  out << "<rect x=\"" << num(L.ox) << "\" y=\"" << num(L.oy) << "\" width=\"" << num(L.mapW()) << "\" height=\""
+      << num(L.mapH()) << "\" fill=\"none\" stroke=\"#444\" stroke-width=\"1\"/>\n";
+}
+
+
 std::string tickLabel(int k) {
   static const char* kLabels[] = {"1", "10", "100", "1000"};
   return k < 4 ? kLabels[k] : "1e" + std::to_string(k);
@@ -232,32 +264,18 @@ std::string renderSvg(const SvgScene& s) {
   const double totalH = std::max(keyTop + rows * rowHeight + 8.0, barTop + barHeight + 60.0);
 
   std::ostringstream out;
-  out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
-  out << "<svg xmlns=\"http://www.w3.org/2000/svg\" xmlns:xlink=\"http://www.w3.org/1999/xlink\" version=\"1.1\" width=\""
-      << std::lround(totalW) << "\" height=\"" << std::lround(totalH) << "\" viewBox=\"0 0 " << num(totalW) << " "
-      << num(totalH) << "\" font-family=\"DejaVu Sans, Helvetica, Arial, sans-serif\">\n";
-  out << "<title>" << xmlEscape(s.title) << "</title>\n";
-  out << "<desc>" << xmlEscape(s.subtitle) << "</desc>\n";
-  out << "<defs><linearGradient id=\"heat\" x1=\"0\" y1=\"1\" x2=\"0\" y2=\"0\">\n";
+  std::ostringstream defs;
+  defs << "<defs><linearGradient id=\"heat\" x1=\"0\" y1=\"1\" x2=\"0\" y2=\"0\">\n";
   for (int k = 0; k <= 16; ++k)
-    out << "<stop offset=\"" << num(k / 16.0) << "\" stop-color=\"" << hex(heatColor(k / 16.0)) << "\"/>\n";
-  out << "</linearGradient></defs>\n";
-  out << "<rect x=\"0\" y=\"0\" width=\"" << num(totalW) << "\" height=\"" << num(totalH) << "\" fill=\"#ffffff\"/>\n";
-  text(out, L.ox, 20.0, s.title, 15.0, " font-weight=\"bold\"");
-  text(out, L.ox, 38.0, s.subtitle, kFont);
+    defs << "<stop offset=\"" << num(k / 16.0) << "\" stop-color=\"" << hex(heatColor(k / 16.0)) << "\"/>\n";
+  defs << "</linearGradient></defs>\n";
+  openDocument(out, totalW, totalH, s.title, s.subtitle, defs.str(), L.ox);
 
   // Map: heat map with obstacles, search area, frame.
-  const std::string imageAttrs = "\" preserveAspectRatio=\"none\" image-rendering=\"optimizeSpeed\" style=\"image-rendering:pixelated\"";
   out << "<g id=\"map\">\n";
-  out << "<image id=\"field\" x=\"" << num(L.ox) << "\" y=\"" << num(L.oy) << "\" width=\"" << num(L.mapW())
-      << "\" height=\"" << num(L.mapH()) << imageAttrs << " xlink:href=\"data:image/png;base64,"
-      << encodePngBase64(iw, ih, 3, rgb) << "\"/>\n";
-  if (searched > 0)
-    out << "<image id=\"search-area\" x=\"" << num(L.ox) << "\" y=\"" << num(L.oy) << "\" width=\"" << num(L.mapW())
-        << "\" height=\"" << num(L.mapH()) << imageAttrs << " xlink:href=\"data:image/png;base64,"
-        << encodePngBase64(iw, ih, 4, rgba) << "\"/>\n";
-  out << "<rect x=\"" << num(L.ox) << "\" y=\"" << num(L.oy) << "\" width=\"" << num(L.mapW()) << "\" height=\""
-      << num(L.mapH()) << "\" fill=\"none\" stroke=\"#444\" stroke-width=\"1\"/>\n";
+  mapImage(out, L, "field", iw, ih, 3, rgb);
+  if (searched > 0) mapImage(out, L, "search-area", iw, ih, 4, rgba);
+  mapFrame(out, L);
   out << "</g>\n";
 
   // Path: a white halo, then each segment in its algorithm's colour.
@@ -363,22 +381,10 @@ std::string renderSimulationSvg(const SimulationSvgScene& s) {
   const std::string trackColour = "#d9534f", robotColour = hex(colorFor(sim.algorithm()));
 
   std::ostringstream out;
-  out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
-  out << "<svg xmlns=\"http://www.w3.org/2000/svg\" xmlns:xlink=\"http://www.w3.org/1999/xlink\" version=\"1.1\" width=\""
-      << std::lround(totalW) << "\" height=\"" << std::lround(totalH) << "\" viewBox=\"0 0 " << num(totalW) << " "
-      << num(totalH) << "\" font-family=\"DejaVu Sans, Helvetica, Arial, sans-serif\">\n";
-  out << "<title>" << xmlEscape(s.title) << "</title>\n";
-  out << "<desc>" << xmlEscape(s.subtitle) << "</desc>\n";
-  out << "<rect x=\"0\" y=\"0\" width=\"" << num(totalW) << "\" height=\"" << num(totalH) << "\" fill=\"#ffffff\"/>\n";
-  text(out, L.ox, 20.0, s.title, 15.0, " font-weight=\"bold\"");
-  text(out, L.ox, 38.0, s.subtitle, kFont);
-  const std::string imageAttrs = "\" preserveAspectRatio=\"none\" image-rendering=\"optimizeSpeed\" style=\"image-rendering:pixelated\"";
+  openDocument(out, totalW, totalH, s.title, s.subtitle, "", L.ox);
   out << "<g id=\"map\">\n";
-  out << "<image id=\"obstacles\" x=\"" << num(L.ox) << "\" y=\"" << num(L.oy) << "\" width=\"" << num(L.mapW())
-      << "\" height=\"" << num(L.mapH()) << imageAttrs << " xlink:href=\"data:image/png;base64,"
-      << encodePngBase64(iw, ih, 3, rgb) << "\"/>\n";
-  out << "<rect x=\"" << num(L.ox) << "\" y=\"" << num(L.oy) << "\" width=\"" << num(L.mapW()) << "\" height=\""
-      << num(L.mapH()) << "\" fill=\"none\" stroke=\"#444\" stroke-width=\"1\"/>\n";
+  mapImage(out, L, "obstacles", iw, ih, 3, rgb);
+  mapFrame(out, L);
   out << "</g>\n";
   // Swept tracks: the polyline as wide as the disc, translucent; the disc where it ends.
   out << "<g id=\"tracks\">\n";

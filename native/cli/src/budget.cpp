@@ -1,6 +1,11 @@
 // fieldstar CLI: the --max-memory budget shared by plan, batch and bench.
 #include "commands.hpp"
 
+#include "fieldstar/assets.hpp"
+#include "fieldstar/io/files.hpp"
+
+#include <sys/stat.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -19,6 +24,16 @@ io::ReadLimits readLimitsFor(Algorithm algorithm, double maxMemoryMB) {
   const double budgetBytes = maxMemoryMB * double(1 << 20);
   limits.maxFileBytes = std::size_t(std::min(double(limits.maxFileBytes), budgetBytes));
   return limits;
+}
+
+io::Scenario loadScenarioFlag(const std::string& nameOrFile, const io::ReadLimits& limits) {
+  const auto names = assets::scenarioNames();
+  const bool builtIn = std::find(names.begin(), names.end(), nameOrFile) != names.end();
+  // Anything at the path (a directory or a FIFO too: the reader then says what is wrong with it).
+  struct stat st {};
+  const bool atPath = ::stat(nameOrFile.c_str(), &st) == 0;
+  if (builtIn || !atPath) return assets::loadScenario(nameOrFile);
+  return io::loadScenarioFile(nameOrFile, limits);
 }
 
 }  // namespace fieldstar::cli

@@ -5,6 +5,7 @@
 #include "common.hpp"
 
 #include "fieldstar/io/read_error.hpp"
+#include "fieldstar/io/scenario.hpp"
 #include "fieldstar/memory.hpp"
 
 #include <string>
@@ -61,6 +62,9 @@ void requireMemoryFlag(double maxMemoryMB);
 /// What the readers may allocate for a run of `algorithm` under --max-memory: a map header the
 /// run could not afford, or a file larger than the budget, is refused before it is allocated.
 io::ReadLimits readLimitsFor(Algorithm algorithm, double maxMemoryMB);
+/// --scenario of plan and simulate: a built-in name, else a scenario .json file; a name that is
+/// neither gets the built-in loader's error, which lists the names (io::ReadError).
+io::Scenario loadScenarioFlag(const std::string& nameOrFile, const io::ReadLimits& limits);
 
 struct SimulateOptions {
   PlannerFlags planner;

@@ -6,26 +6,9 @@
 #include "fieldstar/assets.hpp"
 #include "fieldstar/io/files.hpp"
 
-#include <sys/stat.h>
-
 #include <algorithm>
 
 namespace fieldstar::cli {
-
-namespace {
-
-bool isBuiltIn(const std::string& name) {
-  const auto names = assets::scenarioNames();
-  return std::find(names.begin(), names.end(), name) != names.end();
-}
-
-// Anything at the path (a directory or a FIFO too: the reader then says what is wrong with it).
-bool pathExists(const std::string& path) {
-  struct stat st {};
-  return ::stat(path.c_str(), &st) == 0;
-}
-
-}  // namespace
 
 int runPlan(const PlanOptions& o) {
   if (o.format != "json" && o.format != "text" && o.format != "svg")
@@ -42,9 +25,7 @@ int runPlan(const PlanOptions& o) {
   PlannerConfig base = defaultPlannerConfig();
   if (!o.scenario.empty() && !o.map.empty()) throw UsageError("give either --scenario or --map, not both");
   if (!o.scenario.empty()) {
-    io::Scenario s;
-    if (isBuiltIn(o.scenario) || !pathExists(o.scenario)) s = assets::loadScenario(o.scenario);  // ReadError lists the names
-    else s = io::loadScenarioFile(o.scenario, limits);
+    io::Scenario s = loadScenarioFlag(o.scenario, limits);
     info.scenario = o.scenario;
     grid = std::move(s.grid);
     scenarioCosts = std::move(s.costs);

@@ -7,24 +7,12 @@
 #include "fieldstar/io/costmap.hpp"
 #include "fieldstar/io/files.hpp"
 
-#include <sys/stat.h>
-
 #include <algorithm>
 #include <cmath>
 
 namespace fieldstar::cli {
 
 namespace {
-
-bool isBuiltInScenario(const std::string& name) {
-  const auto names = assets::scenarioNames();
-  return std::find(names.begin(), names.end(), name) != names.end();
-}
-
-bool exists(const std::string& path) {
-  struct stat st {};
-  return ::stat(path.c_str(), &st) == 0;
-}
 
 double positiveSeconds(const std::string& flag, const std::string& text) {
   double v = 0.0;
@@ -48,9 +36,7 @@ int runSimulate(const SimulateOptions& o) {
     throw UsageError("--max-time / --dt: " + format("%g", params.maxTime / params.dt) + " ticks, more than 2e6");
   if (o.scenario.empty()) throw UsageError("simulate needs --scenario NAME|FILE.json (see fieldstar simulate --help)");
 
-  io::Scenario s;
-  if (isBuiltInScenario(o.scenario) || !exists(o.scenario)) s = assets::loadScenario(o.scenario);  // lists the names
-  else s = io::loadScenarioFile(o.scenario, readLimitsFor(algo, o.maxMemoryMB));
+  io::Scenario s = loadScenarioFlag(o.scenario, readLimitsFor(algo, o.maxMemoryMB));
   RunInfo info;
   info.algorithm = algo;
   info.scenario = o.scenario;
