@@ -132,7 +132,7 @@ void Planner::reset(const Query& query) {
   result_.events = std::move(events);
   result_.events.clear();
   result_.algorithm = algorithm_;
-  Status check = checkQuery(*grid_, query);
+  Status check = checkQuery(queryGrid(), query);
   if (check == Status::Running && radius_ > 0.0) {
     // The inflated grid vouches for the cells; a sub-cell point must itself keep the disc clear.
     if (pointClearance(*map_, query.start, radius_) < radius_) check = Status::InvalidStart;

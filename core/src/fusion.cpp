@@ -37,11 +37,13 @@ void applyShortcuts(const std::vector<int>& kept, std::vector<Vec2>& path, std::
 }
 }  // namespace
 
-FusionPlanner::FusionPlanner(const OccupancyGrid& grid, const DistanceField& distance, const PlannerConfig& config)
+FusionPlanner::FusionPlanner(const OccupancyGrid& grid, const DistanceField& distance, const PlannerConfig& config,
+                             const OccupancyGrid* hedgeGrid)
     : Planner(grid, Algorithm::Hybrid), config_(config), distance_(&distance),
       apf_(grid, distance, config.field, config.apf, config.modifiedApf),
       stretch_(grid, distance, config.field, config.apf, config.modifiedApf),
-      astar_(grid, distance, config.field, config.astar, config.modifiedAStar), basins_(grid), hedge_(grid) {
+      astar_(grid, distance, config.field, config.astar, config.modifiedAStar), basins_(grid),
+      hedgeGrid_(hedgeGrid != nullptr ? hedgeGrid : &grid), hedge_(*hedgeGrid_) {
   validate(config_);
   forward_.owner = this;
   stepsOnly_.owner = this;
@@ -106,7 +108,19 @@ void FusionPlanner::start(const Query& query) {
   apf_.setCosts(costs_);
   stretch_.setCosts(costs_);
   for (Planner* p : std::initializer_list<Planner*>{&apf_, &stretch_, &astar_}) p->setTermination(termination_);
+  // A robot radius: the field parts move on whole free cells, the hedge over free centres, which
+  // take more points (docs/algorithm.md "Robot radius"). A start or goal only the hedge's grid
+  // takes is planned by the hedge alone.
+  hedgeOnly_ = hedgeGrid_ != grid_ && (!grid_->pointIsFree(query.start) || !grid_->pointIsFree(query.goal));
+  if (hedgeOnly_) {
+    finishWithHedge();
+    return;
+  }
   startApf(query.start);
+}
+
+const OccupancyGrid& FusionPlanner::queryGrid() const {
+  return robust() && config_.fusion.hedgeRatio > 0.0 ? *hedgeGrid_ : *grid_;
 }
 
 void FusionPlanner::startApf(const Vec2& from) {
@@ -390,7 +404,10 @@ void FusionPlanner::takeHedge() {
   result_.segments.clear();
   emitAs(EventType::HedgeWon, Algorithm::AStar, query_.start, hedgeExpansions, query_.goal);
   append(hedgeRoute(), Algorithm::AStar);
-  complete("goal reached (by the A* from the start, which ran alongside the escapes and got there first)", false);
+  complete(hedgeOnly_ ? "goal reached (by A* over cell centres: the start or goal lies in a cell that the field "
+                        "planners' whole-cell rule for the robot radius blocks)"
+                      : "goal reached (by the A* from the start, which ran alongside the escapes and got there first)",
+           false);
 }
 
 void FusionPlanner::onAStarFinished() {
@@ -400,6 +417,11 @@ void FusionPlanner::onAStarFinished() {
     return;
   }
   if (r.status != Status::Reached) {
+    // On its own grid the hedge may still pass where the escape's whole cells could not.
+    if (r.status == Status::NoPath && hedgeGrid_ != grid_ && robust() && config_.fusion.hedgeRatio > 0.0) {
+      finishWithHedge();
+      return;
+    }
     finish(r.status, r.message);
     return;
   }

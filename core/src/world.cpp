@@ -157,7 +157,10 @@ std::unique_ptr<Planner> makePlanner(Algorithm algorithm, const World& world, co
     case Algorithm::ModifiedAStar:
       planner = std::make_unique<ModifiedAStarPlanner>(cells(), world.distance(), c.field, c.astar, c.modifiedAStar);
       break;
-    case Algorithm::Hybrid: planner = std::make_unique<FusionPlanner>(cells(), world.distance(), c); break;
+    case Algorithm::Hybrid:
+      // The field parts on whole cells, the hedge A* on centres (it then reaches where A* does).
+      planner = std::make_unique<FusionPlanner>(cells(), world.distance(), c, radius > 0.0 ? &centres() : nullptr);
+      break;
   }
   if (planner != nullptr && radius > 0.0) planner->setFootprint(world.planningGrid(), radius);
   if (planner != nullptr) planner->setCosts(world.planningCosts(config));  // nullptr: uniform

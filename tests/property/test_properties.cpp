@@ -250,8 +250,9 @@ TEST_CASE("random trap maps with a robot radius: optimal on the inflated grid, c
     }
     const auto hybrid = makePlanner(Algorithm::Hybrid, world, config);
     const PlanResult h = run(*hybrid, q);
-    CHECK(isFinished(h.status));
-    CHECK(h.status != Status::Timeout);
+    // The hybrid takes the start and goal A* takes and reaches where it does: its field parts move
+    // on whole cells, its hedge A* over centres (and alone when the whole-cell rule refuses a point).
+    CHECK(h.status == a.status);
     if (h.status == Status::Reached) {
       ++hybridReached;
       smallestMargin = std::min(smallestMargin, pathClearance(m.grid, h.path) - radius);

@@ -26,8 +26,11 @@ namespace fieldstar {
 
 class FusionPlanner : public Planner {
  public:
+  /// `grid` is what the field parts (APF, escapes, basins) move on; the hedge searches
+  /// `hedgeGrid` when given (for a robot radius: the centre-inflated grid, on which A* keeps
+  /// the disc clear and reaches more than on the whole-cell one; it must outlive the planner).
   FusionPlanner(const OccupancyGrid& grid, const DistanceField& distance,
-                const PlannerConfig& config = defaultPlannerConfig());
+                const PlannerConfig& config = defaultPlannerConfig(), const OccupancyGrid* hedgeGrid = nullptr);
   void debugDraw(DebugDraw& draw) const override;
 
   /// Hedge: robust mode lets the A* from the start finish (after a minimum met twice or the
@@ -55,6 +58,9 @@ class FusionPlanner : public Planner {
  protected:
   void start(const Query& query) override;
   void advance(std::int64_t budget) override;
+  /// Robust mode with a hedge on its own grid: the start and goal that grid takes (the hedge
+  /// plans alone when the field parts' grid refuses them).
+  const OccupancyGrid& queryGrid() const override;
 
  private:
   struct Forward : EventSink {
@@ -139,8 +145,10 @@ class FusionPlanner : public Planner {
   bool fromBorder_ = false;  // the APF run in progress started at border_
   int handoffs_ = 0;
   Search search_ = Search::Escape;
+  const OccupancyGrid* hedgeGrid_;  // the grid the hedge searches (grid_ unless given)
   GridSearch hedge_;  // robust: A* from the start, advanced by the escapes
   bool hedgeStarted_ = false;
+  bool hedgeOnly_ = false;  // the field parts' grid refused the start or goal: the hedge plans alone
   // What the certificate bounds: the path's length, or its cost under costs (pathCost) [cells].
   double certifyMeasure_ = 0.0;
   double measureOf(const std::vector<Vec2>& path) const;

@@ -117,6 +117,9 @@ class Planner {
   virtual void start(const Query& query) = 0;
   /// Does at most `budget` (>= 1) units of work; ends the run with finish().
   virtual void advance(std::int64_t budget) = 0;
+  /// The grid reset() checks the start and goal against (the one the planner searches, unless a
+  /// planner can take points that grid refuses).
+  virtual const OccupancyGrid& queryGrid() const { return *grid_; }
 
   /// Ends the run: status, message, length, and the Finished event.
   void finish(Status s, std::string message);
@@ -128,6 +131,8 @@ class Planner {
   /// True (and the run finished Cancelled / Timeout) when the termination condition says stop.
   bool stopRequested();
   bool sinkWantsHighVolume() const { return sink_ != nullptr && sink_->wantsHighVolume(); }
+  /// Why the start or goal (InvalidStart / InvalidGoal) cannot take the robot disc.
+  std::string footprintMessage(Status s) const;
 
   const OccupancyGrid* grid_;
   Query query_;
@@ -137,7 +142,6 @@ class Planner {
   const CostMap* costs_ = nullptr;
 
  private:
-  std::string footprintMessage(Status s) const;
   Algorithm algorithm_;
   const OccupancyGrid* map_ = nullptr;
   double radius_ = 0.0;
