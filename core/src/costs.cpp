@@ -42,6 +42,12 @@ void CostMap::fillRect(int x0, int y0, int x1, int y1, double cost) {
   ++revision_;
 }
 
+void CostMap::fillSegment(const Vec2& a, const Vec2& b, double halfWidth, double cost) {
+  const std::uint16_t r = quantizeCost(cost);
+  forEachCellNearSegment(width_, height_, a, b, halfWidth, [&](int x, int y) { raw_[index(x, y)] = r; });
+  ++revision_;
+}
+
 std::uint16_t CostMap::minRaw() const {
   if (minRevision_ != revision_) {
     std::uint16_t m = std::numeric_limits<std::uint16_t>::max();

@@ -54,19 +54,8 @@ void OccupancyGrid::fillCircle(double cx, double cy, double radius, bool isBlock
 
 void OccupancyGrid::fillSegment(const Vec2& a, const Vec2& b, double halfWidth, bool isBlocked) {
   ++revision_;
-  if (!a.allFinite() || !b.allFinite() || !(halfWidth >= 0.0) || !std::isfinite(halfWidth)) return;
-  const int x0 = clampToInt(std::floor(std::min(a.x(), b.x()) - halfWidth), 0, width_);
-  const int x1 = clampToInt(std::ceil(std::max(a.x(), b.x()) + halfWidth), -1, width_ - 1);
-  const int y0 = clampToInt(std::floor(std::min(a.y(), b.y()) - halfWidth), 0, height_);
-  const int y1 = clampToInt(std::ceil(std::max(a.y(), b.y()) + halfWidth), -1, height_ - 1);
-  const Vec2 d = b - a;
-  const double len2 = d.squaredNorm();
-  for (int y = y0; y <= y1; ++y)
-    for (int x = x0; x <= x1; ++x) {
-      const Vec2 p(x, y);
-      const double t = len2 > 0 ? std::clamp((p - a).dot(d) / len2, 0.0, 1.0) : 0.0;
-      if ((a + t * d - p).norm() <= halfWidth) cells_[index(x, y)] = isBlocked ? 1 : 0;
-    }
+  const std::uint8_t value = isBlocked ? 1 : 0;
+  forEachCellNearSegment(width_, height_, a, b, halfWidth, [&](int x, int y) { cells_[index(x, y)] = value; });
 }
 
 std::size_t OccupancyGrid::blockedCount() const {

@@ -50,6 +50,9 @@ class CostMap {
   void setWall(std::size_t i);
   /// Every cell with its centre in the inclusive rectangle gets `cost` (parts outside are ignored).
   void fillRect(int x0, int y0, int x1, int y1, double cost);
+  /// Every cell with its centre within `halfWidth` of the segment a-b [cells] gets `cost` (the
+  /// demo's cost brush; the same cells as OccupancyGrid::fillSegment). Range as setCost.
+  void fillSegment(const Vec2& a, const Vec2& b, double halfWidth, double cost);
   /// The smallest raw cost of a non-wall cell (kScale when every cell is a wall): the heuristic's
   /// factor, which keeps it admissible.
   std::uint16_t minRaw() const;

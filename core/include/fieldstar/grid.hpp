@@ -1,13 +1,37 @@
 // fieldstar: occupancy grid, the world every planner works in.
 #pragma once
 
+#include "fieldstar/checked.hpp"
 #include "fieldstar/types.hpp"
+
+#include <algorithm>
+#include <cmath>
 
 #include <cstddef>
 #include <cstdint>
 #include <vector>
 
 namespace fieldstar {
+
+/// Calls f(x, y) for every cell (x, y) of a width x height map whose centre lies within
+/// `halfWidth` of the segment a-b [cells]: the brush of OccupancyGrid::fillSegment and
+/// CostMap::fillSegment. Nothing for non-finite input.
+template <class F>
+void forEachCellNearSegment(int width, int height, const Vec2& a, const Vec2& b, double halfWidth, F&& f) {
+  if (!a.allFinite() || !b.allFinite() || !(halfWidth >= 0.0) || !std::isfinite(halfWidth)) return;
+  const int x0 = clampToInt(std::floor(std::min(a.x(), b.x()) - halfWidth), 0, width);
+  const int x1 = clampToInt(std::ceil(std::max(a.x(), b.x()) + halfWidth), -1, width - 1);
+  const int y0 = clampToInt(std::floor(std::min(a.y(), b.y()) - halfWidth), 0, height);
+  const int y1 = clampToInt(std::ceil(std::max(a.y(), b.y()) + halfWidth), -1, height - 1);
+  const Vec2 d = b - a;
+  const double len2 = d.squaredNorm();
+  for (int y = y0; y <= y1; ++y)
+    for (int x = x0; x <= x1; ++x) {
+      const Vec2 p(x, y);
+      const double t = len2 > 0 ? std::clamp((p - a).dot(d) / len2, 0.0, 1.0) : 0.0;
+      if ((a + t * d - p).norm() <= halfWidth) f(x, y);
+    }
+}
 
 /// A width x height occupancy grid, row-major, one byte per cell (0 free, 1 blocked).
 /// Everything outside the grid counts as blocked.
