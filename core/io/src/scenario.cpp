@@ -297,6 +297,13 @@ CostMap terrainCosts(const Context& cx, const json& v, const OccupancyGrid& grid
 
 }  // namespace
 
+CostMap parseCosts(const json& costs, int width, int height, const std::string& source, const Resolver& resolve,
+                   const ReadLimits& limits) {
+  const std::string text = costs.dump();
+  const Context cx{text, source};
+  return terrainCosts(cx, costs, OccupancyGrid(width, height), resolve, limits);
+}
+
 OccupancyGrid parseMapFile(std::string_view content, const std::string& source, const ReadLimits& limits) {
   auto endsWith = [&](const char* suffix) {
     const std::string s(suffix);

@@ -28,6 +28,8 @@
 #include "fieldstar/io/read_error.hpp"
 #include "fieldstar/simulation.hpp"
 
+#include <nlohmann/json.hpp>
+
 #include <functional>
 #include <map>
 #include <optional>
@@ -69,6 +71,12 @@ using Resolver = std::function<std::optional<std::string>(const std::string& pat
 /// the JSON line where possible and the offending value.
 Scenario parseScenario(std::string_view json, const std::string& source, const Resolver& resolve,
                        const ReadLimits& limits = {});
+
+/// A scenario's "costs" value alone (a {"file", "regions"} object or an array of regions, as above)
+/// for a width x height map: the page's load({costs}). Throws ReadError naming `source` and the
+/// offending value.
+CostMap parseCosts(const nlohmann::json& costs, int width, int height, const std::string& source,
+                   const Resolver& resolve, const ReadLimits& limits = {});
 
 /// Parses a map file by its extension (.map, .pgm); throws ReadError.
 OccupancyGrid parseMapFile(std::string_view content, const std::string& source, const ReadLimits& limits = {});
