@@ -39,6 +39,13 @@ Json runJson(const Scene& scene, const World& world, Algorithm algorithm, const 
   return j;
 }
 
+/// Cells whose terrain cost is above 1 (walls not counted).
+std::size_t costedCells(const CostMap& costs) {
+  std::size_t n = 0;
+  for (const std::uint16_t raw : costs.rawCells()) n += raw > CostMap::kScale ? 1 : 0;
+  return n;
+}
+
 std::string errorJson(const std::exception& e) { return Json{{"error", e.what()}}.dump(); }
 }  // namespace
 
@@ -57,12 +64,17 @@ std::string App::stateJson() const {
   j["status"] = std::string(statusName(r.status));
   j["reached"] = r.status == Status::Reached;
   j["local_minima"] = r.localMinimumCount();
+  Json run = runJson(scene, world, session_.algorithm(), r);
+  // The figures next to the status, as the CLI's JSON writes them (cost: the line integral of the
+  // planning costs along the path, cost x cells; equal to length without costs).
+  j["length"] = run["length"];
+  j["cost"] = run["cost"];
   if (const auto* f = dynamic_cast<const FusionPlanner*>(&session_.planner())) {
     j["phase"] = session_.phaseName();
     j["known_minima"] = f->knownMinima().size();
   }
   j["first_astar_ends_at"] = session_.firstAStarEnd();
-  j["result"] = runJson(scene, world, session_.algorithm(), r);
+  j["result"] = std::move(run);
   if (run_.speedMax()) j["speed"] = "max";
   else j["speed"] = run_.speed();
   j["ui"] = minimalUi_ ? "minimal" : "full";
@@ -72,6 +84,7 @@ std::string App::stateJson() const {
               {"height", world.grid().height()},
               {"blocked", world.grid().blockedCount()},
               {"edits", session_.edits()},
+              {"costed", scene.costs.empty() ? 0 : costedCells(scene.costs)},
               {"field_ms", world.fieldBuildMs()}};
   j["start"] = io::cellJson(scene.start);
   j["goal"] = io::cellJson(scene.goal);
@@ -102,7 +115,8 @@ std::string App::planJson(std::string_view optionsJson) const {
   try {
     const AppOptions o = parseOptionsJson(optionsJson);
     const Request req = resolveRequest(o, &session_.scene(), session_.algorithm());
-    const World world(req.scene.grid, req.scene.config.field);
+    World world(req.scene.grid, req.scene.config.field);
+    if (!req.scene.costs.empty()) world.setCosts(req.scene.costs);
     const auto planner = makePlanner(req.algorithm, world, req.scene.config);
     // Budgeted steps against a deadline: plan() runs on the page's main thread.
     const Clock::time_point deadline =
@@ -134,6 +148,7 @@ std::string App::loadJson(std::string_view optionsJson) {
     Request req = resolveRequest(o, &session_.scene(), session_.algorithm());
     const bool wasCompare = compare_.active();
     if (req.sceneChanged) session_.setScene(std::move(req.scene), req.algorithm);
+    else if (o.has("costs")) session_.setQuery(req.scene.start, req.scene.goal, req.scene.config, req.algorithm, req.scene.grid, req.scene.costs);
     else session_.setQuery(req.scene.start, req.scene.goal, req.scene.config, req.algorithm);
     if (o.has("layers")) heatMap_.setLayers(o.layers);
     if (o.has("speed")) run_.setSpeed(o.speedMax ? run_.speed() : o.speed, o.speedMax);

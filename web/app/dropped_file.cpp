@@ -48,6 +48,8 @@ Scene sceneFromFile(const std::string& name, std::string_view bytes) {
     s.start = sc.start;
     s.goal = sc.goal;
     s.config = sc.config;
+    if (!sc.costs.empty()) blockWalls(s.grid, sc.costs);  // as loadScene: the cost map's walls are obstacles
+    s.costs = std::move(sc.costs);
     return s;
   }
   throw std::runtime_error("not a .map, .pgm, .png or scenario .json file");

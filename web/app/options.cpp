@@ -146,6 +146,19 @@ void apply(AppOptions& o, const std::string& key, const json& v) {
     if (resolveScenarioId(name.rfind("map:", 0) == 0 ? name : "map:" + name).empty())
       throw Problem{"map: no bundled map " + shown(v), ", showing '" + defaults.scenario + "'"};
     scenario(o, name.rfind("map:", 0) == 0 ? name : "map:" + name, shown(v));
+  } else if (key == "costs") {
+    json c = v;
+    if (v.is_string()) {  // from the URL: the JSON text
+      try {
+        c = io::parseJson(v.get<std::string>(), "costs");
+      } catch (const std::exception& e) {
+        throw Problem{std::string("costs: ") + e.what(), ", using the scenario's"};
+      }
+    }
+    if (!c.is_array() && !c.is_object())
+      throw Problem{"costs " + shown(v) + " is neither an array of {rect, cost} regions nor {regions: [...]}", ", using the scenario's"};
+    o.costs = std::move(c);
+    o.given.insert("costs");
   } else if (key == "start" || key == "goal") {
     (key == "start" ? o.start : o.goal) = cell(v, key);
     o.given.insert(key);
@@ -292,6 +305,7 @@ std::string layersToString(const Layers& l) {
   if (l.basin) s += ",basin";
   if (l.raw) s += ",raw";
   if (l.legend) s += ",legend";
+  if (l.cost) s += ",cost";
   return s;
 }
 
@@ -320,9 +334,10 @@ Layers parseLayers(std::string_view raw) {
     else if (item == "basin") l.basin = true;
     else if (item == "raw") l.raw = true;
     else if (item == "legend") l.legend = true;
+    else if (item == "cost" || item == "costs") l.cost = true;
     else if (item == "all") { l.field = FieldLayer::Total; l.arrows = l.search = l.path = l.markers = l.basin = l.raw = l.legend = true; }
     else throw std::invalid_argument("unknown layer " + shown(item) +
-                                     " (total, attractive, repulsive, none, arrows, search, path, markers, basin, raw, legend)");
+                                     " (total, attractive, repulsive, none, arrows, search, path, markers, basin, raw, legend, cost)");
   }
   if (!any) throw std::invalid_argument("layers " + shown(std::string(raw)) + " names no layer");
   return l;

@@ -7,7 +7,7 @@
 // Keys: scenario, map, start, goal (X,Y or [x, y]), algo (algorithm), mode, every planner
 // parameter by its CLI flag name (repulsive-gain, connectivity, heuristic, ...; see
 // fieldstar::parameterTable()), parameters ({name: value}, JS API), autoplay (play), speed, ui,
-// layers, compare, bench, simulate, path and events (plan(): leave them out of the answer).
+// layers, costs (terrain cost regions), compare, bench, simulate, path and events (plan(): leave them out of the answer).
 #pragma once
 
 #include "fieldstar/types.hpp"
@@ -38,6 +38,9 @@ struct Layers {
   bool basin = true;     ///< the hybrid's escape: the expanded cells of the current minimum's basin
   bool raw = true;       ///< the hybrid's path before shortening (thin, grey)
   bool legend = true;    ///< colour legend
+  /// The cost layer the planners use (terrain and inflation, World::planningCosts) drawn as the
+  /// heat map instead of the potential; off by default ("cost" in the list).
+  bool cost = false;
 };
 /// "total,search,path,markers,basin,raw,legend" style list (the `layers` URL parameter).
 std::string layersToString(const Layers& layers);
@@ -49,6 +52,13 @@ struct GridDiff {
   int width = 0, height = 0;
   bool fromEmpty = false;  ///< the base is an all-free map, not the scenario's
   std::vector<std::uint64_t> runs;
+};
+
+/// Terrain costs carried by a permalink: the whole cost map of width x height cells as runs of
+/// equal stored values (CostMap::raw, 1/256 cost units) in row-major order.
+struct CostRuns {
+  int width = 0, height = 0;
+  std::vector<std::pair<std::uint64_t, std::uint16_t>> runs;  ///< (cell count, raw cost)
 };
 
 struct AppOptions {
@@ -74,6 +84,10 @@ struct AppOptions {
   double timeLimitMs = 5000.0;
   Layers layers;
   std::optional<GridDiff> gridDiff;  ///< from a permalink (#s=...): edits to the scenario's map
+  /// Terrain costs in the scenario's "costs" syntax (an array of {"rect": [x0, y0, x1, y1],
+  /// "cost": c} or {"regions": [...]}), replacing the scene's; checked when applied to the map.
+  std::optional<nlohmann::json> costs;
+  std::optional<CostRuns> costRuns;  ///< from a permalink: the terrain costs, replacing the scenario's
   std::set<std::string> given;     ///< the keys given (canonical: "algo" for "algorithm", ...)
   std::vector<std::string> notices;  ///< one line per bad value that was replaced by its default
 

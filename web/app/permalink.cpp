@@ -14,6 +14,8 @@ namespace {
 
 constexpr std::uint8_t kVersion = 1;
 enum GridKind : std::uint8_t { kNoEdits = 0, kScenarioBase = 1, kEmptyBase = 2 };
+// Sections after the map edits; a link without any (every link before costs) decodes as before.
+enum Section : std::uint8_t { kCostsSection = 1 };
 constexpr int kMaxSide = 65535;  // [cells]
 
 constexpr char kBase64Url[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789-_";
@@ -151,10 +153,12 @@ std::string encodePermalink(const Scene& scene, Algorithm algorithm, const Layer
   // The base the run's map and parameters are written against.
   OccupancyGrid baseGrid(scene.grid.width(), scene.grid.height());
   PlannerConfig baseConfig = defaultPlannerConfig();
+  CostMap baseTerrain;
   if (!custom) {
     Scene base = loadScene(scenarioId);
     baseGrid = std::move(base.grid);
     baseConfig = base.config;
+    baseTerrain = std::move(base.costs);
   }
   std::string query;
   auto add = [&](const std::string& key, const std::string& value) {
@@ -208,6 +212,25 @@ std::string encodePermalink(const Scene& scene, Algorithm algorithm, const Layer
     putVarint(payload, runs.size());
     for (const std::uint64_t r : runs) putVarint(payload, r);
   }
+  // The terrain costs, whole, when they differ from the base's (an empty map is cost 1 everywhere).
+  const CostMap ones(scene.grid.width(), scene.grid.height());
+  const CostMap& costs = scene.costs.empty() ? ones : scene.costs;
+  const CostMap& baseCosts = baseTerrain.empty() || baseTerrain.cellCount() != costs.cellCount() ? ones : baseTerrain;
+  if (!(costs == baseCosts)) {
+    payload += char(kCostsSection);
+    putVarint(payload, std::uint64_t(costs.width()));
+    putVarint(payload, std::uint64_t(costs.height()));
+    std::vector<std::pair<std::uint64_t, std::uint16_t>> runs;
+    for (const std::uint16_t raw : costs.rawCells()) {
+      if (runs.empty() || runs.back().second != raw) runs.emplace_back(0, raw);
+      ++runs.back().first;
+    }
+    putVarint(payload, runs.size());
+    for (const auto& [count, raw] : runs) {
+      putVarint(payload, count);
+      putVarint(payload, raw);
+    }
+  }
   return "s=" + base64url(payload);
 }
 
@@ -248,6 +271,31 @@ Permalink decodePermalink(std::string_view hash) {
     if (covered != w * h) in.fail("map edits cover " + std::to_string(covered) + " of " + std::to_string(w * h) + " cells");
     p.grid = std::move(d);
   }
+  if (in.at < payload.size()) {
+    const std::uint8_t section = in.byte();
+    if (section != kCostsSection) in.fail("unknown section " + std::to_string(section));
+    CostRuns c;
+    const std::uint64_t w = in.varint(), h = in.varint();
+    if (w < 1 || h < 1 || w > std::uint64_t(kMaxSide) || h > std::uint64_t(kMaxSide) || w * h > maxCells())
+      in.fail("cost map size " + std::to_string(w) + "x" + std::to_string(h) + " is outside the page's limits");
+    c.width = int(w);
+    c.height = int(h);
+    const std::uint64_t count = in.varint();
+    if (count > (payload.size() - in.at) / 2) in.fail(std::to_string(count) + " cost runs do not fit");
+    c.runs.reserve(std::size_t(count));
+    std::uint64_t covered = 0;
+    for (std::uint64_t i = 0; i < count; ++i) {
+      const std::uint64_t r = in.varint();
+      if (r > w * h - covered) in.fail("costs run past the map's " + std::to_string(w * h) + " cells");
+      const std::uint64_t raw = in.varint();
+      if (raw > 0xFFFF) in.fail("cost value " + std::to_string(raw) + " is above 65535 (1/256 units)");
+      if (raw != 0 && raw < CostMap::kScale) in.fail("cost value " + std::to_string(raw) + " is below 256 (cost 1)");
+      covered += r;
+      c.runs.emplace_back(r, std::uint16_t(raw));
+    }
+    if (covered != w * h) in.fail("costs cover " + std::to_string(covered) + " of " + std::to_string(w * h) + " cells");
+    p.costs = std::move(c);
+  }
   if (in.at != payload.size()) in.fail("extra bytes");
   return p;
 }
@@ -268,6 +316,7 @@ AppOptions applyPermalink(AppOptions page, std::string_view hash) {
   AppOptions o = parseQuery(link.query);
   for (std::string& n : o.notices) n = "permalink: " + n;
   o.gridDiff = std::move(link.grid);
+  o.costRuns = std::move(link.costs);
   if (page.has("autoplay")) o.autoplay = page.autoplay;
   if (page.has("speed")) {
     o.speed = page.speed;

@@ -1,8 +1,9 @@
 // fieldstar demo: permalinks. The whole state that decides a run (scenario or map, every map edit,
-// start, goal, algorithm, parameters) and the layers in the URL hash `#s=...`, so a link opens the
+// start, goal, algorithm, parameters, terrain costs) and the layers in the URL hash `#s=...`, so a link opens the
 // same plan. The payload is the page's own query text (read back by parseQuery, the one options
 // parser; parameters written through fieldstar::parameterTable()) and the map edits as a
-// run-length diff against the scenario's map, packed in bytes and base64url-encoded. Format in
+// run-length diff against the scenario's map, then (when they differ from the scenario's) the
+// terrain costs as runs of equal values, packed in bytes and base64url-encoded. Format in
 // docs/embedding.md ("Permalinks").
 #pragma once
 
@@ -24,6 +25,7 @@ std::string encodePermalink(const Scene& scene, Algorithm algorithm, const Layer
 struct Permalink {
   std::string query;
   std::optional<GridDiff> grid;
+  std::optional<CostRuns> costs;  ///< terrain costs that differ from the scenario's (older links have none)
 };
 /// Reads a hash ("#s=...", "s=..."). Throws std::invalid_argument naming the problem (bad
 /// characters, too long, truncated, an unknown version, runs that do not cover the map).

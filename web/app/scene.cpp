@@ -8,6 +8,7 @@
 #include "fieldstar/io/movingai.hpp"
 #include "fieldstar/io/scenario.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -110,7 +111,45 @@ Scene loadScene(const std::string& rawId) {
   s.expectedMinMinima = sc.expected.hybridMinLocalMinima;
   s.robot = sc.robot;
   s.moving = std::move(sc.moving);
+  // The CLI's World::setCosts: the cost map's walls are obstacles of the map.
+  if (!sc.costs.empty()) blockWalls(s.grid, sc.costs);
+  s.costs = std::move(sc.costs);
   return s;
+}
+
+CostMap terrainOrNone(CostMap costs) {
+  for (const std::uint16_t raw : costs.rawCells())
+    if (raw != CostMap::kScale) return costs;
+  return CostMap();
+}
+
+CostMap costMapFromRuns(const CostRuns& r, int width, int height) {
+  if (r.width != width || r.height != height)
+    throw std::invalid_argument("permalink: its costs are for a " + std::to_string(r.width) + "x" + std::to_string(r.height) +
+                                " map, this map is " + std::to_string(width) + "x" + std::to_string(height));
+  CostMap costs(width, height);
+  const std::uint64_t cells = costs.cellCount();
+  std::uint64_t at = 0;
+  for (const auto& [count, raw] : r.runs) {
+    if (count > cells - at) throw std::invalid_argument("permalink: costs run past the map's " + std::to_string(cells) + " cells");
+    for (std::uint64_t i = at; i < at + count; ++i) {
+      if (raw == 0) costs.setWall(std::size_t(i));
+      else costs.setCost(std::size_t(i), std::max(CostMap::kMinCost, double(raw) / double(CostMap::kScale)));
+    }
+    at += count;
+  }
+  if (at != cells)
+    throw std::invalid_argument("permalink: costs cover " + std::to_string(at) + " of the map's " + std::to_string(cells) + " cells");
+  return costs;
+}
+
+void applyCostOptions(Scene& scene, const AppOptions& o) {
+  if (!o.costs && !o.costRuns) return;
+  const int w = scene.grid.width(), h = scene.grid.height();
+  CostMap costs = o.costs ? io::parseCosts(*o.costs, w, h, "costs", assets::resolver(), pageReadLimits())
+                          : costMapFromRuns(*o.costRuns, w, h);
+  blockWalls(scene.grid, costs);
+  scene.costs = terrainOrNone(std::move(costs));
 }
 
 void applyParameters(PlannerConfig& config, const AppOptions& o) {
@@ -158,6 +197,13 @@ Scene startupScene(const AppOptions& o, std::vector<std::string>& notices) {
     } catch (const std::exception&) {
       scene = fallbackScene();
     }
+  }
+  try {
+    Scene costed = scene;
+    applyCostOptions(costed, o);
+    scene = std::move(costed);
+  } catch (const std::exception& e) {
+    notices.push_back(std::string(e.what()) + ", using the scenario's costs");
   }
   PlannerConfig config = scene.config;
   try {
@@ -213,6 +259,7 @@ Request resolveRequest(const AppOptions& o, const Scene* current, Algorithm curr
     r.scene = loadScene("case2");
     r.sceneChanged = true;
   }
+  applyCostOptions(r.scene, o);
   if (o.start) r.scene.start = *o.start;
   if (o.goal) r.scene.goal = *o.goal;
   // The CLI's checks: both ends inside the map and on free cells (a planner would only say

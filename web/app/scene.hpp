@@ -22,6 +22,9 @@ struct Scene {
   int expectedMinMinima = -1;  ///< from the scenario's "expected" block, -1 when not stated
   RobotParams robot;               ///< the scenario's "robot" (the simulation's; defaults for maps)
   std::vector<MovingDisc> moving;  ///< the scenario's "moving" obstacles (simulation_view.hpp)
+  /// Terrain costs (fieldstar/costs.hpp; the scenario's "costs", the cost brush, load({costs}));
+  /// empty: cost 1 everywhere. Their walls are blocked cells of `grid` too.
+  CostMap costs;
 };
 
 /// Loads a scene by id ("case2", "map:arena"; see resolveScenarioId). Throws std::runtime_error
@@ -32,6 +35,19 @@ Scene loadScene(const std::string& id);
 /// Picks a start and a goal on a grid as loadScene does for maps. False when the grid has fewer
 /// than two free cells.
 bool pickEndpoints(const OccupancyGrid& grid, Cell& start, Cell& goal);
+
+/// Replaces the scene's terrain costs: the options' "costs" regions (the scenario's syntax, read by
+/// io::parseCosts) when given, else a permalink's cost runs; the cost map's walls block the map's
+/// cells. Throws std::exception naming the problem (the scene is then unchanged).
+void applyCostOptions(Scene& scene, const AppOptions& options);
+
+/// `costs`, or an empty map when every cell costs 1 (no walls): the demo then plans with the
+/// uniform searches, as the CLI without --costs.
+CostMap terrainOrNone(CostMap costs);
+
+/// A permalink's cost runs as a cost map. Throws std::invalid_argument when the size differs from
+/// width x height or the runs do not cover the map exactly.
+CostMap costMapFromRuns(const CostRuns& runs, int width, int height);
 
 /// The options' mode and planner parameters applied to `config` in table order (mode first, so a
 /// parameter given with mode=paper overrides what paper mode sets), then validated. Throws

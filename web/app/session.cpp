@@ -48,6 +48,7 @@ void Session::setScene(Scene scene) {
   scene_ = std::move(scene);
   baseConfig_ = scene_.config;
   world_ = std::make_unique<World>(scene_.grid, scene_.config.field);
+  if (!scene_.costs.empty()) world_->setCosts(scene_.costs);
   endsMoved_ = gridEdited_ = false;
   edits_ = 0;
   restart();
@@ -95,6 +96,22 @@ void Session::setQuery(Cell start, Cell goal, const PlannerConfig& config, Algor
   notifyProblem(ProblemChange::Parameters);
 }
 
+void Session::setQuery(Cell start, Cell goal, const PlannerConfig& config, Algorithm algorithm, const OccupancyGrid& grid,
+                       const CostMap& costs) {
+  planner_.reset();  // it refers to the map and the cost layer being replaced
+  if (!(grid == world_->grid())) {
+    scene_.grid = grid;
+    world_->setGrid(grid);
+  }
+  if (!(costs == scene_.costs)) {
+    scene_.costs = costs;
+    world_->setCosts(costs);
+    ++edits_;
+  }
+  gridEdited_ = false;
+  setQuery(start, goal, config, algorithm);
+}
+
 void Session::setConfig(const PlannerConfig& config) {
   const bool fieldChanged = !sameField(config.field, scene_.config.field);
   scene_.config = config;
@@ -124,6 +141,16 @@ void Session::setGrid(const OccupancyGrid& grid) {
   ++edits_;
   gridEdited_ = true;
   notifyField();
+}
+
+void Session::setCosts(const CostMap& painted) {
+  CostMap costs = terrainOrNone(painted);
+  if (costs == scene_.costs) return;
+  planner_.reset();  // it may refer to the cost layer being replaced
+  scene_.costs = costs;
+  world_->setCosts(std::move(costs));
+  ++edits_;
+  gridEdited_ = true;
 }
 
 void Session::applyEdits() {

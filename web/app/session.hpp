@@ -69,14 +69,21 @@ class Session : private EventSink {
   void loadScene(const std::string& id);
   /// Picks a kAlgorithms entry; restarts and plays.
   void selectAlgorithm(const std::string& id);
-  /// The JS API's load() on the same map: start, goal and parameters at once; restarts.
+  /// The JS API's load() on the same map: start, goal and parameters at once, and the terrain
+  /// costs when given (load({costs}): its map with the cost map's walls); restarts.
   void setQuery(Cell start, Cell goal, const PlannerConfig& config, Algorithm algorithm);
+  void setQuery(Cell start, Cell goal, const PlannerConfig& config, Algorithm algorithm, const OccupancyGrid& grid,
+                const CostMap& costs);
   /// New (validated) parameters; restarts and plays.
   void setConfig(const PlannerConfig& config);
   /// Live edits, applied by applyEdits() once per frame (re-planning is not per mouse event).
   void moveStart(Cell c);
   void moveGoal(Cell c);
   void setGrid(const OccupancyGrid& grid);
+  /// The cost brush's terrain (same size as the map); counts as a map edit, applied the same way.
+  void setCosts(const CostMap& costs);
+  /// The cost layer the current parameters plan with (World::planningCosts); nullptr when uniform.
+  const CostMap* planningCosts() const { return world_->planningCosts(scene_.config); }
   /// Restarts and plays when the map or the ends were edited since the last call.
   void applyEdits();
 
