@@ -7,7 +7,7 @@
 //   Session          session.hpp         scene, world, planner and the run's event clock (no drawing)
 //   RunControls      run_controls.hpp    pickers, play / step / reset, speed, status line
 //   MapView          map_view.hpp        view, mouse on the map, the map and its overlays
-//   MapEditor        map_editor.hpp      paint / erase / undo, "Edit the map"
+//   MapEditor        map_editor.hpp      paint / erase / cost brush / undo, "Edit the map"
 //   HeatMap          heat_map.hpp        field image + texture, layers, arrows, legend
 //   CompareRun       compare_run.hpp     every algorithm on the map, the table
 //   Timeline         timeline.hpp        the run's events, strip and table
@@ -130,6 +130,8 @@ class App {
   const View& view() const { return map_.view(); }
   const std::vector<std::string>& notices() const { return notices_.lines(); }
   const FieldImage& fieldImage() const { return heatMap_.image(); }
+  /// The map editor (tool, brush cost, undo), for tests that set what a slider would.
+  MapEditor& editor() { return editor_; }
   std::int64_t frameCount() const { return stats_.frames(); }
   /// "border" when the first A* stretch of the fused path ends at a border point, "goal" when it
   /// ends at the goal, "" when there is none.
