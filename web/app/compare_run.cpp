@@ -122,8 +122,8 @@ void CompareRun::drawBody(ItemRects& items) {
   ImGui::Text("%s: %d x %d, start (%d, %d), goal (%d, %d)", scene.id.c_str(), grid.width(), grid.height(), scene.start.x,
               scene.start.y, scene.goal.x, scene.goal.y);
   const ImGuiTableFlags tf = ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit;
-  if (ImGui::BeginTable("compare", 8, tf)) {
-    for (const char* h : {"", "Algorithm", "Status", "Time [ms]", "Distance [cells]", "Expansions", "APF steps", "Minima"})
+  if (ImGui::BeginTable("compare", 9, tf)) {
+    for (const char* h : {"", "Algorithm", "Status", "Time [ms]", "Distance [cells]", "Cost", "Expansions", "APF steps", "Minima"})
       ImGui::TableSetupColumn(h);
     ImGui::TableHeadersRow();
     for (std::size_t i = 0; i < rows_.size(); ++i) {
@@ -145,6 +145,9 @@ void CompareRun::drawBody(ItemRects& items) {
       ImGui::TableNextColumn();
       if (r.path.empty()) ImGui::TextDisabled("-");
       else ImGui::Text("%.1f", r.length);
+      ImGui::TableNextColumn();
+      if (r.path.empty()) ImGui::TextDisabled("-");
+      else ImGui::Text("%.1f", r.cost);
       ImGui::TableNextColumn();
       ImGui::Text("%lld", (long long)r.expansions);
       ImGui::TableNextColumn();

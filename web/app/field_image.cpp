@@ -12,14 +12,19 @@ namespace fieldstar::app {
 
 namespace {
 constexpr Color kFreeNoField{232, 232, 226, 255};
+/// The tint of terrain costs over the field: brown, strongest (kTintMaxAlpha of 255) at
+/// kTintFullCost and above [cost units], on a log scale from cost 1.
+constexpr Color kTerrainTint{140, 90, 40, 255};
+constexpr double kTintFullCost = 20.0;
+constexpr double kTintMaxAlpha = 170.0;
 }  // namespace
 
 FieldImage::FieldImage() : lut_(viridisTable()) {}
 
-void FieldImage::compute(const World& world, const FieldParams& params, const Vec2& goal, FieldLayer layer) {
+void FieldImage::compute(const World& world, const FieldParams& params, const Vec2& goal, FieldLayer layer,
+                         const CostMap* costLayer, const CostMap* terrain) {
   const auto t0 = Clock::now();
   const OccupancyGrid& grid = world.grid();
-  const DistanceField& dist = world.distance();
   width_ = grid.width();
   height_ = grid.height();
   layer_ = layer;
@@ -29,6 +34,14 @@ void FieldImage::compute(const World& world, const FieldParams& params, const Ve
     searched_.assign(n, 0);
     searchedCount_ = 0;
   }
+  showsCost_ = costLayer != nullptr && costLayer->cellCount() == n;
+  if (showsCost_) {
+    computeCost(grid, *costLayer);
+    recompose();
+    computeMs_ = msSince(t0);
+    return;
+  }
+  const DistanceField& dist = world.distance();
   scratch_.resize(n);
   const auto& cells = grid.cells();
   const PotentialField field(dist, params, goal);
@@ -115,8 +128,45 @@ void FieldImage::compute(const World& world, const FieldParams& params, const Ve
     out[2] = c.b;
     out[3] = 255;
   }
+  if (terrain != nullptr && terrain->cellCount() == n) tintTerrain(grid, *terrain);
   recompose();
   computeMs_ = msSince(t0);
+}
+
+void FieldImage::computeCost(const OccupancyGrid& grid, const CostMap& costs) {
+  // Log scale from cost 1 (the lowest colour) to the largest cost of a free cell.
+  const auto& cells = grid.cells();
+  const std::size_t n = grid.cellCount();
+  double top = CostMap::kMinCost;
+  for (std::size_t i = 0; i < n; ++i)
+    if (cells[i] == 0 && !costs.wall(i)) top = std::max(top, costs.cost(i));
+  lo_ = CostMap::kMinCost;
+  hi_ = top;
+  const double scale = top > CostMap::kMinCost ? 255.0 / std::log(top) : 0.0;
+  std::uint8_t* out = base_.data();
+  for (std::size_t i = 0; i < n; ++i, out += 4) {
+    Color c = palette::obstacle;
+    if (cells[i] == 0) {
+      const double cost = costs.wall(i) ? CostMap::kMinCost : costs.cost(i);
+      c = lut_[std::size_t(std::clamp(int(std::lround(std::log(cost) * scale)), 0, 255))];
+    }
+    out[0] = c.r;
+    out[1] = c.g;
+    out[2] = c.b;
+    out[3] = 255;
+  }
+}
+
+void FieldImage::tintTerrain(const OccupancyGrid& grid, const CostMap& terrain) {
+  const double perLog = kTintMaxAlpha / std::log(kTintFullCost);
+  for (std::size_t i = 0; i < terrain.cellCount(); ++i) {
+    if (grid.cells()[i] != 0 || terrain.raw(i) <= CostMap::kScale) continue;  // obstacles and cost 1 stay
+    std::uint8_t* p = base_.data() + i * 4;
+    const unsigned a = unsigned(std::min(kTintMaxAlpha, std::log(terrain.cost(i)) * perLog)), ia = 255u - a;
+    p[0] = std::uint8_t((unsigned(p[0]) * ia + unsigned(kTerrainTint.r) * a) / 255u);
+    p[1] = std::uint8_t((unsigned(p[1]) * ia + unsigned(kTerrainTint.g) * a) / 255u);
+    p[2] = std::uint8_t((unsigned(p[2]) * ia + unsigned(kTerrainTint.b) * a) / 255u);
+  }
 }
 
 void FieldImage::clearSearch() {

@@ -1,6 +1,8 @@
 // fieldstar demo: the potential field as an image, one RGBA pixel per cell: the chosen layer
 // (attractive, repulsive, total) on a log colour scale, obstacles on top, and the A* search area
-// blended in as NodeExpanded events arrive. Pure CPU; the app uploads it as a GL texture.
+// blended in as NodeExpanded events arrive; or, as the cost layer, the planning costs on a log
+// colour scale. Terrain costs tint the field so that painted costs show on every layer. Pure
+// CPU; the app uploads it as a GL texture.
 #pragma once
 
 #include "options.hpp"
@@ -21,7 +23,10 @@ class FieldImage {
   /// The colour scale: Viridis (fieldstar/colormap.hpp), as the CLI's SVG.
   const std::array<Color, 256>& colorMap() const { return lut_; }
   /// Recomputes the whole image. `goal` is the query goal (the attractive part's centre).
-  void compute(const World& world, const FieldParams& params, const Vec2& goal, FieldLayer layer);
+  /// `costLayer` (the planning costs, World::planningCosts) replaces the potential when given;
+  /// else `terrain` (the terrain costs, may be nullptr) tints the cells costing more than 1.
+  void compute(const World& world, const FieldParams& params, const Vec2& goal, FieldLayer layer,
+               const CostMap* costLayer = nullptr, const CostMap* terrain = nullptr);
   /// Back to the field without the search area.
   void clearSearch();
   /// Shows or hides the search area (cells keep being recorded while hidden).
@@ -34,7 +39,9 @@ class FieldImage {
   bool empty() const { return display_.empty(); }
   const std::uint8_t* pixels() const { return display_.data(); }
   FieldLayer layer() const { return layer_; }
-  /// Log-scale range of the shown potential (potential units; lo > 0).
+  /// True when the image shows the cost layer (low() .. high() is then the cost range).
+  bool showsCost() const { return showsCost_; }
+  /// Log-scale range of the shown potential (potential units; lo > 0) or cost (cost units).
   double low() const { return lo_; }
   double high() const { return hi_; }
   bool hasRange() const { return hi_ > lo_; }
@@ -59,7 +66,10 @@ class FieldImage {
   bool showSearch_ = true;
   void recompose();
   void blend(std::size_t i);
+  void computeCost(const OccupancyGrid& grid, const CostMap& costs);
+  void tintTerrain(const OccupancyGrid& grid, const CostMap& terrain);
   double lo_ = 1.0, hi_ = 1.0;
+  bool showsCost_ = false;
   int dirtyY0_ = 1 << 30, dirtyY1_ = -1;
   bool fullDirty_ = true;
   double computeMs_ = 0.0;

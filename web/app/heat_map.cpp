@@ -24,7 +24,7 @@ HeatMap::~HeatMap() {
 }
 
 void HeatMap::setLayers(const Layers& layers) {
-  if (layers.field != layers_.field) dirty_ = true;
+  if (layers.field != layers_.field || layers.cost != layers_.cost) dirty_ = true;
   layers_ = layers;
   image_.setShowSearch(layers_.search);
 }
@@ -33,7 +33,13 @@ void HeatMap::refresh() {
   const OccupancyGrid& grid = session_.world().grid();
   if (dirty_ || (bench_ && !computedThisFrame_) || image_.empty() || image_.width() != grid.width() ||
       image_.height() != grid.height()) {
-    image_.compute(session_.world(), fieldParamsFor(session_.config()), session_.query().goal, layers_.field);
+    // The cost layer shows what the planners search: terrain and inflation (cost 1 everywhere
+    // when there is neither).
+    const CostMap* planning = layers_.cost ? session_.planningCosts() : nullptr;
+    const CostMap uniform = layers_.cost && planning == nullptr ? CostMap(grid.width(), grid.height()) : CostMap();
+    const CostMap* terrain = session_.scene().costs.empty() ? nullptr : &session_.scene().costs;
+    image_.compute(session_.world(), fieldParamsFor(session_.config()), session_.query().goal, layers_.field,
+                   layers_.cost ? (planning != nullptr ? planning : &uniform) : nullptr, terrain);
     dirty_ = false;
     computedThisFrame_ = true;
   }
@@ -115,6 +121,8 @@ void HeatMap::drawLayers(ItemRects& items) {
   ImGui::SameLine();
   check("raw path", l.raw, "layer:raw");
   check("legend", l.legend, "layer:legend");
+  ImGui::SameLine();
+  check("cost##layer", l.cost, "layer:cost");
   setLayers(l);
 }
 
@@ -172,8 +180,10 @@ void HeatMap::drawLegend(const Layout& layout, bool runPathShown) {
   ImGui::SetNextWindowPos(ImVec2(layout.map.x1 - 10.0f, layout.map.y1 - 10.0f), ImGuiCond_Always, ImVec2(1, 1));
   ImGui::SetNextWindowBgAlpha(0.78f);
   ImGui::Begin("##legend", nullptr, kOverlayFlags);
-  if (layers_.field != FieldLayer::None && image_.hasRange()) {
-    ImGui::Text("%s potential, log scale", std::string(fieldLayerName(layers_.field)).c_str());
+  const bool costBar = image_.showsCost();
+  if (costBar || (layers_.field != FieldLayer::None && image_.hasRange())) {
+    if (costBar) ImGui::TextUnformatted("planning cost (terrain, inflation), log scale");
+    else ImGui::Text("%s potential, log scale", std::string(fieldLayerName(layers_.field)).c_str());
     const float w = 220.0f, h = 12.0f;
     const ImVec2 p = ImGui::GetCursorScreenPos();
     ImGui::Dummy(ImVec2(w, h));
@@ -185,9 +195,9 @@ void HeatMap::drawLegend(const Layout& layout, bool runPathShown) {
       const float x0 = p.x + w * float(i) / pieces, x1 = p.x + w * float(i + 1) / pieces;
       dl->AddRectFilledMultiColor(ImVec2(x0, p.y), ImVec2(x1, p.y + h), c0, c1, c1, c0);
     }
-    // Decade ticks.
+    // Decade ticks (none for a flat cost layer).
     const double l0 = std::log10(image_.low()), l1 = std::log10(image_.high());
-    for (double d = std::ceil(l0); d <= l1; d += 1.0) {
+    for (double d = std::ceil(l0); l1 > l0 && d <= l1; d += 1.0) {
       const float x = p.x + w * float((d - l0) / (l1 - l0));
       dl->AddLine(ImVec2(x, p.y + h - 4), ImVec2(x, p.y + h), IM_COL32(0, 0, 0, 255), 1.0f);
     }
@@ -227,6 +237,7 @@ void HeatMap::drawLegend(const Layout& layout, bool runPathShown) {
   key(palette::start, "start", true);
   ImGui::SameLine();
   key(palette::goal, "goal", true);
+  if (!costBar && !session_.scene().costs.empty()) key(Color{140, 90, 40, 255}, "terrain cost > 1 (brown)", false);
   ImGui::End();
 }
 

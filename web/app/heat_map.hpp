@@ -52,6 +52,10 @@ class HeatMap : public SessionObserver, public MapOverlay {
     if (e.type == EventType::NodeExpanded) image_.markSearched(cellOf(e.at));
   }
   void fieldChanged() override { dirty_ = true; }
+  /// Costs follow the map, the terrain and the inflation parameters.
+  void problemChanged(ProblemChange change) override {
+    if (change != ProblemChange::Ends && (layers_.cost || !session_.scene().costs.empty())) dirty_ = true;
+  }
 
  private:
   void drawArrows(const MapCanvas& canvas) const;

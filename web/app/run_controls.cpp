@@ -165,7 +165,8 @@ void RunControls::drawControls(ItemRects& items) {
     ImGui::SameLine();
     ImGui::TextDisabled("phase: %s", phaseLabel(f->phase()));
   }
-  ImGui::Text("length %.1f cells, %d local minima", r.length, r.localMinimumCount());
+  // cost: the path's line integral of the planning costs [cost x cells]; the length without costs.
+  ImGui::Text("length %.1f cells, cost %.1f, %d local minima", r.length, r.cost, r.localMinimumCount());
   ImGui::Text("%lld APF steps, %lld expansions", (long long)r.iterations, (long long)r.expansions);
   ImGui::Text("planner time %.2f ms (field %.2f ms)", r.elapsedMs, session_.world().fieldBuildMs());
   if (!r.message.empty() && r.status != Status::Running) ImGui::TextWrapped("%s", r.message.c_str());
@@ -181,8 +182,8 @@ void RunControls::drawStatusOverlay(ItemRects& items, const Layout& layout) {
   if (simulation_.active())
     ImGui::TextUnformatted(simulation_.statusLine().c_str());
   else
-    ImGui::Text("length %.1f  |  %d local minima  |  %lld expansions  |  %.2f ms", r.length, r.localMinimumCount(),
-                (long long)r.expansions, r.elapsedMs);
+    ImGui::Text("length %.1f  |  cost %.1f  |  %d local minima  |  %lld expansions  |  %.2f ms", r.length, r.cost,
+                r.localMinimumCount(), (long long)r.expansions, r.elapsedMs);
   if (layout.minimal) {
     if (ImGui::SmallButton(session_.playing() ? "Pause" : "Play")) togglePlay();
     items.track("play");
