@@ -1,0 +1,152 @@
+// Browser tests of the demo's terrain costs: load({costs}) with the scenario's cost regions plans
+// as `fieldstar plan` plans on a copy of the scenario file with the same "costs" (status, length,
+// cost, path); a cost stroke painted with the real mouse raises state().cost; its permalink opens
+// the same costs and plan; the cost layer draws another picture than the field.
+// Run by tests/browser/run with FS_DEMO_URL, FS_OUT and FS_CLI. Prints one "ok"/"not ok" line per
+// check; exits 1 on any failure.
+'use strict';
+
+const fs = require('fs');
+const os = require('os');
+const path = require('path');
+const { spawnSync } = require('child_process');
+const { chromium } = require('playwright-core');
+
+const root = path.resolve(__dirname, '..', '..');
+const base = process.env.FS_DEMO_URL || 'http://127.0.0.1:8080/';
+const outDir = process.env.FS_OUT || path.resolve('browser-test-out');
+const cli = process.env.FS_CLI || '';
+fs.mkdirSync(outDir, { recursive: true });
+
+const launchArgs = ['--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--ignore-gpu-blocklist', '--no-sandbox',
+  '--disable-background-networking', '--disable-component-update', '--disable-sync', '--disable-quic',
+  '--no-first-run'];
+
+let failures = 0;
+function check(ok, what, detail) {
+  console.log(`${ok ? 'ok' : 'not ok'} - ${what}${detail !== undefined ? ` (${detail})` : ''}`);
+  if (!ok) failures += 1;
+  return ok;
+}
+
+// The regions both the page and the CLI get: a full-height band of cost 3 that every route crosses
+// and a milder block near the start (cost units; the scenario's "costs" syntax, docs/embedding.md).
+const regions = [{ rect: [200, 0, 230, 359], cost: 3 }, { rect: [60, 250, 120, 330], cost: 2.5 }];
+
+// `fieldstar plan` on a copy of case1.json with the regions as its "costs".
+function cliPlanWithCosts(algo) {
+  const scenario = JSON.parse(fs.readFileSync(path.join(root, 'assets', 'scenarios', 'case1.json'), 'utf8'));
+  scenario.costs = regions;
+  const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'fieldstar-costs-'));
+  const file = path.join(dir, 'case1-costs.json');
+  fs.writeFileSync(file, JSON.stringify(scenario));
+  try {
+    const r = spawnSync(cli, ['plan', '--format', 'json', '--scenario', file, '--algo', algo], { encoding: 'utf8', maxBuffer: 64 << 20 });
+    if (r.status !== 0) throw new Error(`fieldstar plan --scenario ${file}: exit ${r.status}: ${r.stderr}`);
+    return JSON.parse(r.stdout);
+  } finally {
+    fs.rmSync(dir, { recursive: true, force: true });
+  }
+}
+
+// Polls state() until the run has finished; the bound only keeps a broken page from hanging the run.
+async function waitFinished(page, timeoutMs) {
+  const t0 = Date.now();
+  for (;;) {
+    const s = await page.evaluate(() => window.fieldstar.state());
+    if (s.finished) return s;
+    if (Date.now() - t0 > timeoutMs) return s;
+    await page.waitForTimeout(100);
+  }
+}
+
+async function main() {
+  const browser = await chromium.launch({ executablePath: '/usr/bin/chromium', headless: true, args: launchArgs });
+  const problems = [];
+  const watch = (page) => {
+    page.on('console', (m) => { if (m.type() === 'error') problems.push(`console error: ${m.text()}`); });
+    page.on('pageerror', (e) => problems.push(`page error: ${e.message}`));
+  };
+  try {
+    const context = await browser.newContext({ viewport: { width: 1280, height: 800 }, deviceScaleFactor: 1 });
+    const page = await context.newPage();
+    watch(page);
+    await page.goto(`${base}?scenario=case1&algo=astar&speed=max`, { waitUntil: 'load' });
+    await page.evaluate(() => window.fieldstarReady);
+    const plain = await waitFinished(page, 30000);
+    check(plain.finished && plain.cost === plain.length, 'without costs state().cost is the length', `cost ${plain.cost}, length ${plain.length}`);
+
+    // 1. load({costs}) against the CLI on the same scenario with the same regions.
+    const loaded = await page.evaluate((r) => window.fieldstar.load({ costs: r, speed: 'max' }), regions);
+    check(!loaded.error && loaded.map.costed > 0, 'load({costs: [{rect, cost}]}) takes the regions', loaded.error || `${loaded.map.costed} cells cost more than 1`);
+    const s = await waitFinished(page, 30000);
+    if (!cli) {
+      check(false, 'the CLI to compare the costs with (FS_CLI)', 'not given');
+    } else {
+      const c = cliPlanWithCosts('astar');
+      check(s.cost === c.cost && s.result.status === c.status && s.result.length === c.length,
+        'state().cost, status and length equal fieldstar plan on the scenario with those costs',
+        `page cost ${s.cost}, length ${s.result.length}; CLI cost ${c.cost}, length ${c.length}`);
+      check(JSON.stringify(s.result.path) === JSON.stringify(c.path), 'the same path as the CLI', `${c.path.length} points`);
+      check(c.cost > c.length && c.cost > plain.cost, 'the costs count: cost above the length and the uniform run\'s', `${c.cost} > ${c.length}`);
+      const planned = await page.evaluate((r) => window.fieldstar.plan({ scenario: 'case1', algo: 'astar', costs: r, path: false, events: false }), regions);
+      check(planned.cost === c.cost, 'plan({scenario, costs}) answers the CLI\'s cost too', `${planned.cost}`);
+    }
+
+    // 2. The cost layer draws another picture than the potential.
+    await page.evaluate(() => window.fieldstar.load({ layers: 'total,path,legend', autoplay: false }));
+    await page.waitForTimeout(300);
+    const off = await page.screenshot();
+    const on = await page.evaluate(() => window.fieldstar.load({ layers: 'total,path,legend,cost', autoplay: false }));
+    await page.waitForTimeout(300);
+    const shown = await page.screenshot({ path: path.join(outDir, 'costs-layer.png') });
+    check(on.layers === 'total,path,legend,cost' && !shown.equals(off), 'layers "cost" draws the cost layer (another picture)', on.layers);
+
+    // 3. The cost brush with the real mouse: a stroke through the start (begun beside it, so it
+    // does not drag the start) makes every route leave through costly cells.
+    const before = await page.evaluate(() => window.fieldstar.load({ costs: [], layers: 'total,path,legend', speed: 'max' }));
+    let t = await waitFinished(page, 30000);
+    check(before.map.costed === 0 && t.cost === t.length, 'load({costs: []}) clears the costs', `cost ${t.cost}`);
+    const centre = (r) => [(r[0] + r[2]) / 2, (r[1] + r[3]) / 2];
+    const clickItem = async (name) => {
+      const st = await page.evaluate(() => window.fieldstar.state());
+      const at = centre(st.items[name]);
+      await page.mouse.move(at[0], at[1]);
+      await page.waitForTimeout(50);
+      await page.mouse.down();
+      await page.waitForTimeout(80);
+      await page.mouse.up();
+      await page.waitForTimeout(80);
+    };
+    const toScreen = (v, c) => [v.origin[0] + (c[0] + 0.5) * v.scale, v.origin[1] + (c[1] + 0.5) * v.scale];
+    await clickItem('tool:cost');
+    const a = toScreen(t.view, [t.start[0] - 12, t.start[1]]), b = toScreen(t.view, [t.start[0] + 12, t.start[1]]);
+    await page.mouse.move(a[0], a[1]);
+    await page.mouse.down();
+    await page.mouse.move(b[0], b[1], { steps: 8 });
+    await page.mouse.up();
+    await page.waitForTimeout(200);
+    await clickItem('tool:pan');
+    const painted = await waitFinished(page, 30000);
+    check(painted.map.costed > 0 && painted.cost > painted.length && painted.cost > t.cost && painted.cost === painted.result.cost,
+      'a cost stroke around the start raises state().cost above the length', `${painted.map.costed} cells painted; cost ${t.cost} -> ${painted.cost}`);
+
+    // 4. Its permalink opens the same costs and the same plan.
+    const link = await page.evaluate(() => window.fieldstar.permalink());
+    const again = await context.newPage();
+    watch(again);
+    await again.goto(link.replace(/^.*index\.html/, `${base}index.html`), { waitUntil: 'load' });
+    await again.evaluate(() => window.fieldstarReady);
+    const opened = await waitFinished(again, 30000);
+    check(opened.map.costed === painted.map.costed && opened.cost === painted.cost &&
+      JSON.stringify(opened.result.path) === JSON.stringify(painted.result.path),
+      'the permalink opens the same costs, cost and path', `${opened.map.costed} cells, cost ${opened.cost}`);
+  } finally {
+    await browser.close();
+  }
+  check(problems.length === 0, 'cost pages: no console errors or page errors', problems.join(' | ') || 'none');
+  console.log(failures === 0 ? '# all cost browser checks passed' : `# ${failures} cost browser check(s) failed`);
+  process.exit(failures === 0 ? 0 : 1);
+}
+
+main().catch((e) => { console.error(e); process.exit(1); });
