@@ -86,6 +86,7 @@ void SimulationView::rebuild() {
   try {
     sim_ = std::make_unique<Simulation>(scene.grid, centreOf(scene.start), centreOf(scene.goal), robot, moving_,
                                         session_.algorithm(), scene.config, params);
+    if (!scene.costs.empty()) sim_->setCosts(scene.costs);  // as `fieldstar simulate` with a scenario's costs
     builtStart_ = scene.start;
   } catch (const std::exception& e) {
     notices_.add(std::string("simulation: ") + e.what());
