@@ -1421,7 +1421,7 @@ TEST_CASE("a permalink from before costs still opens; bad cost sections say what
   };
   const std::string belowOne{'\x01', '\x02', '\x01', '\x01', '\x02', '\x0a'};
   CHECK_THROWS_WITH(fieldstar::app::decodePermalink(link(belowOne)), Catch::Contains("cost value 10 is below 256"));
-  CHECK_THROWS_WITH(fieldstar::app::decodePermalink(link(std::string(1, '\x07'))), Catch::Contains("unknown section 7"));
+  CHECK_THROWS_WITH(fieldstar::app::decodePermalink(link(std::string(1, '\x07'))), Catch::Contains("extra bytes (7 starts no known section)"));
   // 2x1, one run of 2 cells at raw 512 (cost 2): decodes.
   const auto two = fieldstar::app::decodePermalink(link(std::string{'\x01', '\x02', '\x01', '\x01', '\x02', '\x80', '\x04'}));
   REQUIRE(two.costs.has_value());

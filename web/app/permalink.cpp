@@ -273,7 +273,7 @@ Permalink decodePermalink(std::string_view hash) {
   }
   if (in.at < payload.size()) {
     const std::uint8_t section = in.byte();
-    if (section != kCostsSection) in.fail("unknown section " + std::to_string(section));
+    if (section != kCostsSection) in.fail("extra bytes (" + std::to_string(section) + " starts no known section)");
     CostRuns c;
     const std::uint64_t w = in.varint(), h = in.varint();
     if (w < 1 || h < 1 || w > std::uint64_t(kMaxSide) || h > std::uint64_t(kMaxSide) || w * h > maxCells())
