@@ -1,4 +1,4 @@
-// Browser tests of the demo's terrain costs: load({costs}) with the scenario's cost regions plans
+// Browser tests of the demo's terrain costs: the swamp scenario's costs as the CLI's; load({costs}) with the scenario's cost regions plans
 // as `fieldstar plan` plans on a copy of the scenario file with the same "costs" (status, length,
 // cost, path); a cost stroke painted with the real mouse raises state().cost; its permalink opens
 // the same costs and plan; the cost layer draws another picture than the field.
@@ -71,6 +71,18 @@ async function main() {
     const context = await browser.newContext({ viewport: { width: 1280, height: 800 }, deviceScaleFactor: 1 });
     const page = await context.newPage();
     watch(page);
+    // 0. A scenario with "costs" (swamp) plays with them, as `fieldstar plan --scenario swamp`.
+    await page.goto(`${base}?scenario=swamp&algo=astar&speed=max`, { waitUntil: 'load' });
+    await page.evaluate(() => window.fieldstarReady);
+    const swamp = await waitFinished(page, 30000);
+    if (cli) {
+      const r = spawnSync(cli, ['plan', '--format', 'json', '--scenario', 'swamp', '--algo', 'astar'], { encoding: 'utf8', maxBuffer: 64 << 20 });
+      const c = r.status === 0 ? JSON.parse(r.stdout) : {};
+      check(swamp.map.costed > 0 && swamp.cost === c.cost && swamp.result.status === c.status && swamp.result.length === c.length,
+        'scenario swamp: state().cost, status and length equal fieldstar plan --scenario swamp',
+        `page cost ${swamp.cost}, length ${swamp.result.length}; CLI cost ${c.cost}, length ${c.length}`);
+    }
+
     await page.goto(`${base}?scenario=case1&algo=astar&speed=max`, { waitUntil: 'load' });
     await page.evaluate(() => window.fieldstarReady);
     const plain = await waitFinished(page, 30000);

@@ -1449,6 +1449,21 @@ std::string writeCostPgm(const fieldstar::CostMap& costs, const std::string& nam
 }
 }  // namespace
 
+TEST_CASE("a scenario with costs (swamp) plays with them: the demo's run is the CLI's, field by field", "[ui][api][cli][costs]") {
+  for (const char* algo : {"astar", "hybrid"}) {
+    INFO(algo);
+    Harness h(std::string("scenario=swamp&speed=max&algo=") + algo);
+    REQUIRE(h.runToEnd());
+    REQUIRE_FALSE(h.app().scene().costs.empty());
+    const nlohmann::json s = h.state();
+    CHECK(s["map"]["costed"].get<int>() > 1000);
+    const nlohmann::json cli = cliPlan(std::string("--scenario swamp --algo ") + algo);
+    CHECK(s["cost"] == cli["cost"]);
+    requireSameRun(s["result"], cli);
+    requireSameRun(nlohmann::json::parse(h.app().planJson(nlohmann::json{{"scenario", "swamp"}, {"algo", algo}}.dump())), cli);
+  }
+}
+
 TEST_CASE("painted costs plan as `fieldstar plan --costs` plans with the same cost map, field by field", "[ui][api][cli][costs]") {
   Harness h("scenario=case1&algo=astar&speed=max");
   REQUIRE(h.runToEnd());

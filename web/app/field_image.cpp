@@ -22,7 +22,7 @@ constexpr double kTintMaxAlpha = 170.0;
 FieldImage::FieldImage() : lut_(viridisTable()) {}
 
 void FieldImage::compute(const World& world, const FieldParams& params, const Vec2& goal, FieldLayer layer,
-                         const CostMap* costLayer, const CostMap* terrain) {
+                         const CostMap* planning, bool showCost, const CostMap* terrain) {
   const auto t0 = Clock::now();
   const OccupancyGrid& grid = world.grid();
   width_ = grid.width();
@@ -34,9 +34,10 @@ void FieldImage::compute(const World& world, const FieldParams& params, const Ve
     searched_.assign(n, 0);
     searchedCount_ = 0;
   }
-  showsCost_ = costLayer != nullptr && costLayer->cellCount() == n;
+  showsCost_ = showCost;
   if (showsCost_) {
-    computeCost(grid, *costLayer);
+    const CostMap uniform = planning == nullptr ? CostMap(grid.width(), grid.height()) : CostMap();
+    computeCost(grid, planning != nullptr ? *planning : uniform);
     recompose();
     computeMs_ = msSince(t0);
     return;
@@ -44,7 +45,7 @@ void FieldImage::compute(const World& world, const FieldParams& params, const Ve
   const DistanceField& dist = world.distance();
   scratch_.resize(n);
   const auto& cells = grid.cells();
-  const PotentialField field(dist, params, goal);
+  const PotentialField field = PotentialField(dist, params, goal).withCosts(planning);
 
   // 1. The potential of every free cell (blocked: -1).
   float hi = 0.0f;
@@ -59,6 +60,7 @@ void FieldImage::compute(const World& world, const FieldParams& params, const Ve
         double u = 0.0;
         if (layer != FieldLayer::Repulsive) u += field.attractivePotential(Vec2(double(x), double(y)));
         if (layer != FieldLayer::Attractive) u += field.repulsiveForRho(dist.rhoAt(x, y));
+        if (layer == FieldLayer::Total) u += field.costPotentialAtCell(x, y);  // 0 without costs
         const float uf = float(u);
         scratch_[i] = uf;
         if (uf > hi) hi = uf;

@@ -23,10 +23,12 @@ class FieldImage {
   /// The colour scale: Viridis (fieldstar/colormap.hpp), as the CLI's SVG.
   const std::array<Color, 256>& colorMap() const { return lut_; }
   /// Recomputes the whole image. `goal` is the query goal (the attractive part's centre).
-  /// `costLayer` (the planning costs, World::planningCosts) replaces the potential when given;
-  /// else `terrain` (the terrain costs, may be nullptr) tints the cells costing more than 1.
+  /// `planning` is the cost layer the planners use (World::planningCosts; nullptr: uniform): the
+  /// total potential includes its cost term (PotentialField::withCosts), and with `showCost` the
+  /// image shows it instead of the potential; otherwise `terrain` (may be nullptr) tints the
+  /// cells costing more than 1.
   void compute(const World& world, const FieldParams& params, const Vec2& goal, FieldLayer layer,
-               const CostMap* costLayer = nullptr, const CostMap* terrain = nullptr);
+               const CostMap* planning = nullptr, bool showCost = false, const CostMap* terrain = nullptr);
   /// Back to the field without the search area.
   void clearSearch();
   /// Shows or hides the search area (cells keep being recorded while hidden).

@@ -33,13 +33,12 @@ void HeatMap::refresh() {
   const OccupancyGrid& grid = session_.world().grid();
   if (dirty_ || (bench_ && !computedThisFrame_) || image_.empty() || image_.width() != grid.width() ||
       image_.height() != grid.height()) {
-    // The cost layer shows what the planners search: terrain and inflation (cost 1 everywhere
-    // when there is neither).
-    const CostMap* planning = layers_.cost ? session_.planningCosts() : nullptr;
-    const CostMap uniform = layers_.cost && planning == nullptr ? CostMap(grid.width(), grid.height()) : CostMap();
+    // The planners' cost layer (terrain and inflation): the total potential's cost term, and what
+    // the cost layer shows (cost 1 everywhere when there is neither).
     const CostMap* terrain = session_.scene().costs.empty() ? nullptr : &session_.scene().costs;
     image_.compute(session_.world(), fieldParamsFor(session_.config()), session_.query().goal, layers_.field,
-                   layers_.cost ? (planning != nullptr ? planning : &uniform) : nullptr, terrain);
+                   session_.planningCosts(), layers_.cost, terrain);
+    imageHasCosts_ = session_.planningCosts() != nullptr;
     dirty_ = false;
     computedThisFrame_ = true;
   }
@@ -138,7 +137,8 @@ void HeatMap::drawArrows(const MapCanvas& canvas) const {
   const OccupancyGrid& grid = session_.world().grid();
   const View& view = canvas.view;
   ImDrawList* dl = canvas.drawList;
-  const PotentialField field(session_.world().distance(), fieldParamsFor(session_.config()), session_.query().goal);
+  const PotentialField field = PotentialField(session_.world().distance(), fieldParamsFor(session_.config()), session_.query().goal)
+                                   .withCosts(session_.planningCosts());
   int k = std::max(1, int(std::ceil(26.0f / view.scale)));
   const Vec2 c0 = view.toCell(ImVec2(canvas.area.x0, canvas.area.y0)), c1 = view.toCell(ImVec2(canvas.area.x1, canvas.area.y1));
   int x0 = std::max(0, int(std::floor(c0.x()))), y0 = std::max(0, int(std::floor(c0.y())));

@@ -52,9 +52,10 @@ class HeatMap : public SessionObserver, public MapOverlay {
     if (e.type == EventType::NodeExpanded) image_.markSearched(cellOf(e.at));
   }
   void fieldChanged() override { dirty_ = true; }
-  /// Costs follow the map, the terrain and the inflation parameters.
+  /// The cost layer and the total potential's cost term follow the map, the terrain and the
+  /// inflation parameters (a change to or from no costs included).
   void problemChanged(ProblemChange change) override {
-    if (change != ProblemChange::Ends && (layers_.cost || !session_.scene().costs.empty())) dirty_ = true;
+    if (change != ProblemChange::Ends && (layers_.cost || imageHasCosts_ || session_.planningCosts() != nullptr)) dirty_ = true;
   }
 
  private:
@@ -64,6 +65,7 @@ class HeatMap : public SessionObserver, public MapOverlay {
   bool bench_;
   FieldImage image_;
   bool dirty_ = true;
+  bool imageHasCosts_ = false;  // the image was computed with a cost layer
   bool computedThisFrame_ = false;
   unsigned int texture_ = 0;
   int textureW_ = 0, textureH_ = 0;

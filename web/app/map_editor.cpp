@@ -138,8 +138,8 @@ void MapEditor::draw(ItemRects& items, MapView& view) {
   const Cell c = view.cellUnderMouse();
   const World& world = session_.world();
   if (world.grid().inBounds(c)) {
-    const PotentialField pf(world.distance(), session_.config().field, session_.query().goal);
     const CostMap* costs = session_.planningCosts();
+    const PotentialField pf = PotentialField(world.distance(), fieldParamsFor(session_.config()), session_.query().goal).withCosts(costs);
     if (world.grid().blocked(c))
       ImGui::Text("cell (%d, %d): obstacle", c.x, c.y);
     else if (costs != nullptr)

@@ -13,7 +13,7 @@ namespace {
 bool sameField(const FieldParams& a, const FieldParams& b) {
   return a.attractiveGain == b.attractiveGain && a.attractiveDistance == b.attractiveDistance &&
          a.repulsiveGain == b.repulsiveGain && a.influenceDistance == b.influenceDistance &&
-         a.minimumDistance == b.minimumDistance && a.borderIsObstacle == b.borderIsObstacle;
+         a.minimumDistance == b.minimumDistance && a.borderIsObstacle == b.borderIsObstacle && a.costGain == b.costGain;
 }
 }  // namespace
 
