@@ -84,3 +84,19 @@ add_custom_command(OUTPUT "${_fs_site}/index.html" "${_fs_site}/embed-example.ht
 add_custom_target(fieldstar_web_site ALL DEPENDS "${_fs_site}/index.html" "${_fs_site}/embed-example.html"
                   "${_fs_site}/fieldstar-embed.js")
 add_dependencies(fieldstar_web fieldstar_web_site)
+
+# Pre-compressed copies next to each file (X.br, brotli 11; X.gz, gzip -9), for servers that send
+# them by Accept-Encoding (scripts/lib/serve_site.py, nginx gzip_static/brotli_static): the wasm is
+# about a quarter of its size in brotli (docs/performance.md, "start-up"). node runs em++ already.
+find_program(FIELDSTAR_NODE NAMES node nodejs REQUIRED)
+set(_fs_precompress "${PROJECT_SOURCE_DIR}/scripts/lib/precompress.cjs")
+set(_fs_site_files "${_fs_site}/fieldstar.wasm" "${_fs_site}/fieldstar.js" "${_fs_site}/index.html"
+                   "${_fs_site}/fieldstar-embed.js" "${_fs_site}/embed-example.html")
+add_custom_command(OUTPUT "${_fs_site}/.precompressed"
+  COMMAND "${FIELDSTAR_NODE}" "${_fs_precompress}" ${_fs_site_files}
+  COMMAND ${CMAKE_COMMAND} -E touch "${_fs_site}/.precompressed"
+  DEPENDS fieldstar_web "${_fs_site}/index.html" "${_fs_site}/embed-example.html" "${_fs_site}/fieldstar-embed.js"
+          "${_fs_precompress}"
+  COMMENT "web: pre-compressing the site (.br, .gz)")
+# scripts/demo builds this target: the page and its pre-compressed copies, never one without the other.
+add_custom_target(fieldstar_web_precompressed ALL DEPENDS "${_fs_site}/.precompressed")
