@@ -1,0 +1,253 @@
+// bench/peers/startup.cjs: time to first frame of the fieldstar demo against PathFinding.js's visual
+// demo, side by side in one headless Chromium. Run by bench/peers/startup (which builds the page,
+// installs playwright-core and sets NODE_PATH); only runs when pointed at the peer:
+//
+//   node bench/peers/startup.cjs --pathfinding-visual DIR --site SITE [--site SITE2 ...] [--rounds N] [--warm]
+//        [--encoding precompressed|identity] [--out FILE.json] [--server scripts/lib/serve_site.py]
+//
+// Both pages are copied to a temporary folder and served from 127.0.0.1 by the same static server
+// (scripts/lib/serve_site.py, python's http.server plus .br/.gz sidecars). --encoding precompressed
+// (default) writes the sidecars for both copies with one rule (scripts/lib/precompress.cjs --dir:
+// gzip -9 and brotli 11 of every .html .js .css .wasm .json .svg .data); identity serves every file
+// as stored. Rounds are interleaved (the order alternates), each page load in a fresh browser
+// context (cold HTTP and code cache); --warm also reloads each page once in its context. Several
+// --site folders (builds of the demo to compare, named by their folder) join the same rounds.
+//
+// One definition for both: the time from navigation start (performance.timeOrigin) until the
+// page's first content is in the document, ready for the next paint, seen by a MutationObserver
+// installed before any page script:
+//   fieldstar        the loading overlay is hidden: the page does that right after the app's first
+//                    frame (the map) is drawn into the canvas (web/shell/index.html, fieldstarAttach)
+//   PathFinding.js   the grid is complete: View.generateGrid has added every one of the
+//                    gridSize[0] x gridSize[1] rects and the controller its start and end rects
+//                    (visual/js/view.js, controller.js: 64 x 36 + 2 in its demo)
+// plus "painted": the first animation frame that starts after that moment.
+'use strict';
+
+const fs = require('fs');
+const os = require('os');
+const path = require('path');
+const { spawn, spawnSync } = require('child_process');
+const { chromium } = require('playwright-core');
+
+const launchArgs = ['--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--ignore-gpu-blocklist', '--no-sandbox',
+  '--disable-background-networking', '--disable-component-update', '--disable-sync', '--disable-quic',
+  '--no-first-run'];
+const PAGE_TIMEOUT_MS = 120000;  // one page load on a loaded 2-core machine stays well under this
+
+function usage(message) {
+  if (message) console.error(`bench/peers/startup.cjs: ${message}`);
+  console.error('usage: node bench/peers/startup.cjs --pathfinding-visual DIR --site SITE [--rounds N] [--warm] ' +
+                '[--encoding precompressed|identity] [--out FILE.json]');
+  process.exit(2);
+}
+
+function parseArgs(argv) {
+  const root = path.resolve(__dirname, '..', '..');
+  const a = { rounds: 10, warm: false, encoding: 'precompressed', out: '', peer: '', sites: [],
+              server: path.join(root, 'scripts', 'lib', 'serve_site.py'),
+              precompress: path.join(root, 'scripts', 'lib', 'precompress.cjs') };
+  for (let i = 0; i < argv.length; i++) {
+    const need = () => { if (i + 1 >= argv.length) usage(`${argv[i]} needs a value`); return argv[++i]; };
+    switch (argv[i]) {
+      case '--pathfinding-visual': a.peer = need(); break;
+      case '--site': a.sites.push(need()); break;
+      case '--rounds': a.rounds = Number(need()); break;
+      case '--warm': a.warm = true; break;
+      case '--encoding': a.encoding = need(); break;
+      case '--out': a.out = need(); break;
+      case '--server': a.server = need(); break;
+      default: usage(`unknown option '${argv[i]}'`);
+    }
+  }
+  if (!a.peer) usage('--pathfinding-visual DIR is required (PathFinding.js\'s visual/ folder)');
+  if (!fs.existsSync(path.join(a.peer, 'index.html')) || !fs.existsSync(path.join(a.peer, 'js', 'view.js')))
+    usage(`'${a.peer}' is not PathFinding.js's visual/ folder (no index.html and js/view.js)`);
+  if (a.sites.length === 0) usage('--site SITE is required (the built demo)');
+  for (const site of a.sites)
+    if (!fs.existsSync(path.join(site, 'index.html')) || !fs.existsSync(path.join(site, 'fieldstar.wasm')))
+      usage(`--site '${site}' holds no built demo (index.html, fieldstar.wasm)`);
+  if (!Number.isInteger(a.rounds) || a.rounds < 1 || a.rounds > 1000) usage(`--rounds must be 1..1000, not ${a.rounds}`);
+  if (a.encoding !== 'precompressed' && a.encoding !== 'identity') usage(`--encoding must be precompressed or identity`);
+  return a;
+}
+
+// A copy of a page's folder (sidecars removed, then written by one rule when precompressed).
+function stage(src, dest, encoding, precompress) {
+  fs.cpSync(src, dest, { recursive: true, filter: (p) => !/\.(gz|br)$/.test(p) });
+  if (encoding === 'precompressed') {
+    const r = spawnSync(process.execPath, [precompress, '--dir', dest], { encoding: 'utf8' });
+    if (r.status !== 0) throw new Error(`precompress.cjs failed: ${r.stderr}`);
+  }
+}
+
+function folderBytes(dir, suffix) {
+  let total = 0;
+  for (const e of fs.readdirSync(dir, { withFileTypes: true })) {
+    const p = path.join(dir, e.name);
+    if (e.isDirectory()) total += folderBytes(p, suffix);
+    else if (suffix ? e.name.endsWith(suffix) : !/\.(gz|br)$/.test(e.name)) total += fs.statSync(p).size;
+  }
+  return total;
+}
+
+function startServer(script, dir, identity) {
+  return new Promise((resolve, reject) => {
+    const args = [script, '--directory', dir, '--port', '0'];
+    if (identity) args.push('--identity');
+    const child = spawn('python3', args, { stdio: ['ignore', 'pipe', 'inherit'] });
+    let buffered = '';
+    const timer = setTimeout(() => reject(new Error('the static server did not start in 20 s')), 20000);
+    child.stdout.on('data', (d) => {
+      buffered += d;
+      const m = /on (http:\/\/127\.0\.0\.1:\d+\/)/.exec(buffered);
+      if (m) { clearTimeout(timer); resolve({ child, url: m[1] }); }
+    });
+    child.on('exit', (code) => { clearTimeout(timer); reject(new Error(`the static server exited (${code})`)); });
+  });
+}
+
+// Installed before any page script: the same observer on both pages (see the header).
+const PROBE = () => {
+  const probe = { content_ms: null, painted_ms: null };
+  window.__startupProbe = probe;
+  function contentShown() {
+    const overlay = document.getElementById('overlay');
+    if (overlay && document.getElementById('canvas')) return getComputedStyle(overlay).display === 'none';
+    const area = document.getElementById('draw_area');
+    const size = window.Controller && window.Controller.gridSize;
+    if (!area || !size) return false;
+    return area.getElementsByTagName('rect').length >= size[0] * size[1] + 2;
+  }
+  const observer = new MutationObserver(() => {
+    if (probe.content_ms !== null || !contentShown()) return;
+    probe.content_ms = performance.now();
+    observer.disconnect();
+    requestAnimationFrame(() => { probe.painted_ms = performance.now(); });
+  });
+  observer.observe(document, { childList: true, subtree: true, attributes: true, attributeFilter: ['style', 'class'] });
+};
+
+async function measure(page, url, name) {
+  const errors = [];
+  const onError = (e) => errors.push(String(e));
+  page.on('pageerror', onError);
+  await page.goto(url, { waitUntil: 'commit', timeout: PAGE_TIMEOUT_MS });
+  await page.waitForFunction(() => window.__startupProbe && window.__startupProbe.painted_ms !== null,
+                             null, { timeout: PAGE_TIMEOUT_MS, polling: 50 });
+  const r = await page.evaluate(() => {
+    const res = performance.getEntriesByType('resource');
+    const nav = performance.getEntriesByType('navigation')[0];
+    const wasm = res.find((e) => /\.wasm$/.test(e.name));
+    return {
+      content_ms: window.__startupProbe.content_ms,
+      painted_ms: window.__startupProbe.painted_ms,
+      requests: res.length + 1,
+      transfer_bytes: res.reduce((s, e) => s + e.transferSize, nav ? nav.transferSize : 0),
+      wasm_transfer_bytes: wasm ? wasm.transferSize : null,
+      fieldstar: window.fieldstarTiming ? Object.assign({}, window.fieldstarTiming) : null,
+    };
+  });
+  page.off('pageerror', onError);
+  if (errors.length) throw new Error(`${name}: page error: ${errors[0]}`);
+  return r;
+}
+
+function stats(xs) {
+  const s = xs.slice().sort((a, b) => a - b);
+  const mid = s.length >> 1;
+  return { min: s[0], median: s.length % 2 ? s[mid] : (s[mid - 1] + s[mid]) / 2, max: s[s.length - 1] };
+}
+
+async function main() {
+  const a = parseArgs(process.argv.slice(2));
+  const tmp = fs.mkdtempSync(path.join(os.tmpdir(), 'fieldstar-startup-'));
+  const servers = [];
+  let browser;
+  try {
+    const PEER = 'PathFinding.js';
+    const pages = a.sites.map((site, i) => {
+      const name = a.sites.length === 1 ? 'fieldstar' : `fieldstar:${path.basename(path.resolve(site))}`;
+      return { name, ours: true, src: site, dir: path.join(tmp, `fieldstar-${i}`) };
+    });
+    pages.push({ name: PEER, ours: false, src: a.peer, dir: path.join(tmp, 'pathfinding-visual') });
+    for (const p of pages) {
+      stage(p.src, p.dir, a.encoding, a.precompress);
+      p.bytes = folderBytes(p.dir, '');
+      p.brBytes = folderBytes(p.dir, '.br');
+      const s = await startServer(a.server, p.dir, a.encoding === 'identity');
+      servers.push(s.child);
+      p.url = s.url;
+      p.samples = { cold: [], warm: [] };
+    }
+    const load0 = os.loadavg();
+    console.log(`machine: ${os.cpus().length} cores, ${os.cpus()[0].model.trim()}, load average ${load0.map((x) => x.toFixed(2)).join(' ')}`);
+    console.log(`server: scripts/lib/serve_site.py on 127.0.0.1, encoding ${a.encoding}` +
+                (a.encoding === 'precompressed' ? ' (.br sidecars of both sites, brotli 11, chosen by Accept-Encoding)' : ''));
+    browser = await chromium.launch({ executablePath: '/usr/bin/chromium', args: launchArgs, headless: true });
+    for (let round = 0; round < a.rounds; round++) {
+      // Rotate the order, so no page is always first (or always right after another).
+      const order = pages.map((_, i) => pages[(i + round) % pages.length]);
+      for (const p of order) {
+        const context = await browser.newContext({ viewport: { width: 1280, height: 720 } });
+        await context.addInitScript(PROBE);
+        const page = await context.newPage();
+        p.samples.cold.push(await measure(page, p.url, p.name));
+        if (a.warm) {
+          await page.goto('about:blank');
+          p.samples.warm.push(await measure(page, p.url, p.name));
+        }
+        await context.close();
+      }
+      const last = pages.map((p) => `${p.name} ${p.samples.cold[round].content_ms.toFixed(0)} ms`).join(', ');
+      console.log(`round ${round + 1}/${a.rounds}: ${last}`);
+    }
+    const load1 = os.loadavg();
+
+    const modes = a.warm ? ['cold', 'warm'] : ['cold'];
+    const summary = { encoding: a.encoding, rounds: a.rounds, load_before: load0, load_after: load1, pages: {} };
+    console.log('');
+    const width = Math.max(15, ...pages.map((p) => p.name.length));
+    console.log(`${'page'.padEnd(width)} mode  first content ms (min / median / max)   painted ms (min / median)   requests  transferred B  site B (.br B)`);
+    for (const p of pages) {
+      summary.pages[p.name] = { site_bytes: p.bytes, site_br_bytes: p.brBytes };
+      for (const m of modes) {
+        const c = stats(p.samples[m].map((s) => s.content_ms));
+        const f = stats(p.samples[m].map((s) => s.painted_ms));
+        const first = p.samples[m][0];
+        summary.pages[p.name][m] = { content: c, painted: f, requests: first.requests, transfer_bytes: first.transfer_bytes,
+                                     samples: p.samples[m] };
+        console.log(`${p.name.padEnd(width)} ${m.padEnd(5)} ${c.min.toFixed(0).padStart(8)} / ${c.median.toFixed(0).padStart(6)} / ${c.max.toFixed(0).padStart(6)}` +
+                    `${''.padEnd(19)}${f.min.toFixed(0).padStart(6)} / ${f.median.toFixed(0).padStart(6)}` +
+                    `${String(first.requests).padStart(17)}${String(first.transfer_bytes).padStart(15)}  ${p.bytes} (${p.brBytes})`);
+      }
+    }
+    summary.ratios = {};
+    for (const p of pages.filter((q) => q.ours)) {
+      for (const m of modes) {
+        const ours = summary.pages[p.name][m].content, peer = summary.pages[PEER][m].content;
+        summary.ratios[`${p.name} ${m}`] = { min: ours.min / peer.min, median: ours.median / peer.median };
+        console.log(`${p.name} / ${PEER} (${m}): min ${(ours.min / peer.min).toFixed(2)}, median ${(ours.median / peer.median).toFixed(2)}` +
+                    ' (< 1: fieldstar shows its first frame sooner)');
+      }
+    }
+    for (const p of pages.filter((q) => q.ours)) {
+      const ft = summary.pages[p.name].cold.samples.map((s) => s.fieldstar).filter(Boolean);
+      // Every mark the page recorded (web/shell/index.html, web/main_wasm.cpp), in time order.
+      const keys = ft.length ? Object.keys(ft[0]).filter((k) => /_ms$/.test(k) && ft.every((t) => typeof t[k] === 'number')) : [];
+      keys.sort((x, y) => stats(ft.map((t) => t[x])).median - stats(ft.map((t) => t[y])).median);
+      if (ft.length) {
+        console.log(`${p.name} cold, window.fieldstarTiming medians: ` +
+                    keys.map((k) => `${k} ${stats(ft.map((t) => t[k])).median.toFixed(0)}`).join(', '));
+      }
+    }
+    console.log(`load average after: ${load1.map((x) => x.toFixed(2)).join(' ')}`);
+    if (a.out) fs.writeFileSync(a.out, JSON.stringify(summary, null, 2) + '\n');
+  } finally {
+    if (browser) await browser.close();
+    for (const s of servers) s.kill();
+    fs.rmSync(tmp, { recursive: true, force: true });
+  }
+}
+
+main().catch((e) => { console.error(`bench/peers/startup.cjs: ${e.message}`); process.exit(1); });
