@@ -6,6 +6,7 @@
 
 const fs = require('fs');
 const path = require('path');
+const zlib = require('zlib');
 const { chromium } = require('playwright-core');
 
 const base = process.env.FS_DEMO_URL || 'http://127.0.0.1:8080/';
@@ -33,6 +34,36 @@ async function waitFor(page, predicate, timeoutMs) {
     await page.waitForTimeout(100);
   }
 }
+// An 8-bit greyscale PNG (colour type 0, no interlace) of w x h bytes, for the drop test.
+function encodeGreyPng(w, h, pixels) {
+  const crcTable = Array.from({ length: 256 }, (_, n) => {
+    let c = n;
+    for (let k = 0; k < 8; ++k) c = c & 1 ? 0xedb88320 ^ (c >>> 1) : c >>> 1;
+    return c >>> 0;
+  });
+  const crc32 = (buf) => {
+    let c = 0xffffffff;
+    for (const b of buf) c = crcTable[(c ^ b) & 0xff] ^ (c >>> 8);
+    return (c ^ 0xffffffff) >>> 0;
+  };
+  const chunk = (type, data) => {
+    const head = Buffer.alloc(8);
+    head.writeUInt32BE(data.length, 0);
+    head.write(type, 4, 'ascii');
+    const crc = Buffer.alloc(4);
+    crc.writeUInt32BE(crc32(Buffer.concat([head.subarray(4), data])), 0);
+    return Buffer.concat([head, data, crc]);
+  };
+  const ihdr = Buffer.alloc(13);
+  ihdr.writeUInt32BE(w, 0);
+  ihdr.writeUInt32BE(h, 4);
+  ihdr[8] = 8;  // bit depth; colour type 0 (grey), compression, filter and interlace 0
+  const rows = [];
+  for (let y = 0; y < h; ++y) rows.push(Buffer.from([0]), pixels.subarray(y * w, (y + 1) * w));  // filter 0 per row
+  return Buffer.concat([Buffer.from([0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a]), chunk('IHDR', ihdr),
+                        chunk('IDAT', zlib.deflateSync(Buffer.concat(rows))), chunk('IEND', Buffer.alloc(0))]);
+}
+
 const centre = (r) => [(r[0] + r[2]) / 2, (r[1] + r[3]) / 2];
 const toScreen = (v, c) => [v.origin[0] + (c[0] + 0.5) * v.scale, v.origin[1] + (c[1] + 0.5) * v.scale];
 
@@ -206,19 +237,21 @@ async function main() {
       await touchContext.close();
     }
 
-    // 4. Drag and drop of a .map file onto the page; a bad file leaves a notice naming it.
+    // 4. Drag and drop of a .map, .pgm, .png and scenario .json file onto the page; a bad file
+    // leaves a notice naming it.
     {
       const page = await context.newPage();
       watch(page, 'drop', problems);
       await page.goto(`${base}?scenario=case2&speed=max`, { waitUntil: 'load' });
       await page.evaluate(() => window.fieldstarReady);
-      const drop = (name, text) => page.evaluate(([n, t]) => {
+      // text or bytes (a Buffer, passed as an array of numbers) as a dropped file
+      const drop = (name, content) => page.evaluate(([n, t, isBytes]) => {
         const dt = new DataTransfer();
-        dt.items.add(new File([t], n, { type: 'application/octet-stream' }));
+        dt.items.add(new File([isBytes ? new Uint8Array(t) : t], n, { type: 'application/octet-stream' }));
         const canvas = document.getElementById('canvas');
         canvas.dispatchEvent(new DragEvent('dragover', { dataTransfer: dt, bubbles: true, cancelable: true }));
         canvas.dispatchEvent(new DragEvent('drop', { dataTransfer: dt, bubbles: true, cancelable: true }));
-      }, [name, text]);
+      }, Buffer.isBuffer(content) ? [name, Array.from(content), true] : [name, content, false]);
       const rows = ['type octile', 'height 20', 'width 30', 'map'];
       for (let y = 0; y < 20; ++y) rows.push(y === 10 ? '.'.repeat(5) + '@'.repeat(20) + '.'.repeat(5) : '.'.repeat(30));
       await drop('corridor.map', rows.join('\n') + '\n');
@@ -226,10 +259,42 @@ async function main() {
       check(s.scenario === 'custom' && s.map.width === 30 && s.map.height === 20 && s.map.blocked === 20 &&
         s.notices.length === 0 && s.status === 'reached', 'a .map dropped on the page loads and is planned on',
         `${s.scenario} ${s.map.width}x${s.map.height}, ${s.map.blocked} blocked, ${s.status}`);
+      // A binary PGM (P5), 32x24: white is free, a black 6x5 block (30 cells) is an obstacle.
+      const grey = (w, h, blocked) => {
+        const v = Buffer.alloc(w * h, 255);
+        for (let y = 0; y < h; ++y) for (let x = 0; x < w; ++x) if (blocked(x, y)) v[y * w + x] = 0;
+        return v;
+      };
+      const pgmPixels = grey(32, 24, (x, y) => x >= 10 && x < 16 && y >= 8 && y < 13);
+      await drop('block.pgm', Buffer.concat([Buffer.from('P5\n32 24\n255\n'), pgmPixels]));
+      s = await waitFor(page, (x) => x.map.width === 32 && x.finished, 15000);
+      check(s.scenario === 'custom' && s.map.height === 24 && s.map.blocked === 30 && s.notices.length === 0 &&
+        s.status === 'reached', 'a .pgm dropped on the page loads (black cells blocked) and is planned on',
+        `${s.map.width}x${s.map.height}, ${s.map.blocked} blocked, ${s.status}, ${s.notices.join(' | ') || 'no notice'}`);
+      // An 8-bit greyscale PNG, 40x28, with a black 3x7 bar (21 cells).
+      const pngPixels = grey(40, 28, (x, y) => x >= 20 && x < 23 && y >= 5 && y < 12);
+      await drop('bar.png', encodeGreyPng(40, 28, pngPixels));
+      s = await waitFor(page, (x) => x.map.width === 40 && x.finished, 15000);
+      check(s.scenario === 'custom' && s.map.height === 28 && s.map.blocked === 21 && s.notices.length === 0 &&
+        s.status === 'reached', 'a .png dropped on the page loads (black cells blocked) and is planned on',
+        `${s.map.width}x${s.map.height}, ${s.map.blocked} blocked, ${s.status}, ${s.notices.join(' | ') || 'no notice'}`);
+      // A scenario .json with its own map, start and goal.
+      const scenario = { name: 'dropped', description: 'a dropped scenario', start: [3, 3], goal: [45, 30],
+                         map: { width: 50, height: 36, obstacles: [{ rect: [20, 0, 24, 25] }] } };
+      await drop('dropped.json', JSON.stringify(scenario));
+      s = await waitFor(page, (x) => x.map.width === 50 && x.finished, 15000);
+      check(s.scenario === 'custom' && s.map.height === 36 && s.start[0] === 3 && s.start[1] === 3 &&
+        s.goal[0] === 45 && s.goal[1] === 30 && s.notices.length === 0 && s.status === 'reached',
+        'a scenario .json dropped on the page loads with its map, start and goal and is planned on',
+        `${s.map.width}x${s.map.height}, start ${s.start}, goal ${s.goal}, ${s.status}, ${s.notices.join(' | ') || 'no notice'}`);
       await drop('broken.map', 'type octile\nheight 2\nwidth 3\nmap\n..\n');
       s = await waitFor(page, (x) => x.notices.length > 0, 5000);
-      check(s.notices.some((t) => /broken\.map/.test(t)) && s.map.width === 30,
+      check(s.notices.some((t) => /broken\.map/.test(t)) && s.map.width === 50,
         'a bad dropped file leaves a notice naming the file and the problem; the map stays', s.notices.join(' | '));
+      await drop('notes.txt', 'hello');
+      s = await waitFor(page, (x) => x.notices.some((t) => /notes\.txt/.test(t)), 5000);
+      check(s.notices.some((t) => /notes\.txt/.test(t) && /\.map, \.pgm, \.png or scenario \.json/.test(t)) && s.map.width === 50,
+        'a dropped file of another kind leaves a notice naming the kinds it takes', s.notices.join(' | '));
       await page.close();
     }
 
