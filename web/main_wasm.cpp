@@ -19,12 +19,19 @@
 
 namespace {
 
+// Start-up marks for the page's window.fieldstarTiming (milliseconds since navigation start):
+// where the time before the first frame goes (docs/performance.md, "start-up").
+void markStartup(const char* name) {
+  EM_ASM({ if (Module.fieldstarMark) Module.fieldstarMark(UTF8ToString($0)); }, name);
+}
+
 struct WebDemo {
   fieldstar::app::GuiHost host;
   fieldstar::app::App app;
   std::string reply;
   bool attached = false;
-  WebDemo(const fieldstar::app::HostOptions& h, fieldstar::app::AppOptions o) : host(h), app(host.window(), std::move(o)) {}
+  WebDemo(const fieldstar::app::HostOptions& h, fieldstar::app::AppOptions o)
+      : host(h), app((markStartup("host_ready_ms"), host.window()), std::move(o)) {}
 };
 
 void frame(void* arg) {
@@ -68,6 +75,7 @@ EMSCRIPTEN_KEEPALIVE int fs_load_file(void* demo, const char* name, const char* 
 }
 
 int main(int argc, char** argv) {
+  markStartup("main_start_ms");
   const std::string query = argc > 1 ? argv[1] : "";
   const std::string hash = argc > 2 ? argv[2] : "";
   fieldstar::app::AppOptions options = fieldstar::app::parseStartup(query, hash);
@@ -79,6 +87,7 @@ int main(int argc, char** argv) {
   host.height = std::max(240, int(cssH));
   try {
     auto* demo = new WebDemo(host, std::move(options));  // lives as long as the page
+    markStartup("app_ready_ms");
     if (argc > 3) demo->app.setPageUrl(argv[3]);
     demo->app.setExportHandler([](const std::string& kind, const std::string& text) {
       EM_ASM({ if (Module.fieldstarDownload) Module.fieldstarDownload(UTF8ToString($0), UTF8ToString($1)); },

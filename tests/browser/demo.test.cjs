@@ -167,6 +167,8 @@ async function main() {
     {
       const page = await context.newPage();
       const problems = watch(page, 'case2');
+      const preloadWarnings = [];
+      page.on('console', (m) => { if (/preload/i.test(m.text())) preloadWarnings.push(m.text()); });
       const t0 = Date.now();
       await page.goto(`${base}?scenario=case2&algo=hybrid&autoplay=1&speed=max`, { waitUntil: 'load' });
       const ready = await page.evaluate(() => window.fieldstarReady.then((api) => typeof api.plan === 'function' &&
@@ -187,6 +189,16 @@ async function main() {
         'the fused path has APF and A* segments');
       figures.timing = s.timing;
       figures.case2_perf = s.perf;
+      // Start-up path: the wasm compiled while streaming, sent brotli-compressed (the site's .br
+      // copy), and the <link rel=preload> requests matched the page's own (no warning about them).
+      check(s.timing.wasm_streaming === true, 'the wasm is compiled with WebAssembly.instantiateStreaming', String(s.timing.wasm_streaming));
+      const wasmEntry = await page.evaluate(() => {
+        const e = performance.getEntriesByType('resource').find((r) => /fieldstar\.wasm$/.test(r.name));
+        return e ? { encoded: e.encodedBodySize, decoded: e.decodedBodySize } : null;
+      });
+      check(wasmEntry && wasmEntry.decoded === s.timing.wasm_bytes && wasmEntry.encoded > 0 && wasmEntry.encoded < wasmEntry.decoded / 2,
+        'the wasm arrives compressed and decodes to the whole module', wasmEntry && `${wasmEntry.encoded} B sent, ${wasmEntry.decoded} B decoded`);
+      check(preloadWarnings.length === 0, 'the preloaded wasm and script are used (no preload warning)', preloadWarnings.join(' | ') || 'none');
 
       // plan() answers, with the CLI's plan JSON fields.
       const r = await page.evaluate(() => window.fieldstar.plan({ scenario: 'case1', algo: 'apf' }));
@@ -535,6 +547,44 @@ async function main() {
       const text = await page.evaluate(() => document.getElementById('message').textContent);
       const visible = await page.evaluate(() => getComputedStyle(document.getElementById('overlay')).display !== 'none');
       check(/WebGL 2/.test(text) && visible && /WebGL 2/.test(rejected), 'without WebGL2 the page says so and fieldstarReady rejects', text.slice(0, 60));
+      await page.close();
+    }
+
+    // 5b. The pre-compressed copies: each decodes to the file itself, is sent with the file's
+    // Content-Type (application/wasm: instantiateStreaming needs it) and Content-Encoding; and the
+    // page still starts where instantiateStreaming is missing (the whole file, then compile).
+    {
+      const fetchRaw = (file, encoding) => new Promise((resolve, reject) => {
+        const headers = encoding ? { 'Accept-Encoding': encoding } : {};
+        http.get(new URL(file, base), { headers }, (res) => {
+          const chunks = [];
+          res.on('data', (c) => chunks.push(c));
+          res.on('end', () => resolve({ status: res.statusCode, headers: res.headers, body: Buffer.concat(chunks) }));
+        }).on('error', reject);
+      });
+      for (const file of ['fieldstar.wasm', 'fieldstar.js', 'index.html']) {
+        const plain = await fetchRaw(file, '');
+        const br = await fetchRaw(file, 'gzip, deflate, br');
+        const gz = await fetchRaw(file, 'gzip');
+        const brBytes = br.headers['content-encoding'] === 'br' ? zlib.brotliDecompressSync(br.body) : null;
+        const gzBytes = gz.headers['content-encoding'] === 'gzip' ? zlib.gunzipSync(gz.body) : null;
+        const type = file.endsWith('.wasm') ? 'application/wasm' : file.endsWith('.js') ? 'text/javascript' : 'text/html';
+        check(plain.status === 200 && !plain.headers['content-encoding'] && brBytes && gzBytes &&
+              brBytes.equals(plain.body) && gzBytes.equals(plain.body) &&
+              [plain, br, gz].every((r) => String(r.headers['content-type']).startsWith(type)),
+          `${file}: the .br and .gz copies decode to the same bytes, with Content-Type ${type}`,
+          `${plain.body.length} B, br ${br.body.length} B, gzip ${gz.body.length} B`);
+      }
+      const page = await context.newPage();
+      const problems = watch(page, 'no-streaming');
+      await page.addInitScript(() => { delete WebAssembly.instantiateStreaming; });
+      await page.goto(`${base}?scenario=case1&algo=astar&autoplay=0`, { waitUntil: 'load' });
+      await page.evaluate(() => window.fieldstarReady);
+      const st = await page.evaluate(() => window.fieldstar.state());
+      const r = await page.evaluate(() => window.fieldstar.plan({ scenario: 'case1', algo: 'astar', path: false, events: false }));
+      check(st.timing.wasm_streaming === false && st.scenario === 'case1' && r.status === 'reached',
+        'without instantiateStreaming the page reads the whole wasm, then starts and plans', `${st.timing.wasm_streaming}, ${r.status}`);
+      allProblems.push(...problems);
       await page.close();
     }
 
