@@ -66,6 +66,10 @@ target_link_options(fieldstar_web PRIVATE
   -sMAX_WEBGL_VERSION=2 -sMIN_WEBGL_VERSION=2
   -sALLOW_MEMORY_GROWTH=1 -sINITIAL_MEMORY=67108864
   -sENVIRONMENT=web
+  # Enable no WebGL extension at context creation: the app and ImGui's OpenGL3 backend use WebGL2
+  # core only, and getExtension() on every supported one took 430-480 ms of the start-up in
+  # headless Chromium (SwiftShader; docs/performance.md, "start-up").
+  -sGL_SUPPORT_AUTOMATIC_ENABLE_EXTENSIONS=0
   -sEXPORTED_FUNCTIONS=_main,_malloc,_free
   -sEXPORTED_RUNTIME_METHODS=UTF8ToString,stringToUTF8,lengthBytesUTF8,HEAPU8
   "-sDEFAULT_LIBRARY_FUNCS_TO_INCLUDE=@${CMAKE_CURRENT_BINARY_DIR}/sdl2_js_funcs.json")
