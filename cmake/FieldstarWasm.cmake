@@ -3,8 +3,12 @@
 # page are built alike:
 #   - one optimisation level, FIELDSTAR_WASM_OPTIMIZE (default -O2: what was verified with Debian's
 #     emscripten 3.1.6; emcmake's Release default would be -O3, and -Os / -Oz trade speed for size);
-#   - C++ exceptions (-fexceptions) everywhere: the core's parameter checks and the readers throw,
-#     the app catches; code built without them would abort on a throw passing through it.
+#   - C++ exceptions everywhere: the core's parameter checks and the readers throw, the app
+#     catches; code built without them would abort on a throw passing through it.
+#     FIELDSTAR_WASM_EXCEPTIONS picks how: "wasm" (default, -fwasm-exceptions: the WebAssembly
+#     exception-handling instructions, Chrome 95+, Firefox 100+, Safari 15.2+) or "js"
+#     (-fexceptions: every call that may throw goes through a JavaScript invoke_* wrapper, which
+#     makes the module larger and slower; docs/performance.md, "start-up").
 # Included by the top-level CMakeLists.txt under emcmake, before any target is made.
 set(FIELDSTAR_WASM_OPTIMIZE "-O2" CACHE STRING "optimisation flag of every wasm target (-O2, -O3, -Os, -Oz)")
 set_property(CACHE FIELDSTAR_WASM_OPTIMIZE PROPERTY STRINGS -O0 -O1 -O2 -O3 -Os -Oz)
@@ -16,12 +20,22 @@ foreach(lang C CXX)
   endforeach()
 endforeach()
 
+set(FIELDSTAR_WASM_EXCEPTIONS "wasm" CACHE STRING "C++ exceptions in wasm: wasm (-fwasm-exceptions) or js (-fexceptions)")
+set_property(CACHE FIELDSTAR_WASM_EXCEPTIONS PROPERTY STRINGS wasm js)
+if(FIELDSTAR_WASM_EXCEPTIONS STREQUAL "wasm")
+  set(_fs_exceptions_flag -fwasm-exceptions)
+elseif(FIELDSTAR_WASM_EXCEPTIONS STREQUAL "js")
+  set(_fs_exceptions_flag -fexceptions)
+else()
+  message(FATAL_ERROR "FIELDSTAR_WASM_EXCEPTIONS is '${FIELDSTAR_WASM_EXCEPTIONS}': use wasm or js")
+endif()
+
 add_library(fieldstar_wasm_options INTERFACE)
 target_compile_options(fieldstar_wasm_options INTERFACE
-  $<$<NOT:$<CONFIG:Debug>>:${FIELDSTAR_WASM_OPTIMIZE}> -fexceptions)
-# The link step optimises (binaryen) and must know that exceptions are caught.
+  $<$<NOT:$<CONFIG:Debug>>:${FIELDSTAR_WASM_OPTIMIZE}> ${_fs_exceptions_flag})
+# The link step optimises (binaryen) and must know how exceptions are caught.
 target_link_options(fieldstar_wasm_options INTERFACE
-  $<$<NOT:$<CONFIG:Debug>>:${FIELDSTAR_WASM_OPTIMIZE}> -fexceptions)
+  $<$<NOT:$<CONFIG:Debug>>:${FIELDSTAR_WASM_OPTIMIZE}> ${_fs_exceptions_flag})
 
 # fieldstar_wasm_target(T...): T gets the wasm flags (build tree only; never part of the export).
 function(fieldstar_wasm_target)
