@@ -96,6 +96,9 @@ int main(int argc, char** argv) {
     demo->app.setCopyHandler([](const std::string& text) {
       EM_ASM({ if (Module.fieldstarCopy) Module.fieldstarCopy(UTF8ToString($0)); }, text.c_str());
     });
+    // The first frame now rather than at the next animation frame (one frame sooner on screen);
+    // the browser shows it when main() returns.
+    frame(demo);
     emscripten_set_main_loop_arg(frame, demo, 0, 1);
   } catch (const std::exception& e) {
     EM_ASM({ if (Module.fieldstarFail) Module.fieldstarFail(UTF8ToString($0)); }, e.what());
