@@ -12,6 +12,8 @@ gzip_static / brotli_static, Apache MultiViews with .gz/.br types); hosts that c
 X itself, which the page handles too. --identity ignores the sidecars (every file as stored).
 """
 import argparse
+import datetime
+import email.utils
 import functools
 import http.server
 import os
@@ -53,7 +55,28 @@ class SiteHandler(http.server.SimpleHTTPRequestHandler):
                         return self.send_sidecar(path, sidecar, encoding)
         return super().send_head()
 
+    def not_modified(self, mtime):
+        """True (and a 304 sent) when the request's If-Modified-Since covers mtime, as
+        SimpleHTTPRequestHandler does for the files it sends itself."""
+        since = self.headers.get('If-Modified-Since')
+        if not since or self.headers.get('If-None-Match'):
+            return False
+        try:
+            when = email.utils.parsedate_to_datetime(since)
+        except (TypeError, IndexError, OverflowError, ValueError):
+            return False
+        if when.tzinfo is None:
+            when = when.replace(tzinfo=datetime.timezone.utc)
+        if int(mtime) > when.timestamp():
+            return False
+        self.send_response(304)
+        self.end_headers()
+        return True
+
     def send_sidecar(self, path, sidecar, encoding):
+        mtime = os.stat(path).st_mtime
+        if self.not_modified(mtime):
+            return None
         try:
             f = open(sidecar, 'rb')
         except OSError:
@@ -64,7 +87,7 @@ class SiteHandler(http.server.SimpleHTTPRequestHandler):
             self.send_header('Content-Type', self.guess_type(path))
             self.send_header('Content-Encoding', encoding)
             self.send_header('Content-Length', str(size))
-            self.send_header('Last-Modified', self.date_time_string(int(os.stat(path).st_mtime)))
+            self.send_header('Last-Modified', self.date_time_string(int(mtime)))
             self.end_headers()
             return f
         except Exception:
