@@ -66,6 +66,10 @@ target_link_options(fieldstar_web PRIVATE
   -sMAX_WEBGL_VERSION=2 -sMIN_WEBGL_VERSION=2
   -sALLOW_MEMORY_GROWTH=1 -sINITIAL_MEMORY=67108864
   -sENVIRONMENT=web
+  # Enable no WebGL extension at context creation: the app and ImGui's OpenGL3 backend use WebGL2
+  # core only, and getExtension() on every supported one took 430-480 ms of the start-up in
+  # headless Chromium (SwiftShader; docs/performance.md, "start-up").
+  -sGL_SUPPORT_AUTOMATIC_ENABLE_EXTENSIONS=0
   -sEXPORTED_FUNCTIONS=_main,_malloc,_free
   -sEXPORTED_RUNTIME_METHODS=UTF8ToString,stringToUTF8,lengthBytesUTF8,HEAPU8
   "-sDEFAULT_LIBRARY_FUNCS_TO_INCLUDE=@${CMAKE_CURRENT_BINARY_DIR}/sdl2_js_funcs.json")
@@ -84,3 +88,19 @@ add_custom_command(OUTPUT "${_fs_site}/index.html" "${_fs_site}/embed-example.ht
 add_custom_target(fieldstar_web_site ALL DEPENDS "${_fs_site}/index.html" "${_fs_site}/embed-example.html"
                   "${_fs_site}/fieldstar-embed.js")
 add_dependencies(fieldstar_web fieldstar_web_site)
+
+# Pre-compressed copies next to each file (X.br, brotli 11; X.gz, gzip -9), for servers that send
+# them by Accept-Encoding (scripts/lib/serve_site.py, nginx gzip_static/brotli_static): the wasm is
+# about a quarter of its size in brotli (docs/performance.md, "start-up"). node runs em++ already.
+find_program(FIELDSTAR_NODE NAMES node nodejs REQUIRED)
+set(_fs_precompress "${PROJECT_SOURCE_DIR}/scripts/lib/precompress.cjs")
+set(_fs_site_files "${_fs_site}/fieldstar.wasm" "${_fs_site}/fieldstar.js" "${_fs_site}/index.html"
+                   "${_fs_site}/fieldstar-embed.js" "${_fs_site}/embed-example.html")
+add_custom_command(OUTPUT "${_fs_site}/.precompressed"
+  COMMAND "${FIELDSTAR_NODE}" "${_fs_precompress}" ${_fs_site_files}
+  COMMAND ${CMAKE_COMMAND} -E touch "${_fs_site}/.precompressed"
+  DEPENDS fieldstar_web "${_fs_site}/index.html" "${_fs_site}/embed-example.html" "${_fs_site}/fieldstar-embed.js"
+          "${_fs_precompress}"
+  COMMENT "web: pre-compressing the site (.br, .gz)")
+# scripts/demo builds this target: the page and its pre-compressed copies, never one without the other.
+add_custom_target(fieldstar_web_precompressed ALL DEPENDS "${_fs_site}/.precompressed")
