@@ -1522,3 +1522,37 @@ TEST_CASE("load({costs}) takes the scenario's cost regions and plans as the CLI 
   CHECK(h.state()["cost"] == h.state()["length"]);
 }
 #endif
+
+TEST_CASE("replay and compare: the map shows one of them, the one opened last", "[ui][replay][compare]") {
+  Harness h("scenario=case2&algo=hybrid&speed=max");
+  REQUIRE(h.runToEnd());
+  const std::int64_t total = workOf(h.app().result());
+  // Replaying, then opening compare: the replay ends and the compare run's paths show.
+  nlohmann::json s = nlohmann::json::parse(h.app().replayJson(total / 3));
+  REQUIRE(s["replay"]["active"] == true);
+  h.click("compare");
+  h.frames(2);
+  s = h.state();
+  CHECK(s["compare"]["active"] == true);
+  CHECK(s["replay"]["active"] == false);
+  // Scrubbing while comparing: the comparison closes and the replayed run shows.
+  s = nlohmann::json::parse(h.app().replayJson(total / 2));
+  CHECK(s["replay"]["active"] == true);
+  CHECK(s["compare"]["active"] == false);
+  // The same through the slider: compare again, then a click on the slider.
+  h.click("compare");
+  h.frames(2);
+  REQUIRE(h.state()["compare"]["active"] == true);
+  REQUIRE(h.state()["replay"]["active"] == false);
+  const App::Rect* slider = h.app().itemRect("replay");
+  REQUIRE(slider != nullptr);
+  h.clickAt(slider->x0 + 0.25f * slider->width(), slider->cy());
+  h.frames(3);
+  s = h.state();
+  CHECK(s["replay"]["active"] == true);
+  CHECK(s["compare"]["active"] == false);
+  // load({compare: true}) while replaying ends the replay at once.
+  s = nlohmann::json::parse(h.app().loadJson(R"({"compare": true})"));
+  CHECK(s["compare"]["active"] == true);
+  CHECK(s["replay"]["active"] == false);
+}

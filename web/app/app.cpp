@@ -9,6 +9,7 @@
 #include <backends/imgui_impl_sdl.h>
 
 #include <algorithm>
+#include <limits>
 #include <cfloat>
 
 namespace fieldstar::app {
@@ -120,6 +121,7 @@ void App::frame() {
   Perf figures;
   items_.beginFrame();
   processEvents();
+  keepReplayAndCompareApart();  // last frame's controls and this frame's keys, before the map draws
   editor_.apply();      // this frame's strokes and moved ends: the session re-plans once per frame
   heatMap_.refresh();   // before the planner runs: its NodeExpanded events paint into the image
   const auto tPlanner = Clock::now();
@@ -179,6 +181,16 @@ void App::frame() {
   figures.frameMs = msSince(t0);
   stats_.endFrame(figures);
   SDL_GL_SwapWindow(window_);
+}
+
+void App::keepReplayAndCompareApart() {
+  const bool compareOpened = compare_.active() && !compareWasActive_;
+  const bool replayOpened = replay_.active() && !replayWasActive_;
+  // seek to the end, not stop(): stop() restores the search area over several frames, still drawn.
+  if (compareOpened && replay_.active()) replay_.seek(std::numeric_limits<std::int64_t>::max());
+  else if (replayOpened && compare_.active()) compare_.stop();
+  replayWasActive_ = replay_.active();
+  compareWasActive_ = compare_.active();
 }
 
 void App::readFramebuffer(int width, int height) {

@@ -150,6 +150,8 @@ class App {
   void drawShareButtons();
   void copy(const std::string& kind, std::string text);
   void onDropFile(const char* path);
+  /// The map shows either the replayed run or the compare run's paths: the one opened last wins.
+  void keepReplayAndCompareApart();
 
   std::chrono::steady_clock::time_point startedAt_;  // for the start-up time
   SDL_Window* window_;
@@ -166,6 +168,8 @@ class App {
   CompareRun compare_;
   Timeline timeline_;
   Replay replay_;
+  bool replayWasActive_ = false;   // replay_.active() when keepReplayAndCompareApart() last ran
+  bool compareWasActive_ = false;  // compare_.active() then
   TouchInput touch_;
   ParametersPanel parameters_;
   FrameStats stats_;

@@ -159,6 +159,7 @@ std::string App::loadJson(std::string_view optionsJson) {
     session_.setPlaying(o.has("autoplay") ? o.autoplay : true);
     if (o.has("compare") ? o.compare : wasCompare) compare_.start();
     else compare_.stop();
+    keepReplayAndCompareApart();
     return stateJson();
   } catch (const std::exception& e) {
     return errorJson(e);

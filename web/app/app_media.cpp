@@ -41,6 +41,7 @@ std::string App::svgFigure() const {
 
 std::string App::replayJson(std::int64_t k) {
   replay_.seek(k < 0 ? std::numeric_limits<std::int64_t>::max() : k);
+  keepReplayAndCompareApart();
   timeline_.setReplay(replay_.active() ? replay_.eventRow() : -1, replay_.active() ? replay_.iteration() : -1);
   return stateJson();
 }
