@@ -14,3 +14,12 @@ std::string pngOf(int w, int h, int channels, const std::vector<unsigned char>& 
       &out, w, h, channels, pixels.data(), w * channels);
   return out;
 }
+
+// zlib (RFC 1950) compression of `bytes`, for hand-built PNG chunks.
+std::string zlibOf(const std::string& bytes) {
+  int n = 0;
+  unsigned char* z = stbi_zlib_compress(reinterpret_cast<unsigned char*>(const_cast<char*>(bytes.data())), int(bytes.size()), &n, 8);
+  std::string out(reinterpret_cast<char*>(z), std::size_t(n));
+  STBIW_FREE(z);
+  return out;
+}

@@ -1,6 +1,7 @@
 // Terrain costs: the CostMap, pathCost, the world's cost layers and the cost-map readers (PGM and
 // PNG) with their errors.
 #include "fieldstar/assets.hpp"
+#include "fieldstar/colormap.hpp"
 #include "fieldstar/fieldstar.hpp"
 #include "fieldstar/io/costmap.hpp"
 #include "fieldstar/io/pgm.hpp"
@@ -14,6 +15,7 @@ using namespace fieldstar;
 using fieldstar::io::ReadError;
 
 std::string pngOf(int w, int h, int channels, const std::vector<unsigned char>& pixels);
+std::string zlibOf(const std::string& bytes);
 
 namespace {
 
@@ -151,13 +153,57 @@ TEST_CASE("cost map readers: errors name the file, the line or offset and the va
   CHECK(contains(errorOf("P2\n3 3\n255\n", small), "exceeds the limit of 4 cells"));
   // PNG: a broken signature tail, a truncated file, a header asking for too much.
   std::string png = pngOf(3, 2, 1, {255, 0, 51, 255, 255, 85});
-  CHECK(contains(errorOf(png.substr(0, 20)), "bad PNG header"));
-  CHECK(contains(errorOf(png.substr(0, png.size() - 20)), "bad PNG data"));
+  CHECK(contains(errorOf(png.substr(0, 20)), "PNG chunk 'IHDR' at byte 8 claims 13 bytes, but only 0 follow"));
+  CHECK(contains(errorOf(png.substr(0, png.size() - 20)), "PNG chunk 'IDAT' at byte 33 claims"));
+  CHECK(contains(errorOf(png.substr(0, png.size() - 12)), "no IEND chunk"));
+  std::string badData = png;
+  badData[33 + 8 + 2] ^= 0x55;  // inside the deflate stream
+  CHECK(contains(errorOf(badData), "bad PNG data"));
   std::string huge = png;
   huge[16] = 0, huge[17] = 0, huge[18] = 0x7f, huge[19] = 0;  // IHDR width 32512
   huge[20] = 0, huge[21] = 0, huge[22] = 0x7f, huge[23] = 0;  // and height
   CHECK(contains(errorOf(huge, small), "exceeds the limit of 4 cells"));
   CHECK(contains(errorOf(huge), "cells"));  // 1.03 G cells: over the default limit too
+}
+
+namespace {
+// A PNG of hand-made chunks (stb_image does not check the CRCs, which stay 0).
+std::string chunk(const std::string& type, const std::string& body, std::uint32_t claimed) {
+  std::string out;
+  for (int shift : {24, 16, 8, 0}) out += char((claimed >> shift) & 0xff);
+  return out + type + body + std::string(4, '\0');
+}
+std::string chunk(const std::string& type, const std::string& body) { return chunk(type, body, std::uint32_t(body.size())); }
+std::string greyPng(int w, int h, const std::string& idat, std::uint32_t idatClaim) {
+  std::string ihdr;
+  for (int v : {w, h})
+    for (int shift : {24, 16, 8, 0}) ihdr += char((v >> shift) & 0xff);
+  ihdr += std::string("\x08\x00\x00\x00\x00", 5);  // 8-bit grey, not interlaced
+  return std::string("\x89PNG\r\n\x1a\n", 8) + chunk("IHDR", ihdr) + chunk("IDAT", idat, idatClaim) + chunk("IEND", "");
+}
+}  // namespace
+
+TEST_CASE("cost map readers: a PNG cannot make the reader reserve more than its size needs", "[costs][io]") {
+  // 4 x 3 grey: 3 rows of a filter byte and 4 pixels.
+  const std::string rows = std::string(1, '\0') + std::string(4, char(255));
+  const std::string pixels = rows + rows + rows;
+  const std::string good = greyPng(4, 3, zlibOf(pixels), std::uint32_t(zlibOf(pixels).size()));
+  const CostMap map = io::parseCostMap(good, "t.png");
+  CHECK(map.width() == 4);
+  CHECK(map.cost(11) == 1.0);
+  // An image-data chunk that claims 2.7 GB in a file of under 100 bytes (stb_image would reserve
+  // the claim before reading; the fuzzer's reproducer had exactly this shape).
+  const std::string claims = greyPng(4, 3, zlibOf(pixels), 0x9ff12034u);
+  CHECK(contains(errorOf(claims), "PNG chunk 'IDAT' at byte 33 claims 2683379764 bytes, but only"));
+  // Image data that inflates to a megabyte for a 12-pixel image (stb_image would grow its buffer
+  // to hold it all).
+  const std::string inflated = zlibOf(pixels + std::string(1 << 20, '\0'));
+  CHECK(inflated.size() < 20000);  // 100 times smaller than it inflates
+  CHECK(contains(errorOf(greyPng(4, 3, inflated, std::uint32_t(inflated.size()))),
+                 "PNG image data inflates to more than the 15 bytes its header's size needs"));
+  // One byte too many is refused too; exactly the size is read.
+  const std::string oneMore = greyPng(4, 3, zlibOf(pixels + "x"), std::uint32_t(zlibOf(pixels + "x").size()));
+  CHECK(contains(errorOf(oneMore), "inflates to more than the 15 bytes"));
 }
 
 TEST_CASE("the cost potential: k_c (c - 1) between cell centres, its force, walls without a slope", "[costs][field]") {
@@ -227,4 +273,25 @@ TEST_CASE("cost gain: the modified APF turns back at a dear swamp instead of wad
   REQUIRE(hybrid.status == Status::Reached);
   CHECK(astar.cost < 1.1 * astar.length);
   CHECK(hybrid.cost <= astar.cost + 1e-9);
+}
+
+TEST_CASE("terrain tint: none at cost 1, stronger with the cost on a log scale, capped", "[costs]") {
+  const Color under{200, 100, 50, 255};
+  CHECK(terrainTintAlpha(1.0) == 0.0);
+  CHECK(terrainTintAlpha(0.5) == 0.0);
+  const Color same = tintForTerrain(under, 1.0);
+  CHECK((same.r == under.r && same.g == under.g && same.b == under.b));
+  CHECK(terrainTintAlpha(2.0) == Approx(kTerrainTintMaxAlpha * std::log(2.0) / std::log(kTerrainTintFullCost)));
+  CHECK(terrainTintAlpha(kTerrainTintFullCost) == Approx(kTerrainTintMaxAlpha));
+  CHECK(terrainTintAlpha(250.0) == kTerrainTintMaxAlpha);
+  double previous = 0.0;
+  for (double c = 1.0; c <= 255.0; c *= 1.1) {
+    CHECK(terrainTintAlpha(c) >= previous);
+    previous = terrainTintAlpha(c);
+  }
+  // At full strength the colour moves 170/255 of the way to the terrain colour.
+  const Color full = tintForTerrain(under, 100.0);
+  CHECK(int(full.r) == (200 * 85 + palette::terrain.r * 170) / 255);
+  CHECK(int(full.g) == (100 * 85 + palette::terrain.g * 170) / 255);
+  CHECK(int(full.a) == 255);
 }
