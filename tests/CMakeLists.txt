@@ -15,6 +15,15 @@ foreach(target movingai_map movingai_scen pgm costmap scenario planners)
   target_link_libraries(fieldstar_fuzz_replay_${target} PRIVATE fieldstar::core fieldstar::io fieldstar_warnings)
   add_test(NAME "fuzz corpus: ${target}"
            COMMAND fieldstar_fuzz_replay_${target} "${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/${target}")
+  # A few seeded mutations of the corpus too (the same inputs as the start of scripts/fuzz --ci),
+  # so GCC's sanitizers see them as well as clang's.
+  set(mutations 3000)
+  if(target STREQUAL "planners")
+    set(mutations 200)
+  endif()
+  add_test(NAME "fuzz mutations: ${target}"
+           COMMAND fieldstar_fuzz_replay_${target} --mutations ${mutations} --seed 1
+                   --artifact "${CMAKE_CURRENT_BINARY_DIR}" "${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/${target}")
 endforeach()
 
 # The installed package works for a downstream project (find_package(fieldstar)).

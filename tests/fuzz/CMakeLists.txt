@@ -42,4 +42,12 @@ foreach(target movingai_map movingai_scen pgm costmap scenario planners)
   target_link_libraries(fuzz_${target} PRIVATE fieldstar::core fieldstar::io)
   # build/fuzz/fuzz_NAME in both modes (scripts/fuzz runs them from there).
   set_target_properties(fuzz_${target} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}")
+  # The same entry point under the same sanitizers without libFuzzer: the corpus replay and the
+  # seeded mutations of scripts/fuzz --ci (replay_main.cpp), identical inputs on every machine.
+  add_executable(fuzz_${target}_fixed fuzz_${target}.cpp replay_main.cpp)
+  target_include_directories(fuzz_${target}_fixed PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}" "${CMAKE_CURRENT_SOURCE_DIR}/../property")
+  target_compile_options(fuzz_${target}_fixed PRIVATE ${FIELDSTAR_FUZZ_FLAGS})
+  target_link_options(fuzz_${target}_fixed PRIVATE ${FIELDSTAR_FUZZ_FLAGS})
+  target_link_libraries(fuzz_${target}_fixed PRIVATE fieldstar::core fieldstar::io)
+  set_target_properties(fuzz_${target}_fixed PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}")
 endforeach()
