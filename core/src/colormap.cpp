@@ -34,4 +34,16 @@ std::array<Color, 256> viridisTable() {
   return table;
 }
 
+double terrainTintAlpha(double cost) {
+  if (!(cost > 1.0)) return 0.0;
+  return std::min(kTerrainTintMaxAlpha, std::log(cost) * (kTerrainTintMaxAlpha / std::log(kTerrainTintFullCost)));
+}
+
+Color tintForTerrain(Color under, double cost) {
+  const unsigned a = unsigned(terrainTintAlpha(cost)), ia = 255u - a;
+  auto mix = [&](std::uint8_t u, std::uint8_t t) { return std::uint8_t((unsigned(u) * ia + unsigned(t) * a) / 255u); };
+  return Color{mix(under.r, palette::terrain.r), mix(under.g, palette::terrain.g), mix(under.b, palette::terrain.b),
+               under.a};
+}
+
 }  // namespace fieldstar

@@ -326,6 +326,21 @@ TEST_CASE("plan --format svg is well-formed XML with the figure's layers", "[cli
   CHECK(astar.out.find("id=\"search-area\"") != std::string::npos);
 }
 
+TEST_CASE("plan --format svg draws terrain costs: a key and the cost where it differs from the length", "[cli]") {
+  // Through the scrub (cost 3) of the swamp scenario: cost = 3 x length.
+  const Run scrub = run("plan --scenario swamp --algo astar --start 55,85 --goal 105,85 --format svg");
+  INFO("stderr: " << scrub.err);
+  REQUIRE(scrub.code == 0);
+  CHECK(fieldstar::test::xmlWellFormednessError(scrub.out) == "");
+  CHECK(scrub.out.find("terrain cost above 1 (up to 8)") != std::string::npos);
+  CHECK(scrub.out.find("length 50.0 cells, cost 150.0,") != std::string::npos);
+  // On uniform terrain neither the key nor a cost appears.
+  const Run plain = run("plan --scenario case1 --algo astar --format svg");
+  REQUIRE(plain.code == 0);
+  CHECK(plain.out.find("terrain cost") == std::string::npos);
+  CHECK(plain.out.find(", cost ") == std::string::npos);
+}
+
 TEST_CASE("the XML checker refuses what is not well-formed", "[cli]") {
   using fieldstar::test::xmlWellFormednessError;
   CHECK(xmlWellFormednessError("<?xml version=\"1.0\"?>\n<svg a=\"1\"><g/><text>a &amp; b</text></svg>\n") == "");

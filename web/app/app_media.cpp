@@ -26,16 +26,8 @@ std::string App::svgFigure() const {
   info.config = scene.config;
   // The search area of the run so far: the same planner again up to the same work.
   const auto again = makePlanner(session_.algorithm(), world, scene.config);
-  io::SvgScene figure;
-  figure.grid = &world.grid();
-  figure.distance = &world.distance();
-  figure.field = scene.config.field;
-  figure.start = centreOf(scene.start);
-  figure.goal = centreOf(scene.goal);
-  figure.result = &r;
-  figure.expanded = io::searchAreaOf(*again, session_.query(), r.iterations + r.expansions);
-  figure.title = io::planFigureTitle(info, r);
-  figure.subtitle = io::planFigureSubtitle(info, r);
+  const io::SvgScene figure = io::planFigure(world, info, session_.query(), r,
+                                             io::searchAreaOf(*again, session_.query(), r.iterations + r.expansions));
   return io::renderSvg(figure);
 }
 

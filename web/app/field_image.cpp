@@ -12,11 +12,6 @@ namespace fieldstar::app {
 
 namespace {
 constexpr Color kFreeNoField{232, 232, 226, 255};
-/// The tint of terrain costs over the field: brown, strongest (kTintMaxAlpha of 255) at
-/// kTintFullCost and above [cost units], on a log scale from cost 1.
-constexpr Color kTerrainTint{140, 90, 40, 255};
-constexpr double kTintFullCost = 20.0;
-constexpr double kTintMaxAlpha = 170.0;
 }  // namespace
 
 FieldImage::FieldImage() : lut_(viridisTable()) {}
@@ -160,14 +155,13 @@ void FieldImage::computeCost(const OccupancyGrid& grid, const CostMap& costs) {
 }
 
 void FieldImage::tintTerrain(const OccupancyGrid& grid, const CostMap& terrain) {
-  const double perLog = kTintMaxAlpha / std::log(kTintFullCost);
   for (std::size_t i = 0; i < terrain.cellCount(); ++i) {
     if (grid.cells()[i] != 0 || terrain.raw(i) <= CostMap::kScale) continue;  // obstacles and cost 1 stay
     std::uint8_t* p = base_.data() + i * 4;
-    const unsigned a = unsigned(std::min(kTintMaxAlpha, std::log(terrain.cost(i)) * perLog)), ia = 255u - a;
-    p[0] = std::uint8_t((unsigned(p[0]) * ia + unsigned(kTerrainTint.r) * a) / 255u);
-    p[1] = std::uint8_t((unsigned(p[1]) * ia + unsigned(kTerrainTint.g) * a) / 255u);
-    p[2] = std::uint8_t((unsigned(p[2]) * ia + unsigned(kTerrainTint.b) * a) / 255u);
+    const Color c = tintForTerrain(Color{p[0], p[1], p[2], p[3]}, terrain.cost(i));
+    p[0] = c.r;
+    p[1] = c.g;
+    p[2] = c.b;
   }
 }
 

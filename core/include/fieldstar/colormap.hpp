@@ -21,4 +21,13 @@ Color viridis(double t);
 /// 256 entries of viridis(i / 255): a lookup table for images.
 std::array<Color, 256> viridisTable();
 
+/// How strongly terrain of `cost` tints the field drawn under it (palette::terrain), in [0, 255]:
+/// 0 at cost 1 and below, then on a log scale up to kTerrainTintMaxAlpha at kTerrainTintFullCost
+/// and above, so cost 2 already shows and cost 200 does not hide the field.
+constexpr double kTerrainTintFullCost = 20.0;  // [cost units]
+constexpr double kTerrainTintMaxAlpha = 170.0;
+double terrainTintAlpha(double cost);
+/// `under` with terrain of `cost` blended over it.
+Color tintForTerrain(Color under, double cost);
+
 }  // namespace fieldstar

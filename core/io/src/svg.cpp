@@ -10,6 +10,7 @@
 #include <cstdarg>
 #include <cstdio>
 #include <sstream>
+#include <utility>
 
 namespace fieldstar::io {
 
@@ -163,7 +164,8 @@ std::string renderSvg(const SvgScene& s) {
   L.scale = kMapPixels / double(std::max(L.width, L.height));
 
   // --- Heat map: log10(1 + U) of the total potential at every free cell centre.
-  const PotentialField field(*s.distance, s.field, s.goal);
+  const PotentialField field = PotentialField(*s.distance, s.field, s.goal).withCosts(s.costs);
+  const bool tinted = s.terrain != nullptr && s.terrain->cellCount() == grid.cellCount();
   int sub = 1;
   while (std::size_t((L.width + sub - 1) / sub) * std::size_t((L.height + sub - 1) / sub) > kMaxImageCells) ++sub;
   const int iw = (L.width + sub - 1) / sub, ih = (L.height + sub - 1) / sub;
@@ -173,7 +175,7 @@ std::string renderSvg(const SvgScene& s) {
     for (int i = 0; i < iw; ++i) {
       const int x = i * sub, y = j * sub;
       if (grid.blocked(x, y)) continue;
-      const double u = field.attractivePotential(Vec2(x, y)) + field.repulsiveForRho(s.distance->rhoAt(x, y));
+      const double u = field.potentialAtCell(x, y);
       const double v = std::log10(1.0 + std::max(0.0, u));
       if (!std::isfinite(v)) continue;
       heat[std::size_t(j) * std::size_t(iw) + std::size_t(i)] = v;
@@ -183,7 +185,11 @@ std::string renderSvg(const SvgScene& s) {
   if (vmax <= 0.0) vmax = 1.0;
   std::vector<std::uint8_t> rgb(std::size_t(iw) * std::size_t(ih) * 3);
   for (std::size_t k = 0; k < heat.size(); ++k) {
-    const Color c = heat[k] < 0.0 ? palette::obstacle : heatColor(heat[k] / vmax);
+    Color c = heat[k] < 0.0 ? palette::obstacle : heatColor(heat[k] / vmax);
+    if (tinted && heat[k] >= 0.0) {
+      const int x = int(k % std::size_t(iw)) * sub, y = int(k / std::size_t(iw)) * sub;
+      c = tintForTerrain(c, s.terrain->cost(x, y));
+    }
     rgb[3 * k] = c.r;
     rgb[3 * k + 1] = c.g;
     rgb[3 * k + 2] = c.b;
@@ -239,6 +245,15 @@ std::string renderSvg(const SvgScene& s) {
   key.push_back({KeyItem::Dot, palette::start, "start"});
   key.push_back({KeyItem::Dot, palette::goal, "goal"});
   key.push_back({KeyItem::Square, palette::obstacle, "obstacle"});
+  if (tinted) {
+    double dearest = 1.0;
+    for (std::size_t i = 0; i < s.terrain->cellCount(); ++i)
+      if (grid.cells()[i] == 0) dearest = std::max(dearest, s.terrain->cost(i));
+    if (dearest > 1.0) {
+      key.push_back({KeyItem::Square, tintForTerrain(Color{255, 255, 255, 255}, kTerrainTintFullCost),
+                     "terrain cost above 1 (up to " + format("%.3g", dearest) + ")"});
+    }
+  }
   // Flow the items into rows no wider than the map.
   const double keyTop = L.oy + L.mapH() + 10.0;
   const double rowHeight = 20.0;
@@ -462,6 +477,23 @@ std::vector<std::uint8_t> searchAreaOf(Planner& planner, const Query& query, std
   return std::move(sink.cells());
 }
 
+SvgScene planFigure(const World& world, const RunInfo& info, const Query& query, const PlanResult& result,
+                    std::vector<std::uint8_t> expanded) {
+  SvgScene scene;
+  scene.grid = &world.grid();
+  scene.distance = &world.distance();
+  scene.field = info.config.field;
+  scene.costs = world.planningCosts(info.config);
+  scene.terrain = world.terrainCosts();
+  scene.start = query.start;
+  scene.goal = query.goal;
+  scene.result = &result;
+  scene.expanded = std::move(expanded);
+  scene.title = planFigureTitle(info, result);
+  scene.subtitle = planFigureSubtitle(info, result);
+  return scene;
+}
+
 std::string planFigureTitle(const RunInfo& info, const PlanResult& result) {
   const std::string where = !info.scenario.empty() ? info.scenario : info.map.substr(info.map.find_last_of('/') + 1);
   return where + ": " + std::string(algorithmName(info.algorithm)) +
@@ -471,9 +503,13 @@ std::string planFigureTitle(const RunInfo& info, const PlanResult& result) {
 }
 
 std::string planFigureSubtitle(const RunInfo& info, const PlanResult& result) {
-  return format("length %.1f cells, %d local minima, %lld A* expansions, %lld APF steps, %.2f ms; "
+  // The cost only where costs made it differ from the length (paths on uniform terrain unchanged).
+  const std::string cost = std::fabs(result.cost - result.length) > 1e-9 * std::max(1.0, result.length)
+                               ? format(", cost %.1f", result.cost)
+                               : std::string();
+  return format("length %.1f cells%s, %d local minima, %lld A* expansions, %lld APF steps, %.2f ms; "
                 "%dx%d, start (%d,%d), goal (%d,%d), %d-connected %s",
-                result.length, result.localMinimumCount(), (long long)result.expansions, (long long)result.iterations,
+                result.length, cost.c_str(), result.localMinimumCount(), (long long)result.expansions, (long long)result.iterations,
                 result.elapsedMs, info.width, info.height, info.start.x, info.start.y, info.goal.x, info.goal.y,
                 info.config.astar.connectivity, std::string(heuristicName(info.config.astar.heuristic)).c_str());
 }

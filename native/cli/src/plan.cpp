@@ -71,16 +71,7 @@ int runPlan(const PlanOptions& o) {
   } else {
     // The search area from a second run (searchAreaOf): the timed result above stays sink-free.
     const auto drawn = makePlanner(algo, world, info.config);
-    SvgScene scene;
-    scene.grid = &world.grid();
-    scene.distance = &world.distance();
-    scene.field = info.config.field;
-    scene.start = query.start;
-    scene.goal = query.goal;
-    scene.result = &result;
-    scene.expanded = searchAreaOf(*drawn, query);
-    scene.title = planFigureTitle(info, result);
-    scene.subtitle = planFigureSubtitle(info, result);
+    const SvgScene scene = planFigure(world, info, query, result, searchAreaOf(*drawn, query));
     output.stream() << renderSvg(scene);
   }
   output.finish();

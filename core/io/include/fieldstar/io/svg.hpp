@@ -16,6 +16,8 @@ struct SvgScene {
   const OccupancyGrid* grid = nullptr;
   const DistanceField* distance = nullptr;
   FieldParams field;           ///< gains of the drawn field
+  const CostMap* costs = nullptr;    ///< the planning cost layer: its cost potential is in the heat map
+  const CostMap* terrain = nullptr;  ///< terrain costs: cells dearer than 1 are tinted (colormap.hpp)
   Vec2 start = Vec2::Zero();
   Vec2 goal = Vec2::Zero();
   const PlanResult* result = nullptr;
@@ -33,6 +35,11 @@ std::vector<std::uint8_t> searchAreaOf(Planner& planner, const Query& query,
 
 /// A complete, well-formed SVG document.
 std::string renderSvg(const SvgScene& scene);
+/// The scene of a plan run as `fieldstar plan --format svg` and the demo's "Save SVG" draw it:
+/// `world`'s map, field and cost layers for info.config, titles from info and `result`, and the
+/// search area `expanded` (searchAreaOf). `world` and `result` must outlive the scene.
+SvgScene planFigure(const World& world, const RunInfo& info, const Query& query, const PlanResult& result,
+                    std::vector<std::uint8_t> expanded);
 /// The figure's title and subtitle of a plan run: "case2: hybrid (robust mode), reached" and
 /// "length ... cells, ... local minima, ..." (what `fieldstar plan --format svg` writes).
 std::string planFigureTitle(const RunInfo& info, const PlanResult& result);
