@@ -10,24 +10,9 @@ const fs = require('fs');
 const os = require('os');
 const path = require('path');
 const { spawnSync } = require('child_process');
-const { chromium } = require('playwright-core');
+const { env, launch, check, watch: watchInto, waitFinished, finish, run } = require('./harness.cjs');
 
-const root = path.resolve(__dirname, '..', '..');
-const base = process.env.FS_DEMO_URL || 'http://127.0.0.1:8080/';
-const outDir = process.env.FS_OUT || path.resolve('browser-test-out');
-const cli = process.env.FS_CLI || '';
-fs.mkdirSync(outDir, { recursive: true });
-
-const launchArgs = ['--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--ignore-gpu-blocklist', '--no-sandbox',
-  '--disable-background-networking', '--disable-component-update', '--disable-sync', '--disable-quic',
-  '--no-first-run'];
-
-let failures = 0;
-function check(ok, what, detail) {
-  console.log(`${ok ? 'ok' : 'not ok'} - ${what}${detail !== undefined ? ` (${detail})` : ''}`);
-  if (!ok) failures += 1;
-  return ok;
-}
+const { root, base, outDir, cli } = env;
 
 // The regions both the page and the CLI get: a full-height band of cost 3 that every route crosses
 // and a milder block near the start (cost units; the scenario's "costs" syntax, docs/embedding.md).
@@ -49,24 +34,10 @@ function cliPlanWithCosts(algo) {
   }
 }
 
-// Polls state() until the run has finished; the bound only keeps a broken page from hanging the run.
-async function waitFinished(page, timeoutMs) {
-  const t0 = Date.now();
-  for (;;) {
-    const s = await page.evaluate(() => window.fieldstar.state());
-    if (s.finished) return s;
-    if (Date.now() - t0 > timeoutMs) return s;
-    await page.waitForTimeout(100);
-  }
-}
-
 async function main() {
-  const browser = await chromium.launch({ executablePath: '/usr/bin/chromium', headless: true, args: launchArgs });
+  const browser = await launch();
   const problems = [];
-  const watch = (page) => {
-    page.on('console', (m) => { if (m.type() === 'error') problems.push(`console error: ${m.text()}`); });
-    page.on('pageerror', (e) => problems.push(`page error: ${e.message}`));
-  };
+  const watch = (page) => watchInto(page, '', problems);
   try {
     const context = await browser.newContext({ viewport: { width: 1280, height: 800 }, deviceScaleFactor: 1 });
     const page = await context.newPage();
@@ -157,8 +128,7 @@ async function main() {
     await browser.close();
   }
   check(problems.length === 0, 'cost pages: no console errors or page errors', problems.join(' | ') || 'none');
-  console.log(failures === 0 ? '# all cost browser checks passed' : `# ${failures} cost browser check(s) failed`);
-  process.exit(failures === 0 ? 0 : 1);
+  finish('cost browser');
 }
 
-main().catch((e) => { console.error(e); process.exit(1); });
+run(main);

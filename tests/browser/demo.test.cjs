@@ -12,16 +12,9 @@ const http = require('http');
 const { spawnSync } = require('child_process');
 const path = require('path');
 const zlib = require('zlib');
-const { chromium } = require('playwright-core');
+const { env, launch, check, watch, waitFinished, finish, run } = require('./harness.cjs');
 
-const base = process.env.FS_DEMO_URL || 'http://127.0.0.1:8080/';
-const outDir = process.env.FS_OUT || path.resolve('browser-test-out');
-const cli = process.env.FS_CLI || '';
-fs.mkdirSync(outDir, { recursive: true });
-
-const launchArgs = ['--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--ignore-gpu-blocklist', '--no-sandbox',
-  '--disable-background-networking', '--disable-component-update', '--disable-sync', '--disable-quic',
-  '--no-first-run'];
+const { base, outDir, cli } = env;
 
 // Palette (core/include/fieldstar/debug_draw.hpp) and the heat map's colour-map end points.
 const APF_BLUE = [40, 110, 240];
@@ -29,13 +22,7 @@ const ASTAR_RED = [235, 60, 50];
 const VIRIDIS = [[68, 1, 84], [59, 81, 139], [33, 144, 141], [92, 200, 99], [253, 231, 37]];
 const NOTICE_BG = [89, 64, 5];
 
-let failures = 0;
 const figures = {};
-function check(ok, what, detail) {
-  console.log(`${ok ? 'ok' : 'not ok'} - ${what}${detail !== undefined ? ` (${detail})` : ''}`);
-  if (!ok) failures += 1;
-  return ok;
-}
 
 // --- a minimal PNG decoder (8-bit RGB/RGBA, not interlaced: what Chromium writes) ----------------
 function decodePng(buf) {
@@ -139,26 +126,8 @@ function compareRun(page, cliRun) {
   return out;
 }
 
-// --- helpers ---------------------------------------------------------------------------------
-function watch(page, label) {
-  const problems = [];
-  page.on('console', (m) => { if (m.type() === 'error') problems.push(`${label}: console error: ${m.text()}`); });
-  page.on('pageerror', (e) => problems.push(`${label}: page error: ${e.message}`));
-  return problems;
-}
-
-async function waitFinished(page, timeoutMs) {
-  const t0 = Date.now();
-  for (;;) {
-    const s = await page.evaluate(() => window.fieldstar.state());
-    if (s.finished) return s;
-    if (Date.now() - t0 > timeoutMs) return s;
-    await page.waitForTimeout(100);
-  }
-}
-
 async function main() {
-  const browser = await chromium.launch({ executablePath: '/usr/bin/chromium', headless: true, args: launchArgs });
+  const browser = await launch();
   const allProblems = [];
   try {
     const context = await browser.newContext({ viewport: { width: 1280, height: 800 }, deviceScaleFactor: 1 });
@@ -632,10 +601,9 @@ async function main() {
   const p = figures.map512_playing && figures.map512_playing.perf;
   if (p) console.log(`#   512x512 planning at max speed: frame ${fmt(p.frame_avg_ms)} ms mean, ${fmt(p.frame_max_ms)} ms worst; CPU ${fmt(p.cpu_avg_ms)} ms mean`);
   console.log(`#   screenshots and perf.json in ${outDir}`);
-  console.log(failures === 0 ? '# all browser checks passed' : `# ${failures} browser check(s) failed`);
-  process.exit(failures === 0 ? 0 : 1);
+  finish('browser');
 }
 
 function fmt(v) { return typeof v === 'number' ? v.toFixed(2) : String(v); }
 
-main().catch((e) => { console.error(e); process.exit(1); });
+run(main);

@@ -7,33 +7,9 @@
 const fs = require('fs');
 const path = require('path');
 const zlib = require('zlib');
-const { chromium } = require('playwright-core');
+const { env, launch, check, watch, waitFor, finish, run } = require('./harness.cjs');
 
-const base = process.env.FS_DEMO_URL || 'http://127.0.0.1:8080/';
-const outDir = process.env.FS_OUT || path.resolve('browser-test-out');
-fs.mkdirSync(outDir, { recursive: true });
-const launchArgs = ['--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--ignore-gpu-blocklist', '--no-sandbox',
-  '--disable-background-networking', '--disable-component-update', '--disable-sync', '--disable-quic',
-  '--no-first-run'];
-
-let failures = 0;
-function check(ok, what, detail) {
-  console.log(`${ok ? 'ok' : 'not ok'} - ${what}${detail !== undefined ? ` (${detail})` : ''}`);
-  if (!ok) failures += 1;
-  return ok;
-}
-function watch(page, label, into) {
-  page.on('console', (m) => { if (m.type() === 'error') into.push(`${label}: console error: ${m.text()}`); });
-  page.on('pageerror', (e) => into.push(`${label}: page error: ${e.message}`));
-}
-async function waitFor(page, predicate, timeoutMs) {
-  const t0 = Date.now();
-  for (;;) {
-    const s = await page.evaluate(() => window.fieldstar.state());
-    if (predicate(s) || Date.now() - t0 > timeoutMs) return s;
-    await page.waitForTimeout(100);
-  }
-}
+const { base, outDir } = env;
 // An 8-bit greyscale PNG (colour type 0, no interlace) of w x h bytes, for the drop test.
 function encodeGreyPng(w, h, pixels) {
   const crcTable = Array.from({ length: 256 }, (_, n) => {
@@ -68,7 +44,7 @@ const centre = (r) => [(r[0] + r[2]) / 2, (r[1] + r[3]) / 2];
 const toScreen = (v, c) => [v.origin[0] + (c[0] + 0.5) * v.scale, v.origin[1] + (c[1] + 0.5) * v.scale];
 
 async function main() {
-  const browser = await chromium.launch({ executablePath: '/usr/bin/chromium', headless: true, args: launchArgs });
+  const browser = await launch();
   const problems = [];
   try {
     const context = await browser.newContext({ viewport: { width: 1280, height: 800 }, deviceScaleFactor: 1, acceptDownloads: true });
@@ -302,8 +278,7 @@ async function main() {
   } finally {
     await browser.close();
   }
-  console.log(failures === 0 ? '# all media checks passed' : `# ${failures} media check(s) failed`);
-  process.exit(failures === 0 ? 0 : 1);
+  finish('media');
 }
 
-main().catch((e) => { console.error(e); process.exit(1); });
+run(main);

@@ -5,26 +5,11 @@
 // Prints one "ok"/"not ok" line per check; exits 1 on any failure.
 'use strict';
 
-const fs = require('fs');
 const path = require('path');
 const { spawnSync } = require('child_process');
-const { chromium } = require('playwright-core');
+const { env, launch, check, watch, waitFor, finish, run } = require('./harness.cjs');
 
-const base = process.env.FS_DEMO_URL || 'http://127.0.0.1:8080/';
-const outDir = process.env.FS_OUT || path.resolve('browser-test-out');
-const cli = process.env.FS_CLI || '';
-fs.mkdirSync(outDir, { recursive: true });
-
-const launchArgs = ['--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--ignore-gpu-blocklist', '--no-sandbox',
-  '--disable-background-networking', '--disable-component-update', '--disable-sync', '--disable-quic',
-  '--no-first-run'];
-
-let failures = 0;
-function check(ok, what, detail) {
-  console.log(`${ok ? 'ok' : 'not ok'} - ${what}${detail !== undefined ? ` (${detail})` : ''}`);
-  if (!ok) failures += 1;
-  return ok;
-}
+const { base, outDir, cli } = env;
 
 function cliSimulate(scenario) {
   const r = spawnSync(cli, ['simulate', '--format', 'json', '--scenario', scenario], { encoding: 'utf8', maxBuffer: 64 << 20 });
@@ -42,16 +27,8 @@ function differences(page, cliRun) {
   return out;
 }
 
-// Polls state() until the simulation has finished; the bound only keeps a broken page from hanging the run.
-async function waitSimulated(page, timeoutMs) {
-  const t0 = Date.now();
-  for (;;) {
-    const s = await page.evaluate(() => window.fieldstar.state());
-    if (s.simulation && s.simulation.finished) return s;
-    if (Date.now() - t0 > timeoutMs) return s;
-    await page.waitForTimeout(100);
-  }
-}
+// Until the simulation has finished.
+function waitSimulated(page, timeoutMs) { return waitFor(page, (s) => s.simulation && s.simulation.finished, timeoutMs); }
 
 function compareWithCli(s, scenario) {
   const sim = s.simulation || {};
@@ -73,13 +50,12 @@ function compareWithCli(s, scenario) {
 }
 
 async function main() {
-  const browser = await chromium.launch({ executablePath: '/usr/bin/chromium', headless: true, args: launchArgs });
+  const browser = await launch();
   const problems = [];
   try {
     const context = await browser.newContext({ viewport: { width: 1280, height: 800 }, deviceScaleFactor: 1 });
     const page = await context.newPage();
-    page.on('console', (m) => { if (m.type() === 'error') problems.push(`console error: ${m.text()}`); });
-    page.on('pageerror', (e) => problems.push(`page error: ${e.message}`));
+    watch(page, '', problems);
 
     // 1. A scenario with moving obstacles from the URL: simulated at once, played to the end.
     await page.goto(`${base}?scenario=moving_corridor&speed=max`, { waitUntil: 'load' });
@@ -122,8 +98,7 @@ async function main() {
     await browser.close();
   }
   check(problems.length === 0, 'simulation pages: no console errors or page errors', problems.join(' | ') || 'none');
-  console.log(failures === 0 ? '# all simulation browser checks passed' : `# ${failures} simulation browser check(s) failed`);
-  process.exit(failures === 0 ? 0 : 1);
+  finish('simulation browser');
 }
 
-main().catch((e) => { console.error(e); process.exit(1); });
+run(main);

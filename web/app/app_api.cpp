@@ -24,14 +24,7 @@ constexpr std::int64_t kPlanStepBudget = 1 << 14;
 /// --map file, which the page never has).
 Json runJson(const Scene& scene, const World& world, Algorithm algorithm, const PlanResult& r,
              const io::RunJsonOptions& options = {}) {
-  io::RunInfo info;
-  info.scenario = scene.id;
-  info.width = world.grid().width();
-  info.height = world.grid().height();
-  info.start = scene.start;
-  info.goal = scene.goal;
-  info.algorithm = algorithm;
-  info.config = scene.config;
+  io::RunInfo info = runInfoOf(scene, algorithm);
   info.fieldMs = world.fieldBuildMs();
   info.grid = &world.grid();
   Json j = io::planJson(info, r, options);

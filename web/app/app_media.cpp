@@ -16,14 +16,7 @@ std::string App::svgFigure() const {
   const Scene& scene = session_.scene();
   const World& world = session_.world();
   const PlanResult& r = session_.result();
-  io::RunInfo info;
-  info.scenario = scene.id;
-  info.width = world.grid().width();
-  info.height = world.grid().height();
-  info.start = scene.start;
-  info.goal = scene.goal;
-  info.algorithm = session_.algorithm();
-  info.config = scene.config;
+  const io::RunInfo info = runInfoOf(scene, session_.algorithm());
   // The search area of the run so far: the same planner again up to the same work.
   const auto again = makePlanner(session_.algorithm(), world, scene.config);
   const io::SvgScene figure = io::planFigure(world, info, session_.query(), r,

@@ -91,6 +91,18 @@ std::string cellText(Cell c) { return "(" + std::to_string(c.x) + ", " + std::to
 
 }  // namespace
 
+io::RunInfo runInfoOf(const Scene& scene, Algorithm algorithm) {
+  io::RunInfo info;
+  info.scenario = scene.id;
+  info.width = scene.grid.width();
+  info.height = scene.grid.height();
+  info.start = scene.start;
+  info.goal = scene.goal;
+  info.algorithm = algorithm;
+  info.config = scene.config;
+  return info;
+}
+
 Scene loadScene(const std::string& rawId) {
   const std::string id = resolveScenarioId(rawId);
   if (id.empty()) throw std::runtime_error("unknown scenario '" + rawId + "'");

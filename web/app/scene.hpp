@@ -7,6 +7,7 @@
 
 #include "fieldstar/fieldstar.hpp"
 #include "fieldstar/io/read_error.hpp"
+#include "fieldstar/io/run_json.hpp"
 
 #include <string>
 #include <vector>
@@ -26,6 +27,10 @@ struct Scene {
   /// empty: cost 1 everywhere. Their walls are blocked cells of `grid` too.
   CostMap costs;
 };
+
+/// The CLI's description of a run of `algorithm` on `scene` (io::RunInfo: scenario, map size,
+/// start, goal, parameters) for its serialisers: planJson, simulationJson and the SVG figure.
+io::RunInfo runInfoOf(const Scene& scene, Algorithm algorithm);
 
 /// Loads a scene by id ("case2", "map:arena"; see resolveScenarioId). Throws std::runtime_error
 /// (io::ReadError) when unknown. For bundled maps the start and the goal are the cells of the

@@ -271,14 +271,8 @@ nlohmann::ordered_json SimulationView::toJson() const {
   j["message"] = s.message();
   // The CLI's `simulate --format json` object (one serialiser), without the per-tick trajectory.
   const Scene& scene = session_.scene();
-  io::RunInfo info;
-  info.scenario = scene.id;
-  info.width = scene.grid.width();
-  info.height = scene.grid.height();
-  info.start = scene.start;
-  info.goal = cellOf(s.goal());
-  info.algorithm = s.algorithm();
-  info.config = scene.config;
+  io::RunInfo info = runInfoOf(scene, s.algorithm());
+  info.goal = cellOf(s.goal());  // the simulation's goal, which a drag may have moved
   j["result"] = io::simulationJson(info, s, {false, true});
   return j;
 }
