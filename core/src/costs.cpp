@@ -124,29 +124,51 @@ double cellCost(const CostMap& costs, double px, double py) {
 }
 }  // namespace
 
+namespace {
+// The cell edges (x = n + 0.5 on one axis) a segment crosses, as parameters t in (0, 1) in
+// increasing order: e = first + k for k < count, walked up or down so that t grows.
+struct EdgeCrossings {
+  double from = 0.0, to = 0.0, first = 0.0;
+  std::size_t count = 0, next = 0;
+  bool descending = false;
+  EdgeCrossings(double f, double t, double dim) : from(f), to(t) {
+    if (from == to) return;
+    // Only edges within the map matter: every cell beyond costs 1, so no cut is needed there.
+    const double lo = std::max(std::min(from, to), -1.0), hi = std::min(std::max(from, to), dim + 1.0);
+    first = std::floor(lo - 0.5) + 1.5;
+    count = hi > first ? std::size_t(std::ceil(hi - first)) : 0;
+    descending = to < from;
+  }
+  bool done() const { return next >= count; }
+  double peek() const {
+    const double e = first + double(descending ? count - 1 - next : next);
+    return (e - from) / (to - from);
+  }
+};
+}  // namespace
+
 double segmentCost(const Vec2& a, const Vec2& b, const CostMap* costs) {
   const double len = (b - a).norm();
   if (!std::isfinite(len)) return 0.0;
   if (costs == nullptr || !(len > 0.0)) return len;
-  // The parameters where the segment crosses a cell edge (x or y = n + 0.5), then each piece at
-  // the cost of the cell holding its midpoint. Bounded by the cells the segment spans.
-  std::vector<double> cuts{0.0, 1.0};
-  const double dims[2] = {double(costs->width()), double(costs->height())};
-  for (int axis = 0; axis < 2; ++axis) {
-    const double from = a[axis], to = b[axis];
-    if (from == to) continue;
-    // Only edges within the map matter: every cell beyond costs 1, so no cut is needed there.
-    const double lo = std::max(std::min(from, to), -1.0), hi = std::min(std::max(from, to), dims[axis] + 1.0);
-    for (double e = std::floor(lo - 0.5) + 1.5; e < hi; e += 1.0) cuts.push_back((e - from) / (to - from));
+  // Pieces between the crossings of cell edges, each at the cost of the cell holding its
+  // midpoint; the two axes' crossings merged in order, so no list is built. Bounded by the cells
+  // the segment spans.
+  EdgeCrossings xs(a.x(), b.x(), double(costs->width())), ys(a.y(), b.y(), double(costs->height()));
+  double total = 0.0, t0 = 0.0;
+  auto piece = [&](double t1) {
+    if (t1 > t0) {
+      const double tm = 0.5 * (t0 + t1);
+      total += (t1 - t0) * len * cellCost(*costs, a.x() + tm * (b.x() - a.x()), a.y() + tm * (b.y() - a.y()));
+    }
+    t0 = std::max(t0, t1);
+  };
+  while (!xs.done() || !ys.done()) {
+    EdgeCrossings& e = ys.done() || (!xs.done() && xs.peek() <= ys.peek()) ? xs : ys;
+    piece(e.peek());
+    ++e.next;
   }
-  std::sort(cuts.begin(), cuts.end());
-  double total = 0.0;
-  for (std::size_t c = 0; c + 1 < cuts.size(); ++c) {
-    const double t0 = cuts[c], t1 = cuts[c + 1];
-    if (!(t1 > t0)) continue;
-    const double tm = 0.5 * (t0 + t1);
-    total += (t1 - t0) * len * cellCost(*costs, a.x() + tm * (b.x() - a.x()), a.y() + tm * (b.y() - a.y()));
-  }
+  piece(1.0);
   return total;
 }
 
