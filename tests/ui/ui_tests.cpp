@@ -71,6 +71,19 @@ class Harness {
   void moveTo(float x, float y) {
     SDL_WarpMouseInWindow(window(), int(std::lround(x)), int(std::lround(y)));
   }
+  /// A key pressed and released over the window, then one frame.
+  void key(SDL_Keycode code) {
+    for (Uint32 type : {Uint32(SDL_KEYDOWN), Uint32(SDL_KEYUP)}) {
+      SDL_Event e{};
+      e.type = type;
+      e.key.windowID = SDL_GetWindowID(window());
+      e.key.state = type == SDL_KEYDOWN ? SDL_PRESSED : SDL_RELEASED;
+      e.key.keysym.sym = code;
+      e.key.keysym.scancode = SDL_GetScancodeFromKey(code);
+      SDL_PushEvent(&e);
+    }
+    frames(1);
+  }
   void button(Uint32 type, float x, float y, Uint8 which = SDL_BUTTON_LEFT) {
     SDL_Event e{};
     e.type = type;
@@ -1317,6 +1330,27 @@ TEST_CASE("the cost brush paints terrain cost: A* goes around it, and undo takes
   CHECK(h.app().result().path == before.path);
   CHECK(h.app().result().cost == before.cost);
   CHECK(h.app().editor().undoDepth() == 0);
+
+  // Redo: the stroke and its plan come back; a new edit after an undo forgets the redo step.
+  REQUIRE(h.app().editor().redoDepth() == 1);
+  h.click("redo");
+  h.frames(1);
+  REQUIRE(h.runToEnd());
+  CHECK(h.app().scene().costs == costs);
+  CHECK(h.app().result().path == after.path);
+  CHECK(h.app().result().cost == after.cost);
+  CHECK(h.app().editor().undoDepth() == 1);
+  CHECK(h.app().editor().redoDepth() == 0);
+  h.key(SDLK_z);
+  h.frames(1);
+  CHECK(h.state()["map"]["costed"] == 0);
+  CHECK(h.app().editor().redoDepth() == 1);
+  paintCostAcrossPath(h, 4.0, 10.0);
+  CHECK(h.app().editor().redoDepth() == 0);
+  CHECK(h.app().editor().undoDepth() == 1);
+  // The slider's range: 1 to 255.
+  h.app().editor().setBrushCost(300.0f);
+  CHECK(h.app().editor().brushCost() == 255.0f);
 }
 
 TEST_CASE("the cost layer draws the planning costs instead of the potential, with its legend", "[ui][pixels][costs]") {

@@ -9,16 +9,36 @@ namespace fieldstar::app {
 
 void MapEditor::setBrushCost(float cost) { brushCost_ = std::clamp(cost, kMinBrushCost, kMaxBrushCost); }
 
+MapEditor::Snapshot MapEditor::current() const {
+  return Snapshot{edited_ ? grid_ : session_.world().grid(), costsEdited_ ? costs_ : session_.scene().costs};
+}
+
+void MapEditor::trimHistory() {
+  while (historyBytes_ > kUndoBudgetBytes && !history_.empty()) {
+    historyBytes_ -= history_.front().bytes();
+    history_.pop_front();
+  }
+  while (historyBytes_ > kUndoBudgetBytes && !future_.empty()) {
+    historyBytes_ -= future_.front().bytes();
+    future_.pop_front();
+  }
+}
+
 void MapEditor::remember() {
-  Snapshot s{session_.world().grid(), session_.scene().costs};
+  for (const Snapshot& f : future_) historyBytes_ -= f.bytes();
+  future_.clear();
+  Snapshot s = current();
   const std::size_t bytes = s.bytes();
   if (bytes > kUndoBudgetBytes) return;  // a map too large to keep a copy of: no undo
   history_.push_back(std::move(s));
   historyBytes_ += bytes;
-  while (historyBytes_ > kUndoBudgetBytes) {
-    historyBytes_ -= history_.front().bytes();
-    history_.pop_front();
-  }
+  trimHistory();
+}
+
+void MapEditor::restore(Snapshot s) {
+  grid_ = std::move(s.grid);
+  costs_ = std::move(s.costs);
+  edited_ = costsEdited_ = true;
 }
 
 void MapEditor::beginStroke(const Vec2& at) {
@@ -68,12 +88,27 @@ void MapEditor::apply() {
 
 bool MapEditor::undo() {
   if (history_.empty()) return false;
+  Snapshot now = current();
+  historyBytes_ += now.bytes();
+  future_.push_back(std::move(now));
   Snapshot s = std::move(history_.back());
   history_.pop_back();
   historyBytes_ -= s.bytes();
-  grid_ = std::move(s.grid);
-  costs_ = std::move(s.costs);
-  edited_ = costsEdited_ = true;
+  restore(std::move(s));
+  trimHistory();
+  return true;
+}
+
+bool MapEditor::redo() {
+  if (future_.empty()) return false;
+  Snapshot now = current();
+  historyBytes_ += now.bytes();
+  history_.push_back(std::move(now));
+  Snapshot s = std::move(future_.back());
+  future_.pop_back();
+  historyBytes_ -= s.bytes();
+  restore(std::move(s));
+  trimHistory();
   return true;
 }
 
@@ -84,6 +119,7 @@ bool MapEditor::onKey(SDL_Keycode key) {
     case SDLK_e: tool_ = Tool::Erase; return true;
     case SDLK_t: tool_ = Tool::Cost; return true;
     case SDLK_z: undo(); return true;
+    case SDLK_y: redo(); return true;
     default: return false;
   }
 }
@@ -102,7 +138,9 @@ void MapEditor::draw(ItemRects& items, MapView& view) {
   ImGui::SameLine();
   // The cost tool paints this terrain cost; 1 is open ground, so painting 1 clears costs.
   ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.6f);
-  if (ImGui::SliderFloat("Cost", &brushCost_, kMinBrushCost, kMaxBrushCost, brushCost_ <= kMinBrushCost ? "1 (clears)" : "%.1f"))
+  // Logarithmic: the range spans 1 to 255, and the interesting costs are the small ones.
+  if (ImGui::SliderFloat("Cost", &brushCost_, kMinBrushCost, kMaxBrushCost, brushCost_ <= kMinBrushCost ? "1 (clears)" : "%.1f",
+                         ImGuiSliderFlags_Logarithmic))
     setBrushCost(brushCost_);
   items.track("brush-cost");
   ImGui::SliderFloat("Brush", &brushRadius_, 0.5f, 25.0f, "%.1f cells");
@@ -110,6 +148,11 @@ void MapEditor::draw(ItemRects& items, MapView& view) {
   if (ImGui::Button("Undo")) undo();
   ImGui::EndDisabled();
   items.track("undo");
+  ImGui::SameLine();
+  ImGui::BeginDisabled(future_.empty());
+  if (ImGui::Button("Redo")) redo();
+  ImGui::EndDisabled();
+  items.track("redo");
   ImGui::SameLine();
   if (ImGui::Button("Undo all edits")) {
     try {
@@ -123,7 +166,6 @@ void MapEditor::draw(ItemRects& items, MapView& view) {
     }
   }
   items.track("undo-edits");
-  ImGui::SameLine();
   if (ImGui::Button("Clear costs")) {
     remember();
     costs_ = CostMap();  // cost 1 everywhere (walls stay in the map)
@@ -134,7 +176,7 @@ void MapEditor::draw(ItemRects& items, MapView& view) {
   if (ImGui::Button("Fit view")) view.fit();
   items.track("fit");
   ImGui::TextDisabled("drag start / goal; right-drag pans,");
-  ImGui::TextDisabled("wheel zooms; keys: space P E T H Z F C 0-3");
+  ImGui::TextDisabled("wheel zooms; keys: space P E T H Z Y F C 0-3");
   const Cell c = view.cellUnderMouse();
   const World& world = session_.world();
   if (world.grid().inBounds(c)) {
