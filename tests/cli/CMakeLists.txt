@@ -17,7 +17,7 @@ target_compile_definitions(fieldstar_cli_tests PRIVATE
   FIELDSTAR_ASSETS_PATH="${FIELDSTAR_ASSETS_DIR}"
   FIELDSTAR_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
 add_dependencies(fieldstar_cli_tests fieldstar_cli)
-catch_discover_tests(fieldstar_cli_tests TEST_PREFIX "cli: ")
+catch_discover_tests(fieldstar_cli_tests EXTRA_ARGS --warn NoTests TEST_PREFIX "cli: ")
 
 # A second, independent opinion on the SVG: Python's own XML parser (stdlib, no packages).
 find_program(FIELDSTAR_PYTHON3 python3)

@@ -77,7 +77,7 @@ void checkPlanJson(const json& j) {
   REQUIRE(j["segments"].is_array());
   int expectedFirst = 0;
   for (const json& s : j["segments"]) {
-    const std::set<std::string> algos = {"apf", "astar", "theta"};
+    const std::set<std::string> algos = {"apf", "astar", "theta", "jps"};
     CHECK(algos.count(s["algo"].get<std::string>()) == 1);
     CHECK(s["first"].get<int>() == expectedFirst);  // consecutive segments share their joint
     CHECK(s["last"].get<int>() >= s["first"].get<int>());
@@ -731,7 +731,7 @@ TEST_CASE("plan --costs: the JSON cost beside the length, A* around dear terrain
 }
 
 // The robot radius: every command takes --radius; the JSON says the radius and the path's clearance.
-TEST_CASE("plan --radius keeps the path that far from every obstacle; clearance and radius in the JSON", "[cli][radius]") {
+TEST_CASE("plan --radius keeps the path that far from every obstacle, clearance and radius in the JSON", "[cli][radius]") {
   for (const std::string algo : {"astar", "jps", "theta", "hybrid"}) {
     INFO(algo);
     const json point = planJson("--scenario case2 --algo " + algo, 0);

@@ -3,4 +3,4 @@ add_executable(fieldstar_core_tests
   test_costs.cpp png_writer.cpp)
 set_source_files_properties(png_writer.cpp PROPERTIES COMPILE_OPTIONS "-w")
 target_link_libraries(fieldstar_core_tests PRIVATE fieldstar::core fieldstar::io fieldstar::assets Catch2::Catch2 fieldstar_warnings)
-catch_discover_tests(fieldstar_core_tests TEST_PREFIX "core: ")
+catch_discover_tests(fieldstar_core_tests EXTRA_ARGS --warn NoTests TEST_PREFIX "core: ")

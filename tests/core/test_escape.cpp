@@ -75,7 +75,7 @@ TEST_CASE("basin labels: every free cell drains down to one sink, memoised", "[b
   CHECK(basins.sinkOf(Cell{150, 10}) != goalSink);  // a new goal, new basins
 }
 
-TEST_CASE("the robust escape stops at the first expanded cell outside the basin; paper mode walks to the goal",
+TEST_CASE("the robust escape stops at the first expanded cell outside the basin, paper mode walks to the goal",
           "[fusion][escape]") {
   const auto s = scenario("utrap");
   World w(s.grid, s.config.field);

@@ -47,7 +47,7 @@ TEST_CASE("Case I: APF and the hybrid reach the goal on the same path", "[fusion
   requireValid(s.grid, hybrid, queryOf(s));
 }
 
-TEST_CASE("Case II: APF stops in a local minimum; the hybrid meets two and reaches the goal", "[fusion][case2]") {
+TEST_CASE("Case II: APF stops in a local minimum, the hybrid meets two and reaches the goal", "[fusion][case2]") {
   const auto s = scenario("case2");
   World w(s.grid, s.config.field);
   const PlanResult apf = TraditionalApfPlanner(w.grid(), w.distance(), s.config.field, s.config.apf).plan(queryOf(s));
@@ -231,7 +231,7 @@ TEST_CASE("cancel callback and deadline stop every planner", "[fusion][bounds]")
   }
 }
 
-TEST_CASE("event sinks get high-volume events only on request; results keep the rest", "[events]") {
+TEST_CASE("event sinks get high-volume events only on request, results keep the rest", "[events]") {
   const auto s = scenario("case2");
   World w(s.grid, s.config.field);
   Recorder quiet, loud;

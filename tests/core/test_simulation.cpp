@@ -153,7 +153,7 @@ TEST_CASE("a goal that moves is a reason to replan", "[simulation][replan]") {
   CHECK(sim.replans() == 1);
 }
 
-TEST_CASE("a disc moved onto the path mid-run is a reason to replan; a bad disc changes nothing", "[simulation][replan]") {
+TEST_CASE("a disc moved onto the path mid-run is a reason to replan, a bad disc changes nothing", "[simulation][replan]") {
   // The demo drags and adds discs while the run goes on (setMovingDisc, addMovingDisc).
   OccupancyGrid g(40, 21);
   Simulation sim(g, Vec2(2, 10), Vec2(37, 10), RobotParams{}, {disc(1.5, {Vec2(20, 2)}, 0.0)}, Algorithm::Hybrid,

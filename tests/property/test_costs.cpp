@@ -77,7 +77,7 @@ TEST_CASE("costs: A*, JPS and Theta* under random terrain costs equal a referenc
   REQUIRE(reached > kMaps);  // most maps connect start and goal
 }
 
-TEST_CASE("costs: uniform cost 1 gives the uncosted A*'s lengths; the heuristic weight 0 is Dijkstra", "[property][costs]") {
+TEST_CASE("costs: uniform cost 1 gives the uncosted A*'s lengths, the heuristic weight 0 is Dijkstra", "[property][costs]") {
   for (int seed = 0; seed < 100; ++seed) {
     const fsref::TrapMap m = fsref::trapMap(std::uint64_t(seed) + 9100, 20, 50);
     const CostMap ones(m.grid.width(), m.grid.height());

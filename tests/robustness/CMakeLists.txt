@@ -15,4 +15,4 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   # GCC 12 false positive inside <regex>, instantiated by Catch2's runner (as in tests/cli).
   set_source_files_properties(main.cpp PROPERTIES COMPILE_OPTIONS "-Wno-maybe-uninitialized")
 endif()
-catch_discover_tests(fieldstar_robustness_tests TEST_PREFIX "robustness: ")
+catch_discover_tests(fieldstar_robustness_tests EXTRA_ARGS --warn NoTests TEST_PREFIX "robustness: ")

@@ -13,7 +13,7 @@ if(TARGET fieldstar_cli)
   target_compile_definitions(fieldstar_ui_tests PRIVATE FIELDSTAR_CLI_PATH="$<TARGET_FILE:fieldstar_cli>")
   add_dependencies(fieldstar_ui_tests fieldstar_cli)
 endif()
-catch_discover_tests(fieldstar_ui_tests
+catch_discover_tests(fieldstar_ui_tests EXTRA_ARGS --warn NoTests
   PROPERTIES ENVIRONMENT "SDL_VIDEODRIVER=offscreen" LABELS ui TIMEOUT 300)
 
 # The desktop program opens a page's permalink (format version 1, docs/embedding.md "Permalinks").

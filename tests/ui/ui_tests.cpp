@@ -714,7 +714,7 @@ const fieldstar::Simulation& simulationOf(const App& app) {
 }
 }  // namespace
 
-TEST_CASE("a scenario with moving obstacles simulates; play, pause, step and reset drive it", "[ui][simulate]") {
+TEST_CASE("a scenario with moving obstacles simulates, play, pause, step and reset drive it", "[ui][simulate]") {
   Harness h("scenario=moving_corridor&autoplay=0");
   auto s = h.state()["simulation"];
   REQUIRE(s["active"] == true);
@@ -758,7 +758,7 @@ TEST_CASE("a scenario with moving obstacles simulates; play, pause, step and res
   CHECK(simulationOf(h.app()).time() == 0.0);
 }
 
-TEST_CASE("dragging a moving obstacle shifts its path and the run goes on; the tool adds obstacles", "[ui][simulate][edit]") {
+TEST_CASE("dragging a moving obstacle shifts its path and the run goes on, the tool adds obstacles", "[ui][simulate][edit]") {
   Harness h("scenario=moving_corridor&autoplay=0");
   for (int k = 0; k < 3; ++k) h.click("step");
   h.frames(1);  // the last step's tick
@@ -1176,7 +1176,7 @@ TEST_CASE("touch: one finger drags the goal or pans (once), two fingers pinch-zo
   CHECK(h.app().scene().goal.x == h.state()["goal"][0].get<int>());
 }
 
-TEST_CASE("a dropped .map, .pgm, .png or scenario .json loads; a bad file leaves a notice naming it", "[ui][drop]") {
+TEST_CASE("a dropped .map, .pgm, .png or scenario .json loads, a bad file leaves a notice naming it", "[ui][drop]") {
   Harness h("scenario=case2&speed=max");
   // A Moving AI map dropped on the window (SDL_DROPFILE, the desktop app).
   const std::string path = "/tmp/fieldstar-ui-drop-" + std::to_string(::getpid()) + ".map";
@@ -1246,7 +1246,7 @@ TEST_CASE("a dropped .map, .pgm, .png or scenario .json loads; a bad file leaves
   REQUIRE(s["notices"].size() == 3);
   CHECK(s["notices"][0].get<std::string>().find("broken.map") != std::string::npos);
   CHECK(s["notices"][1].get<std::string>().find("could not load photo.png: photo.png") != std::string::npos);
-  CHECK(s["notices"][1].get<std::string>().find("bad PNG header") != std::string::npos);  // the cost-map reader's decoder
+  CHECK(s["notices"][1].get<std::string>().find("not a PNG file (bad signature)") != std::string::npos);  // the cost-map reader's check
   CHECK(s["notices"][2].get<std::string>().find("notes.txt: not a .map, .pgm, .png or scenario .json file") != std::string::npos);
   CHECK(h.app().world().grid().width() == 4);
 }
@@ -1431,7 +1431,7 @@ TEST_CASE("Copy link after cost strokes: the link opens the same costs and the s
   CHECK(after["result"]["path"] == before["result"]["path"]);
 }
 
-TEST_CASE("a permalink from before costs still opens; bad cost sections say what is wrong", "[ui][permalink][costs]") {
+TEST_CASE("a permalink from before costs still opens, bad cost sections say what is wrong", "[ui][permalink][costs]") {
   // The fixed link of tests/ui/CMakeLists.txt (case1, A*, three cells flipped): no cost section.
   const auto old = fieldstar::app::decodePermalink(
       "#s=AVNzY2VuYXJpbz1jYXNlMSZhbGdvPWFzdGFyJnN0YXJ0PTYwLDMwMCZnb2FsPTM5MCw2MCZsYXllcnM9dG90YWwscGF0aCZjb25uZWN0aXZpdHk9NAHMA-gCA_joAgPlpAc");
