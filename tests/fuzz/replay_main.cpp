@@ -18,6 +18,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <initializer_list>
 #include <iterator>
 #include <random>
 #include <string>
@@ -29,6 +30,18 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size);
 
 namespace {
+
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kAddressSanitizer = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr bool kAddressSanitizer = true;
+#else
+constexpr bool kAddressSanitizer = false;
+#endif
+#else
+constexpr bool kAddressSanitizer = false;
+#endif
 
 using Bytes = std::vector<std::uint8_t>;
 
@@ -251,7 +264,11 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  for (int s : {SIGABRT, SIGSEGV, SIGBUS, SIGFPE, SIGILL}) std::signal(s, writeCurrentInput);
+  // ASan reports a crash itself and then aborts (abort_on_error=1), which lands here; a handler
+  // of our own for SIGSEGV would run instead of its report. Without ASan we take them all.
+  std::signal(SIGABRT, writeCurrentInput);
+  if (!kAddressSanitizer)
+    for (int s : {SIGSEGV, SIGBUS, SIGFPE, SIGILL}) std::signal(s, writeCurrentInput);
   std::signal(SIGALRM, onAlarm);
 
   if (!onlyGiven) {
