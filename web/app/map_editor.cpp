@@ -86,31 +86,21 @@ void MapEditor::apply() {
   session_.applyEdits();
 }
 
-bool MapEditor::undo() {
-  if (history_.empty()) return false;
+bool MapEditor::stepHistory(std::deque<Snapshot>& from, std::deque<Snapshot>& to) {
+  if (from.empty()) return false;
   Snapshot now = current();
   historyBytes_ += now.bytes();
-  future_.push_back(std::move(now));
-  Snapshot s = std::move(history_.back());
-  history_.pop_back();
+  to.push_back(std::move(now));
+  Snapshot s = std::move(from.back());
+  from.pop_back();
   historyBytes_ -= s.bytes();
   restore(std::move(s));
   trimHistory();
   return true;
 }
 
-bool MapEditor::redo() {
-  if (future_.empty()) return false;
-  Snapshot now = current();
-  historyBytes_ += now.bytes();
-  history_.push_back(std::move(now));
-  Snapshot s = std::move(future_.back());
-  future_.pop_back();
-  historyBytes_ -= s.bytes();
-  restore(std::move(s));
-  trimHistory();
-  return true;
-}
+bool MapEditor::undo() { return stepHistory(history_, future_); }
+bool MapEditor::redo() { return stepHistory(future_, history_); }
 
 bool MapEditor::onKey(SDL_Keycode key) {
   switch (key) {

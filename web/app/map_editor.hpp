@@ -74,6 +74,9 @@ class MapEditor : public SessionObserver {
   Snapshot current() const;
   /// Makes `s` the map and costs (handed to the session at the next apply()).
   void restore(Snapshot s);
+  /// Undo (history_ to future_) or redo (the other way): the map now goes to `to`, the latest of
+  /// `from` becomes the map. False when `from` is empty.
+  bool stepHistory(std::deque<Snapshot>& from, std::deque<Snapshot>& to);
   /// Drops snapshots until the histories fit kUndoBudgetBytes.
   void trimHistory();
   Session& session_;

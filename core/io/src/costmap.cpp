@@ -110,11 +110,8 @@ void checkPngStructure(std::string_view bytes, const std::string& source, const 
   const int got = headerless ? stbi_zlib_decode_noheader_buffer(out.data(), int(out.size()), idat.data(), int(idat.size()))
                              : stbi_zlib_decode_buffer(out.data(), int(out.size()), idat.data(), int(idat.size()));
   const char* reason = got < 0 ? stbi_failure_reason() : nullptr;
-  if (reason != nullptr && std::strcmp(reason, "output buffer limit") == 0) {
-    throw ReadError(source, 0, "PNG image data inflates to more than the " + std::to_string(raw) +
-                                   " bytes its header's size needs");
-  }
-  if (got > std::int64_t(raw)) {
+  const bool overflowed = reason != nullptr && std::strcmp(reason, "output buffer limit") == 0;
+  if (overflowed || got > std::int64_t(raw)) {
     throw ReadError(source, 0, "PNG image data inflates to more than the " + std::to_string(raw) +
                                    " bytes its header's size needs");
   }
