@@ -17,52 +17,33 @@ namespace fieldstar {
 
 using namespace search_detail;
 
-GridSearch::GridSearch(const OccupancyGrid& grid) : grid_(&grid), losGrid_(&grid), width_(grid.width()), height_(grid.height()) {}
+GridSearch::GridSearch(const OccupancyGrid& grid, SearchWorkspace* workspace)
+    : grid_(&grid), losGrid_(&grid), workspace_(workspace), width_(grid.width()), height_(grid.height()) {}
 
-void GridSearch::refresh() {
-  if (ready_ && width_ == grid_->width() && height_ == grid_->height() && revision_ == grid_->revision() &&
-      gs_.size() == grid_->cellCount())
-    return;
+SearchGraph* GridSearch::graphOf(const OccupancyGrid& grid, bool bits, std::unique_ptr<SearchGraph>& own) {
+  if (workspace_ != nullptr) return &workspace_->graph(grid, bits);
+  if (!own || &own->grid() != &grid) own = std::make_unique<SearchGraph>(grid);
+  own->refresh();
+  if (bits) own->buildBits();
+  return own.get();
+}
+
+void GridSearch::prepare(SearchKind kind) {
+  // JPS jumps over the bit rows; Lazy Theta* walks its lines of sight over them.
+  graph_ = graphOf(*grid_, kind == SearchKind::JumpPoint, ownGraph_);
+  if (kind == SearchKind::LazyTheta) losGraph_ = graphOf(*losGrid_, true, losGrid_ == grid_ ? ownGraph_ : ownLosGraph_);
   width_ = grid_->width();
   height_ = grid_->height();
   inverseWidth_ = 1.0 / double(width_);
-  revision_ = grid_->revision();
   const std::size_t n = grid_->cellCount();
-  gs_.assign(n, 0);  // stamp 0: untouched
-  parent_.resize(n);
-  heapPos_.resize(n);
-  generation_ = 0;
-  // The legal moves of every cell, one byte each: the search loop then needs no bounds checks
-  // and no corner tests (a diagonal needs both orthogonal neighbours free: no corner cutting).
-  moves_.assign(n, 0);
-  const std::uint8_t* cells = grid_->cells().data();
-  const std::size_t w = std::size_t(width_);
-  for (int y = 0; y < height_; ++y) {
-    const std::uint8_t* row = cells + std::size_t(y) * w;
-    const std::uint8_t* above = y > 0 ? row - w : nullptr;
-    const std::uint8_t* below = y + 1 < height_ ? row + w : nullptr;
-    std::uint8_t* out = moves_.data() + std::size_t(y) * w;
-    for (int x = 0; x < width_; ++x) {
-      if (row[x] != 0) continue;
-      const bool hasW = x > 0, hasE = x + 1 < width_;
-      const bool west = hasW && row[x - 1] == 0, east = hasE && row[x + 1] == 0;
-      const bool north = above != nullptr && above[x] == 0, south = below != nullptr && below[x] == 0;
-      std::uint8_t m = std::uint8_t(west | (east << 1) | (north << 2) | (south << 3));
-      if (west && north && above[x - 1] == 0) m |= 1u << 4;
-      if (east && north && above[x + 1] == 0) m |= 1u << 5;
-      if (west && south && below[x - 1] == 0) m |= 1u << 6;
-      if (east && south && below[x + 1] == 0) m |= 1u << 7;
-      out[x] = m;
-    }
-  }
-  jumpGridReady_ = false;
-  ready_ = true;
+  if (!records_) records_ = workspace_ != nullptr ? workspace_->searchRecords(n) : RecordsLease<SearchRecords>(new SearchRecords);
+  records_->fit(n);
 }
 
 bool GridSearch::lineOfSight(std::uint32_t a, std::uint32_t b) const {
-  const Vec2 pa(double(a % std::uint32_t(width_)), double(a / std::uint32_t(width_)));
-  const Vec2 pb(double(b % std::uint32_t(width_)), double(b / std::uint32_t(width_)));
-  return losGrid_->segmentIsFree(pa, pb);
+  const std::uint32_t w = std::uint32_t(width_);
+  const std::uint32_t ay = rowOf(a), by = rowOf(b);
+  return losGraph_->lineOfSight(int(a - ay * w), int(ay), int(b - by * w), int(by));
 }
 
 void GridSearch::begin(Cell start, Cell goal, const AStarParams& params, bool anyAngle) {
@@ -70,7 +51,6 @@ void GridSearch::begin(Cell start, Cell goal, const AStarParams& params, bool an
 }
 
 void GridSearch::begin(Cell start, Cell goal, const AStarParams& params, SearchKind kind) {
-  refresh();
   params_ = params;
   kind_ = kind;
   costed_ = costs_ != nullptr;
@@ -86,13 +66,15 @@ void GridSearch::begin(Cell start, Cell goal, const AStarParams& params, SearchK
       params_.heuristic = Heuristic::Octile;
     }
     kind_ = SearchKind::AStar;
-    if (costG_.size() != gs_.size()) costG_.resize(gs_.size());  // written before read
     heuristicScale_ = 2u * std::uint64_t(costs_->minRaw());
     unit_ = double(kStraight) * 2.0 * double(CostMap::kScale);
   }
-  if (++generation_ > kMaxGeneration) {  // the 16-bit stamps would wrap: forget every old stamp
-    for (std::uint64_t& word : gs_) word = packGs(gOf(word), 0);
-    generation_ = 1;
+  prepare(kind_);  // nothing to do unless the grid changed or prepare() was not called
+  SearchRecords& rec = *records_;
+  if (costed_) rec.fitCosted(rec.cells());
+  if (++rec.generation > kMaxGeneration) {  // the 16-bit stamps would wrap: forget every old stamp
+    for (std::uint64_t& word : rec.gs) word = packGs(gOf(word), 0);
+    rec.generation = 1;
   }
   heapSize_ = 0;
   found_ = false;
@@ -106,10 +88,9 @@ void GridSearch::begin(Cell start, Cell goal, const AStarParams& params, SearchK
   startCell_ = std::uint32_t(grid_->index(start.x, start.y));
   goalCell_ = std::uint32_t(grid_->index(goal.x, goal.y));
   reachedCell_ = goalCell_;
-  if (kind_ == SearchKind::JumpPoint && !jumpGridReady_) buildJumpGrid();
-  gs_[startCell_] = packGs(0, openStamp());
-  if (costed_) costG_[startCell_] = 0;
-  parent_[startCell_] = startCell_;
+  rec.gs[startCell_] = packGs(0, openStamp());
+  if (costed_) rec.costG[startCell_] = 0;
+  rec.parent[startCell_] = startCell_;
   if (startCell_ == goalCell_) {
     found_ = true;
     return;
@@ -131,14 +112,14 @@ void GridSearch::begin(Cell start, Cell goal, const AStarParams& params, SearchK
 
 template <int Connectivity, Heuristic H, bool Report, bool Costed>
 Status GridSearch::runAStar(std::int64_t budget, EventSink* sink, Algorithm tag, ExpansionTest* stopAt) {
-  // Costed (fieldstar/costs.hpp): g in costG_, a move costs stepCost * (raw a + raw b), and the
+  // Costed (fieldstar/costs.hpp): g in the records' costG, a move costs stepCost * (raw a + raw b), and the
   // goal ends the search when expanded (generating it no longer proves it optimal).
-  std::uint64_t* gs = gs_.data();
-  std::uint64_t* costG = Costed ? costG_.data() : nullptr;
+  std::uint64_t* gs = records_->gs.data();
+  std::uint64_t* costG = Costed ? records_->costG.data() : nullptr;
   const std::uint16_t* raw = Costed ? costs_->rawCells().data() : nullptr;
-  std::uint32_t* parents = parent_.data();
-  std::uint32_t* heapPos = heapPos_.data();
-  const std::uint8_t* moves = moves_.data();
+  std::uint32_t* parents = records_->parent.data();
+  std::uint32_t* heapPos = records_->heapPos.data();
+  const std::uint8_t* moves = graph_->moves();
   const std::uint32_t w = std::uint32_t(width_);
   const std::int64_t iw = std::int64_t(w);
   const std::int64_t offset[8] = {-1, 1, -iw, iw, -iw - 1, -iw + 1, iw - 1, iw + 1};
@@ -230,10 +211,10 @@ Status GridSearch::runLazyTheta(std::int64_t budget, EventSink* sink, Algorithm 
   // Lazy Theta* (Nash, Koenig, Tovey 2010): a generated node takes its generator's parent
   // ("path 2") without checking the line of sight; the one check comes when the node is
   // expanded, and if it fails the node falls back to its best expanded neighbour ("path 1").
-  std::uint64_t* gs = gs_.data();
-  std::uint32_t* parents = parent_.data();
-  std::uint32_t* heapPos = heapPos_.data();
-  const std::uint8_t* moves = moves_.data();
+  std::uint64_t* gs = records_->gs.data();
+  std::uint32_t* parents = records_->parent.data();
+  std::uint32_t* heapPos = records_->heapPos.data();
+  const std::uint8_t* moves = graph_->moves();
   const std::uint32_t w = std::uint32_t(width_);
   const std::int64_t iw = std::int64_t(w);
   const std::int64_t offset[8] = {-1, 1, -iw, iw, -iw - 1, -iw + 1, iw - 1, iw + 1};
@@ -332,11 +313,12 @@ void GridSearch::pullString() {
   // The turning points start..end, then from each one the farthest later one in sight becomes
   // the next (checked from the far end back; the next turning point is always in sight). Only
   // shortens the path (triangle inequality); its tests are counted with the search's.
+  SearchRecords& rec = *records_;
   std::vector<std::uint32_t> chainCells;
-  for (std::uint32_t c = reachedCell_, guard = 0; guard <= parent_.size(); ++guard) {
+  for (std::uint32_t c = reachedCell_, guard = 0; guard <= rec.parent.size(); ++guard) {
     chainCells.push_back(c);
     if (c == startCell_) break;
-    c = parent_[c];
+    c = rec.parent[c];
   }
   std::reverse(chainCells.begin(), chainCells.end());
   const std::uint32_t w = std::uint32_t(width_);
@@ -350,9 +332,9 @@ void GridSearch::pullString() {
     }
     const std::uint32_t a = chainCells[i], b = chainCells[j];
     g += euclideanCost(int(b % w) - int(a % w), int(b / w) - int(a / w));
-    parent_[b] = a;
-    heapPos_[b] = 0;
-    gs_[b] = packGs(g, stampOf(gs_[b]));
+    rec.parent[b] = a;
+    rec.heapPos[b] = 0;
+    rec.gs[b] = packGs(g, stampOf(rec.gs[b]));
     i = j;
   }
 }
@@ -409,12 +391,13 @@ std::vector<Cell> GridSearch::chain() const {
   std::vector<Cell> out;
   if (!found_) return out;
   const std::uint32_t w = std::uint32_t(width_);
+  const CellArray<std::uint32_t>& parent = records_->parent;
   std::uint32_t c = reachedCell_;
   // Bounded by the cell count: parent chains cannot be longer than that.
-  for (std::size_t guard = 0; guard <= parent_.size(); ++guard) {
+  for (std::size_t guard = 0; guard <= parent.size(); ++guard) {
     out.push_back(Cell{int(c % w), int(c / w)});
     if (c == startCell_) break;
-    c = parent_[c];
+    c = parent[c];
   }
   std::reverse(out.begin(), out.end());
   return out;
@@ -433,12 +416,13 @@ void GridSearch::appendRoute(std::vector<Vec2>& out) const {
   // first. Theta* links are lines of sight: only their ends. Two walks down the parent chain
   // (bounded by the cell count): one to count the points, one to write them from the back.
   const bool walkLinks = kind_ != SearchKind::LazyTheta;
+  const CellArray<std::uint32_t>& parent = records_->parent;
   std::size_t count = 1;
   std::uint32_t c = reachedCell_;
   int cx, cy, px, py;
   xy(c, cx, cy);
-  for (std::size_t guard = 0; c != startCell_ && guard < parent_.size(); ++guard) {
-    const std::uint32_t p = parent_[c];
+  for (std::size_t guard = 0; c != startCell_ && guard < parent.size(); ++guard) {
+    const std::uint32_t p = parent[c];
     xy(p, px, py);
     count += walkLinks ? std::size_t(std::max(std::abs(cx - px), std::abs(cy - py))) : 1;
     c = p, cx = px, cy = py;
@@ -448,8 +432,8 @@ void GridSearch::appendRoute(std::vector<Vec2>& out) const {
   std::size_t end = base + count;
   c = reachedCell_;
   xy(c, cx, cy);
-  for (std::size_t guard = 0; c != startCell_ && guard < parent_.size(); ++guard) {
-    const std::uint32_t p = parent_[c];
+  for (std::size_t guard = 0; c != startCell_ && guard < parent.size(); ++guard) {
+    const std::uint32_t p = parent[c];
     xy(p, px, py);
     if (!walkLinks) {
       out[--end] = Vec2(cx, cy);
@@ -479,26 +463,28 @@ std::vector<Cell> GridSearch::route() const {
 
 double GridSearch::routeCost() const {
   if (!found_) return std::numeric_limits<double>::infinity();
-  return double(costed_ ? costG_[reachedCell_] : gOf(gs_[reachedCell_])) / unit_;
+  return double(costed_ ? records_->costG[reachedCell_] : gOf(records_->gs[reachedCell_])) / unit_;
 }
 
 bool GridSearch::expanded(std::size_t i) const {
-  return i < gs_.size() && stampOf(gs_[i]) == closedStamp();
+  return records_ && i < records_->gs.size() && stampOf(records_->gs[i]) == closedStamp();
 }
 
 // ---------------------------------------------------------------------------------------------
 // AStarPlanner
 
-AStarPlanner::AStarPlanner(const OccupancyGrid& grid, const AStarParams& params)
-    : AStarPlanner(grid, params, Algorithm::AStar, SearchKind::AStar) {}
+AStarPlanner::AStarPlanner(const OccupancyGrid& grid, const AStarParams& params, SearchWorkspace* workspace)
+    : AStarPlanner(grid, params, Algorithm::AStar, SearchKind::AStar, workspace) {}
 
-AStarPlanner::AStarPlanner(const OccupancyGrid& grid, const AStarParams& params, Algorithm tag, SearchKind kind)
-    : Planner(grid, tag), params_(params), kind_(kind), search_(grid) {
+AStarPlanner::AStarPlanner(const OccupancyGrid& grid, const AStarParams& params, Algorithm tag, SearchKind kind,
+                           SearchWorkspace* workspace)
+    : Planner(grid, tag), params_(params), kind_(kind), search_(grid, workspace) {
   validate(params_);
+  search_.prepare(kind_);  // the arrays now, not in the first query
 }
 
-ThetaStarPlanner::ThetaStarPlanner(const OccupancyGrid& grid, const AStarParams& params)
-    : AStarPlanner(grid, params, Algorithm::ThetaStar, SearchKind::LazyTheta) {}
+ThetaStarPlanner::ThetaStarPlanner(const OccupancyGrid& grid, const AStarParams& params, SearchWorkspace* workspace)
+    : AStarPlanner(grid, params, Algorithm::ThetaStar, SearchKind::LazyTheta, workspace) {}
 
 void AStarPlanner::start(const Query& query) {
   search_.setCosts(costs_);

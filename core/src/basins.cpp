@@ -9,19 +9,23 @@ namespace {
 constexpr double kInvSqrt2 = 0.70710678118654752;
 }  // namespace
 
-BasinMap::BasinMap(const OccupancyGrid& grid) : grid_(&grid), width_(grid.width()) {}
+BasinMap::BasinMap(const OccupancyGrid& grid, SearchWorkspace* workspace)
+    : grid_(&grid), workspace_(workspace), width_(grid.width()) {}
+
+void BasinMap::prepare() {
+  const std::size_t n = grid_->cellCount();
+  if (!records_) records_ = workspace_ != nullptr ? workspace_->basinRecords(n) : RecordsLease<BasinRecords>(new BasinRecords);
+  records_->fit(n);
+  width_ = grid_->width();
+}
 
 void BasinMap::reset(const PotentialField& field) {
   field_ = field;
-  if (sink_.size() != grid_->cellCount() || width_ != grid_->width()) {
-    width_ = grid_->width();
-    sink_.assign(grid_->cellCount(), kNone);
-    stamp_.assign(grid_->cellCount(), 0);
-    generation_ = 0;
-  }
-  if (++generation_ == 0) {  // wrapped after four billion resets: clear once
-    std::fill(stamp_.begin(), stamp_.end(), 0u);
-    generation_ = 1;
+  prepare();
+  BasinRecords& r = *records_;
+  if (++r.generation == 0) {  // wrapped after four billion resets: clear once
+    std::fill(r.stamp.begin(), r.stamp.end(), 0u);
+    r.generation = 1;
   }
   labelled_ = 0;
 }
@@ -59,17 +63,18 @@ std::uint32_t BasinMap::downhill(std::uint32_t cell) const {
 }
 
 std::uint32_t BasinMap::sinkOf(std::uint32_t cell) {
-  if (!field_ || cell >= sink_.size() || grid_->cells()[cell] != 0) return kNone;
-  walk_.clear();
+  if (!field_ || !records_ || cell >= records_->sink.size() || grid_->cells()[cell] != 0) return kNone;
+  BasinRecords& r = *records_;
+  r.walk.clear();
   std::uint32_t c = cell;
   std::uint32_t sink = kNone;
   // Each step goes strictly down, so a walk never revisits a cell: at most cellCount() steps.
-  for (std::size_t guard = 0; guard <= sink_.size(); ++guard) {
-    if (stamp_[c] == generation_) {
-      sink = sink_[c];
+  for (std::size_t guard = 0; guard <= r.sink.size(); ++guard) {
+    if (r.stamp[c] == r.generation) {
+      sink = r.sink[c];
       break;
     }
-    walk_.push_back(c);
+    r.walk.push_back(c);
     const std::uint32_t next = downhill(c);
     if (next == c) {
       sink = c;
@@ -77,11 +82,11 @@ std::uint32_t BasinMap::sinkOf(std::uint32_t cell) {
     }
     c = next;
   }
-  for (std::uint32_t w : walk_) {
-    sink_[w] = sink;
-    stamp_[w] = generation_;
+  for (std::uint32_t w : r.walk) {
+    r.sink[w] = sink;
+    r.stamp[w] = r.generation;
   }
-  labelled_ += walk_.size();
+  labelled_ += r.walk.size();
   return sink;
 }
 
@@ -89,7 +94,7 @@ std::vector<Cell> BasinMap::descent(Cell from) {
   std::vector<Cell> out;
   if (!grid_->inBounds(from) || grid_->blocked(from) || !field_) return out;
   std::uint32_t c = index(from);
-  for (std::size_t guard = 0; guard <= sink_.size(); ++guard) {
+  for (std::size_t guard = 0; guard <= grid_->cellCount(); ++guard) {
     out.push_back(cellAt(c));
     const std::uint32_t next = downhill(c);
     if (next == c) break;

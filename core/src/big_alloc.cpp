@@ -19,9 +19,10 @@ constexpr std::size_t kHugePage = std::size_t(2) << 20;
 void* allocateBig(std::size_t bytes) {
 #if defined(__linux__) && !defined(__EMSCRIPTEN__)
   if (bytes >= kHugePage) {
+    // Aligned operator new (not posix_memalign): replaced allocators, such as the robustness
+    // tests' meter, see these arrays too.
     const std::size_t rounded = (bytes + kHugePage - 1) / kHugePage * kHugePage;
-    void* p = nullptr;
-    if (posix_memalign(&p, kHugePage, rounded) != 0) throw std::bad_alloc();
+    void* p = ::operator new(rounded, std::align_val_t(kHugePage));
     madvise(p, rounded, MADV_HUGEPAGE);  // a hint: without huge pages it is plain memory
     return p;
   }
@@ -32,7 +33,7 @@ void* allocateBig(std::size_t bytes) {
 void releaseBig(void* p, std::size_t bytes) noexcept {
 #if defined(__linux__) && !defined(__EMSCRIPTEN__)
   if (bytes >= kHugePage) {
-    std::free(p);
+    ::operator delete(p, std::align_val_t(kHugePage));
     return;
   }
 #endif

@@ -38,13 +38,18 @@ void applyShortcuts(const std::vector<int>& kept, std::vector<Vec2>& path, std::
 }  // namespace
 
 FusionPlanner::FusionPlanner(const OccupancyGrid& grid, const DistanceField& distance, const PlannerConfig& config,
-                             const OccupancyGrid* hedgeGrid)
+                             const OccupancyGrid* hedgeGrid, SearchWorkspace* workspace)
     : Planner(grid, Algorithm::Hybrid), config_(config), distance_(&distance),
       apf_(grid, distance, config.field, config.apf, config.modifiedApf),
       stretch_(grid, distance, config.field, config.apf, config.modifiedApf),
-      astar_(grid, distance, config.field, config.astar, config.modifiedAStar), basins_(grid),
-      hedgeGrid_(hedgeGrid != nullptr ? hedgeGrid : &grid), hedge_(*hedgeGrid_) {
+      astar_(grid, distance, config.field, config.astar, config.modifiedAStar, workspace), basins_(grid, workspace),
+      hedgeGrid_(hedgeGrid != nullptr ? hedgeGrid : &grid), hedge_(*hedgeGrid_, workspace) {
   validate(config_);
+  // The arrays of every part now, so that the first query costs what a repeat does.
+  if (robust()) {
+    basins_.prepare();
+    if (config_.fusion.hedgeRatio > 0.0 || config_.fusion.lengthBound < 1e6) hedge_.prepare(SearchKind::AStar);
+  }
   forward_.owner = this;
   stepsOnly_.owner = this;
   escape_.owner = this;

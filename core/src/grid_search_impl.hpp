@@ -91,8 +91,8 @@ struct GridSearch::OpenList {
   std::uint32_t* positions;
 
   explicit OpenList(GridSearch& s)
-      : search(s), h(s.heap_.data()), size(s.heapSize_), capacity(std::uint32_t(s.heap_.size())),
-        positions(s.heapPos_.data()) {}
+      : search(s), h(s.records_->heap.data()), size(s.heapSize_), capacity(std::uint32_t(s.records_->heap.size())),
+        positions(s.records_->heapPos.data()) {}
   ~OpenList() { search.heapSize_ = size; }
   OpenList(const OpenList&) = delete;
   OpenList& operator=(const OpenList&) = delete;
@@ -123,9 +123,10 @@ struct GridSearch::OpenList {
 
   void grow() {
     // No duplicates: the heap never holds more items than there are cells.
-    search.heap_.resize(std::max<std::size_t>(1024, std::size_t(capacity) * 2));
-    h = search.heap_.data();
-    capacity = std::uint32_t(std::min<std::size_t>(search.heap_.size(), std::numeric_limits<std::uint32_t>::max()));
+    std::vector<HeapItem>& storage = search.records_->heap;
+    storage.resize(std::max<std::size_t>(1024, std::size_t(capacity) * 2));
+    h = storage.data();
+    capacity = std::uint32_t(std::min<std::size_t>(storage.size(), std::numeric_limits<std::uint32_t>::max()));
   }
 
   /// Removes the best item and returns its node. Floyd's bottom-up pop: walk the hole down along

@@ -136,39 +136,16 @@ struct JumpView {
 
 }  // namespace
 
-void GridSearch::buildJumpGrid() {
-  // Padded coordinates: cell (x, y) is bit x + 1 of row y + 1; the border rows and columns stay
-  // 0 (blocked), and each row has a guard word on both sides for the scans' neighbour reads.
-  const std::size_t pw = std::size_t(width_) + 2, ph = std::size_t(height_) + 2;
-  rowStride_ = (pw + 63) / 64 + 2;
-  colStride_ = (ph + 63) / 64 + 2;
-  rowBits_.assign(rowStride_ * ph, 0);
-  colBits_.assign(colStride_ * pw, 0);
-  const std::uint8_t* cells = grid_->cells().data();
-  for (int y = 0; y < height_; ++y) {
-    const std::uint8_t* in = cells + std::size_t(y) * std::size_t(width_);
-    std::uint64_t* row = rowBits_.data() + std::size_t(y + 1) * rowStride_ + 1;
-    const std::size_t py = std::size_t(y) + 1;
-    for (int x = 0; x < width_; ++x) {
-      if (in[x] != 0) continue;
-      const std::size_t px = std::size_t(x) + 1;
-      row[px >> 6] |= std::uint64_t(1) << (px & 63);
-      colBits_[px * colStride_ + 1 + (py >> 6)] |= std::uint64_t(1) << (py & 63);
-    }
-  }
-  jumpGridReady_ = true;
-}
-
 template <bool Report>
 Status GridSearch::runJumpPoint(std::int64_t budget, EventSink* sink, Algorithm tag, ExpansionTest* stopAt) {
-  std::uint64_t* gs = gs_.data();
-  std::uint32_t* parents = parent_.data();
-  std::uint32_t* heapPos = heapPos_.data();
-  const std::uint8_t* moves = moves_.data();
+  std::uint64_t* gs = records_->gs.data();
+  std::uint32_t* parents = records_->parent.data();
+  std::uint32_t* heapPos = records_->heapPos.data();
+  const std::uint8_t* moves = graph_->moves();
   const std::uint32_t w = std::uint32_t(width_);
-  const std::uint64_t* rows = rowBits_.data() + 1;  // skip the leading guard word
-  const std::uint64_t* cols = colBits_.data() + 1;
-  const std::size_t rs = rowStride_, cs = colStride_;
+  const std::uint64_t* rows = graph_->rowBits();
+  const std::uint64_t* cols = graph_->colBits();
+  const std::size_t rs = graph_->rowStride(), cs = graph_->colStride();
   const std::uint16_t opened = openStamp(), closed = closedStamp();
   const std::int64_t maxExpansions = params_.maxExpansions;
   OpenList open(*this);
@@ -295,8 +272,8 @@ Status GridSearch::runJumpPointSearch(std::int64_t budget, EventSink* sink, Algo
 // ---------------------------------------------------------------------------------------------
 // JpsPlanner
 
-JpsPlanner::JpsPlanner(const OccupancyGrid& grid, const AStarParams& params)
-    : AStarPlanner(grid, params, Algorithm::Jps, SearchKind::JumpPoint) {}
+JpsPlanner::JpsPlanner(const OccupancyGrid& grid, const AStarParams& params, SearchWorkspace* workspace)
+    : AStarPlanner(grid, params, Algorithm::Jps, SearchKind::JumpPoint, workspace) {}
 
 void JpsPlanner::debugDraw(DebugDraw& draw) const {
   Planner::debugDraw(draw);

@@ -35,12 +35,13 @@ int directionScore(const Vec2& fieldDirection, const Vec2& goalDirection) {
 
 ModifiedAStarPlanner::ModifiedAStarPlanner(const OccupancyGrid& grid, const DistanceField& distance,
                                            const FieldParams& field, const AStarParams& astar,
-                                           const ModifiedAStarParams& params)
+                                           const ModifiedAStarParams& params, SearchWorkspace* workspace)
     : Planner(grid, Algorithm::ModifiedAStar), distance_(&distance), fieldParams_(field), astar_(astar),
-      params_(params), search_(grid) {
+      params_(params), search_(grid, workspace) {
   validate(fieldParams_);
   validate(astar_);
   validate(params_);
+  search_.prepare(SearchKind::AStar);
 }
 
 void ModifiedAStarPlanner::start(const Query& query) {

@@ -140,26 +140,27 @@ std::unique_ptr<Planner> makePlanner(Algorithm algorithm, const World& world, co
   auto cells = [&]() -> const OccupancyGrid& { return world.searchGrid(radius, Inflation::Cells); };
   PlannerConfig c = config;
   c.field = fieldParamsFor(config);
+  SearchWorkspace* ws = &world.workspace();
   std::unique_ptr<Planner> planner;
   switch (algorithm) {
-    case Algorithm::AStar: planner = std::make_unique<AStarPlanner>(centres(), c.astar); break;
+    case Algorithm::AStar: planner = std::make_unique<AStarPlanner>(centres(), c.astar, ws); break;
     case Algorithm::ThetaStar: {
-      auto theta = std::make_unique<ThetaStarPlanner>(centres(), c.astar);
+      auto theta = std::make_unique<ThetaStarPlanner>(centres(), c.astar, ws);
       theta->setLineOfSightGrid(cells());  // a line between two clear centres may pass nearer a corner
       planner = std::move(theta);
       break;
     }
-    case Algorithm::Jps: planner = std::make_unique<JpsPlanner>(centres(), c.astar); break;
+    case Algorithm::Jps: planner = std::make_unique<JpsPlanner>(centres(), c.astar, ws); break;
     case Algorithm::Apf: planner = std::make_unique<TraditionalApfPlanner>(cells(), world.distance(), c.field, c.apf); break;
     case Algorithm::ModifiedApf:
       planner = std::make_unique<ModifiedApfPlanner>(cells(), world.distance(), c.field, c.apf, c.modifiedApf);
       break;
     case Algorithm::ModifiedAStar:
-      planner = std::make_unique<ModifiedAStarPlanner>(cells(), world.distance(), c.field, c.astar, c.modifiedAStar);
+      planner = std::make_unique<ModifiedAStarPlanner>(cells(), world.distance(), c.field, c.astar, c.modifiedAStar, ws);
       break;
     case Algorithm::Hybrid:
       // The field parts on whole cells, the hedge A* on centres (it then reaches where A* does).
-      planner = std::make_unique<FusionPlanner>(cells(), world.distance(), c, radius > 0.0 ? &centres() : nullptr);
+      planner = std::make_unique<FusionPlanner>(cells(), world.distance(), c, radius > 0.0 ? &centres() : nullptr, ws);
       break;
   }
   if (planner != nullptr && radius > 0.0) planner->setFootprint(world.planningGrid(), radius);

@@ -52,7 +52,8 @@ TEST_CASE("the estimate covers what a run really allocates", "[robustness][budge
   // Measured through operator new: the grid, the field, the search, the path and the history are
   // all counted, so the estimate must be at least what the run allocated.
   for (const char* name : {"case2", "maze", "utrap"}) {
-    for (Algorithm a : {Algorithm::AStar, Algorithm::Apf, Algorithm::ModifiedApf, Algorithm::Hybrid, Algorithm::ThetaStar}) {
+    for (Algorithm a : {Algorithm::AStar, Algorithm::Apf, Algorithm::ModifiedApf, Algorithm::Hybrid, Algorithm::ThetaStar,
+                        Algorithm::Jps, Algorithm::ModifiedAStar}) {
       INFO(name << " " << algorithmName(a));
       io::Scenario s = assets::loadScenario(name);
       const MemoryEstimate e = estimateMemory(a, s.grid.width(), s.grid.height(), s.config);
@@ -64,6 +65,30 @@ TEST_CASE("the estimate covers what a run really allocates", "[robustness][budge
       }
       CHECK(meter.peakBytes() <= e.total());
     }
+  }
+}
+
+TEST_CASE("a planner made again on the same world allocates nothing per cell", "[robustness][budget]") {
+  // The first planner sizes the world's search arrays; the next one borrows them (search_space.hpp).
+  const OccupancyGrid grid = io::parseMovingAiMap(*assets::find("maps/64room_000.map"), "64room_000.map");
+  const std::size_t cells = grid.cellCount();
+  const Query q{Vec2(202, 124), Vec2(394, 432)};  // across the map, 410 cells
+  for (Algorithm a : {Algorithm::AStar, Algorithm::Jps, Algorithm::ThetaStar, Algorithm::ModifiedAStar, Algorithm::Hybrid}) {
+    INFO(algorithmName(a));
+    const PlannerConfig config = defaultPlannerConfig();
+    World world(grid, config.field);
+    world.distance();  // the field is the world's, built once: not the planners'
+    std::size_t first = 0;
+    {
+      const AllocationMeter meter;
+      makePlanner(a, world, config)->plan(q);
+      first = meter.peakBytes();
+    }
+    const AllocationMeter meter;
+    const auto again = makePlanner(a, world, config);
+    REQUIRE(again->plan(q).status == Status::Reached);
+    CHECK(first > cells * SearchRecords::bytesPerCell());  // the first one did allocate them
+    CHECK(meter.peakBytes() < cells / 4);                  // the path, events and messages only
   }
 }
 

@@ -11,11 +11,12 @@
 
 #include "fieldstar/config.hpp"
 #include "fieldstar/grid.hpp"
-#include "fieldstar/big_alloc.hpp"
 #include "fieldstar/costs.hpp"
 #include "fieldstar/planner.hpp"
+#include "fieldstar/search_space.hpp"
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 namespace fieldstar {
@@ -36,8 +37,10 @@ enum class SearchKind : std::uint8_t {
 };
 
 /// Reusable best-first search over grid cells; the engine under A*, JPS, modified A* and Theta*.
-/// Buffers are sized once per grid and reused across queries; a query's result never depends on
-/// the ones before it.
+/// Its arrays (search_space.hpp) are sized when it meets a grid (prepare(), which the planners
+/// call when they are made) and reused across queries; with a SearchWorkspace (a World's) they
+/// are borrowed from it, so planners made per query reuse them too. A query's result never
+/// depends on the ones before it.
 ///
 /// Inside (docs/performance.md has the measurements):
 /// - path costs are integers: a straight step costs kStraightCost, a diagonal kDiagonalCost, a
@@ -59,9 +62,16 @@ class GridSearch {
   static constexpr std::uint64_t kStraightCost = 80782;   ///< one straight step [cost units]
   static constexpr std::uint64_t kDiagonalCost = 114243;  ///< one diagonal step: > sqrt(2) * kStraightCost
 
-  explicit GridSearch(const OccupancyGrid& grid);
+  /// A search over `grid`; with a workspace its arrays are that workspace's (it must outlive the
+  /// search), else its own.
+  explicit GridSearch(const OccupancyGrid& grid, SearchWorkspace* workspace = nullptr);
 
   const OccupancyGrid& grid() const { return *grid_; }
+  /// Sizes every array a search of `kind` needs on the grid as it is now (the moves, the bit rows
+  /// for JPS and Lazy Theta*'s lines of sight, the records) and touches their pages, so that the
+  /// first query costs what a repeat does. begin() does it too; calling it first moves the cost
+  /// out of the query. Again after the grid changed.
+  void prepare(SearchKind kind);
   /// Terrain costs (fieldstar/costs.hpp; not owned, same size as the grid; nullptr: uniform, the
   /// default). Taken at the next begin(). With costs a move costs its length times the mean of its
   /// two cells' costs, the heuristic is scaled by the smallest cell cost (still admissible), the
@@ -75,7 +85,12 @@ class GridSearch {
   bool costed() const { return costed_; }
   /// The grid Lazy Theta*'s lines of sight are checked on (the same size as grid(); grid() until
   /// set): a robot disc needs whole cells clear along a line, only centres along grid moves.
-  void setLineOfSightGrid(const OccupancyGrid& grid) { losGrid_ = &grid; }
+  void setLineOfSightGrid(const OccupancyGrid& grid) {
+    losGrid_ = &grid;
+    losGraph_ = nullptr;  // found again by the next prepare()
+  }
+  /// The search's records (nullptr before the first prepare(); tests compare them).
+  const SearchRecords* records() const { return records_.get(); }
   /// Starts a search; start and goal must be free cells. `anyAngle` selects Lazy Theta*.
   void begin(Cell start, Cell goal, const AStarParams& params, bool anyAngle);
   void begin(Cell start, Cell goal, const AStarParams& params, SearchKind kind);
@@ -114,16 +129,12 @@ class GridSearch {
   /// Memory of the per-cell search records [bytes per cell] (the memory budget counts it): g and
   /// stamp, parent, heap position, legal moves. The open list stays far smaller than the map
   /// (measured in docs/robustness.md) and JPS's bit rows take 2 bits a cell: neither has a term.
-  static std::size_t bytesPerCell() { return sizeof(std::uint64_t) + 2 * sizeof(std::uint32_t) + sizeof(std::uint8_t); }
+  static std::size_t bytesPerCell() { return SearchRecords::bytesPerCell() + SearchGraph::bytesPerCell(); }
   /// What a costed search adds: its 64-bit g per cell [bytes per cell].
   static std::size_t costedBytesPerCell() { return sizeof(std::uint64_t); }
 
  private:
-  struct HeapItem {
-    std::uint64_t f;
-    std::uint32_t tie;  ///< f - g (clamped): the smaller goes first among equal f
-    std::uint32_t node;
-  };
+  using HeapItem = SearchHeapItem;
   // The search loops, one instantiation per connectivity, heuristic and event reporting, so
   // nothing in them is decided at run time (defined in astar.cpp and jps.cpp).
   template <int Connectivity, Heuristic H, bool Report, bool Costed>
@@ -134,8 +145,8 @@ class GridSearch {
   Status runJumpPoint(std::int64_t budget, EventSink* sink, Algorithm tag, ExpansionTest* stopAt);
   Status runJumpPointSearch(std::int64_t budget, EventSink* sink, Algorithm tag, ExpansionTest* stopAt);
 
-  void refresh();
-  void buildJumpGrid();
+  /// The graph of `grid` (the workspace's, else one of `own`), current, with bits when asked.
+  SearchGraph* graphOf(const OccupancyGrid& grid, bool bits, std::unique_ptr<SearchGraph>& own);
   void pullString();
   template <Heuristic H, bool Costed = false>
   std::uint64_t heuristicAt(int x, int y) const;
@@ -146,42 +157,30 @@ class GridSearch {
   /// The row of cell index i without a division: (i + 0.5) / width lies at least 0.5 / width
   /// away from an integer, far more than the rounding error of the product on any grid.
   std::uint32_t rowOf(std::uint32_t i) const { return std::uint32_t((double(i) + 0.5) * inverseWidth_); }
-  std::uint16_t openStamp() const { return std::uint16_t(generation_ * 2u); }
-  std::uint16_t closedStamp() const { return std::uint16_t(generation_ * 2u + 1u); }
+  std::uint16_t openStamp() const { return std::uint16_t(records_->generation * 2u); }
+  std::uint16_t closedStamp() const { return std::uint16_t(records_->generation * 2u + 1u); }
 
   const OccupancyGrid* grid_;
   const OccupancyGrid* losGrid_;
+  SearchWorkspace* workspace_;
+  // The grid's moves and bits (shared through the workspace), the line-of-sight grid's (Lazy
+  // Theta*; the same graph unless setLineOfSightGrid gave another grid) and this search's
+  // records. The hot loops take raw pointers into them once per run() call.
+  SearchGraph* graph_ = nullptr;
+  const SearchGraph* losGraph_ = nullptr;
+  std::unique_ptr<SearchGraph> ownGraph_, ownLosGraph_;
+  RecordsLease<SearchRecords> records_;
   int width_ = 0;
   int height_ = 0;
   double inverseWidth_ = 1.0;
-  std::uint64_t revision_ = 0;
-  bool ready_ = false;
-  // Per-cell search state, one array each so that the hot loops touch dense memory:
-  // gs = g << 16 | stamp, where stamp 2*generation = generated in this search, 2*generation+1 =
-  // expanded, anything else = untouched (left over from an older search); the parent; the
-  // position in the heap while the node is open (for decrease-key).
-  template <class T>
-  using CellArray = std::vector<T, detail::BigAllocator<T>>;
-  CellArray<std::uint64_t> gs_;
-  CellArray<std::uint32_t> parent_;   ///< written before read: left uninitialised
-  CellArray<std::uint32_t> heapPos_;  ///< the same
-  CellArray<std::uint8_t> moves_;  ///< per cell, bit d set when move d is legal (see astar.cpp)
-  // Costs: g of the costed search [units of 1 / (2 kScale kStraightCost) cost x cells], the
-  // stamps staying in gs_; allocated on the first costed search.
-  CellArray<std::uint64_t> costG_;
+  // Costs: g of the costed search lives in records_->costG [units of 1 / (2 kScale
+  // kStraightCost) cost x cells], the stamps staying in gs.
   const CostMap* costs_ = nullptr;
   bool costed_ = false;
   std::uint64_t heuristicScale_ = 1;  ///< 2 * the smallest raw cell cost (costed), else 1
   double unit_ = double(kStraightCost);  ///< cost units per cell of route cost
-  std::vector<HeapItem> heap_;  ///< storage of the heap (its size is the capacity)
   std::uint32_t heapSize_ = 0;
-  // Jump Point Search: the free cells as bits (1 = free) with a blocked border, row by row and
-  // column by column (a vertical jump scans a column as a row); built on the first JPS query.
-  std::vector<std::uint64_t> rowBits_, colBits_;
-  std::size_t rowStride_ = 0, colStride_ = 0;  ///< words per padded row / column
-  bool jumpGridReady_ = false;
   std::vector<std::uint32_t> jumpTrail_;
-  std::uint32_t generation_ = 0;
   std::uint32_t startCell_ = 0, goalCell_ = 0, reachedCell_ = 0;
   int goalX_ = 0, goalY_ = 0;
   AStarParams params_;
@@ -196,14 +195,20 @@ class GridSearch {
 /// Traditional A* as a Planner.
 class AStarPlanner : public Planner {
  public:
-  AStarPlanner(const OccupancyGrid& grid, const AStarParams& params = defaultAStarParams());
+  /// With a workspace (a World's; it must outlive the planner) the search borrows its arrays.
+  AStarPlanner(const OccupancyGrid& grid, const AStarParams& params = defaultAStarParams(),
+               SearchWorkspace* workspace = nullptr);
   const GridSearch& search() const { return search_; }
   const AStarParams& params() const { return params_; }
   /// See GridSearch::setLineOfSightGrid (Theta* for a robot disc).
-  void setLineOfSightGrid(const OccupancyGrid& grid) { search_.setLineOfSightGrid(grid); }
+  void setLineOfSightGrid(const OccupancyGrid& grid) {
+    search_.setLineOfSightGrid(grid);
+    search_.prepare(kind_);
+  }
 
  protected:
-  AStarPlanner(const OccupancyGrid& grid, const AStarParams& params, Algorithm tag, SearchKind kind);
+  AStarPlanner(const OccupancyGrid& grid, const AStarParams& params, Algorithm tag, SearchKind kind,
+               SearchWorkspace* workspace);
   void start(const Query& query) override;
   void advance(std::int64_t budget) override;
 
@@ -222,7 +227,8 @@ class AStarPlanner : public Planner {
 /// reference for path length.
 class ThetaStarPlanner : public AStarPlanner {
  public:
-  explicit ThetaStarPlanner(const OccupancyGrid& grid, const AStarParams& params = defaultAStarParams());
+  explicit ThetaStarPlanner(const OccupancyGrid& grid, const AStarParams& params = defaultAStarParams(),
+                            SearchWorkspace* workspace = nullptr);
 };
 
 }  // namespace fieldstar

@@ -10,6 +10,7 @@
 
 #include "fieldstar/field.hpp"
 #include "fieldstar/grid.hpp"
+#include "fieldstar/search_space.hpp"
 
 #include <cstdint>
 #include <optional>
@@ -21,10 +22,13 @@ class BasinMap {
  public:
   static constexpr std::uint32_t kNone = 0xffffffffu;
 
-  explicit BasinMap(const OccupancyGrid& grid);
+  /// With a workspace (a World's, which must outlive the map) the labels are borrowed from it.
+  explicit BasinMap(const OccupancyGrid& grid, SearchWorkspace* workspace = nullptr);
+  /// Sizes the labels for the grid as it is (the planner calls it when it is made).
+  void prepare();
   /// Forgets every label and takes the field whose basins are asked for next (its goal and gains
-  /// are copied; its DistanceField and cost layer must outlive the queries). No allocation after the first call
-  /// on a grid of the same size.
+  /// are copied; its DistanceField and cost layer must outlive the queries). No allocation after
+  /// prepare() on a grid of the same size.
   void reset(const PotentialField& field);
 
   /// The sink steepest descent from free cell `cell` (row-major index) ends in; kNone for a
@@ -46,12 +50,11 @@ class BasinMap {
   std::uint32_t downhill(std::uint32_t cell) const;
 
   const OccupancyGrid* grid_;
+  SearchWorkspace* workspace_;
   std::optional<PotentialField> field_;  // the field of the last reset()
   int width_ = 0;
-  std::vector<std::uint32_t> sink_;   // valid where stamp_ == generation_
-  std::vector<std::uint32_t> stamp_;
-  std::vector<std::uint32_t> walk_;   // scratch: the cells of the current walk
-  std::uint32_t generation_ = 0;
+  // sink is valid where stamp == generation; walk is the scratch of the current walk.
+  RecordsLease<BasinRecords> records_;
   std::size_t labelled_ = 0;
 };
 

@@ -29,8 +29,11 @@ class FusionPlanner : public Planner {
   /// `grid` is what the field parts (APF, escapes, basins) move on; the hedge searches
   /// `hedgeGrid` when given (for a robot radius: the centre-inflated grid, on which A* keeps
   /// the disc clear and reaches more than on the whole-cell one; it must outlive the planner).
+  /// With a workspace (a World's; it must outlive the planner) the searches and the basin labels
+  /// borrow their arrays from it.
   FusionPlanner(const OccupancyGrid& grid, const DistanceField& distance,
-                const PlannerConfig& config = defaultPlannerConfig(), const OccupancyGrid* hedgeGrid = nullptr);
+                const PlannerConfig& config = defaultPlannerConfig(), const OccupancyGrid* hedgeGrid = nullptr,
+                SearchWorkspace* workspace = nullptr);
   void debugDraw(DebugDraw& draw) const override;
 
   /// Hedge: robust mode lets the A* from the start finish (after a minimum met twice or the

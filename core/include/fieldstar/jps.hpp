@@ -19,7 +19,8 @@ namespace fieldstar {
 
 class JpsPlanner : public AStarPlanner {
  public:
-  explicit JpsPlanner(const OccupancyGrid& grid, const AStarParams& params = defaultAStarParams());
+  explicit JpsPlanner(const OccupancyGrid& grid, const AStarParams& params = defaultAStarParams(),
+                      SearchWorkspace* workspace = nullptr);
   /// The path, the jump points expanded so far (small) and, once reached, the route's jump
   /// points (large).
   void debugDraw(DebugDraw& draw) const override;

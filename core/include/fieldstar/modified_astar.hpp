@@ -27,7 +27,8 @@ class ModifiedAStarPlanner : public Planner {
   ModifiedAStarPlanner(const OccupancyGrid& grid, const DistanceField& distance,
                        const FieldParams& field = defaultFieldParams(),
                        const AStarParams& astar = defaultAStarParams(),
-                       const ModifiedAStarParams& params = defaultModifiedAStarParams());
+                       const ModifiedAStarParams& params = defaultModifiedAStarParams(),
+                       SearchWorkspace* workspace = nullptr);
   void setFieldParams(const FieldParams& field) { fieldParams_ = field; }
   /// The search parameters for the next reset() (the robust escape searches greedier than A*).
   void setAStarParams(const AStarParams& astar) { astar_ = astar; }

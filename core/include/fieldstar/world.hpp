@@ -8,6 +8,7 @@
 #include "fieldstar/grid.hpp"
 #include "fieldstar/memory.hpp"
 #include "fieldstar/planner.hpp"
+#include "fieldstar/search_space.hpp"
 
 #include <memory>
 #include <optional>
@@ -65,6 +66,10 @@ class World {
   /// Throws MemoryLimitError when `algorithm` with `config` would need more than the budget.
   void requireMemoryFor(Algorithm algorithm, const PlannerConfig& config) const;
 
+  /// The grid searches' arrays of this world (search_space.hpp): the planners makePlanner makes
+  /// borrow them, so a planner made per query allocates nothing per cell. Thread-safe.
+  SearchWorkspace& workspace() const { return workspace_; }
+
  private:
   void invalidate() { built_ = false; }
   std::string sizeText() const;  // "WxH"
@@ -97,6 +102,9 @@ class World {
     OccupancyGrid grid;
   };
   mutable Inflated inflated_[2];
+  // The searches' graphs of the grids above and the records lent to planners (which must not
+  // outlive the world).
+  mutable SearchWorkspace workspace_;
 };
 
 /// A planner of the given kind on `world` (which must outlive it). Algorithm::ModifiedAStar
