@@ -371,7 +371,9 @@ std::vector<Disc> Simulation::predictedDiscs(const std::vector<Disc>& discs, dou
 void Simulation::evade(const std::vector<Disc>& ahead, double dt) {
   // The best of staying put and 16 headings at a full and a half step: the largest clearance
   // from the discs' next positions, among the moves that keep off static cells (segment free and
-  // the robot's disc clear of every cell). Leaving the plan ends it: the next tick replans.
+  // the robot's disc clear of every cell) and inside the planners' configuration space (a free
+  // cell of the inflated grid, so the next plan can start there). Leaving the plan ends it: the
+  // next tick replans.
   constexpr double kPi = 3.14159265358979323846;
   const double step = robot_.speed * dt;
   Vec2 best = position_;
@@ -381,7 +383,7 @@ void Simulation::evade(const std::vector<Disc>& ahead, double dt) {
     for (double fraction : {1.0, 0.5}) {
       const double a = 2.0 * kPi * k / 16.0;
       const Vec2 q = position_ + fraction * step * Vec2(std::cos(a), std::sin(a));
-      if (!map_.pointIsFree(q) || !map_.segmentIsFree(position_, q)) continue;
+      if (!map_.pointIsFree(q) || !map_.segmentIsFree(position_, q) || !world_.grid().pointIsFree(q)) continue;
       if (staticClearance(q) < threshold) continue;
       const double c = discClearance(q, ahead);
       if (c > bestClearance + 1e-12) {
