@@ -5,6 +5,7 @@
 #include "fieldstar/debug_draw.hpp"
 #include "fieldstar/events.hpp"
 #include "fieldstar/planner.hpp"
+#include "fieldstar/shorten.hpp"
 #include "fieldstar/types.hpp"
 
 #include <algorithm>
@@ -203,7 +204,15 @@ void Planner::emit(EventType type, const Vec2& at, double value, const Vec2& to)
   emit(e);
 }
 
+void Planner::shortenFound() {
+  const double raw = pathLength(result_.path);
+  if (!shortenPath(shortenContext_, shortening_, result_.path, result_.segments)) return;
+  result_.rawLength = raw;
+  emit(EventType::Shortened, result_.path.front(), raw - pathLength(result_.path), result_.path.back());
+}
+
 void Planner::finish(Status s, std::string message) {
+  if (s == Status::Reached && shortening_ != Shortening::Off && shortenContext_.grid != nullptr) shortenFound();
   result_.status = s;
   result_.message = std::move(message);
   result_.length = pathLength(result_.path);

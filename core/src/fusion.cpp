@@ -4,6 +4,7 @@
 #include "fieldstar/costs.hpp"
 #include "fieldstar/debug_draw.hpp"
 #include "fieldstar/path.hpp"
+#include "fieldstar/shorten.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -11,31 +12,6 @@
 #include <string>
 
 namespace fieldstar {
-
-namespace {
-// The path and its segments after shortcutPath(): each new edge kept[k] -> kept[k+1] belongs to
-// the segment its first original edge was in; runs of edges of one segment become that segment
-// again, so segments still cover the path.
-void applyShortcuts(const std::vector<int>& kept, std::vector<Vec2>& path, std::vector<Segment>& segments) {
-  std::vector<int> segmentOfEdge(path.size(), 0);
-  for (std::size_t s = 0; s < segments.size(); ++s)
-    for (int i = segments[s].first; i < segments[s].last; ++i) segmentOfEdge[std::size_t(i)] = int(s);
-  std::vector<Vec2> newPath;
-  std::vector<Segment> newSegments;
-  newPath.reserve(kept.size());
-  for (std::size_t k = 0; k < kept.size(); ++k) {
-    newPath.push_back(path[std::size_t(kept[k])]);
-    if (k + 1 == kept.size()) break;
-    const Segment& from = segments[std::size_t(segmentOfEdge[std::size_t(kept[k])])];
-    if (newSegments.empty() || newSegments.back().algorithm != from.algorithm)
-      newSegments.push_back(Segment{from.algorithm, int(k), int(k) + 1});
-    else
-      newSegments.back().last = int(k) + 1;
-  }
-  path = std::move(newPath);
-  segments = std::move(newSegments);
-}
-}  // namespace
 
 FusionPlanner::FusionPlanner(const OccupancyGrid& grid, const DistanceField& distance, const PlannerConfig& config,
                              const OccupancyGrid* hedgeGrid, SearchWorkspace* workspace)
@@ -182,7 +158,7 @@ void FusionPlanner::absorbCounters(const PlanResult& sub) {
 }
 
 void FusionPlanner::complete(const std::string& message, bool certify) {
-  if (robust() && config_.fusion.shortenPath) shorten();
+  shorten();
   // The certificate needs an admissible hedge (weight 1); a bound of 1e6 or more is "off".
   certify = certify && robust() && config_.fusion.hedgeRatio > 0.0 && config_.astar.heuristicWeight == 1.0 &&
             config_.fusion.lengthBound < 1e6;
@@ -221,7 +197,7 @@ void FusionPlanner::onCertified() {
   std::vector<Vec2> path = hedgeRoute();
   std::vector<Segment> segments = {Segment{Algorithm::AStar, 0, int(path.size()) - 1}};
   const double raw = pathLength(path);
-  if (config_.fusion.shortenPath) applyShortcuts(shortcutPath(*grid_, *distance_, path, config_.fusion.shortcutClearance, costs_), path, segments);
+  shortenPath(shortenContext(), shorteningFor(config_, Algorithm::Hybrid), path, segments);
   if (measureOf(path) >= certifyMeasure_) {
     finish(Status::Reached, message_);
     return;
@@ -246,12 +222,15 @@ std::vector<Vec2> FusionPlanner::hedgeRoute() const {
   return route;
 }
 
+ShortenContext FusionPlanner::shortenContext() const {
+  return ShortenContext{grid_, distance_, costs_, config_.shorten.clearance};
+}
+
 void FusionPlanner::shorten() {
-  const std::vector<int> kept = shortcutPath(*grid_, *distance_, result_.path, config_.fusion.shortcutClearance, costs_);
-  if (kept.size() == result_.path.size()) return;
   const double raw = pathLength(result_.path);
-  rawPath_ = result_.path;
-  applyShortcuts(kept, result_.path, result_.segments);
+  std::vector<Vec2> before = result_.path;
+  if (!shortenPath(shortenContext(), shorteningFor(config_, Algorithm::Hybrid), result_.path, result_.segments)) return;
+  rawPath_ = std::move(before);
   result_.rawLength = raw;
   result_.length = pathLength(result_.path);
   emitAs(EventType::Shortened, Algorithm::Hybrid, result_.path.front(), raw - result_.length, result_.path.back());

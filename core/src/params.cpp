@@ -21,6 +21,21 @@ std::string_view heuristicName(Heuristic h) {
 
 std::string_view fusionModeName(FusionMode m) { return m == FusionMode::Paper ? "paper" : "robust"; }
 
+std::string_view shorteningName(Shortening s) {
+  switch (s) {
+    case Shortening::Off: return "false";
+    case Shortening::Greedy: return "true";
+    case Shortening::Auto: return "auto";
+    case Shortening::Taut: return "taut";
+  }
+  return "unknown";
+}
+
+Shortening shorteningFor(const PlannerConfig& config, Algorithm algorithm) {
+  if (config.shorten.mode != Shortening::Auto) return config.shorten.mode;
+  return algorithm == Algorithm::Hybrid && config.fusion.mode == FusionMode::Robust ? Shortening::Taut : Shortening::Off;
+}
+
 std::string_view parameterKindName(ParameterKind kind) {
   switch (kind) {
     case ParameterKind::Number: return "number";
@@ -42,7 +57,7 @@ FieldParams fieldParamsFor(const PlannerConfig& config) {
 void applyPaperMode(PlannerConfig& config) {
   config.fusion.mode = FusionMode::Paper;
   config.modifiedApf.stallIterations = 0;
-  config.fusion.shortenPath = false;
+  config.shorten.mode = Shortening::Off;
   config.field.costGain = 0.0;  // the paper's field knows no terrain costs
 }
 
@@ -200,9 +215,14 @@ const std::vector<ParameterInfo>& parameterTable() {
                 "1", K::Number, G::Fusion, 0.0, 1e6, fusion.hedgeRatio),
       FS_NUMBER("length-bound", "robust: the path is proved within this factor of A*'s optimum (hedge A* runs on)",
                 "1", K::Number, G::Fusion, 1.0, 1e6, fusion.lengthBound),
-      FS_BOOL("shorten", "robust: shorten the joined path with line-of-sight shortcuts", Fusion, fusion.shortenPath),
-      FS_NUMBER("shortcut-clearance", "a shortcut keeps at least min(this, the replaced points' clearance) from obstacles",
-                "cells", K::Number, G::Fusion, 0.0, 1e3, fusion.shortcutClearance),
+      ParameterInfo{"shorten",
+                    "shorten the path: true = line-of-sight post-smoothing (A* PS), taut = then slide each vertex to its "
+                    "corner, auto = taut for the robust hybrid and off for the others",
+                    "choice", K::Choice, G::Shorten, 0, 3, {"false", "true", "auto", "taut"},
+                    [](const PlannerConfig& c) { return double(int(c.shorten.mode)); },
+                    [](PlannerConfig& c, double v) { c.shorten.mode = Shortening(int(v)); }},
+      FS_NUMBER("shortcut-clearance", "a shortcut keeps at least min(this, the replaced path's clearance) from obstacles",
+                "cells", K::Number, G::Shorten, 0.0, 1e3, shorten.clearance),
   };
   return table;
 }
@@ -310,9 +330,11 @@ void validate(const ApfParams& p) { validateOne(p, &PlannerConfig::apf, G::Apf);
 void validate(const ModifiedApfParams& p) { validateOne(p, &PlannerConfig::modifiedApf, G::ModifiedApf); }
 void validate(const ModifiedAStarParams& p) { validateOne(p, &PlannerConfig::modifiedAStar, G::ModifiedAStar); }
 void validate(const FusionParams& p) { validateOne(p, &PlannerConfig::fusion, G::Fusion); }
+void validate(const ShortenParams& p) { validateOne(p, &PlannerConfig::shorten, G::Shorten); }
 
 void validate(const PlannerConfig& config) {
-  for (ParameterGroup g : {G::Fusion, G::AStar, G::Field, G::Apf, G::ModifiedApf, G::ModifiedAStar, G::Footprint, G::Costs})
+  for (ParameterGroup g : {G::Fusion, G::AStar, G::Field, G::Apf, G::ModifiedApf, G::ModifiedAStar, G::Footprint, G::Costs,
+                           G::Shorten})
     validateGroup(config, g);
 }
 

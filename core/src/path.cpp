@@ -51,15 +51,12 @@ double segmentClearance(const DistanceField& distance, const Vec2& a, const Vec2
   return lowest;
 }
 
-namespace {
-// segmentClearance(a, b) >= required, sampled every half cell and stopping at the first miss.
-bool keepsClearance(const DistanceField& distance, const Vec2& a, const Vec2& b, double required) {
+bool segmentKeepsClearance(const DistanceField& distance, const Vec2& a, const Vec2& b, double required) {
   const int samples = std::max(1, int(std::ceil((b - a).norm() * 2.0)));
   for (int k = 1; k < samples; ++k)
     if (distance.rho(a + (b - a) * (double(k) / samples)) < required) return false;
   return true;
 }
-}  // namespace
 
 std::vector<int> shortcutPath(const OccupancyGrid& grid, const DistanceField& distance, const std::vector<Vec2>& path,
                               double clearance, const CostMap* costs) {
@@ -82,7 +79,7 @@ std::vector<int> shortcutPath(const OccupancyGrid& grid, const DistanceField& di
     const Vec2& b = path[std::size_t(j)];
     if (!grid.segmentIsFree(a, b)) return false;
     const double required = std::min(replaced, clearance);
-    if (required > 0.0 && !keepsClearance(distance, a, b, required)) return false;
+    if (required > 0.0 && !segmentKeepsClearance(distance, a, b, required)) return false;
     // A relative 1e-12 slack: a straight stretch of the path is its own shortcut.
     if (costs != nullptr) {
       const double replacedCost = along[std::size_t(j)] - along[std::size_t(anchor)];

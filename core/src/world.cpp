@@ -165,6 +165,11 @@ std::unique_ptr<Planner> makePlanner(Algorithm algorithm, const World& world, co
   }
   if (planner != nullptr && radius > 0.0) planner->setFootprint(world.planningGrid(), radius);
   if (planner != nullptr) planner->setCosts(world.planningCosts(config));  // nullptr: uniform
+  // The post-process of `shorten` (the hybrid shortens inside its run): its segments keep off
+  // the whole cells a robot disc needs clear, as Theta*'s lines of sight do.
+  const Shortening shortening = shorteningFor(config, algorithm);
+  if (planner != nullptr && algorithm != Algorithm::Hybrid && shortening != Shortening::Off)
+    planner->setShortening(shortening, ShortenContext{&cells(), &world.distance(), planner->costs(), config.shorten.clearance});
   return planner;
 }
 

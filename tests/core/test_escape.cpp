@@ -207,7 +207,7 @@ TEST_CASE("robust results: raw_length before shortening, shortened and certified
   requireSegmentsCover(r);
   requireValid(s.grid, r, queryOf(s));
   PlannerConfig off = s.config;
-  off.fusion.shortenPath = false;
+  off.shorten.mode = Shortening::Off;
   off.fusion.lengthBound = 1e6;  // no certificate: the hedge could replace the long raw path
   FusionPlanner plain(w.grid(), w.distance(), off);
   const PlanResult& p = plain.plan(queryOf(s));

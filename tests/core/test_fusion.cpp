@@ -25,7 +25,7 @@ TEST_CASE("Case I: APF and the hybrid reach the goal on the same path", "[fusion
   REQUIRE(apf.status == Status::Reached);
   // Paper mode, and robust mode without shortening: exactly APF's path.
   PlannerConfig unshortened = s.config, paper = s.config;
-  unshortened.fusion.shortenPath = false;
+  unshortened.shorten.mode = Shortening::Off;
   applyPaperMode(paper);
   for (const PlannerConfig& c : {paper, unshortened}) {
     const PlanResult hybrid = runHybrid(s, c);

@@ -3,6 +3,8 @@
 // one place, the parameter table (params.hpp); validate() checks against it.
 #pragma once
 
+#include "fieldstar/types.hpp"
+
 #include <cstdint>
 #include <string_view>
 
@@ -123,11 +125,25 @@ struct FusionParams {
   /// bound, or it finds the optimum, whichever comes first; within the work bound either way.
   /// Needs the hedge (hedge-ratio > 0) and heuristic-weight 1; large values switch it off [1].
   double lengthBound = 1.15;
-  /// Robust: the joined path is shortened with line-of-sight shortcuts (shortcutPath()).
-  bool shortenPath = true;
-  /// A shortcut keeps at least min(this, the clearance of the points it replaces) from every
-  /// obstacle [cells].
-  double shortcutClearance = 0.5;
+};
+
+/// How a planner's final path is shortened (fieldstar/shorten.hpp). The names are the
+/// `shorten` parameter's values; false and true keep their numbers 0 and 1.
+enum class Shortening : std::uint8_t {
+  Off,     ///< "false": the path as planned
+  Greedy,  ///< "true": line-of-sight post-smoothing (A* PS): the farthest point in sight is kept next
+  Auto,    ///< "auto": the planner's own choice: taut for the robust hybrid, off for the others
+  Taut,    ///< "taut": post-smoothing, then every vertex slid toward its corner until the path is taut
+};
+/// "false", "true", "auto", "taut".
+std::string_view shorteningName(Shortening s);
+
+/// The post-process every planner can apply to the path it found (docs/algorithm.md, "Shortening").
+struct ShortenParams {
+  Shortening mode = Shortening::Auto;
+  /// A shortcut or a slid vertex keeps at least min(this, the clearance of the path it replaces)
+  /// from every obstacle [cells].
+  double clearance = 0.5;
 };
 
 /// The robot's footprint every planner plans for (docs/algorithm.md, "robot radius").
@@ -158,7 +174,12 @@ struct PlannerConfig {
   ModifiedApfParams modifiedApf;
   ModifiedAStarParams modifiedAStar;
   FusionParams fusion;
+  ShortenParams shorten;
 };
+
+/// What `config.shorten.mode` means for `algorithm`: Auto resolved (taut for the robust hybrid,
+/// off for every other planner and for paper mode).
+Shortening shorteningFor(const PlannerConfig& config, Algorithm algorithm);
 
 /// config.field with the robot's radius in it (what every planner's field uses).
 FieldParams fieldParamsFor(const PlannerConfig& config);
@@ -178,6 +199,7 @@ inline ApfParams defaultApfParams() { return ApfParams{}; }
 inline ModifiedApfParams defaultModifiedApfParams() { return ModifiedApfParams{}; }
 inline ModifiedAStarParams defaultModifiedAStarParams() { return ModifiedAStarParams{}; }
 inline FusionParams defaultFusionParams() { return FusionParams{}; }
+inline ShortenParams defaultShortenParams() { return ShortenParams{}; }
 
 /// Each throws std::invalid_argument("parameter NAME: VALUE ...") naming the first value that is
 /// outside its range in the parameter table (or breaks a rule between two parameters).
@@ -189,6 +211,7 @@ void validate(const ApfParams& params);
 void validate(const ModifiedApfParams& params);
 void validate(const ModifiedAStarParams& params);
 void validate(const FusionParams& params);
+void validate(const ShortenParams& params);
 void validate(const PlannerConfig& config);
 
 }  // namespace fieldstar

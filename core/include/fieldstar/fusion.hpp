@@ -121,6 +121,7 @@ class FusionPlanner : public Planner {
   /// Robust: the hedge's last word on a path found: shorter, or proved within the bound.
   void onCertified();
   void shorten();
+  ShortenContext shortenContext() const;
   bool isKnownMinimum(const Vec2& p) const;
   bool isKnownSink(std::uint32_t sink) const;
   void absorbCounters(const PlanResult& sub);

@@ -27,6 +27,10 @@ PathCheck validatePath(const OccupancyGrid& grid, const std::vector<Vec2>& path,
 /// field sampled every quarter cell along it, ends included [cells].
 double segmentClearance(const DistanceField& distance, const Vec2& a, const Vec2& b);
 
+/// segmentClearance(a, b) >= required, sampled every half cell and stopping at the first miss:
+/// the clearance rule of the shortening passes.
+bool segmentKeepsClearance(const DistanceField& distance, const Vec2& a, const Vec2& b, double required);
+
 /// Removes detours from a collision-free path with line-of-sight shortcuts (greedy string
 /// pulling): from each kept point, the farthest later point it sees is kept next. A shortcut is
 /// taken only when it touches no blocked cell and keeps a clearance of at least

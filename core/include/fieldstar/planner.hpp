@@ -6,6 +6,7 @@
 // termination condition and the event plumbing. A planner supplies start() and advance().
 #pragma once
 
+#include "fieldstar/config.hpp"
 #include "fieldstar/events.hpp"
 #include "fieldstar/grid.hpp"
 #include "fieldstar/types.hpp"
@@ -20,6 +21,7 @@ namespace fieldstar {
 
 class CostMap;
 class DebugDraw;
+class DistanceField;
 
 /// A contiguous run of path points made by one algorithm: path[first..last], inclusive.
 struct Segment {
@@ -45,6 +47,16 @@ struct PlanResult {
 
   int localMinimumCount() const;
   int countEvents(EventType t) const;
+};
+
+/// What a shortening pass (fieldstar/shorten.hpp) works with: the grid whose cells the segments
+/// must not touch, the distance field of the clearance rule and the costs (nullptr: uniform).
+/// Not owned.
+struct ShortenContext {
+  const OccupancyGrid* grid = nullptr;
+  const DistanceField* distance = nullptr;
+  const CostMap* costs = nullptr;
+  double clearance = 0.5;  ///< ShortenParams::clearance [cells]
 };
 
 /// When to give up. Checked every few iterations; both optional.
@@ -107,6 +119,14 @@ class Planner {
     radius_ = radius;
   }
   double footprintRadius() const { return radius_; }
+  /// Shortens every path found (Reached) with `mode` (Greedy or Taut; Off: none, the default)
+  /// before the run finishes: the post-process of `shorten` (makePlanner sets it). The hybrid
+  /// shortens inside its own run instead.
+  void setShortening(Shortening mode, const ShortenContext& context) {
+    shortening_ = mode;
+    shortenContext_ = context;
+  }
+  Shortening shortening() const { return shortening_; }
 
  protected:
   Planner(const OccupancyGrid& grid, Algorithm algorithm);
@@ -142,9 +162,14 @@ class Planner {
   const CostMap* costs_ = nullptr;
 
  private:
+  /// Applies the shortening to the path found (finish() with Reached).
+  void shortenFound();
+
   Algorithm algorithm_;
   const OccupancyGrid* map_ = nullptr;
   double radius_ = 0.0;
+  Shortening shortening_ = Shortening::Off;
+  ShortenContext shortenContext_;
 };
 
 /// Sum of the segment lengths of a polyline [cells].

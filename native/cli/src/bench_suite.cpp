@@ -1,10 +1,11 @@
-// fieldstar CLI: `fieldstar bench --suite movingai`: the hybrid against 8-connected A* on every
-// Moving AI map, the fusion paper's claims ("faster than A*", "shorter than A*") on real maps.
-// Per map: the queries of its .scen (spread evenly when there are more than --queries), else
-// seeded random queries between connected free cells; the field is built once per map and
-// reported apart; per query the two planners run interleaved --repeat times and the minimum time
-// of each counts. Optimal lengths are A*'s (8-connected octile, no corner cutting: equal to a
-// Dijkstra's, tests/property) and, for a .scen, checked against the file's.
+// fieldstar CLI: `fieldstar bench --suite movingai`: the hybrid against the baselines a user could
+// pick instead, on every Moving AI map: 8-connected A*, A* with line-of-sight post-smoothing
+// (A* PS), JPS, JPS PS and Theta* (the fusion paper's claims "faster than A*", "shorter than A*"
+// on real maps, against strong baselines). Per map: the queries of its .scen (spread evenly when
+// there are more than --queries), else seeded random queries between connected free cells; the
+// field is built once per map and reported apart; per query every planner runs interleaved
+// --repeat times and the minimum time of each counts. Lengths are divided by the 8-connected
+// octile optimum (A*'s, equal to a Dijkstra's: tests/property; for a .scen checked against it).
 #include "commands.hpp"
 #include "report.hpp"
 
@@ -32,18 +33,6 @@ struct MapInput {
   std::string source;
   OccupancyGrid grid;
   std::vector<io::ScenQuery> scen;  ///< empty: seeded queries
-};
-
-struct MapFigures {
-  std::string name;
-  int width = 0, height = 0;
-  std::size_t queries = 0, astarReached = 0, hybridReached = 0, hybridMissed = 0, scenMismatch = 0;
-  double astarMs = 0, hybridMs = 0, fieldMs = 0;
-  std::int64_t astarExpansions = 0, hybridExpansions = 0, hybridIterations = 0;
-  double worstExpansionRatio = 0;  ///< max over queries of hybrid / A* expansions
-  double lengthRatioSum = 0, worstLengthRatio = 0, rawRatioSum = 0;
-  std::size_t shorterThanAStar = 0;
-  bool seeded = false;
 };
 
 bool isDirectory(const std::string& path) {
@@ -138,12 +127,133 @@ std::vector<io::ScenQuery> chooseQueries(const MapInput& m, int limit) {
   return out;
 }
 
-MapFigures measureMap(const MapInput& m, const BenchOptions& o, const PlannerConfig& hybridConfig) {
+/// One row of the suite: a planner as a user would run it.
+struct Contender {
+  const char* label;  ///< the row's name (and --planners key)
+  Algorithm algorithm;
+  void (*adjust)(PlannerConfig&);  ///< on top of the configuration given by the flags
+};
+
+void strongAStar(PlannerConfig& c) {
+  c.astar.connectivity = 8;
+  c.astar.heuristic = Heuristic::Octile;
+  c.astar.heuristicWeight = 1.0;
+  c.shorten.mode = Shortening::Off;
+}
+void strongAStarPs(PlannerConfig& c) {
+  strongAStar(c);
+  c.shorten.mode = Shortening::Greedy;
+}
+void strongAStarTaut(PlannerConfig& c) {
+  strongAStar(c);
+  c.shorten.mode = Shortening::Taut;
+}
+void asGiven(PlannerConfig&) {}
+
+/// The rows, baselines first; the optimum every length is divided by is the first row's.
+constexpr Contender kContenders[] = {
+    {"astar", Algorithm::AStar, strongAStar},       {"astar-ps", Algorithm::AStar, strongAStarPs},
+    {"jps", Algorithm::Jps, strongAStar},           {"jps-ps", Algorithm::Jps, strongAStarPs},
+    {"theta", Algorithm::ThetaStar, strongAStar},   {"astar-taut", Algorithm::AStar, strongAStarTaut},
+    {"hybrid", Algorithm::Hybrid, asGiven},
+};
+constexpr const char* kDefaultRows = "astar,astar-ps,jps,jps-ps,theta,hybrid";
+
+/// What one row measured on one map (or in total).
+struct RowFigures {
+  double ms = 0;  ///< sum over queries of the minimum planning time
+  std::size_t reached = 0, missed = 0;
+  std::int64_t expansions = 0, iterations = 0;
+  double worstExpansionRatio = 0;  ///< max over queries of expansions / A*'s
+  double lengthRatioSum = 0, worstLengthRatio = 0, rawRatioSum = 0;
+  std::size_t shorterThanOptimum = 0;
+  double apfLength = 0, pathLength = 0;  ///< the hybrid: path length made by APF segments, and in all
+  std::size_t hedgeAnswered = 0;         ///< the hybrid: queries the A* hedge answered
+  void add(const RowFigures& o);
+};
+
+void RowFigures::add(const RowFigures& o) {
+  ms += o.ms;
+  reached += o.reached;
+  missed += o.missed;
+  expansions += o.expansions;
+  iterations += o.iterations;
+  worstExpansionRatio = std::max(worstExpansionRatio, o.worstExpansionRatio);
+  lengthRatioSum += o.lengthRatioSum;
+  worstLengthRatio = std::max(worstLengthRatio, o.worstLengthRatio);
+  rawRatioSum += o.rawRatioSum;
+  shorterThanOptimum += o.shorterThanOptimum;
+  apfLength += o.apfLength;
+  pathLength += o.pathLength;
+  hedgeAnswered += o.hedgeAnswered;
+}
+
+struct MapFigures {
+  std::string name;
+  int width = 0, height = 0;
+  std::size_t queries = 0, optimumKnown = 0, scenMismatch = 0;
+  double fieldMs = 0;
+  bool seeded = false;
+  std::vector<RowFigures> rows;  ///< one per chosen contender
+};
+
+std::vector<const Contender*> chooseContenders(const std::string& list) {
+  std::vector<const Contender*> out;
+  std::size_t from = 0;
+  while (from <= list.size()) {
+    const std::size_t comma = std::min(list.find(',', from), list.size());
+    const std::string key = list.substr(from, comma - from);
+    const auto it = std::find_if(std::begin(kContenders), std::end(kContenders),
+                                 [&](const Contender& c) { return key == c.label; });
+    if (it == std::end(kContenders)) {
+      std::string names;
+      for (const Contender& c : kContenders) names += std::string(names.empty() ? "" : ", ") + c.label;
+      throw UsageError("--planners: unknown '" + key + "' (one of " + names + ")");
+    }
+    if (std::find(out.begin(), out.end(), &*it) == out.end()) out.push_back(&*it);
+    from = comma + 1;
+  }
+  return out;
+}
+
+double apfShareLength(const PlanResult& r) {
+  double apf = 0;
+  for (const Segment& s : r.segments)
+    if (s.algorithm == Algorithm::Apf || s.algorithm == Algorithm::ModifiedApf)
+      for (int i = s.first; i < s.last; ++i) apf += (r.path[std::size_t(i) + 1] - r.path[std::size_t(i)]).norm();
+  return apf;
+}
+
+/// Adds one query's best run of a row: `optimum` is A*'s length (0: unknown, the query unreached).
+void countQuery(RowFigures& f, const PlanResult& r, double bestMs, double optimum, std::int64_t astarExpansions) {
+  f.ms += bestMs;
+  f.expansions += r.expansions;
+  f.iterations += r.iterations;
+  if (astarExpansions > 0) f.worstExpansionRatio = std::max(f.worstExpansionRatio, double(r.expansions) / double(astarExpansions));
+  if (!(optimum > 0)) return;
+  if (r.status != Status::Reached) {
+    ++f.missed;
+    return;
+  }
+  ++f.reached;
+  const double ratio = r.length / optimum;
+  f.lengthRatioSum += ratio;
+  f.rawRatioSum += r.rawLength / optimum;
+  f.worstLengthRatio = std::max(f.worstLengthRatio, ratio);
+  if (r.length < optimum - 1e-9) ++f.shorterThanOptimum;
+  f.apfLength += apfShareLength(r);
+  f.pathLength += r.length;
+  if (r.countEvents(EventType::HedgeWon) > 0) ++f.hedgeAnswered;
+}
+
+MapFigures measureMap(const MapInput& m, const BenchOptions& o, const PlannerConfig& given,
+                      const std::vector<const Contender*>& contenders) {
   MapFigures f;
   f.name = m.name;
   f.width = m.grid.width();
   f.height = m.grid.height();
   f.seeded = m.scen.empty();
+  f.rows.resize(contenders.size());
   const std::vector<io::ScenQuery> queries = chooseQueries(m, o.queries);
   for (const io::ScenQuery& q : queries) {
     try {
@@ -153,79 +263,133 @@ MapFigures measureMap(const MapInput& m, const BenchOptions& o, const PlannerCon
       throw UsageError(m.source + ".scen:" + std::to_string(q.line) + ": " + e.what());
     }
   }
-  World world(m.grid, hybridConfig.field);
+  World world(m.grid, given.field);
   world.setMemoryLimitMB(o.maxMemoryMB);
-  world.requireMemoryFor(Algorithm::Hybrid, hybridConfig);  // the planners below are made directly
   world.distance();  // once per map, outside every timed run
   f.fieldMs = world.fieldBuildMs();
-  PlannerConfig astarConfig = hybridConfig;
-  astarConfig.astar.connectivity = 8;
-  astarConfig.astar.heuristic = Heuristic::Octile;
-  astarConfig.astar.heuristicWeight = 1.0;
-  AStarPlanner astar(world.grid(), astarConfig.astar);
-  FusionPlanner hybrid(world.grid(), world.distance(), hybridConfig);
+  // The optimum comes from A* itself (first row or not): a strong A* of its own.
+  PlannerConfig optimumConfig = given;
+  strongAStar(optimumConfig);
+  const auto optimumPlanner = makePlanner(Algorithm::AStar, world, optimumConfig);
+  std::vector<std::unique_ptr<Planner>> planners;
+  for (const Contender* c : contenders) {
+    PlannerConfig config = given;
+    c->adjust(config);
+    planners.push_back(makePlanner(c->algorithm, world, config));  // refuses a run over --max-memory
+  }
   Progress progress(queries.size());
+  std::vector<PlanResult> results(planners.size());
+  std::vector<double> best(planners.size());
   for (std::size_t k = 0; k < queries.size(); ++k) {
     const io::ScenQuery& q = queries[k];
     const Query query{centreOf(q.start), centreOf(q.goal)};
-    double astarBest = std::numeric_limits<double>::infinity(), hybridBest = astarBest;
-    PlanResult a, h;
-    for (int rep = 0; rep < o.repeat; ++rep) {  // interleaved, minimum of each
-      a = astar.plan(query);
-      astarBest = std::min(astarBest, a.elapsedMs);
-      h = hybrid.plan(query);
-      hybridBest = std::min(hybridBest, h.elapsedMs);
-    }
+    const PlanResult optimum = optimumPlanner->plan(query);
+    std::fill(best.begin(), best.end(), std::numeric_limits<double>::infinity());
+    for (int rep = 0; rep < o.repeat; ++rep)  // interleaved, the minimum of each
+      for (std::size_t i = 0; i < planners.size(); ++i) {
+        results[i] = planners[i]->plan(query);
+        best[i] = std::min(best[i], results[i].elapsedMs);
+      }
     ++f.queries;
-    f.astarMs += astarBest;
-    f.hybridMs += hybridBest;
-    f.astarExpansions += a.expansions;
-    f.hybridExpansions += h.expansions;
-    f.hybridIterations += h.iterations;
-    if (a.expansions > 0) f.worstExpansionRatio = std::max(f.worstExpansionRatio, double(h.expansions) / double(a.expansions));
-    if (a.status != Status::Reached) continue;
-    ++f.astarReached;
-    if (!f.seeded && std::abs(a.length - q.optimalLength) > kScenTolerance) ++f.scenMismatch;
-    if (h.status != Status::Reached) {
-      ++f.hybridMissed;
-      continue;
-    }
-    ++f.hybridReached;
-    const double optimal = a.length;
-    const double ratio = optimal > 0 ? h.length / optimal : 1.0;
-    f.lengthRatioSum += ratio;
-    f.rawRatioSum += optimal > 0 ? h.rawLength / optimal : 1.0;
-    f.worstLengthRatio = std::max(f.worstLengthRatio, ratio);
-    if (h.length < optimal - 1e-9) ++f.shorterThanAStar;
+    const bool known = optimum.status == Status::Reached;
+    if (known) ++f.optimumKnown;
+    if (known && !f.seeded && std::abs(optimum.length - q.optimalLength) > kScenTolerance) ++f.scenMismatch;
+    for (std::size_t i = 0; i < planners.size(); ++i)
+      countQuery(f.rows[i], results[i], best[i], known ? optimum.length : 0.0, optimum.expansions);
     progress.update(k + 1);
   }
   progress.clear();
   return f;
 }
 
-Json figuresJson(const MapFigures& f) {
+Json rowJson(const RowFigures& r, const RowFigures* astar) {
+  Json j;
+  const double reached = r.reached ? double(r.reached) : 1.0;
+  j["ms"] = roundTo(r.ms, 6);
+  if (astar != nullptr && astar->ms > 0) j["time_ratio"] = roundTo(r.ms / astar->ms, 4);
+  j["reached"] = r.reached;
+  j["expansions"] = r.expansions;
+  j["iterations"] = r.iterations;
+  j["mean_length_ratio"] = roundTo(r.lengthRatioSum / reached, 4);
+  j["worst_length_ratio"] = roundTo(r.worstLengthRatio, 4);
+  j["mean_raw_length_ratio"] = roundTo(r.rawRatioSum / reached, 4);
+  j["shorter_than_optimum"] = r.shorterThanOptimum;
+  if (r.pathLength > 0 && r.apfLength > 0) j["apf_share"] = roundTo(r.apfLength / r.pathLength, 4);
+  j["hedge_answered"] = r.hedgeAnswered;
+  return j;
+}
+
+/// The row of `label` among the chosen contenders, or nullptr.
+const RowFigures* rowOf(const MapFigures& f, const std::vector<const Contender*>& contenders, const char* label) {
+  for (std::size_t i = 0; i < contenders.size(); ++i)
+    if (std::string(contenders[i]->label) == label) return &f.rows[i];
+  return nullptr;
+}
+
+Json figuresJson(const MapFigures& f, const std::vector<const Contender*>& contenders) {
   Json j;
   j["map"] = f.name;
   j["size"] = Json::array({f.width, f.height});
   j["queries"] = f.queries;
   j["seeded_queries"] = f.seeded;
-  j["astar_reached"] = f.astarReached;
-  j["hybrid_reached"] = f.hybridReached;
-  j["astar_ms"] = roundTo(f.astarMs, 6);
-  j["hybrid_ms"] = roundTo(f.hybridMs, 6);
-  j["time_ratio"] = f.astarMs > 0 ? roundTo(f.hybridMs / f.astarMs, 4) : 0.0;
   j["field_ms"] = roundTo(f.fieldMs, 6);
-  j["astar_expansions"] = f.astarExpansions;
-  j["hybrid_expansions"] = f.hybridExpansions;
-  j["hybrid_apf_steps"] = f.hybridIterations;
-  j["expansion_ratio"] = f.astarExpansions > 0 ? roundTo(double(f.hybridExpansions) / double(f.astarExpansions), 4) : 0.0;
-  j["worst_expansion_ratio"] = roundTo(f.worstExpansionRatio, 4);
-  j["mean_length_ratio"] = f.hybridReached ? roundTo(f.lengthRatioSum / double(f.hybridReached), 4) : 0.0;
-  j["mean_raw_length_ratio"] = f.hybridReached ? roundTo(f.rawRatioSum / double(f.hybridReached), 4) : 0.0;
-  j["worst_length_ratio"] = roundTo(f.worstLengthRatio, 4);
-  j["shorter_than_astar"] = f.shorterThanAStar;
   if (!f.seeded) j["scen_mismatch"] = f.scenMismatch;
+  const RowFigures* astar = rowOf(f, contenders, "astar");
+  Json rows = Json::object();
+  for (std::size_t i = 0; i < contenders.size(); ++i) rows[contenders[i]->label] = rowJson(f.rows[i], astar);
+  j["planners"] = std::move(rows);
+  // The first suite's fields, hybrid against A*, when both rows are there.
+  const RowFigures* hybrid = rowOf(f, contenders, "hybrid");
+  if (astar != nullptr && hybrid != nullptr) {
+    j["astar_reached"] = astar->reached;
+    j["hybrid_reached"] = hybrid->reached;
+    j["astar_ms"] = roundTo(astar->ms, 6);
+    j["hybrid_ms"] = roundTo(hybrid->ms, 6);
+    j["time_ratio"] = astar->ms > 0 ? roundTo(hybrid->ms / astar->ms, 4) : 0.0;
+    j["astar_expansions"] = astar->expansions;
+    j["hybrid_expansions"] = hybrid->expansions;
+    j["hybrid_apf_steps"] = hybrid->iterations;
+    j["expansion_ratio"] = astar->expansions > 0 ? roundTo(double(hybrid->expansions) / double(astar->expansions), 4) : 0.0;
+    j["worst_expansion_ratio"] = roundTo(hybrid->worstExpansionRatio, 4);
+    const double reached = hybrid->reached ? double(hybrid->reached) : 1.0;
+    j["mean_length_ratio"] = roundTo(hybrid->lengthRatioSum / reached, 4);
+    j["mean_raw_length_ratio"] = roundTo(hybrid->rawRatioSum / reached, 4);
+    j["worst_length_ratio"] = roundTo(hybrid->worstLengthRatio, 4);
+    j["shorter_than_astar"] = hybrid->shorterThanOptimum;
+  }
   return j;
+}
+
+void writeText(std::ostream& out, const std::vector<MapFigures>& maps, const MapFigures& total,
+               const std::vector<const Contender*>& contenders, const BenchOptions& o, const PlannerConfig& given) {
+  out << "hybrid (" << modeName(given) << " mode) against 8-connected octile A*, A* PS (post-smoothed), JPS, JPS PS and "
+         "Theta*; per query the minimum of "
+      << o.repeat << " interleaved runs; field built once per map (not in the times)\n";
+  out << "time: ms over the map's queries (x = / A*'s); length: mean and worst / the octile optimum\n\n";
+  std::string head = format("%-24s %8s", "map", "queries");
+  for (const Contender* c : contenders) head += format(" %21s", c->label);
+  out << head << "\n";
+  auto line = [&](const MapFigures& f) {
+    const RowFigures* astar = rowOf(f, contenders, "astar");
+    std::string time = format("%-24s %8zu", f.name.c_str(), f.queries), length = format("%-24s %8s", "", "");
+    for (const RowFigures& r : f.rows) {
+      const double ratio = astar != nullptr && astar->ms > 0 ? r.ms / astar->ms : 0.0;
+      time += format(" %11.2f ms %5.2fx", r.ms, ratio);
+      const double reached = r.reached ? double(r.reached) : 1.0;
+      length += format(" %9.4f %7.4f %3s", r.lengthRatioSum / reached, r.worstLengthRatio,
+                       r.missed ? format("-%zu", r.missed).c_str() : "");
+    }
+    out << time << "\n" << length << "\n";
+  };
+  for (const MapFigures& f : maps) line(f);
+  out << std::string(33 + 22 * contenders.size(), '-') << "\n";
+  line(total);
+  if (const RowFigures* h = rowOf(total, contenders, "hybrid"))
+    out << format("\nhybrid: %.1f %% of its path length made by APF stretches, %zu of %zu reached queries answered by "
+                  "the A* hedge, %lld APF steps; field builds %.1f ms in all. -N after a length: queries not reached.\n",
+                  h->pathLength > 0 ? 100.0 * h->apfLength / h->pathLength : 0.0, h->hedgeAnswered, h->reached,
+                  (long long)h->iterations, total.fieldMs);
+  if (total.scenMismatch) out << format("warning: %zu A* lengths differ from the .scen optimum\n", total.scenMismatch);
 }
 
 }  // namespace
@@ -234,6 +398,7 @@ int runBenchSuite(const BenchOptions& o) {
   if (o.suite != "movingai") throw UsageError("--suite '" + o.suite + "': unknown (movingai)");
   if (o.queries < 0) throw UsageError("--queries '" + std::to_string(o.queries) + "': must be 0 or more");
   const PlannerConfig config = applyFlags(defaultPlannerConfig(), o.planner);
+  const std::vector<const Contender*> contenders = chooseContenders(o.planners.empty() ? kDefaultRows : o.planners);
   std::vector<MapInput> maps;
   if (o.bundled) maps = bundledMaps();
   for (const std::string& dir : o.maps)
@@ -248,61 +413,33 @@ int runBenchSuite(const BenchOptions& o) {
   std::ostream& out = output.stream();
   MapFigures total;
   total.name = "all";
+  total.rows.resize(contenders.size());
   std::vector<MapFigures> rows;
   for (const MapInput& m : maps) {
-    rows.push_back(measureMap(m, o, config));
+    rows.push_back(measureMap(m, o, config, contenders));
     const MapFigures& f = rows.back();
     total.queries += f.queries;
-    total.astarReached += f.astarReached;
-    total.hybridReached += f.hybridReached;
-    total.hybridMissed += f.hybridMissed;
+    total.optimumKnown += f.optimumKnown;
     total.scenMismatch += f.scenMismatch;
-    total.astarMs += f.astarMs;
-    total.hybridMs += f.hybridMs;
     total.fieldMs += f.fieldMs;
-    total.astarExpansions += f.astarExpansions;
-    total.hybridExpansions += f.hybridExpansions;
-    total.hybridIterations += f.hybridIterations;
-    total.worstExpansionRatio = std::max(total.worstExpansionRatio, f.worstExpansionRatio);
-    total.lengthRatioSum += f.lengthRatioSum;
-    total.rawRatioSum += f.rawRatioSum;
-    total.worstLengthRatio = std::max(total.worstLengthRatio, f.worstLengthRatio);
-    total.shorterThanAStar += f.shorterThanAStar;
+    for (std::size_t i = 0; i < contenders.size(); ++i) total.rows[i].add(f.rows[i]);
   }
-  const bool allReached = total.hybridReached == total.astarReached;
+  bool allReached = true;
+  for (const RowFigures& r : total.rows) allReached = allReached && r.missed == 0;
   if (o.format == "json") {
     Json j;
     j["suite"] = "movingai";
     j["repeat"] = o.repeat;
     j["mode"] = modeName(config);
     j["time"] = "planning time only, minimum of `repeat` interleaved runs per query; field build apart (field_ms)";
+    j["length"] = "path length / the 8-connected octile optimum (A*'s), over the queries each planner reached";
     Json list = Json::array();
-    for (const MapFigures& f : rows) list.push_back(figuresJson(f));
+    for (const MapFigures& f : rows) list.push_back(figuresJson(f, contenders));
     j["maps"] = std::move(list);
-    j["total"] = figuresJson(total);
+    j["total"] = figuresJson(total, contenders);
     out << j.dump(2) << "\n";
   } else {
-    out << "hybrid (" << modeName(config) << " mode) against 8-connected octile A*; per query the minimum of "
-        << o.repeat << " interleaved runs; field built once per map (not in the times)\n\n";
-    out << format("%-24s %9s %7s %7s %10s %10s %7s %7s %8s %8s %8s %8s\n", "map", "size", "queries", "reached",
-                  "A* ms", "hybrid ms", "time", "exp", "exp max", "len mean", "len max", "raw mean");
-    auto row = [&](const MapFigures& f) {
-      const double hq = f.hybridReached ? double(f.hybridReached) : 1.0;
-      out << format("%-24s %9s %7zu %3zu/%-3zu %10.2f %10.2f %7.3f %7.3f %8.2f %8.4f %8.4f %8.4f\n", f.name.c_str(),
-                    f.width ? format("%dx%d", f.width, f.height).c_str() : "", f.queries, f.hybridReached,
-                    f.astarReached, f.astarMs, f.hybridMs, f.astarMs > 0 ? f.hybridMs / f.astarMs : 0.0,
-                    f.astarExpansions ? double(f.hybridExpansions) / double(f.astarExpansions) : 0.0,
-                    f.worstExpansionRatio, f.lengthRatioSum / hq, f.worstLengthRatio, f.rawRatioSum / hq);
-    };
-    for (const MapFigures& f : rows) row(f);
-    out << std::string(126, '-') << "\n";
-    row(total);
-    out << "\ntime = hybrid ms / A* ms (totals); exp = hybrid / A* expansions (totals), exp max = the worst query;\n"
-           "len = hybrid length / optimal (mean and worst over reached queries), raw = before shortening;\n"
-           "reached = hybrid / A*. ";
-    out << format("%zu of %zu queries shorter than A*'s optimum (any-angle). Field builds %.1f ms in all.\n",
-                  total.shorterThanAStar, total.hybridReached, total.fieldMs);
-    if (total.scenMismatch) out << format("warning: %zu A* lengths differ from the .scen optimum\n", total.scenMismatch);
+    writeText(out, rows, total, contenders, o, config);
   }
   output.finish();
   return allReached ? kExitReached : kExitNotReached;

@@ -48,6 +48,7 @@ struct BenchOptions {
   std::vector<std::string> maps;  ///< suite: extra folders of .map files (with .map.scen where there is one)
   bool bundled = true;            ///< suite: include the maps bundled in assets/maps
   int queries = 200;              ///< suite: at most this many queries per map (0 = every query of a .scen)
+  std::string planners;           ///< suite: the rows, comma-separated (bench_suite.cpp; empty: the baselines and the hybrid)
   int repeat = 5;
   std::string format = "text";    ///< text | json
   std::string output;

@@ -105,12 +105,16 @@ int run(int argc, char** argv) {
       ->type_name("NAME");
   benchCmd->add_option("--costs", bench.costs, "terrain costs: a PGM or PNG of the map's size; grey 0 is a wall, grey g costs 255 / g (white 1); the grid searches minimise the cost" " (one --scenario only)")->type_name("FILE");
   benchCmd->add_option("--suite", bench.suite,
-                       "movingai: the hybrid against 8-connected A* on every bundled Moving AI map (and --maps): "
-                       "queries, reached, time ratio, length / optimal")
+                       "movingai: the hybrid against A*, A* PS, JPS, JPS PS and Theta* on every bundled Moving AI map "
+                       "(and --maps): time, reached, length / the octile optimum")
       ->type_name("NAME");
   benchCmd->add_option("--maps", bench.maps, "suite: also every .map in DIR (its .map.scen where there is one)")
       ->type_name("DIR");
   benchCmd->add_flag("!--no-bundled", bench.bundled, "suite: leave out the bundled maps");
+  benchCmd->add_option("--planners", bench.planners,
+                       "suite: the rows, comma-separated: astar, astar-ps, jps, jps-ps, theta, astar-taut, hybrid "
+                       "(default all but astar-taut)")
+      ->type_name("LIST");
   benchCmd->add_option("--queries", bench.queries,
                        "suite: at most N queries per map, spread over the .scen (0 = all; default 200)")
       ->type_name("N");
