@@ -20,18 +20,10 @@ using namespace search_detail;
 GridSearch::GridSearch(const OccupancyGrid& grid, SearchWorkspace* workspace)
     : grid_(&grid), losGrid_(&grid), workspace_(workspace), width_(grid.width()), height_(grid.height()) {}
 
-SearchGraph* GridSearch::graphOf(const OccupancyGrid& grid, bool bits, std::unique_ptr<SearchGraph>& own) {
-  if (workspace_ != nullptr) return &workspace_->graph(grid, bits);
-  if (!own || &own->grid() != &grid) own = std::make_unique<SearchGraph>(grid);
-  own->refresh();
-  if (bits) own->buildBits();
-  return own.get();
-}
-
 void GridSearch::prepare(SearchKind kind) {
   // JPS jumps over the bit rows; Lazy Theta* walks its lines of sight over them.
-  graph_ = graphOf(*grid_, kind == SearchKind::JumpPoint, ownGraph_);
-  if (kind == SearchKind::LazyTheta) losGraph_ = graphOf(*losGrid_, true, losGrid_ == grid_ ? ownGraph_ : ownLosGraph_);
+  graph_ = graphFor(*grid_, workspace_, kind == SearchKind::JumpPoint, ownGraph_);
+  if (kind == SearchKind::LazyTheta) losGraph_ = graphFor(*losGrid_, workspace_, true, losGrid_ == grid_ ? ownGraph_ : ownLosGraph_);
   width_ = grid_->width();
   height_ = grid_->height();
   inverseWidth_ = 1.0 / double(width_);
@@ -79,6 +71,7 @@ void GridSearch::begin(Cell start, Cell goal, const AStarParams& params, SearchK
   heapSize_ = 0;
   found_ = false;
   lastF_ = 0;
+  startH_ = 0;
   expansions_ = 0;
   losChecks_ = 0;
   pullChecks_ = 0;
@@ -107,6 +100,7 @@ void GridSearch::begin(Cell start, Cell goal, const AStarParams& params, SearchK
       h = costed_ ? heuristicAt<Heuristic::Euclidean, true>(start.x, start.y) : heuristicAt<Heuristic::Euclidean>(start.x, start.y);
       break;
   }
+  startH_ = h;
   OpenList(*this).push(h, tieOf(h), startCell_);
 }
 
@@ -202,6 +196,7 @@ Status GridSearch::runAStar(std::int64_t budget, EventSink* sink, Algorithm tag,
       }
     }
     if (expansions_ >= maxExpansions) return Status::IterationLimit;
+    if (stopAt != nullptr && stopAt->pause()) return Status::Running;
   }
   return Status::Running;
 }

@@ -212,7 +212,7 @@ void Planner::shortenFound() {
 }
 
 void Planner::finish(Status s, std::string message) {
-  if (s == Status::Reached && shortening_ != Shortening::Off && shortenContext_.grid != nullptr) shortenFound();
+  if (s == Status::Reached && shortening_ != Shortening::Off && shortenContext_.graph != nullptr) shortenFound();
   result_.status = s;
   result_.message = std::move(message);
   result_.length = pathLength(result_.path);

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <string>
 
 namespace fieldstar {
@@ -22,9 +23,11 @@ FusionPlanner::FusionPlanner(const OccupancyGrid& grid, const DistanceField& dis
       hedgeGrid_(hedgeGrid != nullptr ? hedgeGrid : &grid), hedge_(*hedgeGrid_, workspace) {
   validate(config_);
   // The arrays of every part now, so that the first query costs what a repeat does.
+  astar_.setSearchKind(searchKind());
+  shortenGraph_ = graphFor(grid, workspace, true, ownShortenGraph_);
   if (robust()) {
     basins_.prepare();
-    if (config_.fusion.hedgeRatio > 0.0 || config_.fusion.lengthBound < 1e6) hedge_.prepare(SearchKind::AStar);
+    if (config_.fusion.hedgeRatio > 0.0 || config_.fusion.lengthBound < 1e6) hedge_.prepare(searchKind());
   }
   forward_.owner = this;
   stepsOnly_.owner = this;
@@ -82,6 +85,8 @@ void FusionPlanner::start(const Query& query) {
   escapeBasin_.clear();
   rawPath_.clear();
   hedgeStarted_ = hedgeWon_ = false;
+  phaseEnded_ = hedgeFirst_ = false;
+  sliceEnd_ = std::numeric_limits<std::int64_t>::max();  // set by each slice; start() itself may run the hedge
   // With costs every A* part minimises the cost (the escapes and the hedge) and the APF parts
   // descend the cost potential too (cost-gain; docs/algorithm.md "Terrain costs").
   astar_.setCosts(costs_);
@@ -100,6 +105,10 @@ void FusionPlanner::start(const Query& query) {
   startApf(query.start);
 }
 
+SearchKind FusionPlanner::searchKind() const {
+  return robust() && config_.fusion.search == HybridSearch::Jps ? SearchKind::JumpPoint : SearchKind::AStar;
+}
+
 const OccupancyGrid& FusionPlanner::queryGrid() const {
   return robust() && config_.fusion.hedgeRatio > 0.0 ? *hedgeGrid_ : *grid_;
 }
@@ -112,12 +121,9 @@ void FusionPlanner::startApf(const Vec2& from) {
 }
 
 void FusionPlanner::startAStar(const Vec2& from, Search search) {
-  // The hedge moves first: an A* that answers within its first two attempts (an enclosed start)
-  // leaves the escape nothing to add.
-  if (robust() && advanceHedge(escapeExpansions_)) {
-    takeHedge();
-    return;
-  }
+  // The hedge moves first (the phase's first work, workInPhase()): an A* that answers within its
+  // first two attempts (an enclosed start) leaves the escape nothing to add.
+  hedgeFirst_ = robust();
   search_ = search;
   currentMinimum_ = from;
   escapeBasin_.clear();
@@ -166,15 +172,16 @@ void FusionPlanner::complete(const std::string& message, bool certify) {
     // The straight line is a lower bound of every route: most open-map paths are proved at once.
     // Under costs the straight line times the cheapest cell bounds every route's cost.
     const double cheapest = costs_ != nullptr ? double(costs_->minRaw()) / double(CostMap::kScale) : 1.0;
-    const double lowerBound =
-        std::max((query_.goal - query_.start).norm() * cheapest, hedgeStarted_ ? hedge_.lastExpandedF() : 0.0);
+    if (!hedgeStarted_) {
+      hedge_.begin(cellOf(query_.start), cellOf(query_.goal), config_.astar, searchKind());
+      hedgeStarted_ = true;
+    }
+    // The hedge's heuristic at the start bounds every grid route too (the octile distance, 8%
+    // above the straight line on a diagonal), so more paths are proved before any expansion.
+    const double lowerBound = std::max((query_.goal - query_.start).norm() * cheapest, hedge_.lowerBound());
     certifyMeasure_ = measureOf(result_.path);
     if (certifyMeasure_ > config_.fusion.lengthBound * lowerBound) {
       message_ = message;
-      if (!hedgeStarted_) {
-        hedge_.begin(cellOf(query_.start), cellOf(query_.goal), config_.astar, false);
-        hedgeStarted_ = true;
-      }
       phase_ = Phase::Certify;
       return;
     }
@@ -184,7 +191,7 @@ void FusionPlanner::complete(const std::string& message, bool certify) {
 
 bool FusionPlanner::Certify::stopAt(std::uint32_t) {
   const FusionPlanner& f = *owner;
-  return f.certifyMeasure_ <= f.config_.fusion.lengthBound * f.hedge_.lastExpandedF();
+  return f.certifyMeasure_ <= f.config_.fusion.lengthBound * f.hedge_.lowerBound();
 }
 
 void FusionPlanner::onCertified() {
@@ -223,7 +230,7 @@ std::vector<Vec2> FusionPlanner::hedgeRoute() const {
 }
 
 ShortenContext FusionPlanner::shortenContext() const {
-  return ShortenContext{grid_, distance_, costs_, config_.shorten.clearance};
+  return ShortenContext{shortenGraph_, costs_, config_.shorten.clearance};
 }
 
 void FusionPlanner::shorten() {
@@ -331,7 +338,7 @@ bool FusionPlanner::advanceHedge(std::int64_t escapeExpansions) {
   const double ratio = config_.fusion.hedgeRatio;
   if (!(ratio > 0.0)) return false;
   if (!hedgeStarted_) {
-    hedge_.begin(cellOf(query_.start), cellOf(query_.goal), config_.astar, false);
+    hedge_.begin(cellOf(query_.start), cellOf(query_.goal), config_.astar, searchKind());
     hedgeStarted_ = true;
   }
   // Before the escapes' expansion k + 1 the hedge has had 2 + ratio * k attempts. It answers
@@ -352,29 +359,46 @@ bool FusionPlanner::Escape::stopAt(std::uint32_t cell) {
   FusionPlanner& f = *owner;
   if (f.advanceHedge(++f.escapeExpansions_)) return true;  // ends the escape; onAStarFinished() takes the hedge
   if (!lookForBorder) return false;
-  const Cell c = f.basins_.cellAt(cell);
-  const Vec2 p = centreOf(c);
-  const std::uint32_t sink = f.basins_.sinkOf(cell);
-  if (sink == f.currentSink_) f.escapeBasin_.push_back(cell);
-  if ((p - f.currentMinimum_).norm() < f.config_.modifiedAStar.minBorderDistance) return false;
-  if (sink != f.goalSink_) {
-    if (f.isKnownSink(sink)) return false;
-    const double progress = (f.currentMinimum_ - f.query_.goal).norm() -
-                            (centreOf(f.basins_.cellAt(sink)) - f.query_.goal).norm();
-    if (progress < f.config_.fusion.minimumProgress) return false;
+  if (f.basins_.sinkOf(cell) == f.currentSink_) f.escapeBasin_.push_back(cell);
+  return f.isBorder(cell);
+}
+
+bool FusionPlanner::isBorder(std::uint32_t cell) {
+  const Vec2 p = centreOf(basins_.cellAt(cell));
+  const std::uint32_t sink = basins_.sinkOf(cell);
+  if (sink == currentSink_ || (p - currentMinimum_).norm() < config_.modifiedAStar.minBorderDistance) return false;
+  if (sink != goalSink_) {
+    if (isKnownSink(sink)) return false;
+    const double progress = (currentMinimum_ - query_.goal).norm() - (centreOf(basins_.cellAt(sink)) - query_.goal).norm();
+    if (progress < config_.fusion.minimumProgress) return false;
   }
   // Algorithm 2's direction test, as in the paper: the field leads toward the goal here.
-  const Vec2 force = PotentialField(*f.distance_, f.config_.field, f.query_.goal).withCosts(f.costs_).force(p);
-  return directionScore(force, f.query_.goal - p) >= f.config_.modifiedAStar.borderMinScore;
+  const Vec2 force = PotentialField(*distance_, config_.field, query_.goal).withCosts(costs_).force(p);
+  return directionScore(force, query_.goal - p) >= config_.modifiedAStar.borderMinScore;
+}
+
+int FusionPlanner::firstBorderOnRoute() {
+  // Jump Point Search expands only the route's turning points: the cells between them were never
+  // asked, so the route is walked as Algorithm 2 walks it. For A* every route cell was asked
+  // before the one the escape stopped at, so the walk finds that one.
+  const std::vector<Vec2>& route = astar_.route();
+  for (std::size_t i = 1; i < route.size(); ++i) {
+    const Cell c = cellOf(route[i]);
+    if (grid_->inBounds(c) && isBorder(basins_.index(c))) return int(i);
+  }
+  return -1;
 }
 
 void FusionPlanner::finishWithHedge() {
-  if (!hedgeStarted_) advanceHedge(0);  // begins it (one expansion)
   if (hedgeWon_) {
     takeHedge();
     return;
   }
-  phase_ = Phase::Hedge;
+  if (!hedgeStarted_) {
+    hedge_.begin(cellOf(query_.start), cellOf(query_.goal), config_.astar, searchKind());
+    hedgeStarted_ = true;
+  }
+  phase_ = Phase::Hedge;  // the hedge runs to its end there
 }
 
 void FusionPlanner::takeHedge() {
@@ -410,6 +434,15 @@ void FusionPlanner::onAStarFinished() {
     return;
   }
   const auto& route = astar_.route();
+  if (search_ == Search::Escape && robust()) {
+    // The first route point outside the minimum's basin that passes the border tests (a JPS
+    // escape may have run past it, or seen the goal from a jump point inside the basin).
+    const int border = firstBorderOnRoute();
+    if (border > 0) {
+      acceptBorder(border);
+      return;
+    }
+  }
   if (search_ != Search::Escape || !astar_.endsAtBorder()) {
     append(route, Algorithm::AStar);
     complete(search_ == Search::ToGoal ? "goal reached (A* all the way from a minimum met twice, past the handoff "
@@ -466,49 +499,73 @@ void FusionPlanner::continueAfterBorder() {
   fromBorder_ = true;
 }
 
-void FusionPlanner::advance(std::int64_t budget) {
-  std::int64_t remaining = budget;
-  while (remaining > 0 && !finished()) {
-    if (stopRequested()) break;
-    if (phase_ == Phase::Certify) {
-      const std::int64_t before = hedge_.expansions();
-      const Status s = hedge_.run(remaining, sink_, Algorithm::AStar, &certify_);
-      remaining -= std::max<std::int64_t>(hedge_.expansions() - before, 1);
-      result_.expansions = doneExpansions_ + hedgeExpansions();
-      if (s != Status::Running) onCertified();
-      continue;
-    }
-    if (phase_ == Phase::Hedge) {
-      const std::int64_t before = hedge_.expansions();
-      const Status s = hedge_.run(remaining, sink_, Algorithm::AStar);
-      remaining -= std::max<std::int64_t>(hedge_.expansions() - before, 1);
-      result_.expansions = doneExpansions_ + hedgeExpansions();
-      if (s != Status::Running) takeHedge();
-      continue;
-    }
-    Planner* active = phase_ == Phase::AStar ? static_cast<Planner*>(&astar_)
-                      : phase_ == Phase::Stretch ? static_cast<Planner*>(&stretch_)
-                                                 : static_cast<Planner*>(&apf_);
-    const std::int64_t before = active->result().iterations + active->result().expansions;
-    const Status s = active->step(remaining);
-    const std::int64_t used = active->result().iterations + active->result().expansions - before;
-    remaining -= std::max<std::int64_t>(used, 1);  // phase changes cost one unit, so the loop always ends
-    result_.iterations = doneIterations_ + (phase_ == Phase::AStar ? 0 : active->result().iterations);
-    result_.expansions = doneExpansions_ + (phase_ == Phase::AStar ? active->result().expansions : 0) + hedgeExpansions();
-    if (!isFinished(s)) continue;
-    absorbCounters(active->result());
-    result_.iterations = doneIterations_;
-    result_.expansions = doneExpansions_ + hedgeExpansions();
-    switch (phase_) {
-      case Phase::Apf: handleApfResult(apf_.result()); break;
-      case Phase::AStar: onAStarFinished(); break;
-      case Phase::Stretch: onStretchFinished(); break;
-      case Phase::Hedge:
-      case Phase::Certify:
-      case Phase::Done: break;
-    }
+std::int64_t FusionPlanner::activeWork() const {
+  switch (phase_) {
+    case Phase::Apf: return apf_.result().iterations;
+    case Phase::Stretch: return stretch_.result().iterations;
+    case Phase::AStar: return astar_.search().expansions();  // live: the escape may pause mid-run
+    default: return 0;  // the hedge is counted on its own
   }
 }
+
+std::int64_t FusionPlanner::totalWork() const { return doneIterations_ + doneExpansions_ + activeWork() + hedgeExpansions(); }
+
+void FusionPlanner::syncCounters() {
+  // A part that ended still counts until endPhase() absorbs it (the phase then moves on).
+  const std::int64_t active = finished() ? 0 : activeWork();
+  result_.iterations = doneIterations_ + (phase_ == Phase::Apf || phase_ == Phase::Stretch ? active : 0);
+  result_.expansions = doneExpansions_ + (phase_ == Phase::AStar ? active : 0) + hedgeExpansions();
+}
+
+void FusionPlanner::workInPhase(std::int64_t units) {
+  Status s;
+  if (phase_ == Phase::Certify || phase_ == Phase::Hedge) {
+    s = hedge_.run(units, sink_, Algorithm::AStar, phase_ == Phase::Certify ? &certify_ : nullptr);
+  } else if (phase_ == Phase::AStar && hedgeFirst_) {
+    hedgeFirst_ = false;
+    s = advanceHedge(escapeExpansions_) ? Status::Reached : Status::Running;  // won: onAStarFinished takes it
+  } else {
+    Planner& active = phase_ == Phase::AStar ? static_cast<Planner&>(astar_)
+                      : phase_ == Phase::Stretch ? static_cast<Planner&>(stretch_)
+                                                 : static_cast<Planner&>(apf_);
+    s = active.step(units);
+  }
+  phaseEnded_ = s != Status::Running;
+}
+
+void FusionPlanner::endPhase() {
+  phaseEnded_ = false;
+  switch (phase_) {
+    case Phase::Certify: onCertified(); return;
+    case Phase::Hedge: takeHedge(); return;
+    case Phase::Apf: absorbCounters(apf_.result()); handleApfResult(apf_.result()); return;
+    case Phase::AStar: absorbCounters(astar_.result()); onAStarFinished(); return;
+    case Phase::Stretch: absorbCounters(stretch_.result()); onStretchFinished(); return;
+    case Phase::Done: return;
+  }
+}
+
+void FusionPlanner::advance(std::int64_t budget) {
+  // A slice stops at the first point of the run where the work (APF steps + expansions, the
+  // hedge's included) reaches its end, after taking up a phase that ended there (phase changes
+  // do no work; the hedge's move at a handoff is the next phase's first work): every slicing
+  // passes through the same states (the page's replay relies on it).
+  sliceEnd_ = totalWork() + budget;
+  // Each pass works up to the slice's end or moves to the next phase; the phases are bounded
+  // by the handoff bound and each part's own bound, and a slice by kMaxPassesPerSlice.
+  for (int pass = 0; pass < kMaxPassesPerSlice && !finished(); ++pass) {
+    if (stopRequested()) break;
+    if (phaseEnded_) {
+      endPhase();
+    } else {
+      if (totalWork() >= sliceEnd_) break;
+      workInPhase(sliceEnd_ - totalWork());
+    }
+    syncCounters();
+  }
+}
+
+bool FusionPlanner::Escape::pause() { return owner->totalWork() >= owner->sliceEnd_; }
 
 std::string_view firstAStarEnd(const PlanResult& r) {
   bool inAStar = false;

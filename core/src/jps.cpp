@@ -260,6 +260,7 @@ Status GridSearch::runJumpPoint(std::int64_t budget, EventSink* sink, Algorithm 
       }
     }
     if (expansions_ >= maxExpansions) return Status::IterationLimit;
+    if (stopAt != nullptr && stopAt->pause()) return Status::Running;
   }
   return Status::Running;
 }

@@ -75,8 +75,7 @@ MemoryEstimate estimateMemory(Algorithm a, long long width, long long height, co
   // they are built from (4 bytes, while building) and the copy made on the way (1 byte).
   const double inflation = config.footprint.radius > 0.0 ? 7.0 : 0.0;
   e.grid = saturate(cells * (kGridBytes + inflation));
-  // Shortening (every planner may) reads the distance field's clearance.
-  if (needsField(a) || shorteningFor(config, a) != Shortening::Off) e.field = saturate(cells * kFieldBytes);
+  if (needsField(a)) e.field = saturate(cells * kFieldBytes);
   const bool inflate = config.costs.inflationRadius > 0.0;
   if (inflate) e.field = saturate(cells * kFieldBytes);  // the inflation cost reads rho
   if (terrain || inflate)

@@ -48,7 +48,7 @@ void ModifiedAStarPlanner::start(const Query& query) {
   route_.clear();
   candidates_.clear();
   search_.setCosts(costs_);
-  search_.begin(cellOf(query.start), cellOf(query.goal), astar_, false);
+  search_.begin(cellOf(query.start), cellOf(query.goal), astar_, kind_);
 }
 
 void ModifiedAStarPlanner::advance(std::int64_t budget) {

@@ -31,6 +31,8 @@ std::string_view shorteningName(Shortening s) {
   return "unknown";
 }
 
+std::string_view hybridSearchName(HybridSearch s) { return s == HybridSearch::Jps ? "jps" : "astar"; }
+
 Shortening shorteningFor(const PlannerConfig& config, Algorithm algorithm) {
   if (config.shorten.mode != Shortening::Auto) return config.shorten.mode;
   return algorithm == Algorithm::Hybrid && config.fusion.mode == FusionMode::Robust ? Shortening::Taut : Shortening::Off;
@@ -58,6 +60,7 @@ void applyPaperMode(PlannerConfig& config) {
   config.fusion.mode = FusionMode::Paper;
   config.modifiedApf.stallIterations = 0;
   config.shorten.mode = Shortening::Off;
+  config.fusion.search = HybridSearch::AStar;  // the paper's modified A*
   config.field.costGain = 0.0;  // the paper's field knows no terrain costs
 }
 
@@ -209,6 +212,10 @@ const std::vector<ParameterInfo>& parameterTable() {
                 0.0, 1e6, fusion.minimumMergeRadius),
       FS_NUMBER("minimum-progress", "robust: an escape ends only where descent leads to the goal or to a minimum this much closer",
                 "cells", K::Number, G::Fusion, 0.0, 1e6, fusion.minimumProgress),
+      ParameterInfo{"search", "robust hybrid: the grid search of its escapes and its A* hedge (jps: 8-connected)",
+                    "choice", K::Choice, G::Fusion, 0, 1, {"astar", "jps"},
+                    [](const PlannerConfig& c) { return double(int(c.fusion.search)); },
+                    [](PlannerConfig& c, double v) { c.fusion.search = HybridSearch(int(v)); }},
       FS_NUMBER("escape-weight", "robust: heuristic weight of the escape searches (times heuristic-weight)", "1",
                 K::Number, G::Fusion, 1.0, 100.0, fusion.escapeWeight),
       FS_NUMBER("hedge-ratio", "robust: A* from the start runs this many expansions per escape expansion; 0 off",

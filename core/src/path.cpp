@@ -43,30 +43,15 @@ PathCheck validatePath(const OccupancyGrid& grid, const std::vector<Vec2>& path,
 
 namespace fieldstar {
 
-double segmentClearance(const DistanceField& distance, const Vec2& a, const Vec2& b) {
-  const double length = (b - a).norm();
-  const int samples = std::max(1, int(std::ceil(length * 4.0)));
-  double lowest = distance.rho(a);
-  for (int k = 1; k <= samples; ++k) lowest = std::min(lowest, distance.rho(a + (b - a) * (double(k) / samples)));
-  return lowest;
-}
-
-bool segmentKeepsClearance(const DistanceField& distance, const Vec2& a, const Vec2& b, double required) {
-  const int samples = std::max(1, int(std::ceil((b - a).norm() * 2.0)));
-  for (int k = 1; k < samples; ++k)
-    if (distance.rho(a + (b - a) * (double(k) / samples)) < required) return false;
-  return true;
-}
-
-std::vector<int> shortcutPath(const OccupancyGrid& grid, const DistanceField& distance, const std::vector<Vec2>& path,
-                              double clearance, const CostMap* costs) {
+std::vector<int> shortcutPath(const SearchGraph& graph, const std::vector<Vec2>& path, double clearance,
+                              const CostMap* costs) {
   std::vector<int> kept;
   const int n = int(path.size());
   if (n == 0) return kept;
-  // rho at every path point, and the clearance a shortcut anchor -> j must keep: the smallest rho
-  // of the points it replaces, capped by the parameter.
-  std::vector<double> rho(static_cast<std::size_t>(n));
-  for (int i = 0; i < n; ++i) rho[std::size_t(i)] = distance.rho(path[std::size_t(i)]);
+  // The clearance at every path point, as far as the rule can ask (capped at the parameter), and
+  // the clearance a shortcut anchor -> j must keep: the smallest of the points it replaces.
+  std::vector<double> pointClear(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) pointClear[std::size_t(i)] = graph.pointClearance(path[std::size_t(i)], clearance);
   // With costs: along[i] = the path's cost from path[0] to path[i], so a stretch's cost is a difference.
   std::vector<double> along;
   if (costs != nullptr) {
@@ -77,9 +62,7 @@ std::vector<int> shortcutPath(const OccupancyGrid& grid, const DistanceField& di
   auto sees = [&](int anchor, int j, double replaced) {
     const Vec2& a = path[std::size_t(anchor)];
     const Vec2& b = path[std::size_t(j)];
-    if (!grid.segmentIsFree(a, b)) return false;
-    const double required = std::min(replaced, clearance);
-    if (required > 0.0 && !segmentKeepsClearance(distance, a, b, required)) return false;
+    if (!graph.segmentClear(a, b, std::min(replaced, clearance))) return false;
     // A relative 1e-12 slack: a straight stretch of the path is its own shortcut.
     if (costs != nullptr) {
       const double replacedCost = along[std::size_t(j)] - along[std::size_t(anchor)];
@@ -91,15 +74,15 @@ std::vector<int> shortcutPath(const OccupancyGrid& grid, const DistanceField& di
   // the farthest visible point is found by doubling the reach, then halving the gap; a short
   // linear look beyond catches points that hide only briefly (a wiggle toward a wall).
   constexpr int kLookahead = 6;
-  std::vector<double> prefixMin;  // prefixMin[k] = min rho over path[anchor .. anchor + k]
+  std::vector<double> prefixMin;  // prefixMin[k] = min pointClear over path[anchor .. anchor + k]
   int anchor = 0;
   kept.push_back(0);
   // Each round keeps one point strictly after the anchor: at most n rounds.
   while (anchor < n - 1) {
-    prefixMin.assign(1, rho[std::size_t(anchor)]);
+    prefixMin.assign(1, pointClear[std::size_t(anchor)]);
     auto replacedUpTo = [&](int j) {
       while (int(prefixMin.size()) <= j - anchor)
-        prefixMin.push_back(std::min(prefixMin.back(), rho[std::size_t(anchor) + prefixMin.size()]));
+        prefixMin.push_back(std::min(prefixMin.back(), pointClear[std::size_t(anchor) + prefixMin.size()]));
       return prefixMin[std::size_t(j - anchor)];
     };
     int best = anchor + 1;  // the path's own edge is always allowed

@@ -1,7 +1,10 @@
 // fieldstar: the grid searches' per-map and per-search arrays (fieldstar/search_space.hpp).
 #include "fieldstar/search_space.hpp"
 
+#include "geometry.hpp"
+
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <cstring>
 
@@ -159,6 +162,91 @@ bool SearchGraph::lineOfSight(int x0, int y0, int x1, int y1) const {
   return x0 < x1 ? walkRows(colBits(), colStride_, y0, x0, y1, x1) : walkRows(colBits(), colStride_, y1, x1, y0, x0);
 }
 
+namespace {
+
+// Rounding room for the candidate cells: a cell at exactly the clearance is still looked at.
+constexpr double kSlack = 1e-9;
+
+/// The blocked cells among bits lo..hi of a padded bit row (1 = free), lowest first: calls
+/// `f(position)` for each until it returns true; returns whether one did.
+template <class F>
+bool anyBlocked(const std::uint64_t* row, std::int64_t lo, std::int64_t hi, F&& f) {
+  for (std::int64_t w = lo >> 6; w <= hi >> 6; ++w) {
+    std::uint64_t blocked = ~row[w];
+    if (w == lo >> 6) blocked &= ~std::uint64_t(0) << (lo & 63);
+    if (w == hi >> 6) blocked &= ~std::uint64_t(0) >> (63 - (hi & 63));
+    while (blocked != 0) {
+      if (f(w * 64 + __builtin_ctzll(blocked))) return true;
+      blocked &= blocked - 1;
+    }
+  }
+  return false;
+}
+
+/// The segment's coordinate `u` over the part where its other coordinate `v` lies in [v0, v1]
+/// (clamped to the segment), as [lo, hi].
+void spanOver(double ua, double va, double ub, double vb, double v0, double v1, double& lo, double& hi) {
+  if (std::abs(vb - va) < 1e-12) {
+    lo = std::min(ua, ub), hi = std::max(ua, ub);
+    return;
+  }
+  const double t0 = std::clamp((v0 - va) / (vb - va), 0.0, 1.0), t1 = std::clamp((v1 - va) / (vb - va), 0.0, 1.0);
+  const double u0 = ua + t0 * (ub - ua), u1 = ua + t1 * (ub - ua);
+  lo = std::min(u0, u1), hi = std::max(u0, u1);
+}
+
+}  // namespace
+
+bool SearchGraph::segmentClear(const Vec2& a, const Vec2& b, double clearance) const {
+  if (!a.allFinite() || !b.allFinite() || !(clearance >= 0.0) || !std::isfinite(clearance)) return false;
+  const double w = width_, h = height_;
+  if (std::min(a.x(), b.x()) < -0.5 || std::max(a.x(), b.x()) > w - 0.5 || std::min(a.y(), b.y()) < -0.5 ||
+      std::max(a.y(), b.y()) > h - 0.5)
+    return false;
+  // Walk the lines of cells across the segment's shorter extent: rows when it is flatter than 45
+  // degrees, else columns (the transposed bits). In coordinates (u along the line, v across).
+  const bool flat = std::abs(b.y() - a.y()) <= std::abs(b.x() - a.x());
+  const double ua = flat ? a.x() : a.y(), va = flat ? a.y() : a.x(), ub = flat ? b.x() : b.y(), vb = flat ? b.y() : b.x();
+  const std::uint64_t* lines = flat ? rowBits() : colBits();
+  const std::size_t stride = flat ? rowStride_ : colStride_;
+  const std::int64_t uCount = flat ? width_ : height_, vCount = flat ? height_ : width_;
+  // Outside cells (the padding ring) are obstacles only when a clearance is asked for.
+  const std::int64_t ring = clearance > 0.0 ? 1 : 0;
+  const double reach = clearance + 0.5 + kSlack;
+  const std::int64_t v0 = std::max<std::int64_t>(-ring, std::int64_t(std::ceil(std::min(va, vb) - reach)));
+  const std::int64_t v1 = std::min<std::int64_t>(vCount - 1 + ring, std::int64_t(std::floor(std::max(va, vb) + reach)));
+  auto tooClose = [&](std::int64_t u, std::int64_t v) {
+    const int cx = int(flat ? u : v), cy = int(flat ? v : u);
+    return clearance > 0.0 ? geometry::segmentToSquare(a, b, cx, cy) < clearance : geometry::segmentMeetsSquare(a, b, cx, cy);
+  };
+  for (std::int64_t v = v0; v <= v1; ++v) {
+    double lo, hi;
+    spanOver(ua, va, ub, vb, double(v) - reach, double(v) + reach, lo, hi);
+    const std::int64_t u0 = std::max<std::int64_t>(-ring, std::int64_t(std::ceil(lo - reach)));
+    const std::int64_t u1 = std::min<std::int64_t>(uCount - 1 + ring, std::int64_t(std::floor(hi + reach)));
+    if (u0 > u1) continue;
+    const std::uint64_t* line = lines + std::size_t(v + 1) * stride;
+    if (anyBlocked(line, u0 + 1, u1 + 1, [&](std::int64_t bit) { return tooClose(bit - 1, v); })) return false;
+  }
+  return true;
+}
+
+double SearchGraph::pointClearance(const Vec2& p, double limit) const {
+  if (!p.allFinite() || !grid_->pointIsFree(p)) return 0.0;
+  double best = std::min(limit, std::min({p.x() + 0.5, double(width_) - 0.5 - p.x(), p.y() + 0.5, double(height_) - 0.5 - p.y()}));
+  const double reach = best + 0.5 + kSlack;
+  const std::int64_t y0 = std::max<std::int64_t>(0, std::int64_t(std::ceil(p.y() - reach)));
+  const std::int64_t y1 = std::min<std::int64_t>(height_ - 1, std::int64_t(std::floor(p.y() + reach)));
+  const std::int64_t x0 = std::max<std::int64_t>(0, std::int64_t(std::ceil(p.x() - reach)));
+  const std::int64_t x1 = std::min<std::int64_t>(width_ - 1, std::int64_t(std::floor(p.x() + reach)));
+  for (std::int64_t y = y0; y <= y1 && x0 <= x1; ++y)
+    anyBlocked(rowBits() + std::size_t(y + 1) * rowStride_, x0 + 1, x1 + 1, [&](std::int64_t bit) {
+      best = std::min(best, geometry::pointToSquare(p, int(bit - 1), int(y)));
+      return false;
+    });
+  return best;
+}
+
 // ---------------------------------------------------------------------------------------------
 // Records
 
@@ -204,6 +292,14 @@ SearchGraph& SearchWorkspace::graph(const OccupancyGrid& grid, bool bits) {
   g->refresh();
   if (bits) g->buildBits();
   return *g;
+}
+
+SearchGraph* graphFor(const OccupancyGrid& grid, SearchWorkspace* workspace, bool bits, std::unique_ptr<SearchGraph>& own) {
+  if (workspace != nullptr) return &workspace->graph(grid, bits);
+  if (!own || &own->grid() != &grid) own = std::make_unique<SearchGraph>(grid);
+  own->refresh();
+  if (bits) own->buildBits();
+  return own.get();
 }
 
 namespace {

@@ -16,7 +16,7 @@ constexpr double kSettled = 1e-3;
 constexpr int kSlideBisections = 8;
 
 bool clearSegment(const ShortenContext& c, const Vec2& a, const Vec2& b, double required) {
-  return c.grid->segmentIsFree(a, b) && (required <= 0.0 || segmentKeepsClearance(*c.distance, a, b, required));
+  return c.graph->segmentClear(a, b, required);
 }
 
 double stretchCost(const ShortenContext& c, const Vec2& a, const Vec2& v, const Vec2& b) {
@@ -60,7 +60,8 @@ double slideVertices(const ShortenContext& c, std::vector<Vec2>& path) {
     const Vec2 target = nearestOnSegment(a, b, v);
     if ((target - v).norm() < kSettled) continue;
     // The slid vertex keeps what the stretch a-v-b kept (its ends' clearance, capped).
-    const double required = std::min({c.clearance, c.distance->rho(a), c.distance->rho(v), c.distance->rho(b)});
+    const double required = std::min({c.graph->pointClearance(a, c.clearance), c.graph->pointClearance(v, c.clearance),
+                                      c.graph->pointClearance(b, c.clearance)});
     const double before = c.costs != nullptr ? stretchCost(c, a, v, b) : 0.0;
     auto allowed = [&](double t) {
       const Vec2 p = v + t * (target - v);
@@ -90,7 +91,7 @@ bool shortenPath(const ShortenContext& c, Shortening mode, std::vector<Vec2>& pa
   // Each round drops what the line of sight allows; taut rounds then slide the vertices. A round
   // that neither drops nor moves anything is the fixpoint.
   for (int round = 0; round < (mode == Shortening::Taut ? kTautRounds : 1); ++round) {
-    const std::vector<int> kept = shortcutPath(*c.grid, *c.distance, path, c.clearance, c.costs);
+    const std::vector<int> kept = shortcutPath(*c.graph, path, c.clearance, c.costs);
     const bool dropped = kept.size() < path.size();
     if (dropped) keepPoints(kept, path, segments);
     if (mode != Shortening::Taut) break;

@@ -81,6 +81,7 @@ TEST_CASE("the robust escape stops at the first expanded cell outside the basin,
   World w(s.grid, s.config.field);
   PlannerConfig robust = s.config;
   robust.fusion.hedgeRatio = 0.0;  // the escape alone
+  robust.fusion.search = HybridSearch::AStar;  // every cell it expands is asked (JPS: the next test)
   FusionPlanner hybrid(w.grid(), w.distance(), robust);
   Recorder rec;
   hybrid.setEventSink(&rec);
@@ -124,6 +125,56 @@ TEST_CASE("the robust escape stops at the first expanded cell outside the basin,
   CHECK(escape.size() < std::size_t(full.expansions));
 }
 
+TEST_CASE("a JPS escape borders at the first route cell outside the basin that passes the tests", "[fusion][escape]") {
+  // Jump Point Search asks only its jump points: the route between them is walked afterwards, as
+  // Algorithm 2 walks a route, so the border is still the first route cell the rule accepts.
+  for (const char* name : {"utrap", "case2"}) {
+    INFO(name);
+    const auto s = scenario(name);
+    World w(s.grid, s.config.field);
+    PlannerConfig robust = s.config;
+    robust.fusion.hedgeRatio = 0.0;
+    robust.fusion.search = HybridSearch::Jps;
+    const auto hybrid = makePlanner(Algorithm::Hybrid, w, robust);
+    const PlanResult& r = hybrid->plan(queryOf(s));
+    REQUIRE(r.status == Status::Reached);
+    requireValid(s.grid, r, queryOf(s));
+    // The first escape: from its minimum to its border, along the route it appended.
+    const auto handoff = std::find_if(r.events.begin(), r.events.end(), [](const Event& e) { return e.type == EventType::HandoffToAStar; });
+    const auto borderAt = std::find_if(handoff, r.events.end(), [](const Event& e) { return e.type == EventType::BorderPoint; });
+    REQUIRE(handoff != r.events.end());
+    REQUIRE(borderAt != r.events.end());
+    const Vec2 minimum = handoff->at, border = borderAt->at;
+    BasinMap basins(w.grid());
+    const PotentialField field(w.distance(), robust.field, centreOf(s.goal));
+    basins.reset(field);
+    const std::uint32_t cup = basins.sinkOf(cellOf(minimum));
+    CHECK(basins.sinkOf(cellOf(border)) != cup);
+    CHECK(directionScore(field.force(border), centreOf(s.goal) - border) >= robust.modifiedAStar.borderMinScore);
+    // The escape's route is the A* segment after the minimum: every cell of it before the border
+    // is either in the cup, too close to the minimum, or fails the direction test.
+    ModifiedAStarPlanner escape(w.grid(), w.distance(), robust.field, robust.astar, robust.modifiedAStar);
+    AStarParams greedy = robust.astar;
+    greedy.heuristicWeight *= robust.fusion.escapeWeight;
+    escape.setAStarParams(greedy);
+    escape.setSearchKind(SearchKind::JumpPoint);
+    REQUIRE(escape.plan(Query{minimum, centreOf(s.goal)}).status == Status::Reached);
+    const std::vector<Vec2>& route = escape.route();
+    const auto at = std::find_if(route.begin(), route.end(), [&](const Vec2& p) { return (p - border).norm() < 1e-9; });
+    REQUIRE(at != route.end());
+    for (auto p = route.begin() + 1; p != at; ++p) {
+      const bool inCup = basins.sinkOf(cellOf(*p)) == cup;
+      const bool near = (*p - minimum).norm() < robust.modifiedAStar.minBorderDistance;
+      const bool directed = directionScore(field.force(*p), centreOf(s.goal) - *p) >= robust.modifiedAStar.borderMinScore;
+      const std::uint32_t sink = basins.sinkOf(cellOf(*p));
+      const bool progress = sink == basins.sinkOf(cellOf(centreOf(s.goal))) ||
+                            (minimum - centreOf(s.goal)).norm() - (centreOf(basins.cellAt(sink)) - centreOf(s.goal)).norm() >=
+                                robust.fusion.minimumProgress;
+      CHECK((inCup || near || !directed || !progress));
+    }
+  }
+}
+
 TEST_CASE("the A* hedge bounds the work and the certificate bounds the length", "[fusion][hedge]") {
   // A maze: APF is lost in it, so the escapes cost more than half an A* and the hedge wins.
   const OccupancyGrid m = maze(12, 12, 3, 1, 11);
@@ -164,16 +215,19 @@ TEST_CASE("the A* hedge bounds the work and the certificate bounds the length", 
 }
 
 TEST_CASE("line-of-sight shortening keeps the path valid and the clearance rule", "[path][shorten]") {
+  std::size_t shortcuts = 0;
   for (std::uint64_t seed = 1; seed <= 40; ++seed) {
     const fsref::TrapMap t = fsref::trapMap(seed);
     World w(t.grid);
+    SearchGraph graph(w.grid());
+    graph.buildBits();
     const Query q{centreOf(t.start), centreOf(t.goal)};
     AStarPlanner astar(w.grid());
     const PlanResult& a = astar.plan(q);
     if (a.status != Status::Reached) continue;
     INFO("seed " << seed);
     for (double clearance : {0.0, 0.5, 2.0}) {
-      const std::vector<int> kept = shortcutPath(w.grid(), w.distance(), a.path, clearance);
+      const std::vector<int> kept = shortcutPath(graph, a.path, clearance);
       REQUIRE(kept.front() == 0);
       REQUIRE(kept.back() == int(a.path.size()) - 1);
       std::vector<Vec2> shortened;
@@ -188,12 +242,44 @@ TEST_CASE("line-of-sight shortening keeps the path valid and the clearance rule"
       for (std::size_t k = 1; k < kept.size(); ++k) {
         if (kept[k] == kept[k - 1] + 1) continue;  // an edge of the original path
         double replaced = std::numeric_limits<double>::infinity();
-        for (int i = kept[k - 1]; i <= kept[k]; ++i) replaced = std::min(replaced, w.distance().rho(a.path[std::size_t(i)]));
-        // Sampled every half cell by the shortener, every quarter cell here: allow the difference.
-        CHECK(segmentClearance(w.distance(), shortened[k - 1], shortened[k]) >= std::min(replaced, clearance) - 0.25);
+        for (int i = kept[k - 1]; i <= kept[k]; ++i) replaced = std::min(replaced, pointClearance(w.grid(), a.path[std::size_t(i)]));
+        // Exact distances on both sides (clearance.hpp): no slack.
+        CHECK(segmentClearance(w.grid(), shortened[k - 1], shortened[k]) >= std::min(replaced, clearance) - 1e-9);
+        ++shortcuts;
       }
     }
   }
+  CHECK(shortcuts > 100);
+}
+
+TEST_CASE("SearchGraph's clearance tests are the exact distances of clearance.hpp", "[path][shorten]") {
+  std::uint64_t state = 99;
+  auto next = [&]() {
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    return double(state >> 11) / double(1ull << 53);
+  };
+  const fsref::TrapMap t = fsref::trapMap(3);
+  SearchGraph graph(t.grid);
+  graph.buildBits();
+  const double w = t.grid.width(), h = t.grid.height();
+  int near = 0, far = 0;
+  for (int k = 0; k < 20000; ++k) {
+    const Vec2 a(next() * w - 0.5, next() * h - 0.5);
+    const Vec2 b = k % 2 ? Vec2(next() * w - 0.5, next() * h - 0.5) : Vec2(a + Vec2(next() * 6 - 3, next() * 6 - 3));
+    const double c = k % 3 == 0 ? 0.0 : next() * 1.5;
+    const double limit = 1.0 + next();
+    INFO("(" << a.x() << "," << a.y() << ") -> (" << b.x() << "," << b.y() << ") clearance " << c);
+    CHECK(graph.pointClearance(a, limit) == Approx(pointClearance(t.grid, a, limit)).margin(1e-12));
+    if (!t.grid.pointIsFree(a) || !t.grid.pointIsFree(b)) continue;
+    const bool expected = c == 0.0 ? t.grid.segmentIsFree(a, b) : segmentClearance(t.grid, a, b) >= c;
+    // At the boundary itself the two may round differently.
+    const double exact = segmentClearance(t.grid, a, b);
+    if (c > 0.0 && std::abs(exact - c) < 1e-9) continue;
+    CHECK(graph.segmentClear(a, b, c) == expected);
+    (expected ? far : near) += 1;
+  }
+  CHECK(near > 1000);
+  CHECK(far > 1000);
 }
 
 TEST_CASE("robust results: raw_length before shortening, shortened and certified events", "[fusion][shorten]") {

@@ -240,7 +240,7 @@ TEST_CASE("event sinks get high-volume events only on request, results keep the 
   a.setEventSink(&quiet);
   b.setEventSink(&loud);
   const PlanResult ra = a.plan(queryOf(s));
-  b.plan(queryOf(s));
+  const PlanResult rb = b.plan(queryOf(s));
   for (const Event& e : quiet.events) REQUIRE_FALSE(isHighVolume(e.type));
   for (const Event& e : ra.events) REQUIRE_FALSE(isHighVolume(e.type));
   long steps = 0, expanded = 0;
@@ -249,7 +249,8 @@ TEST_CASE("event sinks get high-volume events only on request, results keep the 
     expanded += e.type == EventType::NodeExpanded;
   }
   REQUIRE(steps > 100);
-  REQUIRE(expanded > 100);
+  REQUIRE(expanded > 0);
+  REQUIRE(expanded == rb.expansions);  // every expansion of every search, the hedge's too
   REQUIRE(quiet.events.back().type == EventType::Finished);
   REQUIRE(quiet.events.back().algorithm == Algorithm::Hybrid);
   // The sink saw what the result recorded, in the same order.
@@ -271,4 +272,46 @@ TEST_CASE("fusion parameters are validated", "[fusion]") {
   REQUIRE_THROWS_WITH(FusionPlanner(w.grid(), w.distance(), c), Catch::Contains("border-score"));
   FusionPlanner ok(w.grid(), w.distance());
   REQUIRE(ok.plan(Query{Vec2(0, 0), Vec2(1e9, 0)}).status == Status::InvalidGoal);
+}
+
+TEST_CASE("every slicing of a hybrid run passes through the same states", "[fusion][step]") {
+  // A slice stops at the first state whose work reaches its end (the hedge's work included), so
+  // "step until the work reaches k" gives one state whatever the slices: the page's replay shows it.
+  const auto s = scenario("case2");
+  World w(s.grid, s.config.field);
+  for (HybridSearch engine : {HybridSearch::Jps, HybridSearch::AStar}) {
+    PlannerConfig c = s.config;
+    c.fusion.search = engine;
+    INFO(hybridSearchName(engine));
+    const auto whole = makePlanner(Algorithm::Hybrid, w, c);
+    const PlanResult full = whole->plan(queryOf(s));
+    const std::int64_t total = full.iterations + full.expansions;
+    REQUIRE(total > 400);
+    auto workOf = [](const PlanResult& r) { return r.iterations + r.expansions; };
+    int compared = 0;
+    for (std::int64_t k = 1; k < total; k += 1 + total / 150) {
+      std::vector<PlanResult> states;
+      for (std::int64_t cap : {std::int64_t(1) << 40, std::int64_t(7), std::int64_t(1)}) {
+        const auto p = makePlanner(Algorithm::Hybrid, w, c);
+        p->reset(queryOf(s));
+        for (int guard = 0; guard < 1000000 && !p->finished() && workOf(p->result()) < k; ++guard)
+          p->step(std::min(cap, k - workOf(p->result())));
+        states.push_back(p->result());
+      }
+      for (std::size_t i = 1; i < states.size(); ++i) {
+        INFO("k " << k << " slicing " << i);
+        REQUIRE(workOf(states[i]) == workOf(states[0]));
+        REQUIRE(states[i].path == states[0].path);
+        REQUIRE(states[i].events.size() == states[0].events.size());
+      }
+      ++compared;
+    }
+    CHECK(compared > 100);
+    // And the final result is the one-shot run's.
+    const auto sliced = makePlanner(Algorithm::Hybrid, w, c);
+    sliced->reset(queryOf(s));
+    for (int guard = 0; guard < 10000000 && !sliced->finished(); ++guard) sliced->step(3);
+    CHECK(sliced->result().path == full.path);
+    CHECK(workOf(sliced->result()) == total);
+  }
 }

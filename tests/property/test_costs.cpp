@@ -163,7 +163,8 @@ TEST_CASE("costs: shortcuts under costs never make a path dearer (the cost-blind
     const PlanResult& r = astar.plan(q);
     if (r.status != Status::Reached || r.path.size() < 3) continue;
     ++routes;
-    const DistanceField distance(m.grid);
+    SearchGraph graph(m.grid);
+    graph.buildBits();
     auto costOf = [&](const std::vector<int>& kept) {
       std::vector<Vec2> path;
       for (int i : kept) path.push_back(r.path[std::size_t(i)]);
@@ -171,8 +172,8 @@ TEST_CASE("costs: shortcuts under costs never make a path dearer (the cost-blind
       return pathCost(path, &costs);
     };
     const double before = pathCost(r.path, &costs);
-    const std::vector<int> aware = shortcutPath(m.grid, distance, r.path, 0.0, &costs);
-    const std::vector<int> blind = shortcutPath(m.grid, distance, r.path, 0.0);
+    const std::vector<int> aware = shortcutPath(graph, r.path, 0.0, &costs);
+    const std::vector<int> blind = shortcutPath(graph, r.path, 0.0);
     INFO("seed " << seed);
     REQUIRE(costOf(aware) <= before * (1.0 + 1e-9));
     if (aware.size() < r.path.size()) ++shortened;

@@ -136,10 +136,22 @@ TEST_CASE("random trap maps: planners agree with Dijkstra and with each other", 
     }
     checkReachedValid(g, h, q, "robust hybrid");
     {
-      // The work bound: every expansion of every search the hybrid ran, against one A*.
-      INFO("robust hybrid expansions " << h.expansions << ", A* " << a8.expansions);
-      CHECK(double(h.expansions) <= 1.5 * double(a8.expansions));
-      if (a8.expansions > 0) maxWorkRatio = std::max(maxWorkRatio, double(h.expansions) / double(a8.expansions));
+      // The work bound: every expansion of every search the hybrid ran (on JPS, the default
+      // engine), against one run of that engine alone.
+      INFO("robust hybrid expansions " << h.expansions << ", JPS " << j.expansions);
+      CHECK(double(h.expansions) <= 1.5 * double(j.expansions));
+      if (j.expansions > 0) maxWorkRatio = std::max(maxWorkRatio, double(h.expansions) / double(j.expansions));
+    }
+    if (i % 4 == 0) {
+      // The same bound on the A* engine, against one A*.
+      PlannerConfig onAStar = robust;
+      onAStar.fusion.search = HybridSearch::AStar;
+      FusionPlanner hybridAStar(g, world.distance(), onAStar);
+      const PlanResult& ha = run(hybridAStar, q);
+      INFO("robust hybrid on A*: expansions " << ha.expansions << ", A* " << a8.expansions);
+      if (a8.status == Status::Reached) CHECK(ha.status == Status::Reached);
+      CHECK(double(ha.expansions) <= 1.5 * double(a8.expansions));
+      checkReachedValid(g, ha, q, "robust hybrid on A*");
     }
     if (h.status == Status::Reached && a8.status == Status::Reached && a8.length > 0) {
       INFO("robust hybrid length " << h.length << ", A* " << a8.length);
@@ -183,7 +195,7 @@ TEST_CASE("random trap maps: planners agree with Dijkstra and with each other", 
     << hybridReached << ", paper hybrid reached " << paperReached << ", APF reached " << apfReached
     << ", modified APF reached " << mapfReached << ", robust hybrid mean local minima "
     << double(hybridMinima) / maps << ", max handoffs robust " << maxHandoffs << " / paper " << maxPaperHandoffs
-    << ", max Theta*/A* length ratio " << maxThetaRatio << "; robust hybrid / A*: expansions at most "
+    << ", max Theta*/A* length ratio " << maxThetaRatio << "; robust hybrid: expansions / JPS's at most "
     << maxWorkRatio << ", length mean " << lengthRatioSum / std::max(1, astarReached) << " max " << maxLengthRatio
     << ", A* hedge won " << hedgeWins << " runs";
   WARN(o.str());

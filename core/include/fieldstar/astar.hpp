@@ -27,6 +27,9 @@ class ExpansionTest {
  public:
   virtual ~ExpansionTest() = default;
   virtual bool stopAt(std::uint32_t cellIndex) = 0;
+  /// Asked after each expansion (its neighbours generated): true ends this run() call with
+  /// Running, to be resumed by the next one (the hybrid's slices count its hedge's work too).
+  virtual bool pause() { return false; }
 };
 
 /// What GridSearch runs over the grid.
@@ -108,6 +111,9 @@ class GridSearch {
   /// g + weight * h of the cell expanded last: with weight 1 and a consistent heuristic, a lower
   /// bound on the cost of any route to the goal not found yet [cells; cost x cells with costs].
   double lastExpandedF() const { return double(lastF_) / unit_; }
+  /// A lower bound on the cost of any route to the goal not found yet: the largest of the
+  /// start's heuristic and lastExpandedF() (weight 1, consistent heuristic) [as lastExpandedF()].
+  double lowerBound() const { return double(std::max(lastF_, startH_)) / unit_; }
   /// Cells from the start to the cell the search ended at (after Reached): every cell for A* and
   /// JPS (a JPS route is the jump points joined by their straight and diagonal runs), the
   /// turning points for Theta*.
@@ -145,8 +151,6 @@ class GridSearch {
   Status runJumpPoint(std::int64_t budget, EventSink* sink, Algorithm tag, ExpansionTest* stopAt);
   Status runJumpPointSearch(std::int64_t budget, EventSink* sink, Algorithm tag, ExpansionTest* stopAt);
 
-  /// The graph of `grid` (the workspace's, else one of `own`), current, with bits when asked.
-  SearchGraph* graphOf(const OccupancyGrid& grid, bool bits, std::unique_ptr<SearchGraph>& own);
   void pullString();
   template <Heuristic H, bool Costed = false>
   std::uint64_t heuristicAt(int x, int y) const;
@@ -187,6 +191,7 @@ class GridSearch {
   SearchKind kind_ = SearchKind::AStar;
   bool found_ = false;
   std::uint64_t lastF_ = 0;  ///< [cost units]
+  std::uint64_t startH_ = 0;  ///< the heuristic at the start [cost units]
   std::int64_t expansions_ = 0;
   std::int64_t losChecks_ = 0;
   std::int64_t pullChecks_ = 0;

@@ -90,8 +90,19 @@ enum class FusionMode : std::uint8_t {
 /// "robust", "paper".
 std::string_view fusionModeName(FusionMode m);
 
+/// The grid search under the hybrid's escapes and its hedge.
+enum class HybridSearch : std::uint8_t {
+  AStar,  ///< "astar": A* with the A* parameters (the paper's modified A*)
+  Jps,    ///< "jps": Jump Point Search (8-connected, octile; the same optimum as 8-connected A*)
+};
+/// "astar", "jps".
+std::string_view hybridSearchName(HybridSearch s);
+
 struct FusionParams {
   FusionMode mode = FusionMode::Robust;
+  /// Robust: the engine of the escapes and the hedge (docs/algorithm.md, "search engine"); paper
+  /// mode always runs A*.
+  HybridSearch search = HybridSearch::Jps;
   /// "the Fusion Manager will reduce the repulsive force": the repulsive gain is multiplied by
   /// this while the stretch border -> local minimum is re-planned [1, in (0, 1]].
   double repulsiveGainFactor = 0.5;

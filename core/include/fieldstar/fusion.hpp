@@ -82,6 +82,7 @@ class FusionPlanner : public Planner {
     FusionPlanner* owner = nullptr;
     bool lookForBorder = true;  // false: only the hedge can stop the search
     bool stopAt(std::uint32_t cell) override;
+    bool pause() override;  // the slice's work is done (the hedge's share included)
   };
   /// Ends the hedge once its smallest f proves the path found within length-bound.
   struct Certify : ExpansionTest {
@@ -90,6 +91,8 @@ class FusionPlanner : public Planner {
   };
 
   bool robust() const { return config_.fusion.mode == FusionMode::Robust; }
+  /// The engine of the escapes and the hedge: JPS only when robust mode asks for it.
+  SearchKind searchKind() const;
   /// Planner::emit() with the algorithm that made the event (the hybrid or a sub-planner).
   void emitAs(EventType type, Algorithm algo, const Vec2& at, double value, const Vec2& to = Vec2::Zero());
   void append(const std::vector<Vec2>& points, Algorithm algo);
@@ -109,6 +112,10 @@ class FusionPlanner : public Planner {
   void handleApfResult(const PlanResult& r);
   void onLocalMinimum(const Vec2& m);
   void onAStarFinished();
+  /// Robust: the escape's border rule at a free cell (docs/algorithm.md, "escape search").
+  bool isBorder(std::uint32_t cell);
+  /// Robust: the index of the first point of the escape's route that isBorder() accepts, or -1.
+  int firstBorderOnRoute();
   void acceptBorder(int routeIndex);
   void appendAStarStretch();
   void onStretchFinished();
@@ -125,6 +132,17 @@ class FusionPlanner : public Planner {
   bool isKnownMinimum(const Vec2& p) const;
   bool isKnownSink(std::uint32_t sink) const;
   void absorbCounters(const PlanResult& sub);
+  /// Work of the run so far, live: the finished parts, the active one and the hedge [units].
+  std::int64_t totalWork() const;
+  std::int64_t activeWork() const;
+  /// result_'s counters from the parts.
+  void syncCounters();
+  /// Does at most `units` of the current phase's work (an escape expansion and the hedge's share
+  /// of it are one step); notes when the phase's part finished.
+  void workInPhase(std::int64_t units);
+  /// Takes up the result of the part that finished: the next phase, or the end of the run.
+  void endPhase();
+  static constexpr int kMaxPassesPerSlice = 64;
 
   PlannerConfig config_;
   const DistanceField* distance_;
@@ -151,6 +169,9 @@ class FusionPlanner : public Planner {
   Search search_ = Search::Escape;
   const OccupancyGrid* hedgeGrid_;  // the grid the hedge searches (grid_ unless given)
   GridSearch hedge_;  // robust: A* from the start, advanced by the escapes
+  // The graph (with bits) of the field parts' grid: the shortening's lines of sight and clearance.
+  SearchGraph* shortenGraph_ = nullptr;
+  std::unique_ptr<SearchGraph> ownShortenGraph_;
   bool hedgeStarted_ = false;
   bool hedgeOnly_ = false;  // the field parts' grid refused the start or goal: the hedge plans alone
   // What the certificate bounds: the path's length, or its cost under costs (pathCost) [cells].
@@ -162,6 +183,9 @@ class FusionPlanner : public Planner {
   std::vector<Vec2> rawPath_;               // see rawPath()
   std::int64_t doneIterations_ = 0;
   std::int64_t doneExpansions_ = 0;
+  std::int64_t sliceEnd_ = 0;  // the work at which the current step() slice ends [units]
+  bool phaseEnded_ = false;    // the current phase's part finished; endPhase() not yet run
+  bool hedgeFirst_ = false;    // the A* phase starts with the hedge's share
 };
 
 /// How the first A* stretch of a hybrid run ended, from its events: "border" (a border point

@@ -35,6 +35,11 @@ class ModifiedAStarPlanner : public Planner {
   /// The rule that ends the search at a border cell (not owned; nullptr: the paper's search to
   /// the goal and route walk). Takes effect at the next reset().
   void setStopRule(ExpansionTest* rule) { stopRule_ = rule; }
+  /// The engine of the next reset()'s search (A* or Jump Point Search; prepared when set).
+  void setSearchKind(SearchKind kind) {
+    kind_ = kind;
+    search_.prepare(kind_);
+  }
   void debugDraw(DebugDraw& draw) const override;
 
   /// After Reached: the whole route local minimum -> goal, and the indices of every route point
@@ -55,6 +60,7 @@ class ModifiedAStarPlanner : public Planner {
   AStarParams astar_;
   ModifiedAStarParams params_;
   GridSearch search_;
+  SearchKind kind_ = SearchKind::AStar;
   ExpansionTest* stopRule_ = nullptr;
   std::vector<Vec2> route_;
   std::vector<int> candidates_;

@@ -3,6 +3,7 @@
 
 #include "fieldstar/field.hpp"
 #include "fieldstar/grid.hpp"
+#include "fieldstar/search_space.hpp"
 
 #include <string>
 #include <vector>
@@ -23,23 +24,16 @@ struct PathCheck {
 PathCheck validatePath(const OccupancyGrid& grid, const std::vector<Vec2>& path, const Vec2& start,
                        const Vec2& goal, double tolerance = 1e-6);
 
-/// The clearance of the straight segment a-b: the smallest obstacle distance rho of the distance
-/// field sampled every quarter cell along it, ends included [cells].
-double segmentClearance(const DistanceField& distance, const Vec2& a, const Vec2& b);
-
-/// segmentClearance(a, b) >= required, sampled every half cell and stopping at the first miss:
-/// the clearance rule of the shortening passes.
-bool segmentKeepsClearance(const DistanceField& distance, const Vec2& a, const Vec2& b, double required);
-
 /// Removes detours from a collision-free path with line-of-sight shortcuts (greedy string
 /// pulling): from each kept point, the farthest later point it sees is kept next. A shortcut is
-/// taken only when it touches no blocked cell and keeps a clearance of at least
-/// min(clearance of the points it replaces, `clearance`) [cells], so it never passes closer to an
-/// obstacle than both the path it replaces and the parameter. Returns the indices of the kept
-/// points (first and last always kept); the shortened path is path[kept[0]], path[kept[1]], ...
-/// With terrain costs (not null) a shortcut must also cost no more than the stretch it replaces
-/// (pathCost), so the shortened path is never dearer than the original.
-std::vector<int> shortcutPath(const OccupancyGrid& grid, const DistanceField& distance, const std::vector<Vec2>& path,
-                              double clearance, const CostMap* costs = nullptr);
+/// taken only when it touches no blocked cell of the graph's grid and keeps a clearance of at
+/// least min(clearance of the points it replaces, `clearance`) [cells], exactly (clearance.hpp's
+/// distances): it never passes closer to an obstacle than both the path it replaces and the
+/// parameter. Returns the indices of the kept points (first and last always kept); the shortened
+/// path is path[kept[0]], path[kept[1]], ... With terrain costs (not null) a shortcut must also
+/// cost no more than the stretch it replaces (pathCost), so the shortened path is never dearer.
+/// The graph needs its bits (SearchGraph::buildBits).
+std::vector<int> shortcutPath(const SearchGraph& graph, const std::vector<Vec2>& path, double clearance,
+                              const CostMap* costs = nullptr);
 
 }  // namespace fieldstar

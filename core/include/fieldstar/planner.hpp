@@ -22,6 +22,7 @@ namespace fieldstar {
 class CostMap;
 class DebugDraw;
 class DistanceField;
+class SearchGraph;
 
 /// A contiguous run of path points made by one algorithm: path[first..last], inclusive.
 struct Segment {
@@ -49,12 +50,11 @@ struct PlanResult {
   int countEvents(EventType t) const;
 };
 
-/// What a shortening pass (fieldstar/shorten.hpp) works with: the grid whose cells the segments
-/// must not touch, the distance field of the clearance rule and the costs (nullptr: uniform).
-/// Not owned.
+/// What a shortening pass (fieldstar/shorten.hpp) works with: the search graph (with its bits)
+/// of the grid whose cells the segments must not touch and whose blocked cells the clearance
+/// rule measures from, and the costs (nullptr: uniform). Not owned.
 struct ShortenContext {
-  const OccupancyGrid* grid = nullptr;
-  const DistanceField* distance = nullptr;
+  const SearchGraph* graph = nullptr;
   const CostMap* costs = nullptr;
   double clearance = 0.5;  ///< ShortenParams::clearance [cells]
 };

@@ -22,6 +22,8 @@ namespace fieldstar {
 template <class T>
 using CellArray = std::vector<T, detail::BigAllocator<T>>;
 
+class SearchWorkspace;
+
 /// The legal moves and the bit rows of one grid. Rebuilt by refresh() when the grid changed
 /// (revision or size); read-only between refreshes, so searches on several threads may share it
 /// once it is refreshed and its bits are built (SearchWorkspace does both under its lock).
@@ -53,6 +55,15 @@ class SearchGraph {
   /// for cell centres; needs buildBits(). Walks the rows (or columns) the segment crosses with
   /// integer arithmetic and tests each row's run of cells 64 at a time.
   bool lineOfSight(int x0, int y0, int x1, int y1) const;
+  /// For any segment: true when it stays in the map and no blocked cell (closed square) comes
+  /// closer than `clearance` to it; with clearance 0, when it touches no blocked cell
+  /// (OccupancyGrid::segmentIsFree's rule). For clearance > 0 the map's edge counts as an
+  /// obstacle. Exact distances (clearance.hpp's), tested only for the blocked cells the bit rows
+  /// show near the segment; needs buildBits().
+  bool segmentClear(const Vec2& a, const Vec2& b, double clearance) const;
+  /// min(limit, the exact distance from p to the nearest blocked cell or the map's edge); 0 in a
+  /// blocked cell or outside. Scans only the cells within `limit` (which must be finite) [cells].
+  double pointClearance(const Vec2& p, double limit) const;
 
   /// Memory of the moves [bytes per cell]; the bits add 2 bits per cell.
   static constexpr std::size_t bytesPerCell() { return sizeof(std::uint8_t); }
@@ -68,6 +79,10 @@ class SearchGraph {
   std::vector<std::uint64_t> rowBits_, colBits_;
   std::size_t rowStride_ = 0, colStride_ = 0;
 };
+
+/// The graph of `grid`: the workspace's when there is one, else `own` (made or remade for that
+/// grid), refreshed, with its bits when `bits`.
+SearchGraph* graphFor(const OccupancyGrid& grid, SearchWorkspace* workspace, bool bits, std::unique_ptr<SearchGraph>& own);
 
 /// One item of a grid search's open list (a binary heap with decrease-key).
 struct SearchHeapItem {
@@ -110,8 +125,6 @@ struct BasinRecords {
   void fit(std::size_t cells);
   std::size_t cells() const { return sink.size(); }
 };
-
-class SearchWorkspace;
 
 /// Records on loan from a workspace (given back when the lease ends), or owned when there is no
 /// workspace.

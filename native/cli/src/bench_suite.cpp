@@ -149,13 +149,16 @@ void strongAStarTaut(PlannerConfig& c) {
   c.shorten.mode = Shortening::Taut;
 }
 void asGiven(PlannerConfig&) {}
+void hybridOnAStar(PlannerConfig& c) { c.fusion.search = HybridSearch::AStar; }
+void hybridOnJps(PlannerConfig& c) { c.fusion.search = HybridSearch::Jps; }
 
 /// The rows, baselines first; the optimum every length is divided by is the first row's.
 constexpr Contender kContenders[] = {
     {"astar", Algorithm::AStar, strongAStar},       {"astar-ps", Algorithm::AStar, strongAStarPs},
     {"jps", Algorithm::Jps, strongAStar},           {"jps-ps", Algorithm::Jps, strongAStarPs},
     {"theta", Algorithm::ThetaStar, strongAStar},   {"astar-taut", Algorithm::AStar, strongAStarTaut},
-    {"hybrid", Algorithm::Hybrid, asGiven},
+    {"hybrid", Algorithm::Hybrid, asGiven},         {"hybrid-astar", Algorithm::Hybrid, hybridOnAStar},
+    {"hybrid-jps", Algorithm::Hybrid, hybridOnJps},
 };
 constexpr const char* kDefaultRows = "astar,astar-ps,jps,jps-ps,theta,hybrid";
 

@@ -113,7 +113,8 @@ int run(int argc, char** argv) {
   benchCmd->add_flag("!--no-bundled", bench.bundled, "suite: leave out the bundled maps");
   benchCmd->add_option("--planners", bench.planners,
                        "suite: the rows, comma-separated: astar, astar-ps, jps, jps-ps, theta, astar-taut, hybrid "
-                       "(default all but astar-taut)")
+                       "(as the flags say), hybrid-astar, hybrid-jps (search astar / jps); default astar, astar-ps, "
+                       "jps, jps-ps, theta, hybrid")
       ->type_name("LIST");
   benchCmd->add_option("--queries", bench.queries,
                        "suite: at most N queries per map, spread over the .scen (0 = all; default 200)")
