@@ -9,10 +9,10 @@ endif()
 
 add_executable(fieldstar_cli
   src/main.cpp src/common.cpp src/report.cpp src/plan.cpp src/batch.cpp src/bench.cpp src/bench_suite.cpp
-  src/scenarios.cpp src/simulate.cpp src/budget.cpp)
+  src/scenarios.cpp src/simulate.cpp)
 set_target_properties(fieldstar_cli PROPERTIES OUTPUT_NAME fieldstar)
 target_include_directories(fieldstar_cli PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/src")
-target_link_libraries(fieldstar_cli PRIVATE fieldstar::core fieldstar::io fieldstar::assets CLI11::CLI11
+target_link_libraries(fieldstar_cli PRIVATE fieldstar::core fieldstar::io fieldstar::assets fieldstar::run CLI11::CLI11
                       nlohmann_json::nlohmann_json fieldstar_warnings)
 target_compile_definitions(fieldstar_cli PRIVATE FIELDSTAR_VERSION="${PROJECT_VERSION}")
 include(GNUInstallDirs)

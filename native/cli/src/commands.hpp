@@ -57,14 +57,10 @@ int runBench(const BenchOptions& options);
 /// `bench --suite movingai` (called by runBench).
 int runBenchSuite(const BenchOptions& options);
 
-/// --max-memory MB of plan, batch and bench: a positive, finite number; throws UsageError.
-void requireMemoryFlag(double maxMemoryMB);
-/// What the readers may allocate for a run of `algorithm` under --max-memory: a map header the
-/// run could not afford, or a file larger than the budget, is refused before it is allocated.
-io::ReadLimits readLimitsFor(Algorithm algorithm, double maxMemoryMB);
-/// --scenario of plan and simulate: a built-in name, else a scenario .json file; a name that is
-/// neither gets the built-in loader's error, which lists the names (io::ReadError).
-io::Scenario loadScenarioFlag(const std::string& nameOrFile, const io::ReadLimits& limits);
+// The --max-memory budget and the scenario names (fieldstar/run.hpp).
+using run::loadScenarioFlag;
+using run::readLimitsFor;
+using run::requireMemoryFlag;
 
 struct SimulateOptions {
   PlannerFlags planner;

@@ -1,12 +1,9 @@
 // fieldstar CLI: shared helpers.
 #include "common.hpp"
 
-#include "fieldstar/io/costmap.hpp"
-
 #include <unistd.h>
 
 #include <cerrno>
-#include <cmath>
 #include <cstdarg>
 #include <cstdio>
 #include <cstdlib>
@@ -14,59 +11,6 @@
 #include <iostream>
 
 namespace fieldstar::cli {
-
-Algorithm parseAlgorithmFlag(const std::string& value) {
-  for (Algorithm a : {Algorithm::AStar, Algorithm::Apf, Algorithm::ModifiedApf, Algorithm::Hybrid, Algorithm::ThetaStar,
-                      Algorithm::Jps})
-    if (algorithmName(a) == value) return a;
-  throw UsageError("--algo '" + value + "': unknown algorithm (astar, apf, modified-apf, hybrid, theta, jps)");
-}
-
-void PlannerFlags::give(std::string_view name, std::string text) {
-  const auto& table = parameterTable();
-  const ParameterInfo* p = findParameter(name);
-  if (p == nullptr) return;
-  const std::size_t i = std::size_t(p - table.data());
-  values.resize(table.size());
-  given.resize(table.size(), false);
-  values[i] = std::move(text);
-  given[i] = true;
-}
-
-PlannerConfig applyFlags(PlannerConfig config, const PlannerFlags& flags) {
-  const auto& table = parameterTable();
-  for (std::size_t i = 0; i < table.size() && i < flags.values.size(); ++i) {
-    if (i >= flags.given.size() || !flags.given[i]) continue;
-    const std::string name(table[i].name);
-    const std::string& text = flags.values[i];
-    try {
-      setParameterText(config, name, text);
-    } catch (const std::invalid_argument& e) {
-      // setParameterText says "parameter NAME: TEXT why" (names quoted); keep the why.
-      std::string why = e.what();
-      for (const std::string& prefix : {"parameter " + name + ": '" + text + "' ", "parameter " + name + ": " + text + " "})
-        if (why.compare(0, prefix.size(), prefix) == 0) why = why.substr(prefix.size());
-      throw UsageError("--" + name + " '" + text + "': " + why);
-    }
-  }
-  try {
-    validate(config);
-  } catch (const std::invalid_argument& e) {
-    throw UsageError(std::string("invalid configuration: ") + e.what());
-  }
-  return config;
-}
-
-bool parseDouble(const std::string& text, double& out) {
-  if (text.empty() || std::isspace(static_cast<unsigned char>(text.front()))) return false;
-  const char* begin = text.c_str();
-  char* end = nullptr;
-  errno = 0;
-  const double v = std::strtod(begin, &end);
-  if (end != begin + text.size()) return false;
-  out = v;  // overflow gives +-inf (refused later as not finite), underflow a denormal or 0
-  return true;
-}
 
 Cell parseCellFlag(const std::string& flag, const std::string& value) {
   const auto comma = value.find(',');
@@ -86,23 +30,6 @@ Cell parseCellFlag(const std::string& flag, const std::string& value) {
   if (comma == std::string::npos || !parseInt(value.substr(0, comma), c.x) || !parseInt(value.substr(comma + 1), c.y))
     throw UsageError(flag + " '" + value + "': expected X,Y with integer cell coordinates (x = column, y = row)");
   return c;
-}
-
-void requireFreeCell(const OccupancyGrid& grid, Cell c, const std::string& what) {
-  if (!grid.inBounds(c))
-    throw UsageError(what + " " + cellText(c) + " is outside the " + std::to_string(grid.width()) + "x" +
-                     std::to_string(grid.height()) + " map");
-  if (grid.blocked(c)) throw UsageError(what + " " + cellText(c) + " is on an obstacle");
-}
-
-void applyCostsFlag(World& world, const std::string& path, const io::ReadLimits& limits) {
-  if (path.empty()) return;
-  CostMap costs = io::loadCostMap(path, limits);
-  try {
-    world.setCosts(std::move(costs));
-  } catch (const std::invalid_argument& e) {
-    throw UsageError("--costs " + path + ": " + e.what());
-  }
 }
 
 int exitCodeFor(Status s) {
@@ -128,8 +55,6 @@ std::string format(const char* fmt, ...) {
   va_end(args);
   return out;
 }
-
-std::string cellText(Cell c) { return "(" + std::to_string(c.x) + "," + std::to_string(c.y) + ")"; }
 
 Output::Output(const std::string& path) : path_(path), stdout_(&std::cout) {
   if (path.empty() || path == "-") return;

@@ -3,72 +3,30 @@
 #include "report.hpp"
 #include "svg.hpp"
 
-#include "fieldstar/assets.hpp"
-#include "fieldstar/io/costmap.hpp"
-#include "fieldstar/io/files.hpp"
+#include "fieldstar/run.hpp"
 
-#include <algorithm>
-#include <cmath>
+#include <memory>
 
 namespace fieldstar::cli {
-
-namespace {
-
-double positiveSeconds(const std::string& flag, const std::string& text) {
-  double v = 0.0;
-  if (!parseDouble(text, v) || !std::isfinite(v) || !(v > 0.0))
-    throw UsageError(flag + " '" + text + "': must be a positive number of seconds");
-  return v;
-}
-
-}  // namespace
 
 int runSimulate(const SimulateOptions& o) {
   if (o.format != "json" && o.format != "text" && o.format != "svg")
     throw UsageError("--format '" + o.format + "': must be json, text or svg");
-  const Algorithm algo = parseAlgorithmFlag(o.planner.algo.empty() ? "hybrid" : o.planner.algo);
-  requireMemoryFlag(o.maxMemoryMB);
-  SimulationParams params;
-  params.memoryLimitMB = o.maxMemoryMB;
-  if (!o.dt.empty()) params.dt = positiveSeconds("--dt", o.dt);
-  if (!o.maxTime.empty()) params.maxTime = positiveSeconds("--max-time", o.maxTime);
-  if (params.maxTime / params.dt > 2e6)
-    throw UsageError("--max-time / --dt: " + format("%g", params.maxTime / params.dt) + " ticks, more than 2e6");
-  if (o.scenario.empty()) throw UsageError("simulate needs --scenario NAME|FILE.json (see fieldstar simulate --help)");
-
-  io::Scenario s = loadScenarioFlag(o.scenario, readLimitsFor(algo, o.maxMemoryMB));
-  RunInfo info;
-  info.algorithm = algo;
-  info.scenario = o.scenario;
-  info.start = s.start;
-  info.goal = s.goal;
-  info.width = s.grid.width();
-  info.height = s.grid.height();
-  info.config = applyFlags(s.config, o.planner);
-  // --radius (or a radius from the scenario) is the robot's; without either the robot keeps its default.
-  const std::size_t radiusRow = std::size_t(findParameter("radius") - parameterTable().data());
-  const bool radiusFlag = radiusRow < o.planner.given.size() && o.planner.given[radiusRow];
-  if (radiusFlag || info.config.footprint.radius > 0.0) s.robot.radius = info.config.footprint.radius;
-  requireFreeCell(s.grid, info.start, "start");
-  requireFreeCell(s.grid, info.goal, "goal");
+  // Read and checked by fieldstar/run.hpp, as the Python module's Simulation is.
+  run::SimulationRequest request;
+  request.planner = o.planner;
+  request.scenario = o.scenario;
+  request.costs = o.costs;
+  request.dt = o.dt;
+  request.maxTime = o.maxTime;
+  request.maxMemoryMB = o.maxMemoryMB;
+  run::SimulationSetup setup = run::readSimulation(request);
+  const RunInfo& info = setup.info;
+  const SimulationParams& params = setup.params;
+  const Algorithm algo = info.algorithm;
 
   Output output(o.output);  // a bad -o is bad usage, whatever the result
-  std::unique_ptr<Simulation> sim;
-  try {
-    sim = std::make_unique<Simulation>(std::move(s.grid), centreOf(info.start), centreOf(info.goal), s.robot,
-                                       std::move(s.moving), algo, info.config, params);
-    if (o.costs.empty() && !s.costs.empty()) sim->setCosts(std::move(s.costs));
-  } catch (const std::invalid_argument& e) {
-    throw UsageError(o.scenario + ": " + e.what());
-  }
-  if (!o.costs.empty()) {
-    CostMap costs = io::loadCostMap(o.costs, readLimitsFor(algo, o.maxMemoryMB));
-    try {
-      sim->setCosts(std::move(costs));
-    } catch (const std::invalid_argument& e) {
-      throw UsageError("--costs " + o.costs + ": " + e.what());
-    }
-  }
+  const std::unique_ptr<Simulation> sim = run::makeSimulation(setup);
   sim->run();
 
   if (o.format == "json") {
