@@ -17,6 +17,9 @@ option(FIELDSTAR_BUILD_FUZZ "Build libFuzzer targets (clang only)" OFF)
 option(FIELDSTAR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(FIELDSTAR_SANITIZE_UNDEFINED "Build with the whole UndefinedBehaviorSanitizer, float-cast-overflow included (clang)" OFF)
 option(FIELDSTAR_WARNINGS_AS_ERRORS "Treat warnings as errors" OFF)
+# The Python module (python/): AUTO builds it when pybind11 (Debian pybind11-dev) and numpy are found.
+set(FIELDSTAR_BUILD_PYTHON AUTO CACHE STRING "Build the Python module fieldstar: AUTO, ON or OFF")
+set_property(CACHE FIELDSTAR_BUILD_PYTHON PROPERTY STRINGS AUTO ON OFF)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(FieldstarDeps)
@@ -49,8 +52,11 @@ if(EMSCRIPTEN)
   fieldstar_wasm_target(fieldstar_core fieldstar_io fieldstar_assets)  # web/ adds ImGui, the app and the page
 endif()
 
-if(NOT EMSCRIPTEN AND (FIELDSTAR_BUILD_CLI OR FIELDSTAR_BUILD_DEMO))
+if(NOT EMSCRIPTEN AND (FIELDSTAR_BUILD_CLI OR FIELDSTAR_BUILD_DEMO OR NOT FIELDSTAR_BUILD_PYTHON STREQUAL "OFF"))
   add_subdirectory(native)
+endif()
+if(NOT EMSCRIPTEN AND NOT FIELDSTAR_BUILD_PYTHON STREQUAL "OFF" AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/python/CMakeLists.txt")
+  add_subdirectory(python)
 endif()
 if(EMSCRIPTEN AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/web/CMakeLists.txt")
   add_subdirectory(web)

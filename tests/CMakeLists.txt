@@ -1,7 +1,7 @@
 # tests/: Catch2 2 (Debian's single header) run by ctest. Each folder is its own executable.
-find_package(Catch2 2 REQUIRED)
+find_package(Catch2 2 REQUIRED)  # python/ runs pytest instead
 include(Catch)
-foreach(dir core cli ui property robustness)
+foreach(dir core cli ui property robustness python)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt")
     add_subdirectory(${dir})
   endif()

@@ -45,7 +45,7 @@ std::unique_ptr<World> makePlanWorld(PlanProblem p, const std::string& costsFile
   return world;
 }
 
-PlanResult planQuery(const World& world, io::RunInfo& info, const Termination& termination) {
+PlanResult planQuery(const World& world, io::RunInfo& info, const Termination& termination, std::int64_t sliceBudget) {
   requireFreeCell(world.grid(), info.start, "start");  // a wall of the cost map may cover it
   requireFreeCell(world.grid(), info.goal, "goal");
   const Query query{centreOf(info.start), centreOf(info.goal)};
@@ -53,7 +53,15 @@ PlanResult planQuery(const World& world, io::RunInfo& info, const Termination& t
   const auto planner = makePlanner(info.algorithm, world, info.config);
   info.fieldMs = world.fieldBuildMs();
   planner->setTermination(termination);
-  PlanResult result = planner->plan(query);  // timed run: no event sink attached
+  // Timed run: no event sink attached.
+  if (sliceBudget > 0) {
+    planner->reset(query);
+    while (!isFinished(planner->step(sliceBudget))) {
+    }
+  } else {
+    planner->plan(query);
+  }
+  PlanResult result = planner->result();
   if (result.status == Status::InvalidStart || result.status == Status::InvalidGoal)
     throw InputError(std::string(statusName(result.status)) + ": " + result.message);
   info.grid = &world.grid();

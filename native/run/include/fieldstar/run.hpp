@@ -10,6 +10,7 @@
 #include "fieldstar/io/run_json.hpp"
 #include "fieldstar/io/scenario.hpp"
 
+#include <cstdint>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -85,10 +86,13 @@ void configure(PlanProblem& problem, const PlannerFlags& flags);
 std::unique_ptr<World> makePlanWorld(PlanProblem problem, const std::string& costsFile, double maxMemoryMB,
                                      const io::ReadLimits& limits);
 /// Plans info's query with info's algorithm and configuration on `world` (whose cost walls may
-/// cover the start or goal: InputError), under `termination`; sets info.fieldMs and info.grid
-/// (then io::planJson(info, result) is what `fieldstar plan --format json` prints). Throws
-/// InputError for a start or goal the planner refuses, MemoryLimitError over the budget.
-PlanResult planQuery(const World& world, io::RunInfo& info, const Termination& termination = {});
+/// cover the start or goal: InputError), under `termination`, checked between slices of
+/// `sliceBudget` units of work (0: Planner::plan(); a sliced run gives the same result); sets
+/// info.fieldMs and info.grid (then io::planJson(info, result) is what `fieldstar plan --format
+/// json` prints). Throws InputError for a start or goal the planner refuses, MemoryLimitError
+/// over the budget.
+PlanResult planQuery(const World& world, io::RunInfo& info, const Termination& termination = {},
+                     std::int64_t sliceBudget = 0);
 
 /// What `simulate` gets: the scenario and the flags, as text.
 struct SimulationRequest {
