@@ -223,3 +223,6 @@ def algorithms() -> List[str]:
 
 def _runs_in_progress() -> int:
     """How many plans or simulations run without the GIL right now."""
+
+def _cancelled_runs() -> int:
+    """How many runs a signal handler's exception (Ctrl-C) has stopped in this process."""

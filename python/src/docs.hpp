@@ -152,5 +152,7 @@ inline constexpr const char* kScenarios = "The names of the built-in scenarios (
 inline constexpr const char* kAlgorithms = "The planners' names, as plan()'s algo takes them.";
 inline constexpr const char* kRunsInProgress =
     "How many plans or simulations run without the GIL right now (for tests of the GIL's release).";
+inline constexpr const char* kCancelledRuns =
+    "How many runs a signal handler's exception (Ctrl-C) has stopped in this process (for tests of Ctrl-C).";
 
 }  // namespace fieldstar::python::docs

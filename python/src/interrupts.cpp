@@ -10,6 +10,7 @@ unsigned long mainThreadId = 0;
 }
 
 std::atomic<int> RunInProgress::count_{0};
+std::atomic<int> Interrupts::cancelled_{0};
 
 void recordMainThread() {
   mainThreadId = py::module_::import("threading").attr("main_thread")().attr("ident").cast<unsigned long>();
@@ -31,6 +32,7 @@ bool Interrupts::requested() {
   if (PyErr_CheckSignals() == 0) return false;
   error_ = std::make_unique<py::error_already_set>();
   raised_ = true;
+  cancelled_.fetch_add(1);
   return true;
 }
 

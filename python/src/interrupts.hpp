@@ -41,12 +41,15 @@ class Interrupts {
   Termination termination();
   /// With the GIL: raises the handler's exception, if one was raised.
   void raiseIfRequested();
+  /// Runs stopped by a signal handler's exception so far (fieldstar._cancelled_runs(), for tests).
+  static int cancelledRuns() { return cancelled_.load(); }
 
  private:
   bool mainThread_;
   bool raised_ = false;
   std::chrono::steady_clock::time_point next_;
   std::unique_ptr<py::error_already_set> error_;
+  static std::atomic<int> cancelled_;
 };
 
 /// Counts the runs in progress without the GIL (fieldstar._runs_in_progress()): a Python thread

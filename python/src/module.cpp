@@ -108,4 +108,5 @@ PYBIND11_MODULE(fieldstar, m) {
   m.def("scenarios", &fieldstar::assets::scenarioNames, fp::docs::kScenarios);
   m.def("algorithms", &fp::algorithms, fp::docs::kAlgorithms);
   m.def("_runs_in_progress", &fp::RunInProgress::count, fp::docs::kRunsInProgress);
+  m.def("_cancelled_runs", &fp::Interrupts::cancelledRuns, fp::docs::kCancelledRuns);
 }

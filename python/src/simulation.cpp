@@ -63,7 +63,9 @@ class PySimulation {
   }
 
   std::string step(py::object dt) {
-    const double seconds = dt.is_none() ? sim_->params().dt : dt.cast<double>();
+    double seconds = sim_->params().dt;
+    if (!dt.is_none() && !run::parseDouble(parameterText("dt", dt), seconds))
+      throw run::InputError("dt=" + std::string(py::repr(dt)) + ": expected a number of seconds");
     py::gil_scoped_release release;
     const std::lock_guard<std::mutex> lock(mutex_);
     sim_->step(seconds);

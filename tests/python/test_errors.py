@@ -185,5 +185,7 @@ def test_simulation_errors(fs, flags, kwargs):
 def test_simulation_step_and_goal_errors(fs):
     sim = fs.Simulation("moving_door")
     assert "dt" in raised(ValueError, sim.step, -1.0)
+    assert raised(ValueError, sim.step, "soon") == "dt='soon': expected a number of seconds"
+    assert sim.step(0.5) == "running" and sim.time == 0.5
     assert raised(ValueError, sim.set_goal, (1, "x")).startswith("goal: expected (x, y)")
     assert "no_such" in raised(ValueError, fs.Simulation, "no_such")
