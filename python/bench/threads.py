@@ -83,6 +83,7 @@ def threads_bench(args):
     for algo in ("astar", "hybrid"):
         problem = open_box(args.size)
         runs = {"one": [], "serial": [], "threads": [], "processes": []}
+        one(problem, algo), two(problem, algo)  # warm-up: the allocator's pools, the module's imports
         for _ in range(args.repeat):  # interleaved: the machine's noise hits all alike
             runs["one"].append(one(problem, algo))
             runs["serial"].append(one(problem, algo) + one(problem, algo))
