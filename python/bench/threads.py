@@ -85,10 +85,11 @@ def threads_bench(args):
         runs = {"one": [], "serial": [], "threads": [], "processes": []}
         one(problem, algo), two(problem, algo)  # warm-up: the allocator's pools, the module's imports
         for _ in range(args.repeat):  # interleaved: the machine's noise hits all alike
+            runs["processes"].append(two_processes(problem, algo))
+            one(problem, algo)  # untimed: after a fork the first writes to the heap fault (copy on write)
             runs["one"].append(one(problem, algo))
             runs["serial"].append(one(problem, algo) + one(problem, algo))
             runs["threads"].append(two(problem, algo))
-            runs["processes"].append(two_processes(problem, algo))
         best = {k: min(v) for k, v in runs.items()}
         print("threads  %-6s %dx%d, min of %d: one plan %.1f ms, two in a row %.1f ms, two threads %.1f ms, "
               "two processes %.1f ms; threads / one %.2f, threads / processes %.2f"
