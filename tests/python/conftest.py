@@ -13,7 +13,7 @@ import sys
 import pytest
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-MODULE_DIR = os.environ.get("FIELDSTAR_PYTHON_DIR", os.path.join(ROOT, "build", "test", "python"))
+MODULE_DIR = os.path.abspath(os.environ.get("FIELDSTAR_PYTHON_DIR", os.path.join(ROOT, "build", "test", "python")))
 CLI = os.environ.get("FIELDSTAR_CLI", os.path.join(ROOT, "build", "test", "native", "cli", "fieldstar"))
 ASSETS = os.environ.get("FIELDSTAR_ASSETS", os.path.join(ROOT, "assets"))
 sys.path.insert(0, MODULE_DIR)
