@@ -66,7 +66,7 @@ class RunInProgress {
   static std::atomic<int> count_;
 };
 
-/// Records the main thread (call at import, on the importing thread, which is the main one).
+/// Records Python's main thread (threading.main_thread(); called at import).
 void recordMainThread();
 
 /// Runs `work` without the GIL, counted by RunInProgress; afterwards raises the signal handler's
