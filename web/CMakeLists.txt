@@ -77,17 +77,58 @@ target_link_options(fieldstar_web PRIVATE
 # The page, the custom element for other pages and the embedding example next to fieldstar.js /
 # fieldstar.wasm.
 set(_fs_site "${CMAKE_CURRENT_BINARY_DIR}/site")
+# The element, two ways from one source, with the version of this project written in: the classic
+# script (fieldstar-embed.js, <script src>) and the ES module the npm package names as its entry
+# (fieldstar-view.js: the same text plus web/package/module-exports.js). Written when CMake runs,
+# which it does again when either source changes.
+file(READ "${CMAKE_CURRENT_SOURCE_DIR}/fieldstar-embed.js" _fs_element)
+file(READ "${CMAKE_CURRENT_SOURCE_DIR}/package/module-exports.js" _fs_exports)
+string(REPLACE "@FIELDSTAR_VERSION@" "${PROJECT_VERSION}" _fs_element "${_fs_element}")
+string(REPLACE "@FIELDSTAR_VERSION@" "${PROJECT_VERSION}" _fs_exports "${_fs_exports}")
+set(_fs_gen "${CMAKE_CURRENT_BINARY_DIR}/generated")
+file(CONFIGURE OUTPUT "${_fs_gen}/fieldstar-embed.js" CONTENT "${_fs_element}" @ONLY)
+file(CONFIGURE OUTPUT "${_fs_gen}/fieldstar-view.js" CONTENT "${_fs_element}\n${_fs_exports}" @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+             "${CMAKE_CURRENT_SOURCE_DIR}/fieldstar-embed.js" "${CMAKE_CURRENT_SOURCE_DIR}/package/module-exports.js")
+# The explorable guide (web/explained/), served at /explained/.
+set(_fs_guide_files index.html guide.css guide.js)
+set(_fs_guide_out "")
+set(_fs_guide_src "")
+foreach(f ${_fs_guide_files})
+  list(APPEND _fs_guide_out "${_fs_site}/explained/${f}")
+  list(APPEND _fs_guide_src "${CMAKE_CURRENT_SOURCE_DIR}/explained/${f}")
+endforeach()
 add_custom_command(OUTPUT "${_fs_site}/index.html" "${_fs_site}/embed-example.html" "${_fs_site}/fieldstar-embed.js"
-  COMMAND ${CMAKE_COMMAND} -E make_directory "${_fs_site}"
+                          "${_fs_site}/fieldstar-view.js" ${_fs_guide_out}
+  COMMAND ${CMAKE_COMMAND} -E make_directory "${_fs_site}/explained"
   COMMAND ${CMAKE_COMMAND} -E copy_if_different "${CMAKE_CURRENT_SOURCE_DIR}/shell/index.html" "${_fs_site}/index.html"
-  COMMAND ${CMAKE_COMMAND} -E copy_if_different "${CMAKE_CURRENT_SOURCE_DIR}/fieldstar-embed.js" "${_fs_site}/fieldstar-embed.js"
+  COMMAND ${CMAKE_COMMAND} -E copy_if_different "${_fs_gen}/fieldstar-embed.js" "${_fs_site}/fieldstar-embed.js"
+  COMMAND ${CMAKE_COMMAND} -E copy_if_different "${_fs_gen}/fieldstar-view.js" "${_fs_site}/fieldstar-view.js"
   COMMAND ${CMAKE_COMMAND} -E copy_if_different "${PROJECT_SOURCE_DIR}/docs/embed-example.html" "${_fs_site}/embed-example.html"
-  DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/shell/index.html" "${CMAKE_CURRENT_SOURCE_DIR}/fieldstar-embed.js"
-          "${PROJECT_SOURCE_DIR}/docs/embed-example.html"
-  COMMENT "web: copying index.html, fieldstar-embed.js and embed-example.html")
+  COMMAND ${CMAKE_COMMAND} -E copy_if_different ${_fs_guide_src} "${_fs_site}/explained/"
+  DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/shell/index.html" "${_fs_gen}/fieldstar-embed.js" "${_fs_gen}/fieldstar-view.js"
+          "${PROJECT_SOURCE_DIR}/docs/embed-example.html" ${_fs_guide_src}
+  COMMENT "web: copying index.html, the element (fieldstar-embed.js, fieldstar-view.js), embed-example.html and the guide")
 add_custom_target(fieldstar_web_site ALL DEPENDS "${_fs_site}/index.html" "${_fs_site}/embed-example.html"
-                  "${_fs_site}/fieldstar-embed.js")
+                  "${_fs_site}/fieldstar-embed.js" "${_fs_site}/fieldstar-view.js" ${_fs_guide_out})
 add_dependencies(fieldstar_web fieldstar_web_site)
+
+# The guide's static figures (its readers without JavaScript, and the posters under the views):
+# `fieldstar plan|simulate --format svg` of each view, by the NATIVE CLI given as
+# FIELDSTAR_NATIVE_CLI (scripts/demo builds one and passes it; without it there are no figures).
+set(FIELDSTAR_NATIVE_CLI "" CACHE FILEPATH "native fieldstar CLI that draws the guide's figures")
+set(_fs_figures_stamp "")
+if(FIELDSTAR_NATIVE_CLI)
+  find_program(FIELDSTAR_PYTHON NAMES python3 REQUIRED)
+  set(_fs_figures_stamp "${_fs_site}/explained/figures/.drawn")
+  add_custom_command(OUTPUT "${_fs_figures_stamp}"
+    COMMAND "${FIELDSTAR_PYTHON}" "${PROJECT_SOURCE_DIR}/scripts/lib/guide_figures.py" --cli "${FIELDSTAR_NATIVE_CLI}"
+            --guide "${CMAKE_CURRENT_SOURCE_DIR}/explained/index.html" --out "${_fs_site}/explained/figures"
+    COMMAND ${CMAKE_COMMAND} -E touch "${_fs_figures_stamp}"
+    DEPENDS "${FIELDSTAR_NATIVE_CLI}" "${CMAKE_CURRENT_SOURCE_DIR}/explained/index.html"
+            "${PROJECT_SOURCE_DIR}/scripts/lib/guide_figures.py"
+    COMMENT "web: drawing the guide's figures with ${FIELDSTAR_NATIVE_CLI}")
+endif()
 
 # Pre-compressed copies next to each file (X.br, brotli 11; X.gz, gzip -9), for servers that send
 # them by Accept-Encoding (scripts/lib/serve_site.py, nginx gzip_static/brotli_static): the wasm is
@@ -95,12 +136,12 @@ add_dependencies(fieldstar_web fieldstar_web_site)
 find_program(FIELDSTAR_NODE NAMES node nodejs REQUIRED)
 set(_fs_precompress "${PROJECT_SOURCE_DIR}/scripts/lib/precompress.cjs")
 set(_fs_site_files "${_fs_site}/fieldstar.wasm" "${_fs_site}/fieldstar.js" "${_fs_site}/index.html"
-                   "${_fs_site}/fieldstar-embed.js" "${_fs_site}/embed-example.html")
+                   "${_fs_site}/fieldstar-embed.js" "${_fs_site}/fieldstar-view.js" "${_fs_site}/embed-example.html"
+                   ${_fs_guide_out})
 add_custom_command(OUTPUT "${_fs_site}/.precompressed"
   COMMAND "${FIELDSTAR_NODE}" "${_fs_precompress}" ${_fs_site_files}
   COMMAND ${CMAKE_COMMAND} -E touch "${_fs_site}/.precompressed"
-  DEPENDS fieldstar_web "${_fs_site}/index.html" "${_fs_site}/embed-example.html" "${_fs_site}/fieldstar-embed.js"
-          "${_fs_precompress}"
+  DEPENDS fieldstar_web fieldstar_web_site ${_fs_figures_stamp} "${_fs_precompress}"
   COMMENT "web: pre-compressing the site (.br, .gz)")
 # scripts/demo builds this target: the page and its pre-compressed copies, never one without the other.
 add_custom_target(fieldstar_web_precompressed ALL DEPENDS "${_fs_site}/.precompressed")

@@ -13,12 +13,24 @@
 // message. It talks to the page with postMessage: requests {fieldstar: 1, id, method, options}
 // go to the iframe's origin only, and only replies from that window and that origin are read.
 // The message format is in docs/embedding.md, for pages that make their own iframe.
+//
+// `loading="lazy"` makes the iframe only when the element comes within a screen's height of the
+// viewport (IntersectionObserver; at once where there is none). The element's own children (a
+// static figure, for readers without JavaScript) stay on show under the iframe until the demo is
+// ready, and stay alone when it cannot start. `FieldstarView.version` and `element.version` are
+// the build's version (the CMake project version). The npm package's ES-module entry
+// (fieldstar-view.js) is this file with its exports appended (web/CMakeLists.txt).
 (function () {
   'use strict';
   if (typeof window === 'undefined' || !window.customElements || window.customElements.get('fieldstar-view')) return;
 
   // Attributes that are the element's own, not URL parameters.
-  var OWN = { src: 1, id: 1, 'class': 1, style: 1, title: 1, width: 1, height: 1, hidden: 1, slot: 1, tabindex: 1 };
+  var OWN = { src: 1, id: 1, 'class': 1, style: 1, title: 1, width: 1, height: 1, hidden: 1, slot: 1, tabindex: 1,
+              loading: 1 };
+  // The build's version, written in by the build (web/CMakeLists.txt) from the CMake project version.
+  var VERSION = '@FIELDSTAR_VERSION@';
+  // How near the viewport a loading="lazy" element starts: one viewport's height above and below.
+  var LAZY_MARGIN = '100% 0px';
   // How long ready waits for the page to answer [ms]: the wasm download and start-up included.
   var READY_TIMEOUT_MS = 120000;
 
@@ -34,7 +46,41 @@
     return url;
   }
 
+  // With `loading="lazy"`, waits until `element` comes near the viewport, then calls start();
+  // returns false when it need not wait (not lazy, no IntersectionObserver, or already near).
+  function deferUntilNear(element, start) {
+    if (element._near || element.getAttribute('loading') !== 'lazy' || typeof IntersectionObserver !== 'function') return false;
+    if (element._nearObserver) return true;
+    element._nearObserver = new IntersectionObserver(function (entries) {
+      if (!entries.some(function (e) { return e.isIntersecting; })) return;
+      element._nearObserver.disconnect();
+      element._nearObserver = null;
+      element._near = true;
+      if (element.isConnected) start();
+    }, { rootMargin: LAZY_MARGIN });
+    element._nearObserver.observe(element);
+    return true;
+  }
+
+  // The iframe covers the element; its children (the fallback figure) stay under it, on show
+  // until the demo is ready (the iframe is transparent until then) and alone if it fails.
+  function layFrameOverFallback(element, frame) {
+    if (!element.children.length) return;
+    if (!element.style.position) element.style.position = 'relative';
+    frame.style.position = 'absolute';
+    frame.style.inset = '0';
+    frame.style.opacity = '0';
+    element.ready.then(function () {
+      frame.style.opacity = '1';
+      for (var i = 0; i < element.children.length; ++i)
+        if (element.children[i] !== frame) element.children[i].setAttribute('aria-hidden', 'true');
+    }, function () { frame.style.visibility = 'hidden'; });
+  }
+
   class FieldstarView extends HTMLElement {
+    static get version() { return VERSION; }
+    get version() { return VERSION; }
+
     constructor() {
       super();
       var self = this;
@@ -48,7 +94,7 @@
     }
 
     connectedCallback() {
-      if (this._frame) return;
+      if (this._frame || deferUntilNear(this, this.connectedCallback.bind(this))) return;
       var self = this;
       var url;
       try {
@@ -65,6 +111,7 @@
       frame.title = this.getAttribute('title') || 'fieldstar path planning demo';
       frame.setAttribute('allow', 'clipboard-write');
       frame.style.cssText = 'width:100%;height:100%;border:0;display:block;background:#1c1c21';
+      layFrameOverFallback(this, frame);
       this._frame = frame;
       window.addEventListener('message', this._onMessage);
       this.appendChild(frame);
@@ -84,6 +131,7 @@
     }
 
     disconnectedCallback() {
+      if (this._nearObserver) { this._nearObserver.disconnect(); this._nearObserver = null; }
       window.removeEventListener('message', this._onMessage);
       this._pending.forEach(function (p) { p.reject(new Error('fieldstar: the <fieldstar-view> was removed')); });
       this._pending.clear();

@@ -67,6 +67,16 @@ EMSCRIPTEN_KEEPALIVE const char* fs_replay(void* demo, double iteration) {
   const double k = iteration >= 0.0 && iteration < 9.0e18 ? iteration : -1.0;
   return reply(demo, static_cast<WebDemo*>(demo)->app.replayJson(std::int64_t(k)));
 }
+/// The page's view of the demo is near the viewport (1) or far from it (0; web/shell/index.html,
+/// pauseWhenFarAway): far away the frames stop, so many demos on one page cost only where they are
+/// seen. The JS API still answers.
+EMSCRIPTEN_KEEPALIVE void fs_set_visible(void* demo, int visible) {
+  auto* d = static_cast<WebDemo*>(demo);
+  if ((visible == 0) == d->app.paused()) return;
+  d->app.setPaused(visible == 0);
+  if (visible == 0) emscripten_pause_main_loop();
+  else emscripten_resume_main_loop();
+}
 /// A file dropped on the page (web/shell/index.html reads it): `size` bytes at `bytes`.
 EMSCRIPTEN_KEEPALIVE int fs_load_file(void* demo, const char* name, const char* bytes, int size) {
   const std::string_view data(bytes, bytes != nullptr && size > 0 ? std::size_t(size) : 0);

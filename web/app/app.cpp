@@ -146,17 +146,14 @@ void App::frame() {
     if (map_.mouseInside() && io.MousePos.x <= -FLT_MAX * 0.5f) io.MousePos = map_.mouse();
   }
   ImGui::NewFrame();
-  const Layout layout = Layout::compute(ImGui::GetIO().DisplaySize, minimalUi_);
+  layout_ = Layout::compute(ImGui::GetIO().DisplaySize, minimalUi_, sheet_);
+  const Layout& layout = layout_;
+  if (const Rect* status = overlays_.last("status")) map_.setTopReserve(status->height() + 14.0f);
   map_.layout(layout);
-  map_.draw(heatMap_.layers());
-  if (!minimalUi_) {
-    drawControlPanel(layout);
-    drawBottomPanel(layout);
-  }
+  if (layout.map.height() > 0) map_.draw(heatMap_.layers());
+  drawPanels(layout);
   if (compare_.active() && minimalUi_) compare_.drawWindow(items_, layout);
-  run_.drawStatusOverlay(items_, layout);
-  if (heatMap_.layers().legend) heatMap_.drawLegend(layout, !compare_.active());
-  notices_.draw(items_, layout);
+  drawOverlays(layout);
   simulation_.sync();  // a restart from this frame's controls shows in state() at once
   ImGui::Render();
   figures.uiMs = msSince(tUi);
@@ -205,10 +202,49 @@ void App::readFramebuffer(int width, int height) {
     std::copy_n(raw.data() + std::size_t(height - 1 - y) * row, row, capture_.rgba.data() + std::size_t(y) * row);
 }
 
+void App::drawPanels(const Layout& layout) {
+  if (layout.compact) drawBar(layout);
+  if (layout.panel.height() > 0) drawControlPanel(layout);
+  if (layout.timeline.height() > 0) drawBottomPanel(layout);
+}
+
+void App::drawBar(const Layout& layout) {
+  ImGui::SetNextWindowPos(ImVec2(layout.bar.x0, layout.bar.y0), ImGuiCond_Always);
+  ImGui::SetNextWindowSize(ImVec2(layout.bar.width(), layout.bar.height()), ImGuiCond_Always);
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(6, 5));
+  ImGui::Begin("##bar", nullptr, kPanelFlags | ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar);
+  items_.trackWindow("bar");
+  auto sheetButton = [&](const char* label, Layout::Sheet sheet, const char* item) {
+    const bool open = sheet_ == sheet;
+    if (open) ImGui::PushStyleColor(ImGuiCol_Button, ImGui::GetStyleColorVec4(ImGuiCol_ButtonActive));
+    if (ImGui::Button(label)) sheet_ = open ? Layout::Sheet::None : sheet;
+    if (open) ImGui::PopStyleColor();
+    items_.track(item);
+  };
+  sheetButton(sheet_ == Layout::Sheet::Controls ? "Close menu" : "Menu", Layout::Sheet::Controls, "menu");
+  ImGui::SameLine();
+  sheetButton("Timeline", Layout::Sheet::Timeline, "sheet:timeline");
+  ImGui::SameLine();
+  run_.drawPlayButtons(items_);
+  ImGui::End();
+  ImGui::PopStyleVar();
+}
+
+void App::drawOverlays(const Layout& layout) {
+  std::vector<Rect> keepClear = map_.markerRects();
+  if (const auto robot = simulation_.robotRect(map_.view())) keepClear.push_back(*robot);
+  overlays_.beginFrame(layout.map, std::move(keepClear));
+  if (layout.map.height() <= 0) return;  // a compact sheet takes the window
+  run_.drawStatusOverlay(items_, layout, overlays_);
+  if (heatMap_.layers().legend) heatMap_.drawLegend(layout, !compare_.active(), overlays_);
+  notices_.draw(items_, layout, overlays_);
+}
+
 void App::drawControlPanel(const Layout& layout) {
-  ImGui::SetNextWindowPos(ImVec2(0, 0), ImGuiCond_Always);
-  ImGui::SetNextWindowSize(ImVec2(layout.panelWidth, layout.display.height()), ImGuiCond_Always);
+  ImGui::SetNextWindowPos(ImVec2(layout.panel.x0, layout.panel.y0), ImGuiCond_Always);
+  ImGui::SetNextWindowSize(ImVec2(layout.panel.width(), layout.panel.height()), ImGuiCond_Always);
   ImGui::Begin("fieldstar", nullptr, kPanelFlags);
+  items_.trackWindow("panel");
   ImGui::TextDisabled("APF + A* fusion path planning");
   ImGui::PushItemWidth(-90.0f);
   run_.drawPickers(items_);
@@ -268,9 +304,10 @@ void App::copy(const std::string& kind, std::string text) {
 }
 
 void App::drawBottomPanel(const Layout& layout) {
-  ImGui::SetNextWindowPos(ImVec2(layout.panelWidth, layout.display.y1 - layout.timelineHeight), ImGuiCond_Always);
-  ImGui::SetNextWindowSize(ImVec2(layout.display.width() - layout.panelWidth, layout.timelineHeight), ImGuiCond_Always);
+  ImGui::SetNextWindowPos(ImVec2(layout.timeline.x0, layout.timeline.y0), ImGuiCond_Always);
+  ImGui::SetNextWindowSize(ImVec2(layout.timeline.width(), layout.timeline.height()), ImGuiCond_Always);
   ImGui::Begin("##bottom", nullptr, kPanelFlags | ImGuiWindowFlags_NoTitleBar);
+  items_.trackWindow("timeline");
   if (ImGui::BeginTabBar("bottom-tabs")) {
     if (ImGui::BeginTabItem("Handoff timeline")) {
       timeline_.draw(items_);

@@ -28,6 +28,7 @@
 #include "map_view.hpp"
 #include "notices.hpp"
 #include "options.hpp"
+#include "overlays.hpp"
 #include "parameters_panel.hpp"
 #include "replay.hpp"
 #include "run_controls.hpp"
@@ -87,6 +88,11 @@ class App {
   /// success the map is shown and played; otherwise a notice names the file and the problem.
   /// Returns false on failure.
   bool loadFile(const std::string& name, std::string_view bytes);
+  /// The host stopped calling frame() (the page is far out of view) or started again; state().paused.
+  void setPaused(bool paused) { paused_ = paused; }
+  bool paused() const { return paused_; }
+  /// The compact layout's sheet (the "Menu" and "Timeline" buttons), for tests.
+  void openSheet(Layout::Sheet sheet) { sheet_ = sheet; }
   /// The page's URL without query and hash ("https://host/demo/index.html"); natively "index.html".
   void setPageUrl(std::string url) { pageUrl_ = std::move(url); }
   /// What "Copy link" / "Copy embed code" hand the text to (the browser's clipboard, SDL's).
@@ -144,18 +150,29 @@ class App {
  private:
   void processEvents();
   void onKey(const SDL_KeyboardEvent& e);
+  void drawPanels(const Layout& layout);
+  void drawBar(const Layout& layout);
   void drawControlPanel(const Layout& layout);
   void drawBottomPanel(const Layout& layout);
+  /// The status line, the legend and the notices over the map, clear of the start, goal and robot.
+  void drawOverlays(const Layout& layout);
   void readFramebuffer(int width, int height);
   void drawShareButtons();
   void copy(const std::string& kind, std::string text);
   void onDropFile(const char* path);
+  /// state().layout: the mode, the sheet, the map, panel, timeline and bar rectangles, the boxes
+  /// over the map and what they keep clear [CSS px].
+  nlohmann::ordered_json layoutJson() const;
   /// The map shows either the replayed run or the compare run's paths: the one opened last wins.
   void keepReplayAndCompareApart();
 
   std::chrono::steady_clock::time_point startedAt_;  // for the start-up time
   SDL_Window* window_;
   bool minimalUi_;
+  Layout::Sheet sheet_ = Layout::Sheet::None;  // the compact layout's open sheet
+  Layout layout_;                              // this frame's (state().layout)
+  OverlayPlacer overlays_;
+  bool paused_ = false;                        // the host stopped the frames (setPaused)
   ItemRects items_;
   Notices notices_;
   // The parts. The session goes first: the others refer to it.

@@ -40,13 +40,28 @@ std::size_t costedCells(const CostMap& costs) {
 }
 
 std::string errorJson(const std::exception& e) { return Json{{"error", e.what()}}.dump(); }
+
+Json rectJson(const Rect& r) { return Json::array({r.x0, r.y0, r.x1, r.y1}); }
 }  // namespace
+
+Json App::layoutJson() const {
+  Json overlays = Json::object();
+  for (const auto& [name, rect] : overlays_.drawnThisFrame()) overlays[name] = rectJson(rect);
+  Json keepClear = Json::array();
+  for (const Rect& r : overlays_.keptClear()) keepClear.push_back(rectJson(r));
+  return {{"mode", layoutModeName(layout_.mode)},        {"sheet", sheetName(layout_.sheet)},
+          {"display", rectJson(layout_.display)},        {"map", rectJson(layout_.map)},
+          {"panel", rectJson(layout_.panel)},            {"timeline", rectJson(layout_.timeline)},
+          {"bar", rectJson(layout_.bar)},                {"overlays", std::move(overlays)},
+          {"keep_clear", std::move(keepClear)},          {"covered", overlays_.covered()}};
+}
 
 std::string App::stateJson() const {
   const Scene& scene = session_.scene();
   const World& world = session_.world();
   const PlanResult& r = session_.result();
   Json j;
+  j["version"] = FIELDSTAR_VERSION;
   j["finished"] = session_.finished();
   j["playing"] = session_.playing();
   j["scenario"] = scene.id;
@@ -90,6 +105,8 @@ std::string App::stateJson() const {
   const Rect& area = map_.area();
   j["view"] = {{"scale", v.scale}, {"origin", {v.origin.x, v.origin.y}}, {"map_area", {area.x0, area.y0, area.x1, area.y1}}};
   j["frames"] = stats_.frames();
+  j["paused"] = paused_;
+  j["layout"] = layoutJson();
   j["perf"] = stats_.toJson(heatMap_.bench());
   j["compare"] = compare_.toJson();
   j["simulation"] = simulation_.toJson();

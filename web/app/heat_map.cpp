@@ -176,15 +176,18 @@ void HeatMap::drawArrows(const MapCanvas& canvas) const {
   dl->Flags = saved;
 }
 
-void HeatMap::drawLegend(const Layout& layout, bool runPathShown) {
-  ImGui::SetNextWindowPos(ImVec2(layout.map.x1 - 10.0f, layout.map.y1 - 10.0f), ImGuiCond_Always, ImVec2(1, 1));
+void HeatMap::drawLegend(const Layout& layout, bool runPathShown, OverlayPlacer& overlays) {
+  using Corner = OverlayPlacer::Corner;
+  overlays.place("legend", {Corner::BottomRight, Corner::BottomLeft, Corner::TopRight, Corner::TopLeft});
   ImGui::SetNextWindowBgAlpha(0.78f);
   ImGui::Begin("##legend", nullptr, kOverlayFlags);
+  const bool barOnly = layout.minimal || layout.compact;  // the embedded view, a phone: the colour bar only
   const bool costBar = image_.showsCost();
   if (costBar || (layers_.field != FieldLayer::None && image_.hasRange())) {
-    if (costBar) ImGui::TextUnformatted("planning cost (terrain, inflation), log scale");
+    if (costBar) ImGui::TextUnformatted(barOnly ? "planning cost, log scale" : "planning cost (terrain, inflation), log scale");
     else ImGui::Text("%s potential, log scale", std::string(fieldLayerName(layers_.field)).c_str());
-    const float w = 220.0f, h = 12.0f;
+    // At most 45 % of a narrow map's width [px].
+    const float w = std::clamp(0.45f * layout.map.width(), 100.0f, 220.0f), h = 12.0f;
     const ImVec2 p = ImGui::GetCursorScreenPos();
     ImGui::Dummy(ImVec2(w, h));
     ImDrawList* dl = ImGui::GetWindowDrawList();
@@ -216,7 +219,8 @@ void HeatMap::drawLegend(const Layout& layout, bool runPathShown) {
     ImGui::SameLine();
     ImGui::TextUnformatted(label);
   };
-  if (layout.minimal) {  // the embedded view: the colour bar only
+  if (barOnly) {
+    overlays.drawn("legend");
     ImGui::End();
     return;
   }
@@ -238,6 +242,7 @@ void HeatMap::drawLegend(const Layout& layout, bool runPathShown) {
   ImGui::SameLine();
   key(palette::goal, "goal", true);
   if (!costBar && !session_.scene().costs.empty()) key(Color{140, 90, 40, 255}, "terrain cost > 1 (brown)", false);
+  overlays.drawn("legend");
   ImGui::End();
 }
 

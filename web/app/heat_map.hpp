@@ -6,6 +6,7 @@
 #include "field_image.hpp"
 #include "map_view.hpp"
 #include "options.hpp"
+#include "overlays.hpp"
 #include "session.hpp"
 #include "ui.hpp"
 
@@ -39,8 +40,9 @@ class HeatMap : public SessionObserver, public MapOverlay {
 
   /// The "Layers" section of the control panel.
   void drawLayers(ItemRects& items);
-  /// The colour bar and the key, bottom right of the map.
-  void drawLegend(const Layout& layout, bool runPathShown);
+  /// The colour bar and the key, bottom right of the map unless that covers the start, the goal
+  /// or the robot (`overlays` places it); the colour bar alone in the minimal and compact UIs.
+  void drawLegend(const Layout& layout, bool runPathShown, OverlayPlacer& overlays);
   /// 0-3 field layer, A arrows.
   bool onKey(SDL_Keycode key);
 

@@ -98,8 +98,9 @@ void MapView::layout(const Layout& layout) {
 }
 
 void MapView::fitView() {
-  // Below the status overlay (two lines of text; three in the minimal UI), 8 px margins elsewhere.
-  const float top = minimal_ ? 80.0f : 58.0f;
+  // Below the status overlay (two lines of text; three in the minimal UI, before its height is
+  // known), 8 px margins elsewhere.
+  const float top = topReserve_ > 0.0f ? topReserve_ : minimal_ ? 80.0f : 58.0f;
   const float aw = std::max(1.0f, area_.width() - 16.0f);
   const float ah = std::max(1.0f, area_.height() - top - 8.0f);
   const OccupancyGrid& grid = session_.world().grid();
@@ -142,10 +143,25 @@ void MapView::draw(const Layers& layers) const {
   dl->PopClipRect();
 }
 
+namespace {
+float markerRadius(const View& view) { return std::max(7.0f, 1.3f * view.scale); }
+}  // namespace
+
+std::vector<Rect> MapView::markerRects() const {
+  std::vector<Rect> out;
+  const float r = markerRadius(view_);
+  for (const auto& [cell, label] : {std::pair{session_.scene().start, "start"}, std::pair{session_.scene().goal, "goal"}}) {
+    const ImVec2 s = view_.toScreen(centreOf(cell));
+    const float labelW = ImGui::CalcTextSize(label).x;
+    out.push_back(Rect{s.x - r - 2, s.y - r - 4, s.x + r + 4 + labelW, s.y + r + 2});
+  }
+  return out;
+}
+
 void MapView::drawMarkers(ImDrawList* dl) const {
   auto marker = [&](Cell c, Color color, const char* label) {
     const ImVec2 s = view_.toScreen(centreOf(c));
-    const float r = std::max(7.0f, 1.3f * view_.scale);
+    const float r = markerRadius(view_);
     dl->AddCircleFilled(s, r, toU32(color));
     dl->AddCircle(s, r, IM_COL32(255, 255, 255, 255), 0, 2.0f);
     dl->AddText(ImVec2(s.x + r + 2, s.y - r - 2), IM_COL32(255, 255, 255, 255), label);

@@ -80,6 +80,11 @@ class MapView : public SessionObserver {
   ImVec2 mouse() const { return mouse_; }
   bool mouseInside() const { return mouseInside_; }
   void fit() { autoFit_ = true; }
+  /// Room the fit leaves above the map for the status box [px] (its height when last drawn).
+  void setTopReserve(float px) { topReserve_ = px; }
+  /// The start and the goal markers with their labels, where they are drawn [screen px]: what
+  /// the boxes over the map must not cover.
+  std::vector<Rect> markerRects() const;
   void centreOn(const Vec2& cell);
 
   // SDL input (ImGui has seen the events first and may want them).
@@ -118,6 +123,7 @@ class MapView : public SessionObserver {
   ImVec2 lastSize_ = ImVec2(0, 0);
   bool autoFit_ = true;
   bool minimal_ = false;
+  float topReserve_ = 0.0f;  // 0: the defaults of fitView()
   Drag drag_ = Drag::None;
   ImVec2 mouse_ = ImVec2(-1, -1);
   bool mouseInside_ = false;

@@ -14,16 +14,20 @@ void Notices::add(std::string message) {
   if (lines_.size() > kMaxNotices) lines_.erase(lines_.begin());
 }
 
-void Notices::draw(ItemRects& items, const Layout& layout) {
+void Notices::draw(ItemRects& items, const Layout& layout, OverlayPlacer& overlays) {
   if (lines_.empty()) return;
-  // Below the status overlay (two lines; three with the minimal UI's buttons).
-  ImGui::SetNextWindowPos(ImVec2(layout.map.x0 + 10.0f, layout.map.y0 + (layout.minimal ? 84.0f : 62.0f)), ImGuiCond_Always);
+  using Corner = OverlayPlacer::Corner;
+  overlays.place("notices", {Corner::TopLeft, Corner::TopRight, Corner::BottomLeft, Corner::BottomRight});
   ImGui::SetNextWindowBgAlpha(0.92f);
   ImGui::PushStyleColor(ImGuiCol_WindowBg, ImVec4(0.35f, 0.25f, 0.02f, 0.95f));
   ImGui::Begin("##notices", nullptr, kOverlayFlags);
+  ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + std::max(120.0f, layout.map.width() - 40.0f));
   for (const std::string& n : lines_) ImGui::TextColored(ImVec4(1.0f, 0.85f, 0.3f, 1.0f), "notice: %s", n.c_str());
+  ImGui::PopTextWrapPos();
   if (ImGui::SmallButton("dismiss")) lines_.clear();
   items.track("notice-dismiss");
+  items.trackWindow("notices");
+  overlays.drawn("notices");
   ImGui::End();
   ImGui::PopStyleColor();
 }

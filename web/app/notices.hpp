@@ -1,8 +1,9 @@
 // fieldstar demo: notices, one line per problem the user should see (a bad URL value replaced by
 // its default, parameters that did not validate, a scenario that would not load), drawn over the
-// top left of the map until dismissed; state().notices lists the same lines.
+// map (under the status box) until dismissed; state().notices lists the same lines.
 #pragma once
 
+#include "overlays.hpp"
 #include "ui.hpp"
 
 #include <string>
@@ -17,7 +18,9 @@ class Notices {
   void add(std::string message);
   void clear() { lines_.clear(); }
   const std::vector<std::string>& lines() const { return lines_; }
-  void draw(ItemRects& items, const Layout& layout);
+  /// Under the status box (`overlays` places it clear of the start, the goal and the robot),
+  /// wrapped to the map's width.
+  void draw(ItemRects& items, const Layout& layout, OverlayPlacer& overlays);
 
  private:
   std::vector<std::string> lines_;

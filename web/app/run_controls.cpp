@@ -18,6 +18,8 @@ constexpr double kExpansionsPerStep = 50.0;
 constexpr double kMaxSpeedBudgetMs = 10.0;
 /// Work units per step() call: slices keep the time bound checked often.
 constexpr std::int64_t kSlice = 8192;
+/// Below this map width [px] the status box shows shorter lines.
+constexpr float kNarrowMapWidth = 520.0f;
 
 const char* phaseLabel(FusionPlanner::Phase phase) {
   switch (phase) {
@@ -172,29 +174,43 @@ void RunControls::drawControls(ItemRects& items) {
   if (!r.message.empty() && r.status != Status::Running) ImGui::TextWrapped("%s", r.message.c_str());
 }
 
-void RunControls::drawStatusOverlay(ItemRects& items, const Layout& layout) {
-  ImGui::SetNextWindowPos(ImVec2(layout.map.x0 + 10.0f, layout.map.y0 + 10.0f), ImGuiCond_Always);
+void RunControls::drawPlayButtons(ItemRects& items) {
+  if (ImGui::SmallButton(session_.playing() ? "Pause" : "Play")) togglePlay();
+  items.track("play");
+  items.alias("pause", "play");
+  ImGui::SameLine();
+  if (ImGui::SmallButton("Step")) stepOnce();
+  items.track("step");
+  ImGui::SameLine();
+  if (ImGui::SmallButton("Reset")) reset();
+  items.track("reset");
+}
+
+void RunControls::drawStatusOverlay(ItemRects& items, const Layout& layout, OverlayPlacer& overlays) {
+  using Corner = OverlayPlacer::Corner;
+  overlays.place("status", {Corner::TopLeft, Corner::TopRight, Corner::BottomLeft, Corner::BottomRight});
   ImGui::SetNextWindowBgAlpha(0.78f);
   ImGui::Begin("##status", nullptr, kOverlayFlags);
+  // Narrow maps (a phone, a docs column): the lines that matter most, wrapped to the map's width.
+  const bool narrow = layout.map.width() < kNarrowMapWidth;
+  if (narrow) ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + layout.map.width() - 40.0f);
   const PlanResult& r = session_.result();
-  ImGui::Text("%s  |  %s  |  %s", scenarioLabel(session_.scene().id).c_str(), algorithmEntryLabel(session_.algorithmId()),
-              std::string(statusName(r.status)).c_str());
+  if (narrow)
+    ImGui::Text("%s  |  %s", algorithmEntryLabel(session_.algorithmId()), std::string(statusName(r.status)).c_str());
+  else
+    ImGui::Text("%s  |  %s  |  %s", scenarioLabel(session_.scene().id).c_str(), algorithmEntryLabel(session_.algorithmId()),
+                std::string(statusName(r.status)).c_str());
   if (simulation_.active())
-    ImGui::TextUnformatted(simulation_.statusLine().c_str());
+    ImGui::TextWrapped("%s", simulation_.statusLine().c_str());
+  else if (narrow)
+    ImGui::Text("length %.1f  |  %d minima  |  %lld exp.", r.length, r.localMinimumCount(), (long long)r.expansions);
   else
     ImGui::Text("length %.1f  |  cost %.1f  |  %d local minima  |  %lld expansions  |  %.2f ms", r.length, r.cost,
                 r.localMinimumCount(), (long long)r.expansions, r.elapsedMs);
-  if (layout.minimal) {
-    if (ImGui::SmallButton(session_.playing() ? "Pause" : "Play")) togglePlay();
-    items.track("play");
-    items.alias("pause", "play");
-    ImGui::SameLine();
-    if (ImGui::SmallButton("Step")) stepOnce();
-    items.track("step");
-    ImGui::SameLine();
-    if (ImGui::SmallButton("Reset")) reset();
-    items.track("reset");
-  }
+  if (narrow) ImGui::PopTextWrapPos();
+  if (layout.minimal) drawPlayButtons(items);
+  items.trackWindow("status");
+  overlays.drawn("status");
   ImGui::End();
 }
 

@@ -4,6 +4,7 @@
 // status line over the map (with play / step / reset in the minimal UI).
 #pragma once
 
+#include "overlays.hpp"
 #include "session.hpp"
 #include "simulation_view.hpp"
 #include "ui.hpp"
@@ -33,8 +34,11 @@ class RunControls : public SessionObserver {
   void drawPickers(ItemRects& items);
   /// Play / step / reset, speed, and the run's status.
   void drawControls(ItemRects& items);
-  /// The status line over the map; in the minimal UI with play / step / reset.
-  void drawStatusOverlay(ItemRects& items, const Layout& layout);
+  /// The status line over the map (placed by `overlays`); in the minimal UI with play / step /
+  /// reset. Shorter lines in a narrow map.
+  void drawStatusOverlay(ItemRects& items, const Layout& layout, OverlayPlacer& overlays);
+  /// Small Play / Step / Reset buttons (the minimal UI's status box, the compact layout's bar).
+  void drawPlayButtons(ItemRects& items);
   /// Space, right arrow / period, R.
   bool onKey(SDL_Keycode key);
 

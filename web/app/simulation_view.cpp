@@ -235,6 +235,13 @@ void SimulationView::drawStatus(bool playing) const {
   if (!s.message().empty()) ImGui::TextWrapped("%s", s.message().c_str());
 }
 
+std::optional<Rect> SimulationView::robotRect(const View& view) const {
+  if (!active_ || sim_ == nullptr) return std::nullopt;
+  const ImVec2 c = view.toScreen(sim_->position());
+  const float r = std::max(4.0f, float(sim_->robot().radius) * view.scale) + 3.0f;  // as drawOnMap draws it
+  return Rect{c.x - r, c.y - r, c.x + r, c.y + r};
+}
+
 std::string SimulationView::statusLine() const {
   if (sim_ == nullptr) return "simulation not running";
   char line[160];

@@ -65,6 +65,8 @@ class SimulationView : public SessionObserver, public MapOverlay, public MapInpu
   void drawControls(ItemRects& items);
   /// The run's status and figures (run controls, in place of the still plan's).
   void drawStatus(bool playing) const;
+  /// The robot's disc on screen while the simulation runs (the boxes over the map keep clear of it).
+  std::optional<Rect> robotRect(const View& view) const;
   /// One line for the status overlay: status, time, replans, clearance.
   std::string statusLine() const;
   /// state().simulation: {active, status, time, replans, plans, min_clearance, length, robot,

@@ -10,6 +10,9 @@
 namespace fieldstar::app {
 
 namespace {
+/// Below this width [px] the table keeps its columns' widths and scrolls sideways.
+constexpr float kTableMinWidth = 620.0f;
+
 ImU32 eventColor(EventType t) {
   switch (t) {
     case EventType::LocalMinimum: return toU32(palette::localMinimum);
@@ -89,17 +92,22 @@ void Timeline::draw(ItemRects& items) {
     if (stripClicked) select(hovered);
   }
 
+  // Narrower than the columns need (a phone): every column keeps its width and the table scrolls
+  // sideways, the row number staying in view.
+  const bool narrow = ImGui::GetContentRegionAvail().x < kTableMinWidth;
   const ImGuiTableFlags tf = ImGuiTableFlags_ScrollY | ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV |
-                             ImGuiTableFlags_Resizable | ImGuiTableFlags_SizingStretchProp;
+                             ImGuiTableFlags_Resizable |
+                             (narrow ? ImGuiTableFlags_ScrollX | ImGuiTableFlags_SizingFixedFit : ImGuiTableFlags_SizingStretchProp);
+  const ImGuiTableColumnFlags stretch = narrow ? ImGuiTableColumnFlags_WidthFixed : ImGuiTableColumnFlags_None;
   if (ImGui::BeginTable("events", 7, tf, ImVec2(0, ImGui::GetContentRegionAvail().y))) {
-    ImGui::TableSetupScrollFreeze(0, 1);
+    ImGui::TableSetupScrollFreeze(1, 1);
     ImGui::TableSetupColumn("#", ImGuiTableColumnFlags_WidthFixed, 36.0f);
     ImGui::TableSetupColumn("iteration", ImGuiTableColumnFlags_WidthFixed, 70.0f);
     ImGui::TableSetupColumn(simulated ? "time [s]" : "time [ms]", ImGuiTableColumnFlags_WidthFixed, 70.0f);
-    ImGui::TableSetupColumn("event");
+    ImGui::TableSetupColumn("event", stretch, narrow ? 190.0f : 0.0f);
     ImGui::TableSetupColumn("planner", ImGuiTableColumnFlags_WidthFixed, 95.0f);
     ImGui::TableSetupColumn("position", ImGuiTableColumnFlags_WidthFixed, 110.0f);
-    ImGui::TableSetupColumn("value");
+    ImGui::TableSetupColumn("value", stretch, narrow ? 190.0f : 0.0f);
     ImGui::TableHeadersRow();
     ImGuiListClipper clipper;
     clipper.Begin(int(events.size()));

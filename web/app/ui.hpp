@@ -27,16 +27,35 @@ struct Rect {
   ImVec2 centre() const { return ImVec2(cx(), cy()); }
 };
 
-/// Where the windows go this frame: the control panel left, the timeline under the map (full
-/// UI), or the map alone (minimal UI, for embedding).
+/// Where the windows go this frame. Wide (full UI, at least kCompactBelowWidth px wide): the
+/// control panel left, the timeline under the map. Compact (full UI on a phone or in a narrow
+/// column): the map takes the width under a bar of buttons, and the control panel or the timeline
+/// opens as a sheet over the bottom of the window, the map shrinking above it (or, in a window too
+/// low for both, in place of it). Minimal (embedding): the map alone. Nothing here overlaps.
 struct Layout {
+  enum class Mode : std::uint8_t { Wide, Compact, Minimal };
+  /// What the compact layout's sheet shows.
+  enum class Sheet : std::uint8_t { None, Controls, Timeline };
+  static constexpr float kCompactBelowWidth = 700.0f;  ///< [px]
+  static constexpr float kBarHeight = 32.0f;           ///< the compact layout's button bar [px]
+
+  Mode mode = Mode::Wide;
+  Sheet sheet = Sheet::None;
   bool minimal = false;
-  float panelWidth = 0;      ///< the control panel [px]; 0 in the minimal UI
-  float timelineHeight = 0;  ///< the bottom panel [px]; 0 in the minimal UI
+  bool compact = false;      ///< mode == Compact
+  float panelWidth = 0;      ///< the wide layout's control panel [px]; 0 otherwise
+  float timelineHeight = 0;  ///< the wide layout's bottom panel [px]; 0 otherwise
   Rect display;              ///< the whole window
-  Rect map;                  ///< the map area
-  static Layout compute(ImVec2 displaySize, bool minimal);
+  Rect map;                  ///< the map area (empty while a compact sheet takes the whole window)
+  Rect panel;                ///< the control panel (wide: the left column; compact: the open sheet)
+  Rect timeline;             ///< the timeline panel (wide: under the map; compact: the open sheet)
+  Rect bar;                  ///< the compact layout's button bar; empty otherwise
+  static Layout compute(ImVec2 displaySize, bool minimal, Sheet sheet = Sheet::None);
 };
+
+/// "wide", "compact", "minimal"; "none", "controls", "timeline".
+const char* layoutModeName(Layout::Mode mode);
+const char* sheetName(Layout::Sheet sheet);
 
 /// Screen rectangles of the named controls, as drawn in the last frame.
 class ItemRects {
@@ -53,6 +72,8 @@ class ItemRects {
   /// nullptr when it was not drawn in the last frame.
   const Rect* find(const std::string& name) const;
   std::vector<std::string> names() const;
+  /// Names the current ImGui window "window:NAME" (call between its Begin() and End()).
+  void trackWindow(const std::string& name);
 
  private:
   std::map<std::string, Rect> last_, next_;

@@ -1,0 +1,69 @@
+// fieldstar demo: the boxes over the map.
+#include "overlays.hpp"
+
+#include <algorithm>
+#include <limits>
+
+namespace fieldstar::app {
+
+namespace {
+constexpr float kMargin = 10.0f;  // from the map area's edge [px]
+constexpr float kGap = 4.0f;      // between boxes stacked in one corner [px]
+}  // namespace
+
+bool overlaps(const Rect& a, const Rect& b) { return a.x0 < b.x1 && b.x0 < a.x1 && a.y0 < b.y1 && b.y0 < a.y1; }
+
+void OverlayPlacer::beginFrame(const Rect& map, std::vector<Rect> keepClear) {
+  map_ = map;
+  keepClear_ = std::move(keepClear);
+  current_.clear();
+  std::fill(std::begin(stack_), std::end(stack_), 0.0f);
+  covered_ = 0;
+}
+
+Rect OverlayPlacer::candidate(Corner corner, float width, float height) const {
+  const float taken = stack_[int(corner)];
+  const bool left = corner == Corner::TopLeft || corner == Corner::BottomLeft;
+  const bool top = corner == Corner::TopLeft || corner == Corner::TopRight;
+  const float x0 = left ? map_.x0 + kMargin : map_.x1 - kMargin - width;
+  const float y0 = top ? map_.y0 + kMargin + taken : map_.y1 - kMargin - taken - height;
+  return Rect{x0, y0, x0 + width, y0 + height};
+}
+
+int OverlayPlacer::coverCount(const Rect& r) const {
+  int n = 0;
+  for (const Rect& k : keepClear_) n += overlaps(r, k) ? 1 : 0;
+  return n;
+}
+
+void OverlayPlacer::place(const std::string& name, const std::vector<Corner>& order) {
+  if (order.empty()) return;
+  const Rect* before = last(name);
+  const float w = before != nullptr ? before->width() : 0.0f, h = before != nullptr ? before->height() : 0.0f;
+  Corner best = order.front();
+  int bestCount = std::numeric_limits<int>::max();
+  for (const Corner c : order) {
+    const int n = coverCount(candidate(c, w, h));
+    if (n < bestCount) {
+      best = c;
+      bestCount = n;
+    }
+    if (n == 0) break;
+  }
+  const Rect r = candidate(best, w, h);
+  stack_[int(best)] += h + kGap;
+  if (before != nullptr) covered_ += bestCount;
+  ImGui::SetNextWindowPos(ImVec2(r.x0, r.y0), ImGuiCond_Always);
+}
+
+void OverlayPlacer::drawn(const std::string& name) {
+  const ImVec2 p = ImGui::GetWindowPos(), s = ImGui::GetWindowSize();
+  last_[name] = current_[name] = Rect{p.x, p.y, p.x + s.x, p.y + s.y};
+}
+
+const Rect* OverlayPlacer::last(const std::string& name) const {
+  const auto it = last_.find(name);
+  return it == last_.end() ? nullptr : &it->second;
+}
+
+}  // namespace fieldstar::app
