@@ -145,3 +145,24 @@ add_custom_command(OUTPUT "${_fs_site}/.precompressed"
   COMMENT "web: pre-compressing the site (.br, .gz)")
 # scripts/demo builds this target: the page and its pre-compressed copies, never one without the other.
 add_custom_target(fieldstar_web_precompressed ALL DEPENDS "${_fs_site}/.precompressed")
+
+# The npm package fieldstar-view (`scripts/demo --pack` builds this target, then runs `npm pack`
+# in <build>/web/package/fieldstar-view): the element as the ES-module entry and as the classic
+# script, index.d.ts, a README for npm readers, and the site files with their .br/.gz copies.
+# The version is the CMake project version (package.json.in). Staged afresh each time.
+set(_fs_pkg "${CMAKE_CURRENT_BINARY_DIR}/package/fieldstar-view")
+configure_file("${CMAKE_CURRENT_SOURCE_DIR}/package/package.json.in" "${_fs_gen}/package.json" @ONLY)
+set(_fs_pkg_site_files "")
+foreach(f index.html fieldstar.js fieldstar.wasm fieldstar-view.js fieldstar-embed.js)
+  list(APPEND _fs_pkg_site_files "${_fs_site}/${f}")
+  foreach(z br gz)
+    list(APPEND _fs_pkg_site_files "${_fs_site}/${f}.${z}")
+  endforeach()
+endforeach()
+add_custom_target(fieldstar_web_package
+  COMMAND ${CMAKE_COMMAND} -E rm -rf "${_fs_pkg}"
+  COMMAND ${CMAKE_COMMAND} -E make_directory "${_fs_pkg}"
+  COMMAND ${CMAKE_COMMAND} -E copy ${_fs_pkg_site_files} "${_fs_gen}/package.json"
+          "${CMAKE_CURRENT_SOURCE_DIR}/package/index.d.ts" "${CMAKE_CURRENT_SOURCE_DIR}/package/README.md" "${_fs_pkg}/"
+  COMMENT "web: staging the npm package fieldstar-view in ${_fs_pkg}")
+add_dependencies(fieldstar_web_package fieldstar_web_precompressed)

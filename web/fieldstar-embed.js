@@ -105,7 +105,8 @@
       }
       this._origin = url.origin;
       if (!this.style.display) this.style.display = 'block';
-      if (!this.style.height && !this.getAttribute('height')) this.style.height = '440px';
+      // 440 px high unless the page's CSS or the element's content (a fallback figure) sizes it.
+      if (!this.style.height && !this.getAttribute('height') && !this.getBoundingClientRect().height) this.style.height = '440px';
       var frame = document.createElement('iframe');
       frame.src = url.href;
       frame.title = this.getAttribute('title') || 'fieldstar path planning demo';

@@ -148,7 +148,7 @@ void App::frame() {
   ImGui::NewFrame();
   layout_ = Layout::compute(ImGui::GetIO().DisplaySize, minimalUi_, sheet_);
   const Layout& layout = layout_;
-  if (const Rect* status = overlays_.last("status")) map_.setTopReserve(status->height() + 14.0f);
+  reserveRoomForOverlays(layout);
   map_.layout(layout);
   if (layout.map.height() > 0) map_.draw(heatMap_.layers());
   drawPanels(layout);
@@ -228,6 +228,16 @@ void App::drawBar(const Layout& layout) {
   run_.drawPlayButtons(items_);
   ImGui::End();
   ImGui::PopStyleVar();
+}
+
+void App::reserveRoomForOverlays(const Layout& layout) {
+  // Fit puts the map under the status box and, in the minimal and compact UIs (whose legend is a
+  // colour bar of a line or two), over the legend: at Fit view no box covers the map there. The
+  // wide UI's legend, with its key, would cost too much of the map: it moves instead.
+  const Rect* status = overlays_.last("status");
+  const Rect* legend = overlays_.last("legend");
+  const bool legendBelow = heatMap_.layers().legend && legend != nullptr && (layout.minimal || layout.compact);
+  map_.setReserve(status != nullptr ? status->height() + 14.0f : 0.0f, legendBelow ? legend->height() + 14.0f : 0.0f);
 }
 
 void App::drawOverlays(const Layout& layout) {

@@ -156,6 +156,8 @@ class App {
   void drawBottomPanel(const Layout& layout);
   /// The status line, the legend and the notices over the map, clear of the start, goal and robot.
   void drawOverlays(const Layout& layout);
+  /// The room Fit view leaves for them.
+  void reserveRoomForOverlays(const Layout& layout);
   void readFramebuffer(int width, int height);
   void drawShareButtons();
   void copy(const std::string& kind, std::string text);

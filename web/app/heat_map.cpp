@@ -11,6 +11,12 @@
 
 namespace fieldstar::app {
 
+namespace {
+/// Below these map sizes [px] the minimal and compact legends take one line.
+constexpr float kOneLineBelowHeight = 320.0f;
+constexpr float kOneLineBelowWidth = 420.0f;
+}  // namespace
+
 HeatMap::HeatMap(const Session& session, const Layers& layers, bool bench)
     : session_(session), layers_(layers), bench_(bench) {
   image_.setShowSearch(layers_.search);
@@ -176,39 +182,59 @@ void HeatMap::drawArrows(const MapCanvas& canvas) const {
   dl->Flags = saved;
 }
 
+void HeatMap::drawColourBar(float width, bool oneLine) const {
+  const float h = 12.0f;
+  char loText[32], hiText[32];
+  std::snprintf(loText, sizeof loText, "%.2g", image_.low());
+  std::snprintf(hiText, sizeof hiText, "%.3g", image_.high());
+  if (oneLine) {
+    ImGui::TextUnformatted(loText);
+    ImGui::SameLine();
+  }
+  const ImVec2 p = ImGui::GetCursorScreenPos();
+  ImGui::Dummy(ImVec2(width, h));
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  const auto& lut = image_.colorMap();
+  constexpr int pieces = 32;
+  for (int i = 0; i < pieces; ++i) {
+    const ImU32 c0 = toU32(lut[std::size_t(i * 255 / pieces)]), c1 = toU32(lut[std::size_t((i + 1) * 255 / pieces)]);
+    const float x0 = p.x + width * float(i) / pieces, x1 = p.x + width * float(i + 1) / pieces;
+    dl->AddRectFilledMultiColor(ImVec2(x0, p.y), ImVec2(x1, p.y + h), c0, c1, c1, c0);
+  }
+  // Decade ticks (none for a flat cost layer).
+  const double l0 = std::log10(image_.low()), l1 = std::log10(image_.high());
+  for (double d = std::ceil(l0); l1 > l0 && d <= l1; d += 1.0) {
+    const float x = p.x + width * float((d - l0) / (l1 - l0));
+    dl->AddLine(ImVec2(x, p.y + h - 4), ImVec2(x, p.y + h), IM_COL32(0, 0, 0, 255), 1.0f);
+  }
+  if (oneLine) {
+    ImGui::SameLine();
+    ImGui::TextUnformatted(hiText);
+    return;
+  }
+  ImGui::TextUnformatted(loText);
+  ImGui::SameLine(width - ImGui::CalcTextSize(hiText).x + ImGui::GetStyle().WindowPadding.x);
+  ImGui::TextUnformatted(hiText);
+}
+
 void HeatMap::drawLegend(const Layout& layout, bool runPathShown, OverlayPlacer& overlays) {
   using Corner = OverlayPlacer::Corner;
   overlays.place("legend", {Corner::BottomRight, Corner::BottomLeft, Corner::TopRight, Corner::TopLeft});
   ImGui::SetNextWindowBgAlpha(0.78f);
   ImGui::Begin("##legend", nullptr, kOverlayFlags);
   const bool barOnly = layout.minimal || layout.compact;  // the embedded view, a phone: the colour bar only
+  // A small map (a docs column, a phone held sideways): title, bar and range on one line.
+  const bool oneLine = barOnly && (layout.map.height() < kOneLineBelowHeight || layout.map.width() < kOneLineBelowWidth);
   const bool costBar = image_.showsCost();
   if (costBar || (layers_.field != FieldLayer::None && image_.hasRange())) {
-    if (costBar) ImGui::TextUnformatted(barOnly ? "planning cost, log scale" : "planning cost (terrain, inflation), log scale");
-    else ImGui::Text("%s potential, log scale", std::string(fieldLayerName(layers_.field)).c_str());
-    // At most 45 % of a narrow map's width [px].
-    const float w = std::clamp(0.45f * layout.map.width(), 100.0f, 220.0f), h = 12.0f;
-    const ImVec2 p = ImGui::GetCursorScreenPos();
-    ImGui::Dummy(ImVec2(w, h));
-    ImDrawList* dl = ImGui::GetWindowDrawList();
-    const auto& lut = image_.colorMap();
-    constexpr int pieces = 32;
-    for (int i = 0; i < pieces; ++i) {
-      const ImU32 c0 = toU32(lut[std::size_t(i * 255 / pieces)]), c1 = toU32(lut[std::size_t((i + 1) * 255 / pieces)]);
-      const float x0 = p.x + w * float(i) / pieces, x1 = p.x + w * float(i + 1) / pieces;
-      dl->AddRectFilledMultiColor(ImVec2(x0, p.y), ImVec2(x1, p.y + h), c0, c1, c1, c0);
-    }
-    // Decade ticks (none for a flat cost layer).
-    const double l0 = std::log10(image_.low()), l1 = std::log10(image_.high());
-    for (double d = std::ceil(l0); l1 > l0 && d <= l1; d += 1.0) {
-      const float x = p.x + w * float((d - l0) / (l1 - l0));
-      dl->AddLine(ImVec2(x, p.y + h - 4), ImVec2(x, p.y + h), IM_COL32(0, 0, 0, 255), 1.0f);
-    }
-    ImGui::Text("%.2g", image_.low());
-    char hiText[32];
-    std::snprintf(hiText, sizeof hiText, "%.3g", image_.high());
-    ImGui::SameLine(w - ImGui::CalcTextSize(hiText).x + ImGui::GetStyle().WindowPadding.x);
-    ImGui::TextUnformatted(hiText);
+    const std::string field(fieldLayerName(layers_.field));
+    if (oneLine) ImGui::Text("%s (log)", costBar ? "cost" : field.c_str());
+    else if (costBar) ImGui::TextUnformatted(barOnly ? "planning cost, log scale" : "planning cost (terrain, inflation), log scale");
+    else ImGui::Text("%s potential, log scale", field.c_str());
+    if (oneLine) ImGui::SameLine();
+    // At most 45 % of a narrow map's width (a quarter on one line) [px].
+    drawColourBar(oneLine ? std::clamp(0.25f * layout.map.width(), 60.0f, 120.0f) : std::clamp(0.45f * layout.map.width(), 100.0f, 220.0f),
+                  oneLine);
   }
   auto key = [&](Color c, const char* label, bool dot) {
     const ImVec2 p = ImGui::GetCursorScreenPos();

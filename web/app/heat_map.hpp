@@ -62,6 +62,8 @@ class HeatMap : public SessionObserver, public MapOverlay {
 
  private:
   void drawArrows(const MapCanvas& canvas) const;
+  /// The colour bar `width` px wide with the range under it, or on one line with it.
+  void drawColourBar(float width, bool oneLine) const;
   const Session& session_;
   Layers layers_;
   bool bench_;

@@ -102,7 +102,7 @@ void MapView::fitView() {
   // known), 8 px margins elsewhere.
   const float top = topReserve_ > 0.0f ? topReserve_ : minimal_ ? 80.0f : 58.0f;
   const float aw = std::max(1.0f, area_.width() - 16.0f);
-  const float ah = std::max(1.0f, area_.height() - top - 8.0f);
+  const float ah = std::max(1.0f, area_.height() - top - std::max(8.0f, bottomReserve_));
   const OccupancyGrid& grid = session_.world().grid();
   const int w = std::max(1, grid.width()), h = std::max(1, grid.height());
   view_.scale = std::min(aw / float(w), ah / float(h));

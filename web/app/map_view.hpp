@@ -80,8 +80,12 @@ class MapView : public SessionObserver {
   ImVec2 mouse() const { return mouse_; }
   bool mouseInside() const { return mouseInside_; }
   void fit() { autoFit_ = true; }
-  /// Room the fit leaves above the map for the status box [px] (its height when last drawn).
-  void setTopReserve(float px) { topReserve_ = px; }
+  /// Room the fit leaves above the map for the status box and below it for a small legend [px]
+  /// (their heights when last drawn; 0 below: none).
+  void setReserve(float top, float bottom) {
+    topReserve_ = top;
+    bottomReserve_ = bottom;
+  }
   /// The start and the goal markers with their labels, where they are drawn [screen px]: what
   /// the boxes over the map must not cover.
   std::vector<Rect> markerRects() const;
@@ -124,6 +128,7 @@ class MapView : public SessionObserver {
   bool autoFit_ = true;
   bool minimal_ = false;
   float topReserve_ = 0.0f;  // 0: the defaults of fitView()
+  float bottomReserve_ = 0.0f;
   Drag drag_ = Drag::None;
   ImVec2 mouse_ = ImVec2(-1, -1);
   bool mouseInside_ = false;

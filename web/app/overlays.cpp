@@ -17,6 +17,7 @@ void OverlayPlacer::beginFrame(const Rect& map, std::vector<Rect> keepClear) {
   map_ = map;
   keepClear_ = std::move(keepClear);
   current_.clear();
+  placed_.clear();
   std::fill(std::begin(stack_), std::end(stack_), 0.0f);
   covered_ = 0;
 }
@@ -36,23 +37,33 @@ int OverlayPlacer::coverCount(const Rect& r) const {
   return n;
 }
 
+int OverlayPlacer::overlapCount(const Rect& r) const {
+  int n = 0;
+  for (const Rect& p : placed_) n += overlaps(r, p) ? 1 : 0;
+  return n;
+}
+
 void OverlayPlacer::place(const std::string& name, const std::vector<Corner>& order) {
   if (order.empty()) return;
   const Rect* before = last(name);
   const float w = before != nullptr ? before->width() : 0.0f, h = before != nullptr ? before->height() : 0.0f;
+  // A corner where the box lies over another box scores worse than any where it covers a marker.
+  constexpr int kOverBox = 1000;
   Corner best = order.front();
-  int bestCount = std::numeric_limits<int>::max();
+  int bestScore = std::numeric_limits<int>::max();
   for (const Corner c : order) {
-    const int n = coverCount(candidate(c, w, h));
-    if (n < bestCount) {
+    const Rect r = candidate(c, w, h);
+    const int score = coverCount(r) + kOverBox * overlapCount(r);
+    if (score < bestScore) {
       best = c;
-      bestCount = n;
+      bestScore = score;
     }
-    if (n == 0) break;
+    if (score == 0) break;
   }
   const Rect r = candidate(best, w, h);
   stack_[int(best)] += h + kGap;
-  if (before != nullptr) covered_ += bestCount;
+  placed_.push_back(r);
+  if (before != nullptr) covered_ += coverCount(r);
   ImGui::SetNextWindowPos(ImVec2(r.x0, r.y0), ImGuiCond_Always);
 }
 

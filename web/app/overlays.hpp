@@ -1,7 +1,7 @@
 // fieldstar demo: where the boxes over the map go (the status line, the legend, the notices): each
 // in the first corner of its list where it covers none of what must stay visible (the start, the
-// goal, the robot, with their labels), stacked with the boxes already in that corner, and inside
-// the map area. A box's size is the one it had when last drawn (ImGui sizes auto-resizing windows
+// goal, the robot, with their labels) and no box placed before it, stacked with the boxes already
+// in that corner, and inside the map area. A box's size is the one it had when last drawn (ImGui sizes auto-resizing windows
 // as they are drawn), so a box that grows moves a frame later.
 #pragma once
 
@@ -38,10 +38,12 @@ class OverlayPlacer {
 
  private:
   int coverCount(const Rect& r) const;
+  int overlapCount(const Rect& r) const;  // with the boxes placed this frame
   Rect map_;
   std::vector<Rect> keepClear_;
   std::map<std::string, Rect> last_;     // every box's rectangle when last drawn (its size)
   std::map<std::string, Rect> current_;  // the boxes drawn this frame
+  std::vector<Rect> placed_;              // where place() put this frame's boxes
   float stack_[4] = {0, 0, 0, 0};  // height taken in each corner this frame [px]
   int covered_ = 0;
 };

@@ -201,7 +201,7 @@ void RunControls::drawStatusOverlay(ItemRects& items, const Layout& layout, Over
     ImGui::Text("%s  |  %s  |  %s", scenarioLabel(session_.scene().id).c_str(), algorithmEntryLabel(session_.algorithmId()),
                 std::string(statusName(r.status)).c_str());
   if (simulation_.active())
-    ImGui::TextWrapped("%s", simulation_.statusLine().c_str());
+    ImGui::Text("%s", simulation_.statusLine().c_str());  // wraps in a narrow map (the wrap position above)
   else if (narrow)
     ImGui::Text("length %.1f  |  %d minima  |  %lld exp.", r.length, r.localMinimumCount(), (long long)r.expansions);
   else
