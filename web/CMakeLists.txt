@@ -141,7 +141,8 @@ set(_fs_site_files "${_fs_site}/fieldstar.wasm" "${_fs_site}/fieldstar.js" "${_f
 add_custom_command(OUTPUT "${_fs_site}/.precompressed"
   COMMAND "${FIELDSTAR_NODE}" "${_fs_precompress}" ${_fs_site_files}
   COMMAND ${CMAKE_COMMAND} -E touch "${_fs_site}/.precompressed"
-  DEPENDS fieldstar_web fieldstar_web_site ${_fs_figures_stamp} "${_fs_precompress}"
+  DEPENDS fieldstar_web "${_fs_site}/index.html" "${_fs_site}/embed-example.html" "${_fs_site}/fieldstar-embed.js"
+          "${_fs_site}/fieldstar-view.js" ${_fs_guide_out} ${_fs_figures_stamp} "${_fs_precompress}"
   COMMENT "web: pre-compressing the site (.br, .gz)")
 # scripts/demo builds this target: the page and its pre-compressed copies, never one without the other.
 add_custom_target(fieldstar_web_precompressed ALL DEPENDS "${_fs_site}/.precompressed")

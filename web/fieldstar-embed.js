@@ -15,7 +15,7 @@
 // The message format is in docs/embedding.md, for pages that make their own iframe.
 //
 // `loading="lazy"` makes the iframe only when the element comes within a screen's height of the
-// viewport (IntersectionObserver; at once where there is none). The element's own children (a
+// viewport (IntersectionObserver; at once where there is none), one lazy view at a time. The element's own children (a
 // static figure, for readers without JavaScript) stay on show under the iframe until the demo is
 // ready, and stay alone when it cannot start. `FieldstarView.version` and `element.version` are
 // the build's version (the CMake project version). The npm package's ES-module entry
@@ -56,10 +56,35 @@
       element._nearObserver.disconnect();
       element._nearObserver = null;
       element._near = true;
-      if (element.isConnected) start();
+      if (element.isConnected) startInTurn(element, start);
     }, { rootMargin: LAZY_MARGIN });
     element._nearObserver.observe(element);
     return true;
+  }
+
+  // Lazy views start one at a time, the next once the one before is ready (or has failed): started
+  // together they share the CPU, and the view a reader sees first would be ready last.
+  var startQueue = [];
+  var starting = null;
+  function startInTurn(element, start) {
+    startQueue.push({ element: element, start: start });
+    startNext();
+  }
+  function startNext() {
+    if (starting) return;
+    var item = startQueue.shift();
+    while (item && !item.element.isConnected) item = startQueue.shift();
+    if (!item) return;
+    starting = item.element;
+    item.start();
+    var done = function () { startedOne(item.element); };
+    item.element.ready.then(done, done);
+  }
+  // `element` is ready, failed or was removed: the next may start.
+  function startedOne(element) {
+    if (starting !== element) return;
+    starting = null;
+    startNext();
   }
 
   // The iframe covers the element; its children (the fallback figure) stay under it, on show
@@ -77,8 +102,46 @@
     }, function () { frame.style.visibility = 'hidden'; });
   }
 
+  // Where the iframe has this page's origin, its own fieldstarReady says at once when the demo runs
+  // (the "ready" reply, a posted message, waits behind the rendering of the demo's first frames:
+  // 0.1-0.4 s in headless Chromium with SwiftShader, docs/performance.md); elsewhere the reply does.
+  function watchSameOriginReady(frame, resolve, reject) {
+    var ready = null;
+    try { ready = frame.contentWindow.fieldstarReady; } catch (e) { return; }  // another origin
+    if (ready && typeof ready.then === 'function') ready.then(function () { resolve(); }, reject);
+  }
+
+  // The wasm of the views of this page, compiled once per URL (their pages ask for it when they
+  // have this page's origin: web/shell/index.html, instantiateShared): fetched and compiled while it
+  // downloads, kept for the page's life (in this page, so no view's page is kept alive with it). A
+  // failed compile is forgotten, so a later view tries again. `onBytes(n)` hears the download.
+  var compiled = {};   // url -> Promise of the WebAssembly.Module
+  var listeners = {};  // url -> the onBytes callbacks while it downloads
+  function compiledModule(url, onBytes) {
+    if (!compiled[url]) {
+      listeners[url] = [];
+      compiled[url] = fetch(url, { credentials: 'same-origin' }).then(function (response) {
+        if (!response.ok) throw new Error(url + ': HTTP ' + response.status);
+        if (!response.body || typeof TransformStream !== 'function' || typeof WebAssembly.compileStreaming !== 'function')
+          return response.arrayBuffer().then(WebAssembly.compile);
+        var received = 0;
+        var counted = response.body.pipeThrough(new TransformStream({ transform: function (chunk, out) {
+          received += chunk.length;
+          (listeners[url] || []).forEach(function (f) { f(received); });
+          out.enqueue(chunk);
+        } }));
+        return WebAssembly.compileStreaming(new Response(counted, { headers: { 'Content-Type': 'application/wasm' } }));
+      });
+      compiled[url].then(function () { delete listeners[url]; }, function () { delete compiled[url]; delete listeners[url]; });
+    }
+    if (typeof onBytes === 'function' && listeners[url]) listeners[url].push(onBytes);
+    return compiled[url];
+  }
+
   class FieldstarView extends HTMLElement {
     static get version() { return VERSION; }
+    /** The compiled wasm at `url`, shared by this page's views (see compiledModule above). */
+    static compiledModule(url, onBytes) { return compiledModule(url, onBytes); }
     get version() { return VERSION; }
 
     constructor() {
@@ -121,18 +184,16 @@
       }, READY_TIMEOUT_MS);
       // The page answers "ready" once its demo runs (or with the reason it cannot); ask on each load.
       frame.addEventListener('load', function () {
-        self._call('ready').then(function () {
-          clearTimeout(timer);
-          self._resolveReady(self._api());
-        }, function (e) {
-          clearTimeout(timer);
-          self._rejectReady(e);
-        });
+        var answered = function () { clearTimeout(timer); self._resolveReady(self._api()); };
+        var failed = function (e) { clearTimeout(timer); self._rejectReady(e); };
+        watchSameOriginReady(frame, answered, failed);
+        self._call('ready').then(answered, failed);
       });
     }
 
     disconnectedCallback() {
       if (this._nearObserver) { this._nearObserver.disconnect(); this._nearObserver = null; }
+      startedOne(this);
       window.removeEventListener('message', this._onMessage);
       this._pending.forEach(function (p) { p.reject(new Error('fieldstar: the <fieldstar-view> was removed')); });
       this._pending.clear();

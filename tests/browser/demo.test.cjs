@@ -479,7 +479,7 @@ async function main() {
           res.on('end', () => resolve({ status: res.statusCode, headers: res.headers, body: Buffer.concat(chunks) }));
         }).on('error', reject);
       });
-      for (const file of ['fieldstar.wasm', 'fieldstar.js', 'index.html']) {
+      for (const file of ['fieldstar.wasm', 'fieldstar.js', 'index.html', 'fieldstar-embed.js', 'fieldstar-view.js', 'explained/index.html']) {
         const plain = await fetchRaw(file, '');
         const br = await fetchRaw(file, 'gzip, deflate, br');
         const gz = await fetchRaw(file, 'gzip');

@@ -180,6 +180,8 @@ export interface Timing {
   wasm_bytes: number;
   wasm_download_ms: number | null;
   wasm_streaming: boolean | null;
+  /** The wasm came compiled from the <fieldstar-view> of a page of this origin (one compile for all its views). */
+  wasm_shared: boolean;
   wasm_ready_ms: number | null;
   runtime_ready_ms: number | null;
   first_frame_ms: number | null;
