@@ -77,6 +77,10 @@ EMSCRIPTEN_KEEPALIVE void fs_set_visible(void* demo, int visible) {
   if (visible == 0) emscripten_pause_main_loop();
   else emscripten_resume_main_loop();
 }
+/// The site has the guide at `url` (web/shell/index.html found it): the control panel links to it.
+EMSCRIPTEN_KEEPALIVE void fs_set_guide(void* demo, const char* url) {
+  static_cast<WebDemo*>(demo)->app.setGuideUrl(url != nullptr ? url : "");
+}
 /// A file dropped on the page (web/shell/index.html reads it): `size` bytes at `bytes`.
 EMSCRIPTEN_KEEPALIVE int fs_load_file(void* demo, const char* name, const char* bytes, int size) {
   const std::string_view data(bytes, bytes != nullptr && size > 0 ? std::size_t(size) : 0);
@@ -105,6 +109,9 @@ int main(int argc, char** argv) {
     });
     demo->app.setCopyHandler([](const std::string& text) {
       EM_ASM({ if (Module.fieldstarCopy) Module.fieldstarCopy(UTF8ToString($0)); }, text.c_str());
+    });
+    demo->app.setLinkHandler([](const std::string& url) {
+      EM_ASM({ if (Module.fieldstarOpen) Module.fieldstarOpen(UTF8ToString($0)); }, url.c_str());
     });
     // The first frame now rather than at the next animation frame (one frame sooner on screen);
     // the browser shows it when main() returns.

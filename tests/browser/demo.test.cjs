@@ -381,7 +381,7 @@ async function main() {
       const copied = await page.evaluate(() => window.fieldstar.state().last_copy);
       const link = await page.evaluate(() => window.fieldstar.permalink());
       check(copied.kind === 'link' && copied.text === link && link.startsWith(base) && /^[^?#]*#s=[A-Za-z0-9_-]+$/.test(link),
-        '"Copy link" produces the permalink() URL', `${link.length} characters`);
+        '"Copy link" produces the permalink() URL', `${link.length} characters; copied ${copied.kind} ${copied.text.slice(0, 80)}; link ${link.slice(0, 80)}`);
       figures.permalink_chars = link.length;
       await clickItem('copy-embed');
       const embed = await page.evaluate(() => window.fieldstar.state().last_copy);

@@ -256,6 +256,12 @@ void App::drawControlPanel(const Layout& layout) {
   ImGui::Begin("fieldstar", nullptr, kPanelFlags);
   items_.trackWindow("panel");
   ImGui::TextDisabled("APF + A* fusion path planning");
+  if (!guideUrl_.empty()) {
+    ImGui::SameLine();
+    if (ImGui::SmallButton("the paper, explained")) openLink(guideUrl_);
+    items_.track("guide");
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("The guide: the paper's ideas one at a time, each with a live view");
+  }
   ImGui::PushItemWidth(-90.0f);
   run_.drawPickers(items_);
   run_.drawControls(items_);
@@ -297,6 +303,12 @@ void App::drawShareButtons() {
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("The run as fieldstar plan --format json writes it");
   if (!lastCopyKind_.empty() && stats_.frames() - copiedAtFrame_ < kCopiedShownFrames)
     ImGui::TextDisabled(lastCopyKind_ == "link" ? "link copied" : "embed code copied");
+}
+
+void App::openLink(const std::string& url) {
+  if (linkHandler_) linkHandler_(url);
+  else SDL_OpenURL(url.c_str());
+  lastLink_ = url;
 }
 
 void App::exportRun(const std::string& kind, const std::string& text) {

@@ -93,6 +93,12 @@ class App {
   bool paused() const { return paused_; }
   /// The compact layout's sheet (the "Menu" and "Timeline" buttons), for tests.
   void openSheet(Layout::Sheet sheet) { sheet_ = sheet; }
+  /// The guide's URL (the site's explained/, when it has one): a button in the control panel opens it.
+  void setGuideUrl(std::string url) { guideUrl_ = std::move(url); }
+  /// What opening a link hands the URL to (the page navigates); natively SDL_OpenURL.
+  void setLinkHandler(std::function<void(const std::string&)> handler) { linkHandler_ = std::move(handler); }
+  /// The last link opened ("" before any).
+  const std::string& lastLink() const { return lastLink_; }
   /// The page's URL without query and hash ("https://host/demo/index.html"); natively "index.html".
   void setPageUrl(std::string url) { pageUrl_ = std::move(url); }
   /// What "Copy link" / "Copy embed code" hand the text to (the browser's clipboard, SDL's).
@@ -197,6 +203,9 @@ class App {
   bool quit_ = false;
   std::string pageUrl_ = "index.html";
   std::function<void(const std::string&)> copyHandler_;
+  std::function<void(const std::string&)> linkHandler_;
+  std::string guideUrl_, lastLink_;
+  void openLink(const std::string& url);
   std::string lastCopy_, lastCopyKind_;
   std::int64_t copiedAtFrame_ = 0;
   std::function<void(const std::string&, const std::string&)> exportHandler_;

@@ -111,6 +111,7 @@ std::string App::stateJson() const {
   j["compare"] = compare_.toJson();
   j["simulation"] = simulation_.toJson();
   j["last_copy"] = {{"kind", lastCopyKind_}, {"text", lastCopy_}};
+  j["guide"] = {{"url", guideUrl_}, {"opened", lastLink_}};
   j["last_export"] = {{"kind", lastExport_}, {"count", exports_}};
   j["replay"] = replay_.toJson();
   j["touch"] = touch_.toJson();

@@ -254,6 +254,8 @@ export interface State {
   compare: { active: boolean; finished: boolean; rows: CompareRow[] };
   simulation: SimulationState;
   last_copy: { kind: '' | 'link' | 'embed'; text: string };
+  /** The site's guide (explained/) the control panel links to ("" where there is none), and the last link opened. */
+  guide: { url: string; opened: string };
   last_export: { kind: '' | 'png' | 'svg' | 'json'; count: number };
   replay: {
     active: boolean; iteration: number; iterations: number; reached: number; event: number;
