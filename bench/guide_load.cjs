@@ -2,7 +2,9 @@
 // one headless Chromium (Debian's, SwiftShader). Run by bench/guide (which builds the site, installs
 // playwright-core and sets NODE_PATH):
 //
-//   node bench/guide_load.cjs --site SITE [--rounds N] [--out FILE.json]
+//   node bench/guide_load.cjs --site SITE [--site SITE2 ...] [--rounds N] [--out FILE.json]
+//
+// Several --site folders (variants of the build) are measured in the same rounds.
 //
 // Each round, in rotating order, each in a fresh browser (so its processes are its own):
 //   one      a page with one <fieldstar-view> (the guide's first view's attributes);
@@ -40,15 +42,17 @@ const ONE_PAGE = `<!doctype html>
                 layers="total,arrows,path,markers,legend" style="display:block;width:736px;height:607px"></fieldstar-view>`;
 
 function parseArgs(argv) {
-  const a = { site: '', rounds: 3, out: '' };
+  const a = { sites: [], rounds: 3, out: '' };
   for (let i = 0; i < argv.length; i++) {
     const need = () => { if (i + 1 >= argv.length) throw new Error(`${argv[i]} needs a value`); return argv[++i]; };
-    if (argv[i] === '--site') a.site = need();
+    if (argv[i] === '--site') a.sites.push(need());
     else if (argv[i] === '--rounds') a.rounds = Number(need());
     else if (argv[i] === '--out') a.out = need();
     else throw new Error(`unknown option '${argv[i]}'`);
   }
-  if (!fs.existsSync(path.join(a.site, 'explained', 'index.html'))) throw new Error(`--site '${a.site}' holds no guide (explained/index.html)`);
+  if (!a.sites.length) throw new Error('--site SITE is required');
+  for (const site of a.sites)
+    if (!fs.existsSync(path.join(site, 'explained', 'index.html'))) throw new Error(`--site '${site}' holds no guide (explained/index.html)`);
   if (!Number.isInteger(a.rounds) || a.rounds < 1 || a.rounds > 100) throw new Error('--rounds must be 1..100');
   return a;
 }
@@ -181,56 +185,73 @@ function median(xs) {
   return s.length ? (s.length % 2 ? s[s.length >> 1] : (s[s.length / 2 - 1] + s[s.length / 2]) / 2) : null;
 }
 
+function roundLine(label, r) {
+  const first = r.guide.views[0], last = Math.max(...r.guide.views.map((v) => v.ready_ms));
+  const lag = r.guide.views.map((v) => v.ready_ms - v.started_ms);
+  const shared = r.guide.views.filter((v) => v.wasm_shared).length;
+  return `${label}: one view ready ${r.one.views[0].ready_ms.toFixed(0)} ms; guide first view ${first.ready_ms.toFixed(0)} ms, ` +
+    `all ${r.guide.views.length} ready ${last.toFixed(0)} ms (scrolling a screen a second), start-to-ready per view ` +
+    `${lag.map((x) => x.toFixed(0)).join(' ')} ms; script to wasm ready ` +
+    `${r.guide.views.map((v) => (v.wasm_wait_ms === null ? '-' : v.wasm_wait_ms.toFixed(0))).join(' ')} ms ` +
+    `(${shared} shared; one view: ${r.one.views[0].wasm_wait_ms.toFixed(0)}); PSS one view ${(r.one.mem_3s.pss_kb / 1024).toFixed(0)} MB, ` +
+    `guide ${(r.guide.mem_3s.pss_kb / 1024).toFixed(0)} MB (at all ready ${(r.guide.mem_ready.pss_kb / 1024).toFixed(0)}); wasm memories ` +
+    `${r.guide.views.map((v) => (v.heap_bytes / 1048576).toFixed(0)).join('+')} MB`;
+}
+
+function summaryOf(rows) {
+  const m = (f) => median(rows.map(f));
+  return {
+    one_view_ready_ms: m((r) => r.one.views[0].ready_ms),
+    guide_first_ready_ms: m((r) => r.guide.views[0].ready_ms),
+    guide_all_ready_ms: m((r) => Math.max(...r.guide.views.map((v) => v.ready_ms))),
+    start_to_ready_first_ms: m((r) => r.guide.views[0].ready_ms - r.guide.views[0].started_ms),
+    start_to_ready_later_ms: median(rows.flatMap((r) => r.guide.views.slice(1).map((v) => v.ready_ms - v.started_ms))),
+    wasm_wait_first_ms: m((r) => r.guide.views[0].wasm_wait_ms),
+    wasm_wait_later_ms: median(rows.flatMap((r) => r.guide.views.slice(1).map((v) => v.wasm_wait_ms))),
+    wasm_wait_one_ms: m((r) => r.one.views[0].wasm_wait_ms),
+    pss_blank_mb: m((r) => r.blank.pss_kb) / 1024,
+    pss_one_mb: m((r) => r.one.mem_3s.pss_kb) / 1024,
+    pss_guide_mb: m((r) => r.guide.mem_3s.pss_kb) / 1024,
+    views: rows[0].guide.views.length,
+  };
+}
+
 async function main() {
   const a = parseArgs(process.argv.slice(2));
-  const tmp = fs.mkdtempSync(path.join(os.tmpdir(), 'fieldstar-guide-'));
-  fs.cpSync(a.site, tmp, { recursive: true });
-  fs.writeFileSync(path.join(tmp, 'one-view.html'), ONE_PAGE);
-  const server = await serve(tmp);
-  const rows = [];
+  const variants = [];
+  const rows = {};
   try {
+    for (const [i, site] of a.sites.entries()) {
+      const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'fieldstar-guide-'));
+      fs.cpSync(site, dir, { recursive: true });
+      fs.writeFileSync(path.join(dir, 'one-view.html'), ONE_PAGE);
+      const label = a.sites.length === 1 ? 'site' : `${i + 1}:${path.basename(path.resolve(site))}`;
+      variants.push({ label, dir, server: await serve(dir) });
+      rows[label] = [];
+    }
     console.log(`machine: ${os.cpus().length} cores, load average ${os.loadavg().map((x) => x.toFixed(2)).join(' ')}`);
     for (let round = 0; round < a.rounds; ++round) {
-      const order = round % 2 ? ['guide', 'one', 'blank'] : ['one', 'guide', 'blank'];
-      const r = {};
-      for (const what of order) {
-        if (what === 'blank') r.blank = await blankMemory();
-        else r[what] = await loadPage(server.url + (what === 'one' ? 'one-view.html' : 'explained/'), what === 'guide');
+      const blank = await blankMemory();
+      const order = round % 2 ? variants.slice().reverse() : variants;
+      for (const v of order) {
+        const r = { blank };
+        for (const what of round % 2 ? ['guide', 'one'] : ['one', 'guide'])
+          r[what] = await loadPage(v.server.url + (what === 'one' ? 'one-view.html' : 'explained/'), what === 'guide');
+        rows[v.label].push(r);
+        console.log(`round ${round + 1}, ${roundLine(v.label, r)}; PSS blank ${(blank.pss_kb / 1024).toFixed(0)} MB`);
       }
-      rows.push(r);
-      const first = r.guide.views[0], last = Math.max(...r.guide.views.map((v) => v.ready_ms));
-      const lag = r.guide.views.map((v) => v.ready_ms - v.started_ms);
-      console.log(`  started at ${r.guide.views.map((v) => v.started_ms && v.started_ms.toFixed(0)).join(" ")}; ready at ${r.guide.views.map((v) => v.ready_ms.toFixed(0)).join(" ")}`);
-      console.log(`round ${round + 1}: one view ready ${r.one.views[0].ready_ms.toFixed(0)} ms; guide first view ${first.ready_ms.toFixed(0)} ms, ` +
-                  `all ${r.guide.views.length} ready ${last.toFixed(0)} ms (scrolling a screen a second), start-to-ready per view ` +
-                  `${lag.map((x) => x.toFixed(0)).join(' ')} ms; script to wasm ready ` +
-                  `${r.guide.views.map((v) => (v.wasm_wait_ms === null ? '-' : v.wasm_wait_ms.toFixed(0))).join(' ')} ms ` +
-                  `(one view: ${r.one.views[0].wasm_wait_ms.toFixed(0)}); wasm bytes sent ` +
-                  `${r.guide.views.map((v) => v.wasm_transfer_bytes).join(' ')}; PSS blank ${(r.blank.pss_kb / 1024).toFixed(0)} MB, ` +
-                  `one view ${(r.one.mem_3s.pss_kb / 1024).toFixed(0)} MB, guide ${(r.guide.mem_3s.pss_kb / 1024).toFixed(0)} MB ` +
-                  `(at all ready ${(r.guide.mem_ready.pss_kb / 1024).toFixed(0)}); wasm memories ` +
-                  `${r.guide.views.map((v) => (v.heap_bytes / 1048576).toFixed(0)).join('+')} MB`);
     }
-    const m = (f) => median(rows.map(f));
-    const summary = {
-      one_view_ready_ms: m((r) => r.one.views[0].ready_ms),
-      guide_first_ready_ms: m((r) => r.guide.views[0].ready_ms),
-      guide_all_ready_ms: m((r) => Math.max(...r.guide.views.map((v) => v.ready_ms))),
-      start_to_ready_first_ms: m((r) => r.guide.views[0].ready_ms - r.guide.views[0].started_ms),
-      start_to_ready_later_ms: median(rows.flatMap((r) => r.guide.views.slice(1).map((v) => v.ready_ms - v.started_ms))),
-      compile_first_ms: m((r) => r.guide.views[0].wasm_wait_ms),
-      compile_later_ms: median(rows.flatMap((r) => r.guide.views.slice(1).map((v) => v.wasm_wait_ms))),
-      compile_one_ms: m((r) => r.one.views[0].wasm_wait_ms),
-      pss_blank_mb: m((r) => r.blank.pss_kb) / 1024,
-      pss_one_mb: m((r) => r.one.mem_3s.pss_kb) / 1024,
-      pss_guide_mb: m((r) => r.guide.mem_3s.pss_kb) / 1024,
-      views: rows[0].guide.views.length,
-    };
-    console.log(`medians over ${rows.length} rounds: ${JSON.stringify(summary)}`);
+    const summary = {};
+    for (const v of variants) {
+      summary[v.label] = summaryOf(rows[v.label]);
+      console.log(`${v.label}, medians over ${a.rounds} rounds: ${JSON.stringify(summary[v.label])}`);
+    }
     if (a.out) fs.writeFileSync(a.out, JSON.stringify({ summary, rows }, null, 2) + '\n');
   } finally {
-    server.child.kill();
-    fs.rmSync(tmp, { recursive: true, force: true });
+    for (const v of variants) {
+      v.server.child.kill();
+      fs.rmSync(v.dir, { recursive: true, force: true });
+    }
   }
 }
 

@@ -50,7 +50,12 @@
   // returns false when it need not wait (not lazy, no IntersectionObserver, or already near).
   function deferUntilNear(element, start) {
     if (element._near || element.getAttribute('loading') !== 'lazy' || typeof IntersectionObserver !== 'function') return false;
-    if (element._nearObserver) return true;
+    if (element._nearObserver || element._queued) return true;
+    if (nearTheViewport(element)) {  // now, from the layout: an observer would wait for the first paint
+      element._queued = true;
+      startInTurn(element, function () { element._near = true; start(); });
+      return true;
+    }
     element._nearObserver = new IntersectionObserver(function (entries) {
       if (!entries.some(function (e) { return e.isIntersecting; })) return;
       element._nearObserver.disconnect();
@@ -62,19 +67,38 @@
     return true;
   }
 
-  // Lazy views start one at a time, the next once the one before is ready (or has failed): started
-  // together they share the CPU, and the view a reader sees first would be ready last.
+  // Within LAZY_MARGIN of the viewport: less than a viewport height above or below it.
+  function nearTheViewport(element) {
+    var r = element.getBoundingClientRect(), h = window.innerHeight || document.documentElement.clientHeight;
+    return r.bottom >= -h && r.top <= 2 * h;
+  }
+
+  // Lazy views start one at a time, the one nearest the viewport first, the next once the one before
+  // is ready (or has failed): started together they share the CPU, and the view a reader sees first
+  // would be ready last. The choice waits for a task, so the views that came near in one scroll
+  // (their observers' callbacks come in any order) are all in the queue.
   var startQueue = [];
   var starting = null;
+  var choosing = false;
   function startInTurn(element, start) {
     startQueue.push({ element: element, start: start });
-    startNext();
+    if (choosing) return;
+    choosing = true;
+    setTimeout(function () { choosing = false; startNext(); }, 0);
+  }
+  // How far the element is from the viewport [px], or minus how much of it shows: smaller is nearer.
+  function distanceToViewport(element) {
+    var r = element.getBoundingClientRect(), h = window.innerHeight || document.documentElement.clientHeight;
+    return r.bottom < 0 ? -r.bottom : r.top > h ? r.top - h : -(Math.min(r.bottom, h) - Math.max(r.top, 0));
   }
   function startNext() {
     if (starting) return;
-    var item = startQueue.shift();
-    while (item && !item.element.isConnected) item = startQueue.shift();
-    if (!item) return;
+    startQueue = startQueue.filter(function (q) { return q.element.isConnected; });
+    if (!startQueue.length) return;
+    var best = 0;
+    for (var i = 1; i < startQueue.length; ++i)
+      if (distanceToViewport(startQueue[i].element) < distanceToViewport(startQueue[best].element)) best = i;
+    var item = startQueue.splice(best, 1)[0];
     starting = item.element;
     item.start();
     var done = function () { startedOne(item.element); };
@@ -193,6 +217,9 @@
 
     disconnectedCallback() {
       if (this._nearObserver) { this._nearObserver.disconnect(); this._nearObserver = null; }
+      var self = this;
+      startQueue = startQueue.filter(function (q) { return q.element !== self; });
+      this._queued = false;
       startedOne(this);
       window.removeEventListener('message', this._onMessage);
       this._pending.forEach(function (p) { p.reject(new Error('fieldstar: the <fieldstar-view> was removed')); });

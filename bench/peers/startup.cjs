@@ -3,7 +3,7 @@
 // installs playwright-core and sets NODE_PATH); only runs when pointed at the peer:
 //
 //   node bench/peers/startup.cjs --pathfinding-visual DIR --site SITE [--site SITE2 ...] [--rounds N] [--warm]
-//        [--encoding precompressed|identity] [--observer injected|external|both] [--embed] [--guide]
+//        [--encoding precompressed|identity] [--observer injected|external|both] [--poll-ms N] [--embed] [--guide]
 //        [--out FILE.json] [--server scripts/lib/serve_site.py]
 //
 // Both pages are copied to a temporary folder and served from 127.0.0.1 by the same static server
@@ -25,7 +25,7 @@
 // plus "painted": the first animation frame that starts after that moment.
 //
 // --observer external (or both: each page loaded once per observer and round) installs nothing in
-// the pages: the benchmark polls each page from outside every POLL_MS with page.evaluate() and
+// the pages: the benchmark polls each page from outside every POLL_MS (--poll-ms, default 20) with page.evaluate() and
 // takes the page's clock at the first poll that sees the content: for PathFinding.js the same
 // complete grid; for fieldstar "ready" (window.fieldstar set, which happens with fieldstarReady's
 // resolution) and "two frames" (ready and state().frames >= 2). --embed adds a page holding one
@@ -44,7 +44,7 @@ const launchArgs = ['--use-angle=swiftshader', '--enable-unsafe-swiftshader', '-
   '--disable-background-networking', '--disable-component-update', '--disable-sync', '--disable-quic',
   '--no-first-run'];
 const PAGE_TIMEOUT_MS = 120000;  // one page load on a loaded 2-core machine stays well under this
-const POLL_MS = 20;              // the external observer's interval
+let POLL_MS = 20;                // the external observer's interval (--poll-ms)
 
 // The page with one embed, written into the site's copy for --embed (a docs page would do this).
 const EMBED_PAGE = `<!doctype html>
@@ -80,6 +80,7 @@ function parseArgs(argv) {
       case '--observer': a.observer = need(); break;
       case '--embed': a.embed = true; break;
       case '--guide': a.guide = true; break;
+      case '--poll-ms': POLL_MS = Number(need()); break;
       case '--encoding': a.encoding = need(); break;
       case '--out': a.out = need(); break;
       case '--server': a.server = need(); break;
@@ -95,6 +96,7 @@ function parseArgs(argv) {
       usage(`--site '${site}' holds no built demo (index.html, fieldstar.wasm)`);
   if (!Number.isInteger(a.rounds) || a.rounds < 1 || a.rounds > 1000) usage(`--rounds must be 1..1000, not ${a.rounds}`);
   if (a.encoding !== 'precompressed' && a.encoding !== 'identity') usage(`--encoding must be precompressed or identity`);
+  if (!(POLL_MS >= 1 && POLL_MS <= 5000)) usage(`--poll-ms must be 1..5000, not ${POLL_MS}`);
   if (!['injected', 'external', 'both'].includes(a.observer)) usage(`--observer must be injected, external or both, not ${a.observer}`);
   return a;
 }
@@ -213,6 +215,8 @@ async function measureExternal(page, url, name) {
     if (seen && seen.ready && seen.frames >= 2) r.two_frames_ms = seen.now;
     await sleep(POLL_MS);
   }
+  // The page's own marks, to see how late the poll saw what the page had done (top-level pages).
+  r.fieldstar = await page.evaluate(() => (window.fieldstarTiming ? Object.assign({}, window.fieldstarTiming) : null)).catch(() => null);
   page.off('pageerror', onError);
   if (errors.length) throw new Error(`${name}: page error: ${errors[0]}`);
   // What counts as the first content: PathFinding.js's grid; ours ready with two frames drawn.
@@ -286,6 +290,16 @@ function report(a, pages, PEER, load0, load1) {
       console.log(`${p.name} / ${PEER} (${key}): min ${ratio.min.toFixed(2)}, median ${ratio.median.toFixed(2)}` +
                   (ratio.ready ? `; ready alone: min ${ratio.ready.min.toFixed(2)}, median ${ratio.ready.median.toFixed(2)}` : '') +
                   ' (< 1: fieldstar shows its first frame sooner)');
+    }
+  }
+  for (const p of pages.filter((q) => q.ours && q.samples['external cold'])) {
+    // How long after the page's first frame (and its ready) the outside poll saw it.
+    const lag = p.samples['external cold'].filter((x) => x.fieldstar && x.fieldstar.first_frame_ms !== null)
+      .map((x) => x.ready_ms - x.fieldstar.first_frame_ms);
+    if (lag.length) {
+      const l = stats(lag);
+      console.log(`${p.name} external: the poll saw ready ${l.min.toFixed(0)} / ${l.median.toFixed(0)} / ${l.max.toFixed(0)} ms ` +
+                  '(min / median / max) after the page\'s first_frame_ms mark');
     }
   }
   for (const p of pages.filter((q) => q.ours && q.samples['injected cold'])) {
