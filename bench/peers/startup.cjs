@@ -138,7 +138,7 @@ function startServer(script, dir, identity) {
 
 // Installed before any page script: the same observer on both pages (see the header).
 const PROBE = () => {
-  const probe = { content_ms: null, painted_ms: null };
+  const probe = { content_ms: null, painted_ms: null, first_rect_ms: null };
   window.__startupProbe = probe;
   function contentShown() {
     const overlay = document.getElementById('overlay');
@@ -146,7 +146,9 @@ const PROBE = () => {
     const area = document.getElementById('draw_area');
     const size = window.Controller && window.Controller.gridSize;
     if (!area || !size) return false;
-    return area.getElementsByTagName('rect').length >= size[0] * size[1] + 2;
+    const rects = area.getElementsByTagName('rect').length;
+    if (rects > 0 && probe.first_rect_ms === null) probe.first_rect_ms = performance.now();  // the grid's first row
+    return rects >= size[0] * size[1] + 2;
   }
   const observer = new MutationObserver(() => {
     if (probe.content_ms !== null || !contentShown()) return;
@@ -171,6 +173,7 @@ async function measure(page, url, name) {
     return {
       content_ms: window.__startupProbe.content_ms,
       painted_ms: window.__startupProbe.painted_ms,
+      first_rect_ms: window.__startupProbe.first_rect_ms,
       requests: res.length + 1,
       transfer_bytes: res.reduce((s, e) => s + e.transferSize, nav ? nav.transferSize : 0),
       wasm_transfer_bytes: wasm ? wasm.transferSize : null,
@@ -187,7 +190,10 @@ const POLL = async () => {
   const now = performance.now();
   const size = window.Controller && window.Controller.gridSize;
   const area = document.getElementById('draw_area');
-  if (area && size) return { now, content: area.getElementsByTagName('rect').length >= size[0] * size[1] + 2 };
+  if (area && size) {
+    const rects = area.getElementsByTagName('rect').length;
+    return { now, rects, content: rects >= size[0] * size[1] + 2 };
+  }
   if (window.fieldstar) return { now, ready: true, frames: window.fieldstar.state().frames };
   if (window.viewApi) return { now, ready: true, frames: (await window.viewApi.state()).frames };
   const guide = window.fieldstarGuide;
@@ -211,6 +217,7 @@ async function measureExternal(page, url, name) {
     const seen = await page.evaluate(POLL).catch(() => null);  // null between documents
     r.polls += 1;
     if (seen && seen.content) r.content_ms = seen.now;
+    if (seen && seen.rects > 0 && r.first_rect_ms === undefined) r.first_rect_ms = seen.now;
     if (seen && seen.ready && r.ready_ms === null) r.ready_ms = seen.now;
     if (seen && seen.ready && seen.frames >= 2) r.two_frames_ms = seen.now;
     await sleep(POLL_MS);
@@ -290,6 +297,17 @@ function report(a, pages, PEER, load0, load1) {
       console.log(`${p.name} / ${PEER} (${key}): min ${ratio.min.toFixed(2)}, median ${ratio.median.toFixed(2)}` +
                   (ratio.ready ? `; ready alone: min ${ratio.ready.min.toFixed(2)}, median ${ratio.ready.median.toFixed(2)}` : '') +
                   ' (< 1: fieldstar shows its first frame sooner)');
+    }
+  }
+  const peer = pages.find((q) => !q.ours);
+  for (const [key, samples] of Object.entries(peer.samples)) {
+    // PathFinding.js builds its grid a row per task: from its first rect to the whole grid.
+    const build = samples.filter((x) => typeof x.first_rect_ms === 'number').map((x) => x.content_ms - x.first_rect_ms);
+    const first = stats(samples.map((x) => x.first_rect_ms));
+    if (build.length) {
+      const b = stats(build);
+      console.log(`${PEER} ${key}: first rect at ${first.min.toFixed(0)} / ${first.median.toFixed(0)} ms, the grid complete ` +
+                  `${b.min.toFixed(0)} / ${b.median.toFixed(0)} / ${b.max.toFixed(0)} ms later (min / median / max)`);
     }
   }
   for (const p of pages.filter((q) => q.ours && q.samples['external cold'])) {
