@@ -15,9 +15,10 @@
 // The message format is in docs/embedding.md, for pages that make their own iframe.
 //
 // `loading="lazy"` makes the iframe only when the element comes within a screen's height of the
-// viewport (IntersectionObserver; at once where there is none), one lazy view at a time. The element's own children (a
-// static figure, for readers without JavaScript) stay on show under the iframe until the demo is
-// ready, and stay alone when it cannot start. `FieldstarView.version` and `element.version` are
+// viewport (IntersectionObserver; at once where there is none), one lazy view at a time. The
+// element's own children (a static figure, for readers without JavaScript) stay on show under the
+// iframe until the demo is ready, and stay alone when it cannot start. Views of one page whose
+// demo has the page's origin share one compile of the wasm (compiledModule). `FieldstarView.version` and `element.version` are
 // the build's version (the CMake project version). The npm package's ES-module entry
 // (fieldstar-view.js) is this file with its exports appended (web/CMakeLists.txt).
 (function () {
