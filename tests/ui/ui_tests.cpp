@@ -1672,7 +1672,7 @@ TEST_CASE("at a phone's 390x800 the map takes the width, the panels open as a sh
   CHECK(h.app().playing());
 }
 
-TEST_CASE("a 360x240 embed: the minimal and the full UI keep the map clear; the menu takes the window", "[ui][layout]") {
+TEST_CASE("a 360x240 embed: the minimal and the full UI keep the map clear, the menu takes the window", "[ui][layout]") {
   {
     Harness h("scenario=case2&algo=hybrid&speed=max&ui=minimal", 360, 240);
     REQUIRE(h.runToEnd());
