@@ -27,6 +27,7 @@
 #include <cstring>
 #include <memory>
 #include <string>
+#include <tuple>
 
 using fieldstar::Vec2;
 using fieldstar::app::App;
@@ -57,11 +58,12 @@ void pinGlDrivers() {
 /// A window, the App, and synthetic input.
 class Harness {
  public:
-  explicit Harness(const std::string& query, int width = 1280, int height = 800) : Harness(parseQuery(query), width, height) {}
-  explicit Harness(AppOptions options, int width = 1280, int height = 800)
+  explicit Harness(const std::string& query, int width = 1280, int height = 800, int firstFrames = 3)
+      : Harness(parseQuery(query), width, height, firstFrames) {}
+  explicit Harness(AppOptions options, int width = 1280, int height = 800, int firstFrames = 3)
       : host_(std::make_unique<GuiHost>(hostOptions(width, height))), app_(host_->window(), std::move(options)) {
     pinGlDrivers();
-    frames(3);  // fonts, textures, first layout
+    frames(firstFrames);  // fonts, textures, first layout
   }
   App& app() { return app_; }
   SDL_Window* window() { return host_->window(); }
@@ -1752,4 +1754,17 @@ TEST_CASE("OverlayPlacer: the first corner that covers nothing, stacked under th
   const Box tl = p.candidate(OverlayPlacer::Corner::TopLeft, 100, 40);
   CHECK(tl.x0 == Approx(10.0f));
   CHECK(tl.y0 == Approx(10.0f));
+}
+
+TEST_CASE("Fit view is final from the first frames: the room for the status box and legend is computed", "[ui][layout]") {
+  for (const auto& [query, w, h] : {std::tuple{"scenario=case1&algo=astar&speed=max", 1280, 800},
+                                    std::tuple{"scenario=case1&algo=astar&speed=max&ui=minimal", 360, 240},
+                                    std::tuple{"scenario=case2&speed=max", 390, 800}}) {
+    INFO(query << " at " << w << "x" << h);
+    Harness harness(query, w, h, 1);  // the page's API is there after its first frame
+    const nlohmann::json first = harness.state()["view"];
+    harness.frames(12);
+    const nlohmann::json later = harness.state()["view"];
+    CHECK(first == later);
+  }
 }

@@ -234,10 +234,10 @@ void App::reserveRoomForOverlays(const Layout& layout) {
   // Fit puts the map under the status box and, in the minimal and compact UIs (whose legend is a
   // colour bar of a line or two), over the legend: at Fit view no box covers the map there. The
   // wide UI's legend, with its key, would cost too much of the map: it moves instead.
-  const Rect* status = overlays_.last("status");
-  const Rect* legend = overlays_.last("legend");
-  const bool legendBelow = heatMap_.layers().legend && legend != nullptr && (layout.minimal || layout.compact);
-  map_.setReserve(status != nullptr ? status->height() + 14.0f : 0.0f, legendBelow ? legend->height() + 14.0f : 0.0f);
+  // Both heights are computed from the text they will hold, not read from last frame's windows,
+  // so the view is the same from the first frame on (auto-sized windows settle a frame or two late).
+  const bool legendBelow = heatMap_.layers().legend && (layout.minimal || layout.compact);
+  map_.setReserve(run_.statusBoxHeight(layout) + 14.0f, legendBelow ? heatMap_.barLegendHeight(layout) + 14.0f : 0.0f);
 }
 
 void App::drawOverlays(const Layout& layout) {

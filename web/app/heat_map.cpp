@@ -217,6 +217,19 @@ void HeatMap::drawColourBar(float width, bool oneLine) const {
   ImGui::TextUnformatted(hiText);
 }
 
+bool HeatMap::legendOnOneLine(const Layout& layout) const {
+  return (layout.minimal || layout.compact) &&
+         (layout.map.height() < kOneLineBelowHeight || layout.map.width() < kOneLineBelowWidth);
+}
+
+float HeatMap::barLegendHeight(const Layout& layout) const {
+  const ImGuiStyle& style = ImGui::GetStyle();
+  const float line = ImGui::GetTextLineHeight(), bar = 12.0f;
+  const bool hasBar = image_.showsCost() || (layers_.field != FieldLayer::None && image_.hasRange());
+  const float content = !hasBar ? 0.0f : legendOnOneLine(layout) ? std::max(line, bar) : 2.0f * line + bar + 2.0f * style.ItemSpacing.y;
+  return content + 2.0f * style.WindowPadding.y;
+}
+
 void HeatMap::drawLegend(const Layout& layout, bool runPathShown, OverlayPlacer& overlays) {
   using Corner = OverlayPlacer::Corner;
   overlays.place("legend", {Corner::BottomRight, Corner::BottomLeft, Corner::TopRight, Corner::TopLeft});
@@ -224,7 +237,7 @@ void HeatMap::drawLegend(const Layout& layout, bool runPathShown, OverlayPlacer&
   ImGui::Begin("##legend", nullptr, kOverlayFlags);
   const bool barOnly = layout.minimal || layout.compact;  // the embedded view, a phone: the colour bar only
   // A small map (a docs column, a phone held sideways): title, bar and range on one line.
-  const bool oneLine = barOnly && (layout.map.height() < kOneLineBelowHeight || layout.map.width() < kOneLineBelowWidth);
+  const bool oneLine = legendOnOneLine(layout);
   const bool costBar = image_.showsCost();
   if (costBar || (layers_.field != FieldLayer::None && image_.hasRange())) {
     const std::string field(fieldLayerName(layers_.field));

@@ -43,6 +43,9 @@ class HeatMap : public SessionObserver, public MapOverlay {
   /// The colour bar and the key, bottom right of the map unless that covers the start, the goal
   /// or the robot (`overlays` places it); the colour bar alone in the minimal and compact UIs.
   void drawLegend(const Layout& layout, bool runPathShown, OverlayPlacer& overlays);
+  /// The minimal and compact UIs' legend (a colour bar) height as it will be drawn [px], so Fit view
+  /// leaves room for it from the first frame on.
+  float barLegendHeight(const Layout& layout) const;
   /// 0-3 field layer, A arrows.
   bool onKey(SDL_Keycode key);
 
@@ -62,6 +65,7 @@ class HeatMap : public SessionObserver, public MapOverlay {
 
  private:
   void drawArrows(const MapCanvas& canvas) const;
+  bool legendOnOneLine(const Layout& layout) const;
   /// The colour bar `width` px wide with the range under it, or on one line with it.
   void drawColourBar(float width, bool oneLine) const;
   const Session& session_;

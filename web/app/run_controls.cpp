@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace fieldstar::app {
 
@@ -186,28 +187,54 @@ void RunControls::drawPlayButtons(ItemRects& items) {
   items.track("reset");
 }
 
+std::vector<std::string> RunControls::statusLines(const Layout& layout) const {
+  // Narrow maps (a phone, a docs column): the figures that matter most.
+  const bool narrow = layout.map.width() < kNarrowMapWidth;
+  const PlanResult& r = session_.result();
+  const std::string status(statusName(r.status));
+  char line[256];
+  std::vector<std::string> lines;
+  if (narrow) std::snprintf(line, sizeof line, "%s  |  %s", algorithmEntryLabel(session_.algorithmId()), status.c_str());
+  else
+    std::snprintf(line, sizeof line, "%s  |  %s  |  %s", scenarioLabel(session_.scene().id).c_str(),
+                  algorithmEntryLabel(session_.algorithmId()), status.c_str());
+  lines.emplace_back(line);
+  if (simulation_.active())
+    lines.push_back(simulation_.statusLine());
+  else if (narrow)
+    std::snprintf(line, sizeof line, "length %.1f  |  %d minima  |  %lld exp.", r.length, r.localMinimumCount(), (long long)r.expansions);
+  else
+    std::snprintf(line, sizeof line, "length %.1f  |  cost %.1f  |  %d local minima  |  %lld expansions  |  %.2f ms", r.length,
+                  r.cost, r.localMinimumCount(), (long long)r.expansions, r.elapsedMs);
+  if (!simulation_.active()) lines.emplace_back(line);
+  return lines;
+}
+
+float RunControls::statusTextWidth(const Layout& layout) { return std::max(120.0f, layout.map.width() - 40.0f); }
+
+float RunControls::statusBoxHeight(const Layout& layout) const {
+  const ImGuiStyle& style = ImGui::GetStyle();
+  float h = 2.0f * style.WindowPadding.y;
+  int rows = 0;
+  for (const std::string& line : statusLines(layout)) {
+    h += ImGui::CalcTextSize(line.c_str(), nullptr, false, statusTextWidth(layout)).y;
+    ++rows;
+  }
+  if (layout.minimal) {  // the buttons' row: small buttons are a text line high
+    h += ImGui::GetTextLineHeight();
+    ++rows;
+  }
+  return h + float(rows - 1) * style.ItemSpacing.y;
+}
+
 void RunControls::drawStatusOverlay(ItemRects& items, const Layout& layout, OverlayPlacer& overlays) {
   using Corner = OverlayPlacer::Corner;
   overlays.place("status", {Corner::TopLeft, Corner::TopRight, Corner::BottomLeft, Corner::BottomRight});
   ImGui::SetNextWindowBgAlpha(0.78f);
   ImGui::Begin("##status", nullptr, kOverlayFlags);
-  // Narrow maps (a phone, a docs column): the lines that matter most, wrapped to the map's width.
-  const bool narrow = layout.map.width() < kNarrowMapWidth;
-  if (narrow) ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + layout.map.width() - 40.0f);
-  const PlanResult& r = session_.result();
-  if (narrow)
-    ImGui::Text("%s  |  %s", algorithmEntryLabel(session_.algorithmId()), std::string(statusName(r.status)).c_str());
-  else
-    ImGui::Text("%s  |  %s  |  %s", scenarioLabel(session_.scene().id).c_str(), algorithmEntryLabel(session_.algorithmId()),
-                std::string(statusName(r.status)).c_str());
-  if (simulation_.active())
-    ImGui::Text("%s", simulation_.statusLine().c_str());  // wraps in a narrow map (the wrap position above)
-  else if (narrow)
-    ImGui::Text("length %.1f  |  %d minima  |  %lld exp.", r.length, r.localMinimumCount(), (long long)r.expansions);
-  else
-    ImGui::Text("length %.1f  |  cost %.1f  |  %d local minima  |  %lld expansions  |  %.2f ms", r.length, r.cost,
-                r.localMinimumCount(), (long long)r.expansions, r.elapsedMs);
-  if (narrow) ImGui::PopTextWrapPos();
+  ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + statusTextWidth(layout));
+  for (const std::string& line : statusLines(layout)) ImGui::TextUnformatted(line.c_str());
+  ImGui::PopTextWrapPos();
   if (layout.minimal) drawPlayButtons(items);
   items.trackWindow("status");
   overlays.drawn("status");

@@ -11,6 +11,9 @@
 
 #include <SDL.h>
 
+#include <string>
+#include <vector>
+
 namespace fieldstar::app {
 
 class RunControls : public SessionObserver {
@@ -39,6 +42,9 @@ class RunControls : public SessionObserver {
   void drawStatusOverlay(ItemRects& items, const Layout& layout, OverlayPlacer& overlays);
   /// Small Play / Step / Reset buttons (the minimal UI's status box, the compact layout's bar).
   void drawPlayButtons(ItemRects& items);
+  /// The status box's height as it will be drawn [px] (within a frame: it measures the text), so
+  /// Fit view leaves the right room from the first frame on.
+  float statusBoxHeight(const Layout& layout) const;
   /// Space, right arrow / period, R.
   bool onKey(SDL_Keycode key);
 
@@ -46,6 +52,10 @@ class RunControls : public SessionObserver {
 
  private:
   std::int64_t workBudget();
+  /// The status box's lines: scenario, algorithm and status; the figures (shorter in a narrow map).
+  std::vector<std::string> statusLines(const Layout& layout) const;
+  /// Where its text wraps [px]: the map's width less the margins.
+  static float statusTextWidth(const Layout& layout);
   /// Nothing left to play: the run (and the simulation, when active) finished.
   bool done() const { return session_.finished() && (!simulation_.active() || simulation_.finished()); }
   Session& session_;
