@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace fieldstar::app {
 
@@ -18,6 +19,8 @@ constexpr double kExpansionsPerStep = 50.0;
 constexpr double kMaxSpeedBudgetMs = 10.0;
 /// Work units per step() call: slices keep the time bound checked often.
 constexpr std::int64_t kSlice = 8192;
+/// Below this map width [px] the status box shows shorter lines.
+constexpr float kNarrowMapWidth = 520.0f;
 
 const char* phaseLabel(FusionPlanner::Phase phase) {
   switch (phase) {
@@ -172,29 +175,69 @@ void RunControls::drawControls(ItemRects& items) {
   if (!r.message.empty() && r.status != Status::Running) ImGui::TextWrapped("%s", r.message.c_str());
 }
 
-void RunControls::drawStatusOverlay(ItemRects& items, const Layout& layout) {
-  ImGui::SetNextWindowPos(ImVec2(layout.map.x0 + 10.0f, layout.map.y0 + 10.0f), ImGuiCond_Always);
+void RunControls::drawPlayButtons(ItemRects& items) {
+  if (ImGui::SmallButton(session_.playing() ? "Pause" : "Play")) togglePlay();
+  items.track("play");
+  items.alias("pause", "play");
+  ImGui::SameLine();
+  if (ImGui::SmallButton("Step")) stepOnce();
+  items.track("step");
+  ImGui::SameLine();
+  if (ImGui::SmallButton("Reset")) reset();
+  items.track("reset");
+}
+
+std::vector<std::string> RunControls::statusLines(const Layout& layout) const {
+  // Narrow maps (a phone, a docs column): the figures that matter most.
+  const bool narrow = layout.map.width() < kNarrowMapWidth;
+  const PlanResult& r = session_.result();
+  const std::string status(statusName(r.status));
+  char line[256];
+  std::vector<std::string> lines;
+  if (narrow) std::snprintf(line, sizeof line, "%s  |  %s", algorithmEntryLabel(session_.algorithmId()), status.c_str());
+  else
+    std::snprintf(line, sizeof line, "%s  |  %s  |  %s", scenarioLabel(session_.scene().id).c_str(),
+                  algorithmEntryLabel(session_.algorithmId()), status.c_str());
+  lines.emplace_back(line);
+  if (simulation_.active())
+    lines.push_back(simulation_.statusLine());
+  else if (narrow)
+    std::snprintf(line, sizeof line, "length %.1f  |  %d minima  |  %lld exp.", r.length, r.localMinimumCount(), (long long)r.expansions);
+  else
+    std::snprintf(line, sizeof line, "length %.1f  |  cost %.1f  |  %d local minima  |  %lld expansions  |  %.2f ms", r.length,
+                  r.cost, r.localMinimumCount(), (long long)r.expansions, r.elapsedMs);
+  if (!simulation_.active()) lines.emplace_back(line);
+  return lines;
+}
+
+float RunControls::statusTextWidth(const Layout& layout) { return std::max(120.0f, layout.map.width() - 40.0f); }
+
+float RunControls::statusBoxHeight(const Layout& layout) const {
+  const ImGuiStyle& style = ImGui::GetStyle();
+  float h = 2.0f * style.WindowPadding.y;
+  int rows = 0;
+  for (const std::string& line : statusLines(layout)) {
+    h += ImGui::CalcTextSize(line.c_str(), nullptr, false, statusTextWidth(layout)).y;
+    ++rows;
+  }
+  if (layout.minimal) {  // the buttons' row: small buttons are a text line high
+    h += ImGui::GetTextLineHeight();
+    ++rows;
+  }
+  return h + float(rows - 1) * style.ItemSpacing.y;
+}
+
+void RunControls::drawStatusOverlay(ItemRects& items, const Layout& layout, OverlayPlacer& overlays) {
+  using Corner = OverlayPlacer::Corner;
+  overlays.place("status", {Corner::TopLeft, Corner::TopRight, Corner::BottomLeft, Corner::BottomRight});
   ImGui::SetNextWindowBgAlpha(0.78f);
   ImGui::Begin("##status", nullptr, kOverlayFlags);
-  const PlanResult& r = session_.result();
-  ImGui::Text("%s  |  %s  |  %s", scenarioLabel(session_.scene().id).c_str(), algorithmEntryLabel(session_.algorithmId()),
-              std::string(statusName(r.status)).c_str());
-  if (simulation_.active())
-    ImGui::TextUnformatted(simulation_.statusLine().c_str());
-  else
-    ImGui::Text("length %.1f  |  cost %.1f  |  %d local minima  |  %lld expansions  |  %.2f ms", r.length, r.cost,
-                r.localMinimumCount(), (long long)r.expansions, r.elapsedMs);
-  if (layout.minimal) {
-    if (ImGui::SmallButton(session_.playing() ? "Pause" : "Play")) togglePlay();
-    items.track("play");
-    items.alias("pause", "play");
-    ImGui::SameLine();
-    if (ImGui::SmallButton("Step")) stepOnce();
-    items.track("step");
-    ImGui::SameLine();
-    if (ImGui::SmallButton("Reset")) reset();
-    items.track("reset");
-  }
+  ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + statusTextWidth(layout));
+  for (const std::string& line : statusLines(layout)) ImGui::TextUnformatted(line.c_str());
+  ImGui::PopTextWrapPos();
+  if (layout.minimal) drawPlayButtons(items);
+  items.trackWindow("status");
+  overlays.drawn("status");
   ImGui::End();
 }
 

@@ -4,11 +4,15 @@
 // status line over the map (with play / step / reset in the minimal UI).
 #pragma once
 
+#include "overlays.hpp"
 #include "session.hpp"
 #include "simulation_view.hpp"
 #include "ui.hpp"
 
 #include <SDL.h>
+
+#include <string>
+#include <vector>
 
 namespace fieldstar::app {
 
@@ -33,8 +37,14 @@ class RunControls : public SessionObserver {
   void drawPickers(ItemRects& items);
   /// Play / step / reset, speed, and the run's status.
   void drawControls(ItemRects& items);
-  /// The status line over the map; in the minimal UI with play / step / reset.
-  void drawStatusOverlay(ItemRects& items, const Layout& layout);
+  /// The status line over the map (placed by `overlays`); in the minimal UI with play / step /
+  /// reset. Shorter lines in a narrow map.
+  void drawStatusOverlay(ItemRects& items, const Layout& layout, OverlayPlacer& overlays);
+  /// Small Play / Step / Reset buttons (the minimal UI's status box, the compact layout's bar).
+  void drawPlayButtons(ItemRects& items);
+  /// The status box's height as it will be drawn [px] (within a frame: it measures the text), so
+  /// Fit view leaves the right room from the first frame on.
+  float statusBoxHeight(const Layout& layout) const;
   /// Space, right arrow / period, R.
   bool onKey(SDL_Keycode key);
 
@@ -42,6 +52,10 @@ class RunControls : public SessionObserver {
 
  private:
   std::int64_t workBudget();
+  /// The status box's lines: scenario, algorithm and status; the figures (shorter in a narrow map).
+  std::vector<std::string> statusLines(const Layout& layout) const;
+  /// Where its text wraps [px]: the map's width less the margins.
+  static float statusTextWidth(const Layout& layout);
   /// Nothing left to play: the run (and the simulation, when active) finished.
   bool done() const { return session_.finished() && (!simulation_.active() || simulation_.finished()); }
   Session& session_;
