@@ -16,6 +16,7 @@ option(FIELDSTAR_BUILD_BENCH "Build the Google Benchmark targets" OFF)
 option(FIELDSTAR_BUILD_FUZZ "Build libFuzzer targets (clang only)" OFF)
 option(FIELDSTAR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(FIELDSTAR_SANITIZE_UNDEFINED "Build with the whole UndefinedBehaviorSanitizer, float-cast-overflow included (clang)" OFF)
+option(FIELDSTAR_SANITIZE_THREAD "Build with ThreadSanitizer (scripts/test --tsan: the tests that plan on several threads)" OFF)
 option(FIELDSTAR_WARNINGS_AS_ERRORS "Treat warnings as errors" OFF)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
@@ -33,6 +34,14 @@ if(FIELDSTAR_SANITIZE_UNDEFINED)
   # leaves it out, and it is the class of bug user numbers cause.
   add_compile_options(-fsanitize=undefined,float-cast-overflow -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=undefined,float-cast-overflow)
+endif()
+
+if(FIELDSTAR_SANITIZE_THREAD)
+  if(FIELDSTAR_SANITIZE)
+    message(FATAL_ERROR "FIELDSTAR_SANITIZE_THREAD and FIELDSTAR_SANITIZE (AddressSanitizer) cannot be combined")
+  endif()
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
 endif()
 
 add_library(fieldstar_warnings INTERFACE)

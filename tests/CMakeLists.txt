@@ -1,6 +1,22 @@
 # tests/: Catch2 2 (Debian's single header) run by ctest. Each folder is its own executable.
 find_package(Catch2 2 REQUIRED)
 include(Catch)
+find_package(Threads REQUIRED)
+
+# The ThreadSanitizer stage (scripts/test --tsan) builds the target fieldstar_thread_tests and runs
+# `ctest -L threads`: the tests that plan on several threads (batch --jobs, tests/core/test_threads.cpp)
+# and the simulation's. fieldstar_thread_tests(TARGET SPEC) adds TARGET to that build and, in a
+# FIELDSTAR_SANITIZE_THREAD build, registers the tests of TARGET that the Catch2 test spec SPEC
+# selects again as "threads: ..." with the label "threads". A test that is not Catch2 (a pytest run)
+# joins with add_dependencies(fieldstar_thread_tests ITS_TARGET) and the test property LABELS threads.
+add_custom_target(fieldstar_thread_tests)
+function(fieldstar_thread_tests target spec)
+  add_dependencies(fieldstar_thread_tests ${target})
+  if(FIELDSTAR_SANITIZE_THREAD)
+    catch_discover_tests(${target} TEST_SPEC "${spec}" EXTRA_ARGS --warn NoTests TEST_PREFIX "threads: "
+                         PROPERTIES LABELS threads)
+  endif()
+endfunction()
 foreach(dir core cli ui property robustness)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt")
     add_subdirectory(${dir})

@@ -18,6 +18,7 @@ target_compile_definitions(fieldstar_cli_tests PRIVATE
   FIELDSTAR_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
 add_dependencies(fieldstar_cli_tests fieldstar_cli)
 catch_discover_tests(fieldstar_cli_tests EXTRA_ARGS --warn NoTests TEST_PREFIX "cli: ")
+fieldstar_thread_tests(fieldstar_cli_tests "*batch*")
 
 # A second, independent opinion on the SVG: Python's own XML parser (stdlib, no packages).
 find_program(FIELDSTAR_PYTHON3 python3)

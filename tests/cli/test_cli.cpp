@@ -441,6 +441,24 @@ TEST_CASE("batch --jobs gives the same lines in the same order for 1 and 3 jobs 
     requireUsageError("batch --scen " + scen + " --jobs " + bad, {"--jobs"});
 }
 
+TEST_CASE("batch --jobs 3 with the field planners shares one distance field and gives the lines of one job", "[cli]") {
+  // The hybrid and the APF planners read the world's distance field from every thread.
+  const std::string scen = quote(kAssets + "/maps/lak304d.map.scen");
+  for (const char* algo : {"hybrid", "modified-apf"}) {
+    INFO(algo);
+    const Run one = run("batch --scen " + scen + " --limit 40 --algo " + algo + " --jobs 1");
+    const Run three = run("batch --scen " + scen + " --limit 40 --algo " + algo + " --jobs 3");
+    REQUIRE((one.code == 0 || one.code == 1));  // 1: some query not reached (modified APF's traps)
+    REQUIRE(three.code == one.code);
+    CHECK(three.err.empty());
+    std::vector<json> a = withoutTimes(one.out), b = withoutTimes(three.out);
+    REQUIRE(a.size() == 41);
+    a.back().erase("field_ms");  // the summary's distance-field build time
+    b.back().erase("field_ms");
+    CHECK(b == a);
+  }
+}
+
 TEST_CASE("bench prints the paper's Table 6 layout with the paper's figures and the ratios", "[cli]") {
   const Run r = run("bench --scenario all --repeat 1");
   INFO("stderr: " << r.err);
