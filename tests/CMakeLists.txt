@@ -25,10 +25,17 @@ endforeach()
 
 # The fuzz targets' committed corpora (tests/fuzz/corpus/NAME) replayed through the same entry
 # points by every build: a finding of scripts/fuzz becomes a corpus file and so a regression test.
-foreach(target movingai_map movingai_scen pgm costmap scenario planners)
+# The page's parsers (options, permalink, request) come from web/app (fuzz/app_model.cmake).
+include(fuzz/app_model.cmake)
+fieldstar_fuzz_app_model(fieldstar_fuzz_replay_app_model)
+target_link_libraries(fieldstar_fuzz_replay_app_model PRIVATE fieldstar_warnings)
+foreach(target movingai_map movingai_scen pgm costmap scenario planners options permalink request)
   add_executable(fieldstar_fuzz_replay_${target} fuzz/fuzz_${target}.cpp fuzz/replay_main.cpp)
   target_include_directories(fieldstar_fuzz_replay_${target} PRIVATE fuzz property)
   target_link_libraries(fieldstar_fuzz_replay_${target} PRIVATE fieldstar::core fieldstar::io fieldstar_warnings)
+  if(target MATCHES "^(options|permalink|request)$")
+    target_link_libraries(fieldstar_fuzz_replay_${target} PRIVATE fieldstar_fuzz_replay_app_model)
+  endif()
   add_test(NAME "fuzz corpus: ${target}"
            COMMAND fieldstar_fuzz_replay_${target} "${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/${target}")
   # A few seeded mutations of the corpus too (the same inputs as the start of scripts/fuzz --ci),
@@ -36,6 +43,8 @@ foreach(target movingai_map movingai_scen pgm costmap scenario planners)
   set(mutations 3000)
   if(target STREQUAL "planners")
     set(mutations 200)
+  elseif(target MATCHES "^(permalink|request)$")  # each input builds a scene (and plans, for request)
+    set(mutations 1000)
   endif()
   add_test(NAME "fuzz mutations: ${target}"
            COMMAND fieldstar_fuzz_replay_${target} --mutations ${mutations} --seed 1

@@ -1,6 +1,8 @@
 // fieldstar demo: the notices overlay.
 #include "notices.hpp"
 
+#include "options.hpp"
+
 #include <algorithm>
 
 namespace fieldstar::app {
@@ -9,7 +11,12 @@ namespace {
 constexpr std::size_t kMaxNotices = 8;
 }
 
-void Notices::add(std::string message) {
+Notices::Notices(std::vector<std::string> lines) {
+  for (std::string& line : lines) add(std::move(line));
+}
+
+void Notices::add(std::string text) {
+  std::string message = messageLine(text);  // state() writes the lines as JSON: one line of valid UTF-8 each
   if (std::find(lines_.begin(), lines_.end(), message) == lines_.end()) lines_.push_back(std::move(message));
   if (lines_.size() > kMaxNotices) lines_.erase(lines_.begin());
 }

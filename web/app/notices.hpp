@@ -12,8 +12,8 @@ namespace fieldstar::app {
 
 class Notices {
  public:
-  explicit Notices(std::vector<std::string> lines = {}) : lines_(std::move(lines)) {}
-  /// Adds a line unless it is already shown; keeps the last eight.
+  explicit Notices(std::vector<std::string> lines = {});
+  /// Adds a line (as messageLine writes it, options.hpp) unless it is already shown; keeps the last eight.
   void add(std::string message);
   void clear() { lines_.clear(); }
   const std::vector<std::string>& lines() const { return lines_; }

@@ -36,14 +36,24 @@ std::string lower(std::string s) {
   return s;
 }
 
-/// A readable, bounded echo of a user value: 'text' for strings, JSON for the rest.
-std::string shown(const json& v) {
-  std::string s = v.is_string() ? v.get<std::string>() : v.dump();
-  if (s.size() > 40) s = s.substr(0, 40) + "...";
-  for (char& c : s)
-    if (static_cast<unsigned char>(c) < 32) c = '?';
-  return v.is_string() ? "'" + s + "'" : s;
+/// The first `n` bytes of `s` or fewer: never the first bytes of a UTF-8 sequence alone.
+std::string_view prefixAtCharacter(std::string_view s, std::size_t n) {
+  if (s.size() <= n) return s;
+  while (n > 0 && (static_cast<unsigned char>(s[n]) & 0xC0) == 0x80) --n;
+  return s.substr(0, n);
 }
+
+/// A readable, bounded echo of a user value: 'text' for strings, JSON for the rest (invalid
+/// UTF-8 in it replaced, as messageLine does).
+std::string shown(const json& v) {
+  const std::string s = v.is_string() ? v.get<std::string>() : v.dump(-1, ' ', false, json::error_handler_t::replace);
+  std::string cut(prefixAtCharacter(s, 40));
+  if (cut.size() < s.size()) cut += "...";
+  return v.is_string() ? "'" + messageLine(cut) + "'" : messageLine(cut);
+}
+
+/// A key as messages quote it: shortened, one line.
+std::string shownKey(const std::string& key) { return shown(json(key)); }
 
 /// The value as a string: URL values are strings; JS API names must be strings too.
 std::string text(const json& v, const std::string& key, const std::string& what) {
@@ -118,7 +128,7 @@ void parameter(AppOptions& o, const ParameterInfo& p, const json& v) {
   try {
     setParameterText(scratch, p.name, value);
   } catch (const std::invalid_argument& e) {
-    throw Problem{e.what(), ", using the scenario's"};
+    throw Problem{messageLine(e.what()), ", using the scenario's"};
   }
   o.parameters.emplace_back(std::string(p.name), value);
   o.given.insert("parameters");
@@ -236,13 +246,13 @@ void apply(AppOptions& o, const std::string& key, const json& v) {
     if (!v.is_object()) throw Problem{"parameters: " + shown(v) + " is not an object", ""};
     for (auto it = v.begin(); it != v.end(); ++it) {
       const ParameterInfo* p = findParameter(it.key());
-      if (p == nullptr) throw Problem{"unknown parameter '" + it.key() + "'", ""};
+      if (p == nullptr) throw Problem{"unknown parameter " + shownKey(it.key()), ""};
       parameter(o, *p, *it);
     }
   } else if (const ParameterInfo* p = findParameter(key)) {
     parameter(o, *p, v);
   } else {
-    throw Problem{"unknown parameter '" + key + "'", " ignored", true};
+    throw Problem{"unknown parameter " + shownKey(key), " ignored", true};
   }
 }
 
@@ -270,6 +280,16 @@ std::string urlDecode(std::string_view s) {
 }
 
 }  // namespace
+
+std::string messageLine(std::string_view text) {
+  // nlohmann-json replaces what is not UTF-8 with U+FFFD when it writes; reading that back gives
+  // the text as valid UTF-8.
+  std::string line = json::parse(json(std::string(text)).dump(-1, ' ', false, json::error_handler_t::replace)).get<std::string>();
+  for (char& c : line)
+    if (static_cast<unsigned char>(c) < 32 || c == 127) c = '?';
+  if (line.size() > kMaxMessageBytes) line = std::string(prefixAtCharacter(line, kMaxMessageBytes - 3)) + "...";
+  return line;
+}
 
 std::string queryEscape(const std::string& v) {
   static const char* hex = "0123456789ABCDEF";
@@ -385,7 +405,7 @@ AppOptions parseQuery(std::string_view query) {
     try {
       apply(o, key, json(value));
     } catch (const Problem& p) {
-      o.notices.push_back(p.message + p.fallback);
+      o.notices.push_back(messageLine(p.message + p.fallback));
     }
   }
   return o;
@@ -423,7 +443,7 @@ AppOptions parseOptionsJson(std::string_view text) {
     try {
       root = io::parseJson(text, "options");  // bounded nesting, like every JSON reader here
     } catch (const std::exception& e) {
-      throw std::invalid_argument(e.what());
+      throw std::invalid_argument(messageLine(e.what()));
     }
   }
   if (!root.is_object()) throw std::invalid_argument("options: expected an object, got " + shown(root));
@@ -432,8 +452,8 @@ AppOptions parseOptionsJson(std::string_view text) {
     try {
       apply(o, it.key(), *it);
     } catch (const Problem& p) {
-      if (p.unknownKey) throw std::invalid_argument("options: unknown key '" + it.key() + "'");
-      throw std::invalid_argument(p.message);
+      if (p.unknownKey) throw std::invalid_argument("options: unknown key " + shownKey(it.key()));
+      throw std::invalid_argument(messageLine(p.message));
     }
   }
   return o;

@@ -106,6 +106,13 @@ AppOptions parseArguments(const std::vector<std::string>& args);
 /// first unknown key or bad value.
 AppOptions parseOptionsJson(std::string_view text);
 
+/// The longest message the page shows or answers for one problem [bytes].
+constexpr std::size_t kMaxMessageBytes = 300;
+/// A message as the page shows and answers it: one line (control characters become '?'), valid
+/// UTF-8 (an invalid byte or a sequence cut short becomes U+FFFD: JSON cannot carry it, and
+/// writing it would throw), at most kMaxMessageBytes ("..." marks a cut, at a character boundary).
+std::string messageLine(std::string_view text);
+
 /// Escapes a query value for parseQuery ('%', '&', '+', '=', '#').
 std::string queryEscape(const std::string& value);
 
