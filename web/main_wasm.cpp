@@ -43,6 +43,18 @@ void frame(void* arg) {
   }
 }
 
+// The browser may take the WebGL context back at any time (a GPU reset, a tab in the background
+// on mobile) and give a new one later. Returning true calls preventDefault() on the loss, which
+// tells the browser the page will handle a restore (else it never restores the context).
+EM_BOOL onContextLost(int, const void*, void* arg) {
+  static_cast<WebDemo*>(arg)->app.onGraphicsLost();
+  return EM_TRUE;
+}
+EM_BOOL onContextRestored(int, const void*, void* arg) {
+  static_cast<WebDemo*>(arg)->app.onGraphicsRestored();
+  return EM_TRUE;
+}
+
 const char* reply(void* arg, std::string text) {
   auto* demo = static_cast<WebDemo*>(arg);
   demo->reply = std::move(text);
@@ -96,6 +108,8 @@ int main(int argc, char** argv) {
     demo->app.setCopyHandler([](const std::string& text) {
       EM_ASM({ if (Module.fieldstarCopy) Module.fieldstarCopy(UTF8ToString($0)); }, text.c_str());
     });
+    emscripten_set_webglcontextlost_callback("#canvas", demo, EM_FALSE, onContextLost);
+    emscripten_set_webglcontextrestored_callback("#canvas", demo, EM_FALSE, onContextRestored);
     // The first frame now rather than at the next animation frame (one frame sooner on screen);
     // the browser shows it when main() returns.
     frame(demo);

@@ -3,6 +3,7 @@
 
 #include "algorithms.hpp"
 #include "gl.hpp"
+#include "host.hpp"
 #include "timing.hpp"
 
 #include <backends/imgui_impl_opengl3.h>
@@ -95,6 +96,12 @@ void App::processEvents() {
         touch_.onFinger(ev.tfinger, ImVec2(float(w), float(h)));
         break;
       }
+      // The renderer's device was reset and its objects are gone (SDL reports it for its own
+      // renderers; a GL context lost and made again is the same for the app's GL objects).
+      case SDL_RENDER_DEVICE_RESET:
+        onGraphicsLost();
+        onGraphicsRestored();
+        break;
       case SDL_DROPFILE:
         onDropFile(ev.drop.file);
         SDL_free(ev.drop.file);
@@ -130,13 +137,15 @@ void App::frame() {
   timeline_.setReplay(replay_.active() ? replay_.eventRow() : -1, replay_.active() ? replay_.iteration() : -1);
   compare_.advance(kCompareBudgetMs);
   figures.plannerMs = msSince(tPlanner);
-  heatMap_.updateTexture();
-  figures.textureMs = heatMap_.textureMs();
-  figures.fieldMs = heatMap_.computeMs();
-  figures.uploadMs = heatMap_.uploadMs();
+  if (!graphics_.lost) {  // the texture waits for a context: the image keeps what changed meanwhile
+    heatMap_.updateTexture();
+    figures.textureMs = heatMap_.textureMs();
+    figures.fieldMs = heatMap_.computeMs();
+    figures.uploadMs = heatMap_.uploadMs();
+  }
 
   const auto tUi = Clock::now();
-  ImGui_ImplOpenGL3_NewFrame();
+  if (!graphics_.lost) ImGui_ImplOpenGL3_NewFrame();  // makes the backend's GL objects when they are missing
   ImGui_ImplSDL2_NewFrame(window_);
   {
     // ImGui 1.86's SDL backend polls the mouse only while SDL reports mouse or keyboard focus
@@ -160,7 +169,14 @@ void App::frame() {
   simulation_.sync();  // a restart from this frame's controls shows in state() at once
   ImGui::Render();
   figures.uiMs = msSince(tUi);
+  if (!graphics_.lost) drawWithGl(figures);  // else a PNG export or a capture waits for the context
+  items_.endFrame();
+  figures.frameMs = msSince(t0);
+  stats_.endFrame(figures);
+  if (!graphics_.lost) SDL_GL_SwapWindow(window_);
+}
 
+void App::drawWithGl(Perf& figures) {
   const auto tGl = Clock::now();
   int fbw = 0, fbh = 0;
   SDL_GL_GetDrawableSize(window_, &fbw, &fbh);
@@ -177,10 +193,22 @@ void App::frame() {
     captureRequested_ = false;
     readFramebuffer(fbw, fbh);
   }
-  items_.endFrame();
-  figures.frameMs = msSince(t0);
-  stats_.endFrame(figures);
-  SDL_GL_SwapWindow(window_);
+}
+
+void App::onGraphicsLost() {
+  if (graphics_.lost) return;
+  graphics_.lost = true;
+  ++graphics_.losses;
+}
+
+void App::onGraphicsRestored() {
+  graphics_.lost = false;
+  ++graphics_.restores;
+  // The names of the old context's objects mean nothing in the new one (natively a new object
+  // may even get the same name): drop them all before anything is made, so that deleting an old
+  // name cannot delete a new object. The next frame makes them again.
+  heatMap_.releaseTexture();
+  restartGlBackend();
 }
 
 void App::keepReplayAndCompareApart() {

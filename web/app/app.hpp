@@ -101,6 +101,15 @@ class App {
   /// The last export ("png", "svg", "json"; "" before any) and its count.
   const std::string& lastExport() const { return lastExport_; }
   int exports() const { return exports_; }
+  // ---- the graphics context ----------------------------------------------------------------
+  /// The GL context is gone (the browser's webglcontextlost): frames stop drawing (no GL call at
+  /// all) and everything else goes on: the run, the simulation, the JS API, the map and its edits.
+  void onGraphicsLost();
+  /// A working GL context again (webglcontextrestored; natively SDL_RENDER_DEVICE_RESET): every GL
+  /// object the app made in the old one is forgotten and made again by the next frame (Dear
+  /// ImGui's shaders, buffers and font texture, the heat map's texture), which draws again.
+  void onGraphicsRestored();
+  bool graphicsLost() const { return graphics_.lost; }
   /// The last text a copy button produced ("" before any), and which one ("link", "embed").
   const std::string& lastCopy() const { return lastCopy_; }
   const std::string& lastCopyKind() const { return lastCopyKind_; }
@@ -173,6 +182,13 @@ class App {
   TouchInput touch_;
   ParametersPanel parameters_;
   FrameStats stats_;
+  /// The GL context's losses and restores (state().graphics).
+  struct Graphics {
+    bool lost = false;
+    int losses = 0, restores = 0;
+  } graphics_;
+  /// The frame's GL part: clear, ImGui's draw data, the PNG export and the capture, the swap.
+  void drawWithGl(Perf& figures);
   bool captureRequested_ = false;
   Capture capture_;
   bool quit_ = false;

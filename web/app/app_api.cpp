@@ -2,6 +2,7 @@
 // A run is written by fieldstar::io::planJson, the CLI's serialiser, so plan() and
 // `fieldstar plan --format json` give the same fields for the same query.
 #include "app.hpp"
+#include "memory_use.hpp"
 #include "permalink.hpp"
 #include "timing.hpp"
 
@@ -39,7 +40,9 @@ std::size_t costedCells(const CostMap& costs) {
   return n;
 }
 
-std::string errorJson(const std::exception& e) { return Json{{"error", e.what()}}.dump(); }
+/// {"error": message}: one line of valid UTF-8 whatever the exception says (a reader may quote
+/// the bytes it refused; JSON cannot carry invalid UTF-8, and writing it would throw).
+std::string errorJson(const std::exception& e) { return Json{{"error", messageLine(e.what())}}.dump(); }
 }  // namespace
 
 std::string App::stateJson() const {
@@ -97,6 +100,11 @@ std::string App::stateJson() const {
   j["last_export"] = {{"kind", lastExport_}, {"count", exports_}};
   j["replay"] = replay_.toJson();
   j["touch"] = touch_.toJson();
+  // The GL context (lost: the page draws nothing until the browser restores it) and memory.
+  j["graphics"] = {{"context_lost", graphics_.lost}, {"losses", graphics_.losses}, {"restores", graphics_.restores}};
+  const MemoryUse memory = memoryUse();
+  j["memory"] = {{"wasm_bytes", memory.wasmBytes ? Json(*memory.wasmBytes) : Json(nullptr)},
+                 {"heap_in_use", memory.heapInUse}};
   Json items = Json::object();  // the controls as drawn in the last frame, for scripts that click them
   for (const std::string& name : items_.names())
     if (const Rect* rect = items_.find(name)) items[name] = {rect->x0, rect->y0, rect->x1, rect->y1};

@@ -16,11 +16,15 @@ HeatMap::HeatMap(const Session& session, const Layers& layers, bool bench)
   image_.setShowSearch(layers_.search);
 }
 
-HeatMap::~HeatMap() {
+HeatMap::~HeatMap() { releaseTexture(); }
+
+void HeatMap::releaseTexture() {
   if (texture_ != 0) {
     GLuint t = texture_;
     glDeleteTextures(1, &t);
   }
+  texture_ = 0;
+  textureW_ = textureH_ = 0;
 }
 
 void HeatMap::setLayers(const Layers& layers) {

@@ -32,6 +32,9 @@ class HeatMap : public SessionObserver, public MapOverlay {
   void refresh();
   /// Uploads what changed to the texture (needs the GL context).
   void updateTexture();
+  /// Deletes the texture (a new GL context: App::onGraphicsRestored); the next updateTexture()
+  /// makes it again from the whole image.
+  void releaseTexture();
   /// Times of the last frame [ms]: texture update (compute included), heat-map compute, upload.
   double textureMs() const { return textureMs_; }
   double computeMs() const { return image_.computeMs(); }

@@ -44,6 +44,20 @@ bool tryCreate(bool gles, const HostOptions& o, SDL_Window*& window, SDL_GLConte
 }
 }  // namespace
 
+const char* glslVersion(bool gles) { return gles ? "#version 300 es" : "#version 330"; }
+
+void restartGlBackend() {
+#if defined(__EMSCRIPTEN__)
+  const bool gles = true;  // WebGL 2
+#else
+  int profile = 0;
+  SDL_GL_GetAttribute(SDL_GL_CONTEXT_PROFILE_MASK, &profile);
+  const bool gles = profile == SDL_GL_CONTEXT_PROFILE_ES;
+#endif
+  ImGui_ImplOpenGL3_Shutdown();
+  ImGui_ImplOpenGL3_Init(glslVersion(gles));
+}
+
 GuiHost::GuiHost(const HostOptions& o) {
   SDL_SetHint(SDL_HINT_MOUSE_FOCUS_CLICKTHROUGH, "1");
   if (SDL_Init(SDL_INIT_VIDEO | SDL_INIT_TIMER) != 0)
@@ -103,8 +117,18 @@ GuiHost::GuiHost(const HostOptions& o) {
     io.FontGlobalScale = 1.0f / k;
   }
   ImGui_ImplSDL2_InitForOpenGL(window_, context_);
-  ImGui_ImplOpenGL3_Init(gles_ ? "#version 300 es" : "#version 330");
+  ImGui_ImplOpenGL3_Init(glslVersion(gles_));
 }
+
+#if !defined(__EMSCRIPTEN__)
+void GuiHost::recreateContext() {
+  SDL_GL_MakeCurrent(window_, nullptr);
+  SDL_GL_DeleteContext(context_);
+  context_ = SDL_GL_CreateContext(window_);  // the attributes of the first one still hold
+  if (context_ == nullptr) throw std::runtime_error(std::string("no new OpenGL context: ") + SDL_GetError());
+  SDL_GL_MakeCurrent(window_, context_);
+}
+#endif
 
 GuiHost::~GuiHost() {
   ImGui_ImplOpenGL3_Shutdown();

@@ -17,6 +17,16 @@ struct HostOptions {
   int swapInterval = 1;    ///< vsync natively (the browser paces frames itself)
 };
 
+/// The GLSL version line for Dear ImGui's OpenGL3 backend: "#version 300 es" on GLES 3.0 (and
+/// WebGL 2), "#version 330" on GL 3.3 core.
+const char* glslVersion(bool gles);
+
+/// Starts Dear ImGui's OpenGL3 backend again on the current GL context (a new one after a loss or
+/// a device reset): its shaders, buffers, font texture and its function loader's state belong to
+/// the old context. Dropping the objects alone (ImGui_ImplOpenGL3_DestroyDeviceObjects) is not
+/// enough natively: the frames after it drew nothing (tests/ui, "SDL_RENDER_DEVICE_RESET ...").
+void restartGlBackend();
+
 /// Owns SDL video, the window, the GL context and the ImGui context. One per process.
 class GuiHost {
  public:
@@ -30,6 +40,12 @@ class GuiHost {
   bool gles() const { return gles_; }
   /// "OpenGL ES 3.0 Mesa ..." / "WebGL 2.0 ...": GL_VERSION and GL_RENDERER.
   const std::string& glInfo() const { return glInfo_; }
+#if !defined(__EMSCRIPTEN__)
+  /// Deletes the GL context and makes a new one for the window: every GL object of the old one is
+  /// gone, as after a device reset or a lost context (tests of App::onGraphicsRestored). Throws
+  /// std::runtime_error with SDL's message when no new context can be made.
+  void recreateContext();
+#endif
 
  private:
   SDL_Window* window_ = nullptr;
