@@ -12,7 +12,10 @@
 // load(options), permalink(), replay(iteration)}, each returning a Promise; a failure rejects with the page's
 // message. It talks to the page with postMessage: requests {fieldstar: 1, id, method, options}
 // go to the iframe's origin only, and only replies from that window and that origin are read.
-// The message format is in docs/embedding.md, for pages that make their own iframe.
+// The message format is in docs/embedding.md, for pages that make their own iframe. At most
+// MAX_PENDING requests wait for their answers (past it a call rejects at once, naming the limit,
+// as the page does past its own queue), an answer larger than MAX_REPLY_CHARS is refused, and a
+// reload of the page rejects what it had not answered.
 (function () {
   'use strict';
   if (typeof window === 'undefined' || !window.customElements || window.customElements.get('fieldstar-view')) return;
@@ -21,6 +24,38 @@
   var OWN = { src: 1, id: 1, 'class': 1, style: 1, title: 1, width: 1, height: 1, hidden: 1, slot: 1, tabindex: 1 };
   // How long ready waits for the page to answer [ms]: the wasm download and start-up included.
   var READY_TIMEOUT_MS = 120000;
+  // Requests waiting for an answer: the page's own queue holds as many (web/shell/index.html).
+  var MAX_PENDING = 32;
+  // The largest answer read [characters, about what JSON writes] and its values: a plan() with its
+  // path on a 4096 x 4096 maze is about 20 MB and 1.7 M values.
+  var MAX_REPLY_CHARS = 64 * 1024 * 1024;
+  var MAX_REPLY_VALUES = 1 << 23;
+  var MAX_ERROR_CHARS = 1000;
+
+  // The size of an answer (as index.html's optionsSize, without recursion), or why it is refused.
+  function replySize(value) {
+    var stack = [value], chars = 0, values = 0;
+    while (stack.length) {
+      var v = stack.pop();
+      if (++values + stack.length > MAX_REPLY_VALUES) return 'more than ' + MAX_REPLY_VALUES + ' values';
+      if (typeof v === 'string') chars += v.length + 2;
+      else if (Array.isArray(v)) {
+        if (values + stack.length + v.length > MAX_REPLY_VALUES) return 'more than ' + MAX_REPLY_VALUES + ' values';
+        chars += 2 + v.length;
+        for (var i = 0; i < v.length; ++i) stack.push(v[i]);
+      } else if (v !== null && typeof v === 'object') {
+        chars += 2;
+        for (var key in v) {
+          if (!Object.prototype.hasOwnProperty.call(v, key)) continue;
+          if (values + stack.length >= MAX_REPLY_VALUES) return 'more than ' + MAX_REPLY_VALUES + ' values';
+          chars += key.length + 4;
+          stack.push(v[key]);
+        }
+      } else chars += 8;
+      if (chars > MAX_REPLY_CHARS) return 'larger than ' + MAX_REPLY_CHARS + ' characters';
+    }
+    return '';
+  }
 
   function pageUrl(element) {
     var src = element.getAttribute('src');
@@ -72,7 +107,10 @@
         self._rejectReady(new Error('fieldstar: ' + url.href + ' did not answer within ' + READY_TIMEOUT_MS / 1000 + ' s'));
       }, READY_TIMEOUT_MS);
       // The page answers "ready" once its demo runs (or with the reason it cannot); ask on each load.
+      // A load after the first is a reload (a permalink opened inside it): what the old page had
+      // not answered, it never will.
       frame.addEventListener('load', function () {
+        self._rejectPending('fieldstar: the page reloaded before it answered');
         self._call('ready').then(function () {
           clearTimeout(timer);
           self._resolveReady(self._api());
@@ -85,7 +123,11 @@
 
     disconnectedCallback() {
       window.removeEventListener('message', this._onMessage);
-      this._pending.forEach(function (p) { p.reject(new Error('fieldstar: the <fieldstar-view> was removed')); });
+      this._rejectPending('fieldstar: the <fieldstar-view> was removed');
+    }
+
+    _rejectPending(message) {
+      this._pending.forEach(function (p) { p.reject(new Error(message)); });
       this._pending.clear();
     }
 
@@ -105,6 +147,11 @@
       var self = this;
       return new Promise(function (resolve, reject) {
         if (!self._frame || !self._frame.contentWindow) { reject(new Error('fieldstar: no iframe yet')); return; }
+        if (self._pending.size >= MAX_PENDING) {
+          reject(new Error('fieldstar: ' + self._pending.size + ' requests are waiting for the page (at most ' +
+                           MAX_PENDING + '); this ' + method + ' request was refused: wait for answers before sending more'));
+          return;
+        }
         var id = self._nextId++;
         self._pending.set(id, { resolve: resolve, reject: reject });
         var message = { fieldstar: 1, id: id, method: method };
@@ -113,13 +160,21 @@
       });
     }
 
+    // Only an answer to a request still waiting, from the iframe's window and origin, is read:
+    // anything else is dropped before its data is looked at or at the first field that is wrong.
     _onMessage(event) {
       if (!this._frame || event.source !== this._frame.contentWindow || event.origin !== this._origin) return;
       var m = event.data;
-      if (!m || typeof m !== 'object' || m.fieldstar !== 1 || !this._pending.has(m.id)) return;
+      if (!m || typeof m !== 'object' || m.fieldstar !== 1 || (typeof m.id !== 'number') || !this._pending.has(m.id)) return;
       var p = this._pending.get(m.id);
       this._pending.delete(m.id);
-      if (typeof m.error === 'string') p.reject(new Error(m.error));
+      if (m.error !== undefined) {
+        p.reject(new Error(typeof m.error === 'string' ? m.error.slice(0, MAX_ERROR_CHARS) : 'fieldstar: the page failed'));
+        return;
+      }
+      var problem = replySize(m.result);
+      if (problem) p.reject(new Error('fieldstar: the page\'s answer is ' + problem + '; the element reads at most ' +
+                                      MAX_REPLY_CHARS + ' characters and ' + MAX_REPLY_VALUES + ' values'));
       else p.resolve(m.result);
     }
   }
