@@ -90,7 +90,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   // From here on the request is accepted: nothing may throw.
   const OccupancyGrid& g = req.scene.grid;
   if (!g.free(req.scene.start) || !g.free(req.scene.goal)) fsfuzz::fail("resolveRequest: start or goal not free");
-  if (double(g.cellCount()) * memoryBytesPerCell(Algorithm::Hybrid) > kPageMemoryLimitMB * 1024.0 * 1024.0)
+  if (double(g.cellCount()) * pageReadLimits().memoryBytesPerCell > kPageMemoryLimitMB * 1024.0 * 1024.0)
     fsfuzz::fail("resolveRequest: a map over the page's budget");
   if (!req.scene.costs.empty() && (req.scene.costs.width() != g.width() || req.scene.costs.height() != g.height()))
     fsfuzz::fail("resolveRequest: costs of another size than the map");

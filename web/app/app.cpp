@@ -61,6 +61,7 @@ App::App(SDL_Window* window, AppOptions options)
   map_.setInput(&simulation_);
   timeline_.setSimulation(&simulation_);
   session_.setPlaying(options.autoplay);
+  compare_.setAdmission([this](const MemoryEstimate& rows) { return admitCompare(rows); });
   if (options.compare) compare_.start();
   stats_.setStartupMs(msSince(startedAt_));
 }
@@ -219,6 +220,27 @@ void App::keepReplayAndCompareApart() {
   else if (replayOpened && compare_.active()) compare_.stop();
   replayWasActive_ = replay_.active();
   compareWasActive_ = compare_.active();
+}
+
+std::uint64_t App::memoryHeldBytes(bool withCompare) const {
+  const OccupancyGrid& g = session_.world().grid();
+  const MemoryEstimate run = estimateMemory(session_.algorithm(), g.width(), g.height(), session_.config(),
+                                            session_.world().terrainCosts() != nullptr);
+  std::uint64_t held = run.total() + pageOwnMemory(g.width(), g.height()).total();
+  if (replay_.active()) held += run.total() - run.grid - run.field;  // a second planner on the same world
+  return held + (withCompare ? compare_.memoryBytes() : 0);
+}
+
+bool App::admitCompare(const MemoryEstimate& rows) {
+  const OccupancyGrid& g = session_.world().grid();
+  try {
+    requirePageMemory(rows, memoryHeldBytes(false),
+                      "compare on a " + std::to_string(g.width()) + "x" + std::to_string(g.height()) + " map");
+    return true;
+  } catch (const MemoryLimitError& e) {
+    notices_.add(e.what());
+    return false;
+  }
 }
 
 void App::readFramebuffer(int width, int height) {

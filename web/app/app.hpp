@@ -161,6 +161,11 @@ class App {
   void onDropFile(const char* path);
   /// The map shows either the replayed run or the compare run's paths: the one opened last wins.
   void keepReplayAndCompareApart();
+  /// What the page holds by the core's estimates [bytes]: the run on screen, its replay, the
+  /// compare rows (unless `withCompare` is false) and the page's own parts (scene.hpp).
+  std::uint64_t memoryHeldBytes(bool withCompare = true) const;
+  /// Compare's rows only start when they fit the page's budget beside what it holds; else a notice.
+  bool admitCompare(const MemoryEstimate& rows);
 
   std::chrono::steady_clock::time_point startedAt_;  // for the start-up time
   SDL_Window* window_;

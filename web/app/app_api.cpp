@@ -116,6 +116,11 @@ std::string App::planJson(std::string_view optionsJson) const {
   try {
     const AppOptions o = parseOptionsJson(optionsJson);
     const Request req = resolveRequest(o, &session_.scene(), session_.algorithm());
+    // Beside what the page holds (the run on screen, compare, replay), within its budget.
+    const OccupancyGrid& g = req.scene.grid;
+    requirePageMemory(estimateMemory(req.algorithm, g.width(), g.height(), req.scene.config, !req.scene.costs.empty()),
+                      memoryHeldBytes(), std::string(algorithmName(req.algorithm)) + " on a " +
+                                             std::to_string(g.width()) + "x" + std::to_string(g.height()) + " map");
     World world(req.scene.grid, req.scene.config.field);
     if (!req.scene.costs.empty()) world.setCosts(req.scene.costs);
     const auto planner = makePlanner(req.algorithm, world, req.scene.config);

@@ -36,10 +36,29 @@ void CompareRun::start() {
   add("modified-apf", "modified APF", Algorithm::ModifiedApf, config, Color{0, 210, 230, 255});
   add("hybrid", "hybrid (robust)", Algorithm::Hybrid, robust, Color{255, 255, 255, 255});
   add("hybrid-paper", "hybrid (paper)", Algorithm::Hybrid, paper, Color{255, 105, 190, 255});
+  if (admit_ && !admit_(rowsMemory())) {
+    rows_.clear();
+    active_ = tabRequest_ = false;
+    return;
+  }
   for (Row& row : rows_) {
     row.planner = makePlanner(row.algorithm, session_.world(), row.config);
     row.planner->reset(session_.query());
   }
+}
+
+MemoryEstimate CompareRun::rowsMemory() const {
+  const OccupancyGrid& grid = session_.world().grid();
+  const bool terrain = session_.world().terrainCosts() != nullptr;
+  MemoryEstimate sum;
+  for (const Row& row : rows_) {
+    const MemoryEstimate e = estimateMemory(row.algorithm, grid.width(), grid.height(), row.config, terrain);
+    sum.search += e.search;
+    sum.path += e.path;
+    sum.history += e.history;
+    sum.costs += e.costs;
+  }
+  return sum;
 }
 
 void CompareRun::toggle() {

@@ -9,6 +9,7 @@
 
 #include <SDL.h>
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -21,8 +22,14 @@ class CompareRun : public SessionObserver, public MapOverlay {
 
   bool active() const { return active_; }
   bool finished() const { return cursor_ >= rows_.size(); }
-  /// (Re)starts every row on the session's current problem.
+  /// (Re)starts every row on the session's current problem, when the admission check (if any)
+  /// lets the rows' memory in; else the comparison stays closed.
   void start();
+  /// Asked by start() with the rows' estimate (their searches, paths and histories: the grid and
+  /// the distance field are the session's); false keeps the comparison closed.
+  void setAdmission(std::function<bool(const MemoryEstimate&)> admit) { admit_ = std::move(admit); }
+  /// What the rows hold by the core's estimates (none while closed) [bytes].
+  std::uint64_t memoryBytes() const { return active_ ? rowsMemory().total() : 0; }
   void stop() { active_ = false; }
   void toggle();
   /// Runs rows for up to `budgetMs` of planner time.
@@ -55,7 +62,9 @@ class CompareRun : public SessionObserver, public MapOverlay {
     Color color;
     std::unique_ptr<Planner> planner;
   };
+  MemoryEstimate rowsMemory() const;
   const Session& session_;
+  std::function<bool(const MemoryEstimate&)> admit_;
   std::vector<Row> rows_;
   bool active_ = false;
   bool tabRequest_ = false;

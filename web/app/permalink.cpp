@@ -101,9 +101,10 @@ struct Reader {
   }
 };
 
-/// The cells of the largest map a permalink may describe: the page's memory budget for the hybrid.
+/// The cells of the largest map a permalink may describe: what the page's readers accept.
 std::uint64_t maxCells() {
-  return std::uint64_t(kPageMemoryLimitMB * 1024.0 * 1024.0 / memoryBytesPerCell(Algorithm::Hybrid));
+  const io::ReadLimits limits = pageReadLimits();
+  return std::uint64_t(limits.memoryLimitMB * 1024.0 * 1024.0 / limits.memoryBytesPerCell);
 }
 
 std::string cellValue(Cell c) { return std::to_string(c.x) + "," + std::to_string(c.y); }

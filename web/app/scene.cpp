@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <stdexcept>
 #include <utility>
@@ -241,8 +242,22 @@ Scene startupScene(const AppOptions& o, std::vector<std::string>& notices) {
 io::ReadLimits pageReadLimits() {
   io::ReadLimits limits;
   limits.memoryLimitMB = kPageMemoryLimitMB;
-  limits.memoryBytesPerCell = memoryBytesPerCell(Algorithm::Hybrid);
+  limits.memoryBytesPerCell = memoryBytesPerCell(Algorithm::Hybrid) + kPageBytesPerCell;
   return limits;
+}
+
+MemoryEstimate pageOwnMemory(long long width, long long height) {
+  MemoryEstimate e;
+  e.grid = std::uint64_t(std::max(0.0, double(width) * double(height) * kPageBytesPerCell));
+  return e;
+}
+
+void requirePageMemory(const MemoryEstimate& more, std::uint64_t heldBytes, const std::string& what) {
+  const double heldMB = double(heldBytes) / double(1u << 20);
+  const double leftMB = std::max(1.0, std::floor(kPageMemoryLimitMB - heldMB));
+  char held[64];
+  std::snprintf(held, sizeof held, " (the page holds %.0f MB of its %.0f MB)", std::ceil(heldMB), kPageMemoryLimitMB);
+  requireMemory(more, leftMB, what + held);
 }
 
 Request resolveRequest(const AppOptions& o, const Scene* current, Algorithm currentAlgorithm) {

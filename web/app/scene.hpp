@@ -75,10 +75,25 @@ struct Request {
 };
 Request resolveRequest(const AppOptions& options, const Scene* current, Algorithm currentAlgorithm);
 
-/// The page's memory budget for a map given to the API [MB]: the CLI's default halved (a tab's
-/// wasm heap is at most 2 GB and holds the heat map too).
+/// The page's memory budget [MB]: the CLI's default halved (a tab's wasm memory is at most 2 GB;
+/// the estimates are upper bounds, about twice what the runs take on open maps). Everything the
+/// page runs at once counts against it by the core's estimates (memory.hpp): the run on screen,
+/// its replay, the compare rows, a plan() call, and the page's own parts per cell.
 constexpr double kPageMemoryLimitMB = 1024.0;
-/// The readers' limits for maps given to the API: the hybrid's bytes per cell against the budget.
+/// The page's own bytes per cell of its map besides the runs [bytes]: the heat map (two RGBA
+/// images, the searched mask and a float a cell: 13), the grid copies of the scene and the editor
+/// (2), and while a map is loaded pickEndpoints' labels and queue (8). Measured with
+/// state().memory.heap_in_use: 44-65 bytes a cell in all with the hybrid's run on open maps of
+/// 1000 x 1000 to 3250 x 3250 (docs/robustness.md, "Budgets in the page").
+constexpr double kPageBytesPerCell = 23.0;
+/// The readers' limits for maps given to the page (load(), a dropped file): the map on screen
+/// with a run of the hybrid (the dearest per cell) and the page's own parts within the budget, so
+/// a header past it is refused before its grid exists: "map of WxH cells needs N MB, limit M MB".
 io::ReadLimits pageReadLimits();
+/// The page's parts for a width x height map, as a MemoryEstimate (its grid term).
+MemoryEstimate pageOwnMemory(long long width, long long height);
+/// Throws MemoryLimitError ("WHAT needs N MB, limit M MB (...)", the limit being what is left of
+/// kPageMemoryLimitMB) when `more` would not fit beside the `heldBytes` the page holds already.
+void requirePageMemory(const MemoryEstimate& more, std::uint64_t heldBytes, const std::string& what);
 
 }  // namespace fieldstar::app

@@ -48,6 +48,7 @@ void Session::setScene(Scene scene) {
   scene_ = std::move(scene);
   baseConfig_ = scene_.config;
   world_ = std::make_unique<World>(scene_.grid, scene_.config.field);
+  world_->setMemoryLimitMB(kPageMemoryLimitMB);  // a run past the page's budget is refused (restart())
   if (!scene_.costs.empty()) world_->setCosts(scene_.costs);
   endsMoved_ = gridEdited_ = false;
   edits_ = 0;
@@ -170,7 +171,13 @@ void Session::restart() {
   } catch (const std::exception& e) {
     notices_.add(std::string("bad parameters, back to the scenario's: ") + e.what());
     scene_.config = baseConfig_;
-    planner_ = makePlanner(algorithm_, *world_, scene_.config);
+    try {
+      planner_ = makePlanner(algorithm_, *world_, scene_.config);
+    } catch (const MemoryLimitError& tooBig) {  // the scenario's own run does not fit the page: A* does
+      notices_.add(std::string(tooBig.what()) + "; showing A*");
+      algorithm_ = Algorithm::AStar;
+      planner_ = makePlanner(algorithm_, *world_, scene_.config);
+    }
   }
   planner_->setEventSink(this);
   eventTimesMs_.clear();
