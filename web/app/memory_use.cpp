@@ -3,6 +3,8 @@
 
 #include <malloc.h>
 
+#include <cstddef>
+
 #if defined(__has_feature)
 #if __has_feature(address_sanitizer)
 #define FIELDSTAR_ASAN 1
@@ -12,7 +14,9 @@
 #define FIELDSTAR_ASAN 1
 #endif
 #if defined(FIELDSTAR_ASAN)
-#include <sanitizer/allocator_interface.h>
+// From the sanitizer runtime (GCC's libasan and clang's both export it; GCC 12 ships no
+// sanitizer/allocator_interface.h to declare it).
+extern "C" std::size_t __sanitizer_get_current_allocated_bytes();
 #endif
 
 namespace fieldstar::app {
