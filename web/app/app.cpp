@@ -3,6 +3,7 @@
 
 #include "algorithms.hpp"
 #include "gl.hpp"
+#include "host.hpp"
 #include "timing.hpp"
 
 #include <backends/imgui_impl_opengl3.h>
@@ -60,6 +61,7 @@ App::App(SDL_Window* window, AppOptions options)
   map_.setInput(&simulation_);
   timeline_.setSimulation(&simulation_);
   session_.setPlaying(options.autoplay);
+  compare_.setAdmission([this](const MemoryEstimate& rows) { return admitCompare(rows); });
   if (options.compare) compare_.start();
   stats_.setStartupMs(msSince(startedAt_));
 }
@@ -95,6 +97,12 @@ void App::processEvents() {
         touch_.onFinger(ev.tfinger, ImVec2(float(w), float(h)));
         break;
       }
+      // The renderer's device was reset and its objects are gone (SDL reports it for its own
+      // renderers; a GL context lost and made again is the same for the app's GL objects).
+      case SDL_RENDER_DEVICE_RESET:
+        onGraphicsLost();
+        onGraphicsRestored();
+        break;
       case SDL_DROPFILE:
         onDropFile(ev.drop.file);
         SDL_free(ev.drop.file);
@@ -130,13 +138,15 @@ void App::frame() {
   timeline_.setReplay(replay_.active() ? replay_.eventRow() : -1, replay_.active() ? replay_.iteration() : -1);
   compare_.advance(kCompareBudgetMs);
   figures.plannerMs = msSince(tPlanner);
-  heatMap_.updateTexture();
-  figures.textureMs = heatMap_.textureMs();
-  figures.fieldMs = heatMap_.computeMs();
-  figures.uploadMs = heatMap_.uploadMs();
+  if (!graphics_.lost) {  // the texture waits for a context: the image keeps what changed meanwhile
+    heatMap_.updateTexture();
+    figures.textureMs = heatMap_.textureMs();
+    figures.fieldMs = heatMap_.computeMs();
+    figures.uploadMs = heatMap_.uploadMs();
+  }
 
   const auto tUi = Clock::now();
-  ImGui_ImplOpenGL3_NewFrame();
+  if (!graphics_.lost) ImGui_ImplOpenGL3_NewFrame();  // makes the backend's GL objects when they are missing
   ImGui_ImplSDL2_NewFrame(window_);
   {
     // ImGui 1.86's SDL backend polls the mouse only while SDL reports mouse or keyboard focus
@@ -157,7 +167,14 @@ void App::frame() {
   simulation_.sync();  // a restart from this frame's controls shows in state() at once
   ImGui::Render();
   figures.uiMs = msSince(tUi);
+  if (!graphics_.lost) drawWithGl(figures);  // else a PNG export or a capture waits for the context
+  items_.endFrame();
+  figures.frameMs = msSince(t0);
+  stats_.endFrame(figures);
+  if (!graphics_.lost) SDL_GL_SwapWindow(window_);
+}
 
+void App::drawWithGl(Perf& figures) {
   const auto tGl = Clock::now();
   int fbw = 0, fbh = 0;
   SDL_GL_GetDrawableSize(window_, &fbw, &fbh);
@@ -174,10 +191,22 @@ void App::frame() {
     captureRequested_ = false;
     readFramebuffer(fbw, fbh);
   }
-  items_.endFrame();
-  figures.frameMs = msSince(t0);
-  stats_.endFrame(figures);
-  SDL_GL_SwapWindow(window_);
+}
+
+void App::onGraphicsLost() {
+  if (graphics_.lost) return;
+  graphics_.lost = true;
+  ++graphics_.losses;
+}
+
+void App::onGraphicsRestored() {
+  graphics_.lost = false;
+  ++graphics_.restores;
+  // The names of the old context's objects mean nothing in the new one (natively a new object
+  // may even get the same name): drop them all before anything is made, so that deleting an old
+  // name cannot delete a new object. The next frame makes them again.
+  heatMap_.releaseTexture();
+  restartGlBackend();
 }
 
 void App::keepReplayAndCompareApart() {
@@ -188,6 +217,27 @@ void App::keepReplayAndCompareApart() {
   else if (replayOpened && compare_.active()) compare_.stop();
   replayWasActive_ = replay_.active();
   compareWasActive_ = compare_.active();
+}
+
+std::uint64_t App::memoryHeldBytes(bool withCompare) const {
+  const OccupancyGrid& g = session_.world().grid();
+  const MemoryEstimate run = estimateMemory(session_.algorithm(), g.width(), g.height(), session_.config(),
+                                            session_.world().terrainCosts() != nullptr);
+  std::uint64_t held = run.total() + pageOwnMemory(g.width(), g.height()).total();
+  if (replay_.active()) held += run.total() - run.grid - run.field;  // a second planner on the same world
+  return held + (withCompare ? compare_.memoryBytes() : 0);
+}
+
+bool App::admitCompare(const MemoryEstimate& rows) {
+  const OccupancyGrid& g = session_.world().grid();
+  try {
+    requirePageMemory(rows, memoryHeldBytes(false),
+                      "compare on a " + std::to_string(g.width()) + "x" + std::to_string(g.height()) + " map");
+    return true;
+  } catch (const MemoryLimitError& e) {
+    notices_.add(e.what());
+    return false;
+  }
 }
 
 void App::readFramebuffer(int width, int height) {
