@@ -8,7 +8,7 @@ if(NOT TARGET CLI11::CLI11)
 endif()
 
 add_executable(fieldstar_cli
-  src/main.cpp src/common.cpp src/report.cpp src/plan.cpp src/batch.cpp src/bench.cpp src/bench_suite.cpp
+  src/main.cpp src/common.cpp src/report.cpp src/plan.cpp src/batch.cpp src/bench.cpp src/bench_suite.cpp src/bench_dynamic.cpp
   src/scenarios.cpp src/simulate.cpp src/budget.cpp)
 set_target_properties(fieldstar_cli PROPERTIES OUTPUT_NAME fieldstar)
 target_include_directories(fieldstar_cli PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/src")

@@ -3,8 +3,10 @@
 #pragma once
 
 #include "fieldstar/grid.hpp"
+#include "fieldstar/simulation.hpp"
 
 #include <cstdint>
+#include <vector>
 
 namespace fieldstar {
 
@@ -36,5 +38,22 @@ MazeSize mazeSize(int cols, int rows, int corridor, int wall);
 /// separated by walls `wall` cells thick; the outer wall included. Size:
 /// (cols * (corridor + wall) + wall) x (rows * (corridor + wall) + wall).
 OccupancyGrid maze(int cols, int rows, int corridor, int wall, std::uint64_t seed);
+
+/// A world that moves: a map, a query, a robot and the moving discs (Simulation's inputs).
+struct DynamicScene {
+  OccupancyGrid grid;
+  Vec2 start = Vec2::Zero(), goal = Vec2::Zero();
+  RobotParams robot;
+  std::vector<MovingDisc> moving;
+};
+
+/// A hard dynamic scene (the benchmark's and the property test's; docs/algorithm.md, "Moving
+/// obstacles"): a corridor 64-80 cells long between walls, 13-17 cells clear between them, with
+/// 3-6 blocks in it that always leave a way round; the robot (radius 0.8, speed 4) goes from one
+/// end to the other; 6-10 discs (radius 0.5-1.5) cross it, come head on or run along it at
+/// 0.3-0.85x the robot's speed, on tracks that keep off the walls and blocks and at least 3 cells
+/// beyond contact from the start and the goal (room to dodge there). The same scene for a seed
+/// on every platform.
+DynamicScene corridorDynamicScene(std::uint64_t seed);
 
 }  // namespace fieldstar

@@ -231,7 +231,8 @@ Json figuresJson(const MapFigures& f) {
 }  // namespace
 
 int runBenchSuite(const BenchOptions& o) {
-  if (o.suite != "movingai") throw UsageError("--suite '" + o.suite + "': unknown (movingai)");
+  if (o.suite == "dynamic") return runBenchDynamic(o);
+  if (o.suite != "movingai") throw UsageError("--suite '" + o.suite + "': unknown (movingai, dynamic)");
   if (o.queries < 0) throw UsageError("--queries '" + std::to_string(o.queries) + "': must be 0 or more");
   const PlannerConfig config = applyFlags(defaultPlannerConfig(), o.planner);
   std::vector<MapInput> maps;

@@ -56,6 +56,9 @@ struct BenchOptions {
 int runBench(const BenchOptions& options);
 /// `bench --suite movingai` (called by runBench).
 int runBenchSuite(const BenchOptions& options);
+/// `bench --suite dynamic` (bench_dynamic.cpp): the simulation on the seeded hard scenes
+/// (--queries of them, default 200) and the built-in moving_* scenarios.
+int runBenchDynamic(const BenchOptions& options);
 
 /// --max-memory MB of plan, batch and bench: a positive, finite number; throws UsageError.
 void requireMemoryFlag(double maxMemoryMB);

@@ -106,7 +106,8 @@ int run(int argc, char** argv) {
   benchCmd->add_option("--costs", bench.costs, "terrain costs: a PGM or PNG of the map's size; grey 0 is a wall, grey g costs 255 / g (white 1); the grid searches minimise the cost" " (one --scenario only)")->type_name("FILE");
   benchCmd->add_option("--suite", bench.suite,
                        "movingai: the hybrid against 8-connected A* on every bundled Moving AI map (and --maps): "
-                       "queries, reached, time ratio, length / optimal")
+                       "queries, reached, time ratio, length / optimal; dynamic: the simulation on --queries seeded hard scenes "
+                       "(default 200) and the moving_* scenarios, for hybrid, A* and APF")
       ->type_name("NAME");
   benchCmd->add_option("--maps", bench.maps, "suite: also every .map in DIR (its .map.scen where there is one)")
       ->type_name("DIR");
