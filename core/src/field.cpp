@@ -225,10 +225,17 @@ void DistanceField::sample(const Vec2& p, double& rho, Vec2& gradient) const {
   nearestDisc(p, rho, &gradient);
 }
 
+Vec2 nearestCentre(const Disc& d, const Vec2& p) {
+  const double l2 = d.sweep.squaredNorm();
+  if (!(l2 > 0.0)) return d.centre;
+  const double u = std::clamp((p - d.centre).dot(d.sweep) / l2, 0.0, 1.0);
+  return d.centre + u * d.sweep;
+}
+
 double DistanceField::discDistance(const Vec2& p) const {
   double best = std::numeric_limits<double>::infinity();
   if (discs_ != nullptr)
-    for (const Disc& d : *discs_) best = std::min(best, (p - d.centre).norm() - d.radius);
+    for (const Disc& d : *discs_) best = std::min(best, surfaceDistance(d, p));
   return best;
 }
 
@@ -237,7 +244,7 @@ bool DistanceField::nearestDisc(const Vec2& p, double& rho, Vec2* gradient) cons
   // The nearest disc, analytically: its surface distance and the unit vector from its centre.
   bool nearer = false;
   for (const Disc& d : *discs_) {
-    const Vec2 away = p - d.centre;
+    const Vec2 away = p - nearestCentre(d, p);
     const double centreDistance = away.norm();
     if (centreDistance - d.radius < rho) {
       rho = centreDistance - d.radius;

@@ -57,14 +57,16 @@ void World::setDynamicObstacles(std::vector<Disc> discs, double inflation, const
   for (const Disc& d : discs_) {
     const double reach = d.radius + std::max(inflation, 0.0);
     if (!(reach >= 0.0) || !std::isfinite(reach) || !d.centre.allFinite()) continue;
-    const int x0 = std::max(0, int(std::floor(std::max(d.centre.x() - reach, -1.0))));
-    const int y0 = std::max(0, int(std::floor(std::max(d.centre.y() - reach, -1.0))));
-    const int x1 = std::min(grid_.width() - 1, int(std::ceil(std::min(d.centre.x() + reach, double(grid_.width())))));
-    const int y1 = std::min(grid_.height() - 1, int(std::ceil(std::min(d.centre.y() + reach, double(grid_.height())))));
+    if (!d.sweep.allFinite()) continue;
+    const Vec2 lo = d.centre.cwiseMin(d.centre + d.sweep), hi = d.centre.cwiseMax(d.centre + d.sweep);  // a swept disc
+    const int x0 = std::max(0, int(std::floor(std::max(lo.x() - reach, -1.0))));
+    const int y0 = std::max(0, int(std::floor(std::max(lo.y() - reach, -1.0))));
+    const int x1 = std::min(grid_.width() - 1, int(std::ceil(std::min(hi.x() + reach, double(grid_.width())))));
+    const int y1 = std::min(grid_.height() - 1, int(std::ceil(std::min(hi.y() + reach, double(grid_.height())))));
     for (int y = y0; y <= y1; ++y)
       for (int x = x0; x <= x1; ++x) {
         if (planning_.blocked(x, y) || kept(x, y)) continue;
-        if ((Vec2(x, y) - d.centre).squaredNorm() >= reach * reach) continue;
+        if ((Vec2(x, y) - nearestCentre(d, Vec2(x, y))).squaredNorm() >= reach * reach) continue;
         planning_.setBlocked(x, y, true);
         stamped_.push_back(Cell{x, y});
       }

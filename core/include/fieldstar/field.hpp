@@ -22,11 +22,19 @@ namespace fieldstar {
 
 class CostMap;
 
-/// A disc obstacle that is not in the grid (a moving obstacle where it is now) [cells].
+/// A disc obstacle that is not in the grid (a moving obstacle where it is now) [cells]. With a
+/// `sweep`, the capsule the disc sweeps moving from `centre` to `centre + sweep` (where a moving
+/// disc will be over a prediction horizon, docs/algorithm.md "Moving obstacles").
 struct Disc {
   Vec2 centre = Vec2::Zero();
   double radius = 0.0;
+  Vec2 sweep = Vec2::Zero();
 };
+
+/// The point of disc `d`'s swept segment (centre to centre + sweep) nearest to p.
+Vec2 nearestCentre(const Disc& d, const Vec2& p);
+/// Distance from p to the surface of `d` (its capsule with a sweep; negative inside) [cells].
+inline double surfaceDistance(const Disc& d, const Vec2& p) { return (p - nearestCentre(d, p)).norm() - d.radius; }
 
 /// Exact squared Euclidean distance transform (Felzenszwalb-Huttenlocher). For each cell, the
 /// squared distance in cells from its centre to the nearest blocked cell centre; blocked cells get
@@ -65,7 +73,7 @@ class DistanceField {
 
   /// Dynamic obstacles on top of the static field, without a rebuild: rho becomes the smaller of
   /// the grid's rho and the distance to the nearest disc surface (its gradient then points away
-  /// from that disc's centre). Not owned; nullptr (the default) switches them off. Every
+  /// from the nearest point of that disc's centre or swept segment). Not owned; nullptr (the default) switches them off. Every
   /// PotentialField on this field sees them, so every planner's repulsion does.
   void setDiscs(const std::vector<Disc>* discs) { discs_ = discs; }
   const std::vector<Disc>* discs() const { return discs_; }
