@@ -21,6 +21,15 @@ std::string_view heuristicName(Heuristic h) {
 
 std::string_view fusionModeName(FusionMode m) { return m == FusionMode::Paper ? "paper" : "robust"; }
 
+std::string_view predictionName(Prediction p) {
+  switch (p) {
+    case Prediction::Velocity: return "velocity";
+    case Prediction::None: return "none";
+    case Prediction::Exact: return "exact";
+  }
+  return "unknown";
+}
+
 std::string_view parameterKindName(ParameterKind kind) {
   switch (kind) {
     case ParameterKind::Number: return "number";
@@ -203,6 +212,17 @@ const std::vector<ParameterInfo>& parameterTable() {
       FS_BOOL("shorten", "robust: shorten the joined path with line-of-sight shortcuts", Fusion, fusion.shortenPath),
       FS_NUMBER("shortcut-clearance", "a shortcut keeps at least min(this, the replaced points' clearance) from obstacles",
                 "cells", K::Number, G::Fusion, 0.0, 1e3, fusion.shortcutClearance),
+      // The simulation's (simulate, the demo's Simulate): what the robot knows of the moving discs.
+      ParameterInfo{"predict", "simulate: velocity = each disc's last-tick velocity carried on; none = discs stand still; "
+                    "exact = their polylines (the space-time reference)", "choice", K::Choice, G::Prediction, 0, 2,
+                    {"velocity", "none", "exact"}, [](const PlannerConfig& c) { return double(int(c.prediction.mode)); },
+                    [](PlannerConfig& c, double v) { c.prediction.mode = Prediction(int(v)); }},
+      FS_NUMBER("prediction-horizon", "simulate: the discs are predicted this far ahead (field, grid and each tick's motion)",
+                "s", K::Number, G::Prediction, 0.0, 10.0, prediction.horizon),
+      FS_NUMBER("safety-margin", "simulate: room kept from the moving discs (grid stamps, each tick's motion)", "cells",
+                K::Number, G::Prediction, 0.0, 100.0, prediction.safetyMargin),
+      FS_BOOL("incremental-replan", "simulate: A* replans repair the last search (D* Lite) instead of starting over",
+              Prediction, prediction.incremental),
   };
   return table;
 }
@@ -310,9 +330,11 @@ void validate(const ApfParams& p) { validateOne(p, &PlannerConfig::apf, G::Apf);
 void validate(const ModifiedApfParams& p) { validateOne(p, &PlannerConfig::modifiedApf, G::ModifiedApf); }
 void validate(const ModifiedAStarParams& p) { validateOne(p, &PlannerConfig::modifiedAStar, G::ModifiedAStar); }
 void validate(const FusionParams& p) { validateOne(p, &PlannerConfig::fusion, G::Fusion); }
+void validate(const PredictionParams& p) { validateOne(p, &PlannerConfig::prediction, G::Prediction); }
 
 void validate(const PlannerConfig& config) {
-  for (ParameterGroup g : {G::Fusion, G::AStar, G::Field, G::Apf, G::ModifiedApf, G::ModifiedAStar, G::Footprint, G::Costs})
+  for (ParameterGroup g : {G::Fusion, G::AStar, G::Field, G::Apf, G::ModifiedApf, G::ModifiedAStar, G::Footprint, G::Costs,
+                           G::Prediction})
     validateGroup(config, g);
 }
 

@@ -148,6 +148,28 @@ struct CostParams {
   double maxCost = 20.0;
 };
 
+/// What the simulated robot knows of the moving discs' motion (docs/algorithm.md, "Moving obstacles").
+enum class Prediction : std::uint8_t {
+  Velocity,  ///< each disc's position and its velocity over the last tick, carried on (a tracker's view)
+  None,      ///< each disc where it is now, standing still
+  Exact,     ///< the discs' polylines: the space-time reference planner (space_time.hpp) drives
+};
+/// "velocity", "none", "exact".
+std::string_view predictionName(Prediction p);
+
+/// The simulation's view of the moving discs (Simulation; `fieldstar simulate`).
+struct PredictionParams {
+  Prediction mode = Prediction::Velocity;
+  /// The discs are predicted this far ahead: the field and the planners' grid see the capsule each
+  /// disc sweeps over it, and each tick's motion is checked against where they will be [s].
+  double horizon = 1.0;
+  /// Extra room kept from the discs: the planners' grid stamps them with radius + robot radius +
+  /// this, and a tick's motion keeps this clearance over the horizon when it can [cells].
+  double safetyMargin = 0.5;
+  /// Replans of A* repair the last search (D* Lite, dstar_lite.hpp) instead of starting over.
+  bool incremental = true;
+};
+
 /// Every parameter of every planner, as one definition.
 struct PlannerConfig {
   FootprintParams footprint;
@@ -158,6 +180,7 @@ struct PlannerConfig {
   ModifiedApfParams modifiedApf;
   ModifiedAStarParams modifiedAStar;
   FusionParams fusion;
+  PredictionParams prediction;
 };
 
 /// config.field with the robot's radius in it (what every planner's field uses).
@@ -189,6 +212,7 @@ void validate(const ApfParams& params);
 void validate(const ModifiedApfParams& params);
 void validate(const ModifiedAStarParams& params);
 void validate(const FusionParams& params);
+void validate(const PredictionParams& params);
 void validate(const PlannerConfig& config);
 
 }  // namespace fieldstar
