@@ -14,6 +14,9 @@ constexpr int kValueDecimals = 4;  // the readable copies of event values (ratio
 
 std::string text(std::string_view s) { return std::string(s); }
 
+/// A rounded number, or null for an infinity (no disc at all: no clearance to one).
+Json finiteOrNull(double v, int decimals) { return std::isfinite(v) ? Json(roundTo(v, decimals)) : Json(nullptr); }
+
 /// Events whose `to` is the other end of something: handoffs, border points, rejected borders.
 bool hasOtherEnd(EventType t) {
   return t == EventType::HandoffToAStar || t == EventType::HandoffToApf || t == EventType::BorderPoint ||
@@ -143,7 +146,18 @@ Json simulationJson(const RunInfo& info, const Simulation& sim, const RunJsonOpt
   j["replans"] = sim.replans();
   j["plans"] = sim.plans();
   j["min_clearance"] = roundTo(sim.minClearance(), kPointDecimals);
+  j["min_disc_clearance"] = finiteOrNull(sim.minDiscClearance(), kPointDecimals);
+  j["min_static_clearance"] = finiteOrNull(sim.minStaticClearance(), kPointDecimals);
+  j["time_below_margin"] = roundTo(sim.timeBelowMargin(), kPointDecimals);
   j["length"] = sim.length();
+  const PlanCost& first = sim.firstPlanCost();
+  const PlanCost& again = sim.replanCost();
+  const double replans = again.plans > 0 ? double(again.plans) : 1.0;
+  j["plan_ms"] = roundTo(first.ms, kTimeDecimals);
+  j["plan_expansions"] = first.expansions;
+  j["replan_ms"] = roundTo(again.ms / replans, kTimeDecimals);  // per replan
+  j["replan_expansions"] = roundTo(double(again.expansions) / replans, 1);
+  j["incremental_replans"] = again.repaired;
   if (options.events) {
     Json events = Json::array();
     for (const SimulationEvent& e : sim.events()) {
@@ -158,6 +172,9 @@ Json simulationJson(const RunInfo& info, const Simulation& sim, const RunJsonOpt
   j["dt"] = sim.params().dt;
   j["max_time"] = sim.params().maxTime;
   j["moving"] = sim.moving().size();
+  j["predict"] = text(predictionName(sim.prediction().mode));
+  j["prediction_horizon"] = sim.prediction().horizon;
+  j["safety_margin"] = sim.prediction().safetyMargin;
   if (!info.scenario.empty()) j["scenario"] = info.scenario;
   if (!info.map.empty()) j["map"] = info.map;
   j["size"] = Json::array({info.width, info.height});

@@ -81,7 +81,16 @@ int runSimulate(const SimulateOptions& o) {
     out << format("time          %.3f s (dt %g s, max %g s)\n", sim->time(), params.dt, params.maxTime);
     out << format("length        %.2f cells\n", sim->length());
     out << format("replans       %d\n", sim->replans());
-    out << format("min clearance %.3f cells\n", sim->minClearance());
+    out << format("min clearance %.3f cells (discs %.3f, static %.3f); %.1f%% of ticks within the margin %g\n",
+                  sim->minClearance(), sim->minDiscClearance(), sim->minStaticClearance(), 100.0 * sim->timeBelowMargin(),
+                  sim->prediction().safetyMargin);
+    out << format("prediction    %s, horizon %g s\n", std::string(predictionName(sim->prediction().mode)).c_str(),
+                  sim->prediction().horizon);
+    const PlanCost& first = sim->firstPlanCost();
+    const PlanCost& again = sim->replanCost();
+    out << format("plan cost     first %.3f ms, %lld expansions; per replan %.3f ms, %.1f expansions (%d of %d incremental)\n",
+                  first.ms, static_cast<long long>(first.expansions), again.plans ? again.ms / again.plans : 0.0,
+                  again.plans ? double(again.expansions) / again.plans : 0.0, again.repaired, again.plans);
     out << format("robot         radius %g, speed %g; %zu moving obstacles\n", sim->robot().radius, sim->robot().speed,
                   sim->moving().size());
     for (const SimulationEvent& e : sim->events())

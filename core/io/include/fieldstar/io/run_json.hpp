@@ -65,8 +65,13 @@ Json planJson(const RunInfo& info, const PlanResult& result, const RunJsonOption
 
 /// The `simulate` object: algo, status (reached | collision | timeout | no_path), time [s],
 /// trajectory [[t, x, y], ...] (one per tick from t = 0), replans, plans, min_clearance [cells],
-/// length [cells], events (the planner's, each with "time"; "replan" with its "reason"), message,
-/// robot, dt, max_time, moving (the count), then what the run was about as in planJson.
+/// min_disc_clearance and min_static_clearance [cells; null with nothing to be near],
+/// time_below_margin (the share of ticks ending nearer than safety_margin to a disc), length
+/// [cells], plan_ms and plan_expansions (the first plan), replan_ms and replan_expansions (per
+/// replan), incremental_replans (replans that repaired the last search), events (the planner's,
+/// each with "time"; "replan" with its "reason"), message, robot, dt, max_time, moving (the
+/// count), predict, prediction_horizon [s], safety_margin [cells], then what the run was about as
+/// in planJson.
 Json simulationJson(const RunInfo& info, const Simulation& sim, const RunJsonOptions& options = {});
 
 }  // namespace fieldstar::io
