@@ -22,6 +22,10 @@ function differences(page, cliRun) {
   const out = [];
   for (const k of Object.keys(cliRun)) {
     if (k === 'trajectory') continue;  // the page leaves the per-tick trajectory out of state()
+    if (k.endsWith('_ms')) {  // planner times: numbers on both sides, never equal across two runs
+      if (typeof page[k] !== 'number') out.push(`${k} is not a number`);
+      continue;
+    }
     if (JSON.stringify(page[k]) !== JSON.stringify(cliRun[k])) out.push(`${k}: page ${JSON.stringify(page[k]).slice(0, 80)} vs CLI ${JSON.stringify(cliRun[k]).slice(0, 80)}`);
   }
   return out;
@@ -75,7 +79,14 @@ async function main() {
     check(off.simulation.active === false && off.simulation.moving.length === 3, 'load({simulate: false}) plans on the still map',
       JSON.stringify({ active: off.simulation.active, moving: off.simulation.moving.length }));
 
-    // 3. A real mouse drag moves a disc's whole path (paused at t = 0: the disc is at its first point).
+    // 3. A bigger map: its plans may not fit a frame's budget and run over frames; the run still
+    // ends as the CLI's does.
+    await page.evaluate(() => window.fieldstar.load({ scenario: 'moving_hall', simulate: true, speed: 'max' }));
+    const hall = await waitSimulated(page, 180000);
+    compareWithCli(hall, 'moving_hall');
+    console.log(`#   moving_hall in the page: ${hall.simulation.held_frames} frames held for a plan, ${hall.simulation.plans} plans`);
+
+    // 4. A real mouse drag moves a disc's whole path (paused at t = 0: the disc is at its first point).
     const paused = await page.evaluate(() => window.fieldstar.load({ scenario: 'moving_corridor', simulate: true, autoplay: false }));
     await page.waitForTimeout(200);
     const v = (await page.evaluate(() => window.fieldstar.state())).view;

@@ -595,6 +595,22 @@ void checkSimulateJson(const json& j) {
     }
   }
   CHECK(replanEvents == j["replans"].get<int>());
+  // The clearances, the margin, the plans' cost and what the robot knew of the discs.
+  for (const char* key : {"min_disc_clearance", "min_static_clearance"}) {
+    REQUIRE(j.contains(key));
+    CHECK((j[key].is_null() || j[key].get<double>() >= j["min_clearance"].get<double>() - 1e-4));
+  }
+  REQUIRE(j.contains("time_below_margin"));
+  CHECK(j["time_below_margin"].get<double>() >= 0.0);
+  CHECK(j["time_below_margin"].get<double>() <= 1.0);
+  for (const char* key : {"plan_ms", "plan_expansions", "replan_ms", "replan_expansions", "incremental_replans",
+                          "prediction_horizon", "safety_margin"}) {
+    REQUIRE(j.contains(key));
+    CHECK(j[key].get<double>() >= 0.0);
+  }
+  CHECK(j["incremental_replans"].get<int>() <= j["replans"].get<int>());
+  const std::set<std::string> predictions = {"velocity", "none", "exact"};
+  CHECK(predictions.count(j["predict"].get<std::string>()) == 1);
 }
 
 std::string corridorScenario(const std::string& robot, const std::string& moving) {
@@ -607,7 +623,7 @@ std::string corridorScenario(const std::string& robot, const std::string& moving
 }  // namespace
 
 TEST_CASE("simulate on every dynamic built-in scenario reaches the goal without collision, exit 0", "[cli][simulate]") {
-  for (const char* name : {"moving_corridor", "moving_door", "moving_crowd"}) {
+  for (const char* name : {"moving_corridor", "moving_door", "moving_crowd", "moving_hall"}) {
     INFO(name);
     const Run r = run(std::string("simulate --scenario ") + name);
     INFO(r.err);
@@ -658,6 +674,61 @@ TEST_CASE("simulate: collision and timeout exit 1, and the flags reach the run",
   const Run n = run("simulate --scenario " + quote(wide));
   CHECK(n.code == 1);
   CHECK(json::parse(n.out)["status"] == "no_path");
+}
+
+TEST_CASE("simulate: prediction, safety margin and incremental replans reach the run", "[cli][simulate]") {
+  // The default: the discs' velocities, the margin kept on the built-in scenes.
+  const json v = json::parse(run("simulate --scenario moving_door").out);
+  CHECK(v["predict"] == "velocity");
+  CHECK(v["safety_margin"] == 0.5);
+  CHECK(v["prediction_horizon"] == 1.0);
+  CHECK(v["min_clearance"].get<double>() >= 0.5);
+  // The flags are the parameter table's rows.
+  const json m = json::parse(run("simulate --scenario moving_door --safety-margin 1 --prediction-horizon 2").out);
+  CHECK(m["safety_margin"] == 1.0);
+  CHECK(m["prediction_horizon"] == 2.0);
+  // A* replans repair the last search (D* Lite) unless told not to.
+  const json a = json::parse(run("simulate --scenario moving_door --algo astar").out);
+  REQUIRE(a["replans"].get<int>() >= 1);
+  CHECK(a["incremental_replans"] == a["replans"]);
+  const json f = json::parse(run("simulate --scenario moving_door --algo astar --incremental-replan false").out);
+  CHECK(f["incremental_replans"] == 0);
+  // The door shut: a fresh A* explores the robot's side to find no way; the repair does not.
+  CHECK(a["replan_expansions"].get<double>() <= 0.25 * f["replan_expansions"].get<double>());
+  // The space-time reference knows the polylines: it never replans and keeps the margin here.
+  const Run e = run("simulate --scenario moving_door --predict exact");
+  INFO(e.err);
+  REQUIRE(e.code == 0);
+  const json ej = json::parse(e.out);
+  checkSimulateJson(ej);
+  CHECK(ej["predict"] == "exact");
+  CHECK(ej["replans"] == 0);
+  CHECK(ej["min_disc_clearance"].get<double>() >= 0.5);
+  requireUsageError("simulate --scenario moving_door --predict sometimes", {"predict", "sometimes"});
+  requireUsageError("simulate --scenario moving_door --safety-margin -1", {"safety-margin", "-1"});
+}
+
+TEST_CASE("bench --suite dynamic gives the table's rows for the hard scenes and the built-in ones", "[cli][simulate][bench]") {
+  const Run r = run("bench --suite dynamic --queries 2 --format json");
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  const json j = json::parse(r.out);
+  CHECK(j["suite"] == "dynamic");
+  CHECK(j["scenes"] == 2);
+  REQUIRE(j["hard"].size() == 7);  // hybrid, A*, APF with and without prediction, and the reference
+  for (const json& row : j["hard"]) {
+    CHECK(row["runs"] == 2);
+    CHECK(row["reached"].get<int>() + row["collisions"].get<int>() + row["timeouts"].get<int>() + row["no_path"].get<int>() == 2);
+  }
+  CHECK(j["hard"][6]["variant"] == "reference exact");
+  for (const char* name : {"moving_corridor", "moving_crowd", "moving_door", "moving_hall"}) CHECK(j["built_in"].contains(name));
+  const json& astar = j["built_in"]["moving_door"][1];
+  CHECK(astar["variant"] == "astar velocity");
+  CHECK(astar.contains("replan_expansion_ratio"));
+  const Run t = run("bench --suite dynamic --queries 1 --no-bundled");
+  REQUIRE(t.code == 0);
+  CHECK(t.out.find("reference exact") != std::string::npos);
+  CHECK(t.out.find("moving_door") == std::string::npos);
 }
 
 TEST_CASE("simulate text and svg formats", "[cli][simulate]") {

@@ -290,3 +290,178 @@ TEST_CASE("scenario files give the robot and the moving discs, with the reader's
   for (int k = 0; k <= 10000; ++k) longPath += std::string(k ? "," : "") + "[1,1]";
   fails(longPath + "]}]}", "10001 points, more than 10000");
 }
+
+TEST_CASE("a swept disc repels and is stamped along its capsule", "[simulation][field][world]") {
+  OccupancyGrid g(40, 20);
+  DistanceField field(g, false);
+  const std::vector<Disc> discs = {Disc{Vec2(10, 10), 1.0, Vec2(10, 0)}};  // from (10, 10) to (20, 10)
+  field.setDiscs(&discs);
+  double rho;
+  Vec2 gradient;
+  field.sample(Vec2(15, 13), rho, gradient);
+  CHECK(rho == Approx(2.0));              // 3 cells above the segment's middle, minus the radius
+  CHECK(gradient.isApprox(Vec2(0, 1)));   // away from the nearest point of the segment
+  CHECK(field.rho(Vec2(23, 10)) == Approx(2.0));  // beyond its end: from the end's centre
+  CHECK(surfaceDistance(discs[0], Vec2(5, 10)) == Approx(4.0));
+  World w(g);
+  w.setDynamicObstacles(discs, 0.5, {});
+  for (int x = 9; x <= 21; ++x) CHECK(w.planningGrid().blocked(x, 10));  // along the whole sweep
+  CHECK(w.planningGrid().blocked(15, 11));
+  CHECK(w.planningGrid().free(15, 12));   // 2 cells off the segment: beyond radius + inflation
+  CHECK(w.planningGrid().free(22, 10));
+}
+
+TEST_CASE("predicting the discs' motion keeps the margin where discs standing still do not", "[simulation][predict]") {
+  // A disc sweeps across the straight route at 2 cells/s, half the robot's speed.
+  OccupancyGrid g(40, 21);
+  const MovingDisc crossing = disc(1.5, {Vec2(20, 2), Vec2(20, 18)}, 2.0);
+  PlannerConfig still = defaultPlannerConfig();
+  still.prediction.mode = Prediction::None;
+  for (Algorithm a : {Algorithm::Hybrid, Algorithm::AStar}) {
+    INFO(algorithmName(a));
+    Simulation tracked(g, Vec2(2, 10), Vec2(37, 10), RobotParams{}, {crossing}, a, defaultPlannerConfig());
+    REQUIRE(tracked.run() == SimulationStatus::Reached);
+    CHECK(tracked.prediction().mode == Prediction::Velocity);
+    CHECK(tracked.minDiscClearance() >= tracked.prediction().safetyMargin);
+    CHECK(tracked.timeBelowMargin() == 0.0);
+    // The velocity is the tracker's: what it sees over the last tick, carried on for the horizon.
+    Simulation blind(g, Vec2(2, 10), Vec2(37, 10), RobotParams{}, {crossing}, a, still);
+    REQUIRE(blind.run() == SimulationStatus::Reached);
+    CHECK(blind.minDiscClearance() < blind.prediction().safetyMargin);
+    CHECK(blind.timeBelowMargin() > 0.0);
+  }
+}
+
+TEST_CASE("the predicted discs are capsules of their last-tick velocity over the horizon", "[simulation][predict]") {
+  OccupancyGrid g(40, 21);
+  Simulation sim(g, Vec2(2, 10), Vec2(37, 10), RobotParams{}, {disc(1.0, {Vec2(30, 2), Vec2(30, 18)}, 2.0)}, Algorithm::AStar,
+                 defaultPlannerConfig());
+  sim.step(0.05);
+  REQUIRE(sim.predicted().size() == 1);
+  CHECK(sim.predicted()[0].sweep.norm() == 0.0);  // at t = 0 the tracker has seen no motion yet
+  sim.step(0.05);
+  const Disc& d = sim.predicted()[0];
+  CHECK(d.centre.isApprox(Vec2(30, 2.1)));
+  CHECK(d.sweep.isApprox(Vec2(0, 2.0 * sim.prediction().horizon), 1e-9));  // 2 cells/s for 1 s
+}
+
+TEST_CASE("a robot that stepped aside onto a cell the planners block plans from the nearest free centre", "[simulation]") {
+  // Radius 0.8 next to a wall: the robot's disc is clear of it (0.6 cells), but the configuration
+  // space blocks its cell (centre within 0.8 + sqrt 2 of the wall's). It plans from the cell above.
+  OccupancyGrid g(30, 12);
+  g.fillRect(0, 0, 29, 0);
+  const Vec2 start(3, 1.9);
+  REQUIRE(g.pointIsFree(start));
+  Simulation sim(g, start, Vec2(26, 6), RobotParams{0.8, 4.0}, {}, Algorithm::Hybrid, defaultPlannerConfig());
+  REQUIRE(sim.world().grid().blocked(cellOf(start)));
+  REQUIRE(sim.run() == SimulationStatus::Reached);
+  CHECK(sim.plans() == 1);
+  CHECK(sim.replans() == 0);
+  CHECK(sim.planQuery().start == Vec2(3, 3));
+  CHECK(sim.minStaticClearance() >= 0.0);
+}
+
+TEST_CASE("sliced ticks end exactly as whole ones, the world waiting while a plan runs", "[simulation][slicing]") {
+  const io::Scenario s = scenario("moving_door");
+  for (Algorithm a : {Algorithm::Hybrid, Algorithm::AStar}) {
+    INFO(algorithmName(a));
+    Simulation whole(s.grid, centreOf(s.start), centreOf(s.goal), s.robot, s.moving, a, s.config);
+    whole.run();
+    Simulation sliced(s.grid, centreOf(s.start), centreOf(s.goal), s.robot, s.moving, a, s.config);
+    int waits = 0;
+    // Each call ends a tick or does at most 8 units of planner work: bounded by ticks x work.
+    for (int calls = 0; calls < 2000000 && !sliced.finished(); ++calls) {
+      const double t = sliced.time();
+      const Vec2 p = sliced.position();
+      if (!sliced.stepSlice(0.05, 8)) {
+        ++waits;
+        REQUIRE(sliced.planning());
+        REQUIRE(sliced.time() == t);       // no time passes while the plan runs
+        REQUIRE(sliced.position() == p);
+      }
+    }
+    CHECK(waits > 0);
+    REQUIRE(sliced.status() == whole.status());
+    CHECK(sliced.time() == whole.time());
+    CHECK(sliced.replans() == whole.replans());
+    CHECK(sliced.events().size() == whole.events().size());
+    REQUIRE(sliced.trajectory().size() == whole.trajectory().size());
+    for (std::size_t k = 0; k < whole.trajectory().size(); ++k) REQUIRE(sliced.trajectory()[k].p == whole.trajectory()[k].p);
+    CHECK(sliced.firstPlanCost().expansions == whole.firstPlanCost().expansions);
+  }
+}
+
+TEST_CASE("the built-in dynamic scenes keep the safety margin from every obstacle", "[simulation][predict]") {
+  for (const char* name : {"moving_corridor", "moving_door", "moving_crowd", "moving_hall"}) {
+    const io::Scenario s = scenario(name);
+    INFO(name);
+    Simulation sim(s.grid, centreOf(s.start), centreOf(s.goal), s.robot, s.moving, Algorithm::Hybrid, s.config);
+    REQUIRE(sim.run() == SimulationStatus::Reached);
+    CHECK(sim.minClearance() >= sim.prediction().safetyMargin);
+    CHECK(sim.timeBelowMargin() == 0.0);
+  }
+}
+
+TEST_CASE("predict exact drives the space-time reference: no replans, the margin kept", "[simulation][spacetime]") {
+  const io::Scenario s = scenario("moving_door");
+  PlannerConfig exact = s.config;
+  exact.prediction.mode = Prediction::Exact;
+  Simulation sim(s.grid, centreOf(s.start), centreOf(s.goal), s.robot, s.moving, Algorithm::Hybrid, exact);
+  REQUIRE(sim.run() == SimulationStatus::Reached);
+  CHECK(sim.replans() == 0);
+  CHECK(sim.plans() == 1);
+  CHECK(sim.minDiscClearance() >= exact.prediction.safetyMargin - 1e-9);
+  for (std::size_t k = 1; k < sim.trajectory().size(); ++k)
+    CHECK((sim.trajectory()[k].p - sim.trajectory()[k - 1].p).norm() <= s.robot.speed * 0.05 + 1e-9);
+  // A disc moved mid-run is news to it: it plans again.
+  Simulation edited(s.grid, centreOf(s.start), centreOf(s.goal), s.robot, s.moving, Algorithm::Hybrid, exact);
+  for (int k = 0; k < 10; ++k) edited.step(0.05);
+  MovingDisc moved = s.moving[0];
+  for (Vec2& p : moved.path) p.x() += 1.0;
+  edited.setMovingDisc(0, moved);
+  edited.step(0.05);
+  CHECK(edited.replans() == 1);
+  CHECK(edited.run() == SimulationStatus::Reached);
+}
+
+TEST_CASE("clearances split into discs and static cells, and a margin out of range is refused by name", "[simulation]") {
+  OccupancyGrid g(30, 20);
+  Simulation none(g, Vec2(3, 5), Vec2(26, 5), RobotParams{}, {}, Algorithm::Hybrid, defaultPlannerConfig());
+  REQUIRE(none.run() == SimulationStatus::Reached);
+  CHECK(std::isinf(none.minDiscClearance()));  // no disc to be near
+  CHECK(none.minClearance() == none.minStaticClearance());
+  CHECK(none.timeBelowMargin() == 0.0);
+  PlannerConfig bad = defaultPlannerConfig();
+  bad.prediction.safetyMargin = -1.0;
+  CHECK_THROWS_WITH(Simulation(g, Vec2(3, 5), Vec2(26, 5), RobotParams{}, {}, Algorithm::Hybrid, bad),
+                    Catch::Contains("parameter safety-margin"));
+  bad = defaultPlannerConfig();
+  bad.prediction.horizon = std::nan("");
+  CHECK_THROWS_WITH(Simulation(g, Vec2(3, 5), Vec2(26, 5), RobotParams{}, {}, Algorithm::Hybrid, bad),
+                    Catch::Contains("parameter prediction-horizon"));
+}
+
+TEST_CASE("the hard dynamic scenes are what they say, the same on every machine", "[simulation][generate]") {
+  for (std::uint64_t seed = 1; seed <= 40; ++seed) {
+    INFO("seed " << seed);
+    const DynamicScene s = corridorDynamicScene(seed);
+    const DynamicScene again = corridorDynamicScene(seed);
+    REQUIRE(s.grid == again.grid);
+    REQUIRE(s.moving.size() == again.moving.size());
+    CHECK(s.robot.radius == 0.8);
+    CHECK(s.robot.speed == 4.0);
+    CHECK(s.grid.width() >= 64);
+    CHECK(s.moving.size() >= 6);
+    CHECK(s.moving.size() <= 10);
+    for (const MovingDisc& d : s.moving) {
+      CHECK(d.speed <= 0.85 * s.robot.speed + 1e-12);
+      CHECK(d.speed >= 0.3 * s.robot.speed - 1e-12);
+      for (std::size_t k = 1; k < d.path.size(); ++k) CHECK(segmentClearance(s.grid, d.path[k - 1], d.path[k]) >= d.radius);
+      CHECK(again.moving[&d - s.moving.data()].path == d.path);
+    }
+    // The robot has a way on the static map.
+    Simulation sim(s.grid, s.start, s.goal, s.robot, {}, Algorithm::AStar, defaultPlannerConfig());
+    CHECK(sim.run() == SimulationStatus::Reached);
+  }
+  CHECK_FALSE(corridorDynamicScene(1).grid == corridorDynamicScene(2).grid);
+}

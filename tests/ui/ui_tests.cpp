@@ -870,6 +870,21 @@ nlohmann::json cliSimulate(const std::string& args) {
 }
 }  // namespace
 
+namespace {
+/// Every field of the CLI's simulate JSON in the page's result, equal; the planner times (the
+/// `_ms` fields) are numbers on both sides, never equal across two runs; the trajectory apart.
+void requireSameSimulation(const nlohmann::json& page, const nlohmann::json& cli) {
+  for (auto it = cli.begin(); it != cli.end(); ++it) {
+    INFO("field " << it.key());
+    if (it.key() == "trajectory") continue;  // compared from the run itself
+    REQUIRE(page.contains(it.key()));
+    const std::string& k = it.key();
+    if (k.size() > 3 && k.compare(k.size() - 3, 3, "_ms") == 0) CHECK(page[k].is_number());
+    else CHECK(page[k] == *it);
+  }
+}
+}  // namespace
+
 TEST_CASE("moving scenarios played in the demo end as `fieldstar simulate` ends them, field by field", "[ui][simulate][cli]") {
   // The URL's query and the CLI's flags for the same run (a planner radius is the robot's in both).
   const std::vector<std::pair<std::string, std::string>> runs = {
@@ -891,12 +906,7 @@ TEST_CASE("moving scenarios played in the demo end as `fieldstar simulate` ends 
     CHECK(page["time"] == cli["time"]);
     // Same core, same dt, same ticks: the same run, every field of the CLI's JSON.
     const nlohmann::json& result = page["result"];
-    for (auto it = cli.begin(); it != cli.end(); ++it) {
-      INFO("field " << it.key());
-      if (it.key() == "trajectory") continue;  // compared below, from the run itself
-      REQUIRE(result.contains(it.key()));
-      CHECK(result[it.key()] == *it);
-    }
+    requireSameSimulation(result, cli);
     const fieldstar::Simulation& sim = simulationOf(h.app());
     const auto& trajectory = cli["trajectory"];
     REQUIRE(sim.trajectory().size() == trajectory.size());
@@ -914,6 +924,56 @@ TEST_CASE("moving scenarios played in the demo end as `fieldstar simulate` ends 
       }
     CHECK(replans == cli["replans"].get<int>());
     CHECK(h.app().simulation().events().size() == cli["events"].size());
+  }
+}
+
+TEST_CASE("a big map's plans run in slices over frames, and the run ends as `fieldstar simulate` ends it", "[ui][simulate][cli][slicing]") {
+  // moving_hall: 160x100 with walls and doors; its first plan alone is thousands of expansions.
+  // 500 units of planner work a frame stand for the frame budget a slow page would hit.
+  constexpr std::int64_t kSliceWork = 500;
+  Harness h("scenario=moving_hall&autoplay=0&speed=max");
+  REQUIRE(h.state()["simulation"]["active"] == true);
+  h.app().simulation().setSlicing(kSliceWork, 1);
+  h.click("play");
+  REQUIRE(h.app().playing());
+  // While a tick waits for its plan, nothing moves: the time and the robot stay where they were.
+  int held = 0, longest = 0, run = 0;
+  double lastTime = 0.0;
+  fieldstar::Vec2 lastRobot = simulationOf(h.app()).position();
+  for (int frame = 0; frame < 20000 && !simulationOf(h.app()).finished(); ++frame) {
+    h.frames(1);
+    const fieldstar::Simulation& sim = simulationOf(h.app());
+    if (sim.planning()) {
+      ++held;
+      run += 1;
+      longest = std::max(longest, run);
+      CHECK(sim.time() == lastTime);
+      CHECK(sim.position() == lastRobot);
+      CHECK(h.state()["simulation"]["planning"] == true);
+    } else {
+      run = 0;
+    }
+    lastTime = sim.time();
+    lastRobot = sim.position();
+  }
+  REQUIRE(simulationOf(h.app()).finished());
+  const nlohmann::json page = h.state()["simulation"];
+  CHECK(page["held_frames"] == held);
+  const nlohmann::json cli = cliSimulate("--scenario moving_hall");
+  INFO("held frames " << held << ", the longest plan over " << longest + 1 << " frames; first plan "
+                      << cli["plan_expansions"] << " expansions");
+  // The first plan alone (thousands of expansions and APF steps) spans several frames.
+  CHECK(longest + 1 >= 5);
+  CHECK(page["status"] == cli["status"]);
+  CHECK(page["time"] == cli["time"]);
+  requireSameSimulation(page["result"], cli);
+  const auto& trajectory = cli["trajectory"];
+  const fieldstar::Simulation& sim = simulationOf(h.app());
+  REQUIRE(sim.trajectory().size() == trajectory.size());
+  for (std::size_t k = 0; k < trajectory.size(); k += 7) {
+    INFO("tick " << k);
+    CHECK(std::abs(sim.trajectory()[k].p.x() - trajectory[k][1].get<double>()) < 1e-4);
+    CHECK(std::abs(sim.trajectory()[k].p.y() - trajectory[k][2].get<double>()) < 1e-4);
   }
 }
 

@@ -140,6 +140,8 @@ class App {
   const Perf& perf() const { return stats_.perf(); }
   /// The robot among moving obstacles (its Simulation is nullptr while it is off).
   const SimulationView& simulation() const { return simulation_; }
+  /// The same, for tests that fix what the frame budget would (SimulationView::setSlicing).
+  SimulationView& simulation() { return simulation_; }
 
  private:
   void processEvents();

@@ -28,12 +28,18 @@ constexpr float kGrabPx = 6.0f;
 constexpr Color kDisc{217, 83, 79, 190};
 constexpr Color kTrack{217, 83, 79, 55};
 constexpr Color kPlan{235, 235, 235, 170};
+constexpr Color kPrediction{240, 173, 78, 70};  // the predicted sweep of a disc, amber and faint
 }  // namespace
 
 SimulationView::SimulationView(Session& session, Notices& notices, std::optional<bool> simulate)
-    : session_(session), notices_(notices), moving_(session.scene().moving) {
+    : session_(session), notices_(notices), moving_(session.scene().moving), sliceWork_(kSliceWork) {
   active_ = simulate.value_or(!moving_.empty());
   sync();
+}
+
+void SimulationView::setSlicing(std::int64_t sliceWork, int maxPlanSlicesPerFrame) {
+  sliceWork_ = std::max<std::int64_t>(1, sliceWork);
+  maxPlanSlices_ = std::max(0, maxPlanSlicesPerFrame);
 }
 
 void SimulationView::setActive(bool on) {
@@ -74,6 +80,7 @@ void SimulationView::rebuild() {
   eventTimes_.clear();
   trail_.clear();
   carry_ = 0.0;
+  heldFrames_ = 0;
   dragged_ = -1;
   if (!active_) return;
   const Scene& scene = session_.scene();
@@ -112,13 +119,14 @@ void SimulationView::advance(double speed, bool max, bool playing, bool stepRequ
   const double frameSeconds = haveLastFrame_ ? std::clamp(msSince(lastFrame_) / 1000.0, 0.0, kMaxFrameSeconds) : 0.0;
   lastFrame_ = now;
   haveLastFrame_ = true;
-  if (sim_ == nullptr || sim_->finished() || (!playing && !stepRequested)) {
+  // A tick waiting for its plan goes on, paused or not (a step started it, or play did).
+  if (sim_ == nullptr || sim_->finished() || (!playing && !stepRequested && !sim_->planning())) {
     carry_ = 0.0;
     return;
   }
   const double dt = sim_->params().dt;
   int ticks = 1;
-  if (!stepRequested) {
+  if (!stepRequested && playing) {
     if (max) {
       ticks = kMaxTicksPerFrame;
     } else {
@@ -127,7 +135,18 @@ void SimulationView::advance(double speed, bool max, bool playing, bool stepRequ
       carry_ = ticks == kMaxTicksPerFrame ? 0.0 : carry_ - ticks * dt;  // a slow machine slows the run, never piles up
     }
   }
-  for (int i = 0; i < ticks && !sim_->finished() && msSince(now) < kFrameBudgetMs; ++i) sim_->step(dt);
+  if (sim_->planning()) ticks = std::max(ticks, 1);  // the waiting tick is this frame's first
+  int done = 0, slices = 0;
+  while (done < ticks && !sim_->finished() && msSince(now) < kFrameBudgetMs && (maxPlanSlices_ == 0 || slices < maxPlanSlices_)) {
+    const bool planningBefore = sim_->planning();
+    const bool complete = sim_->stepSlice(dt, sliceWork_);
+    slices += planningBefore || !complete;
+    done += complete;
+  }
+  if (sim_->planning()) {
+    carry_ = 0.0;  // the world waits for the plan: no simulated time is owed meanwhile
+    ++heldFrames_;
+  }
   collectEvents();
 }
 
@@ -230,6 +249,10 @@ void SimulationView::drawStatus(bool playing) const {
   ImGui::SameLine();
   ImGui::TextDisabled("t = %.2f s", s.time());
   ImGui::Text("%d replans (%d plans), min clearance %.2f cells", s.replans(), s.plans(), s.minClearance());
+  if (s.planning()) {
+    ImGui::SameLine();
+    ImGui::TextDisabled("(planning over frames: %d so far)", heldFrames_);
+  }
   ImGui::Text("driven %.1f cells; %zu moving obstacles", s.length(), s.moving().size());
   ImGui::Text("robot radius %.2f, speed %.1f cells/s; dt %.2f s", s.robot().radius, s.robot().speed, s.params().dt);
   if (!s.message().empty()) ImGui::TextWrapped("%s", s.message().c_str());
@@ -268,6 +291,8 @@ nlohmann::ordered_json SimulationView::toJson() const {
   for (const Disc& d : s.discsAt(s.time())) discs.push_back({io::roundTo(d.centre.x(), 4), io::roundTo(d.centre.y(), 4), d.radius});
   j["discs"] = std::move(discs);
   j["plan_points"] = s.plan().size();
+  j["planning"] = s.planning();
+  j["held_frames"] = heldFrames_;
   j["message"] = s.message();
   // The CLI's `simulate --format json` object (one serialiser), without the per-tick trajectory.
   const Scene& scene = session_.scene();
@@ -289,6 +314,12 @@ void SimulationView::drawOnMap(const MapCanvas& canvas) const {
   if (sim_ != nullptr) {
     const Simulation& s = *sim_;
     const ImU32 robot = toU32(colorFor(s.algorithm()));
+    // Where the robot expects each disc over the prediction horizon (the capsule it plans round).
+    for (const Disc& d : s.predicted())
+      if (d.sweep.norm() > 0.0) {
+        const std::vector<Vec2> sweep = {d.centre, d.centre + d.sweep};
+        drawPath(dl, v, sweep, 0, 1, toU32(kPrediction), std::max(2.0f, float(2.0 * d.radius) * v.scale));
+      }
     // The plan being driven (redrawn at each replan), then the trail driven so far.
     if (s.plan().size() > 1) drawPath(dl, v, s.plan(), 0, int(s.plan().size()) - 1, toU32(kPlan), 2.0f);
     if (trail_.size() > 1) {

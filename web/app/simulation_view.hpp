@@ -1,7 +1,9 @@
 // fieldstar demo: the robot among moving obstacles. Runs the core's fieldstar::Simulation (the
 // code `fieldstar simulate` runs; no second copy of it here) on the session's scene: each frame
 // advances simulated time by frame time x speed in fixed ticks of dt (0.05 s), at most
-// kMaxTicksPerFrame ticks and about 10 ms of work a frame. Draws the discs (and faintly their
+// kMaxTicksPerFrame ticks and about 10 ms of work a frame; a tick whose plan does not fit runs it
+// in slices over the next frames (Simulation::stepSlice: the robot and the discs hold still
+// meanwhile, and the run ends as `fieldstar simulate` ends it). Draws the discs (and faintly their
 // tracks), the robot's disc, its trail and the plan it drives; the user drags a disc (its whole
 // polyline moves) or adds one with the "add obstacle" tool, and the run goes on from the edit.
 // What restarts the run from t = 0: Reset, Play after the end, a new scene, a map edit, a moved
@@ -29,6 +31,8 @@ class SimulationView : public SessionObserver, public MapOverlay, public MapInpu
  public:
   /// Most ticks a frame runs (5 s of simulated time at dt 0.05 s).
   static constexpr int kMaxTicksPerFrame = 100;
+  /// Planner work per slice of a tick's plan: a fraction of a millisecond natively.
+  static constexpr std::int64_t kSliceWork = 2048;
   /// `simulate`: the URL's choice; not given, on exactly when the scene has moving obstacles.
   SimulationView(Session& session, Notices& notices, std::optional<bool> simulate);
 
@@ -40,6 +44,12 @@ class SimulationView : public SessionObserver, public MapOverlay, public MapInpu
   /// One frame: when `playing`, frame time x `speed` of simulated time (`max`: kMaxTicksPerFrame
   /// ticks); a requested step is one tick. Work is bounded per frame.
   void advance(double speed, bool max, bool playing, bool stepRequested);
+  /// Planner work per slice of a tick's plan [expansions or APF steps], and the most slices of a
+  /// plan a frame runs (0: as many as the frame's budget allows; the tests fix it, so the frames a
+  /// plan takes do not depend on the machine's speed).
+  void setSlicing(std::int64_t sliceWork, int maxPlanSlicesPerFrame);
+  /// Frames of this run that ended with a tick waiting for its plan.
+  int heldFrames() const { return heldFrames_; }
   /// True when there is no run to go on with (finished, or not active).
   bool finished() const { return sim_ == nullptr || sim_->finished(); }
   /// The run (nullptr when not active).
@@ -68,7 +78,8 @@ class SimulationView : public SessionObserver, public MapOverlay, public MapInpu
   /// One line for the status overlay: status, time, replans, clearance.
   std::string statusLine() const;
   /// state().simulation: {active, status, time, replans, plans, min_clearance, length, robot,
-  /// discs, moving, ..., result (the CLI's simulate JSON without the trajectory)}.
+  /// discs, moving, planning (a tick waits for its plan), held_frames, ..., result (the CLI's
+  /// simulate JSON without the trajectory)}.
   nlohmann::ordered_json toJson() const;
 
   // MapOverlay: tracks, discs, trail, plan, robot, replans.
@@ -95,6 +106,9 @@ class SimulationView : public SessionObserver, public MapOverlay, public MapInpu
   std::unique_ptr<Simulation> sim_;
   Cell builtStart_;
   double carry_ = 0.0;  // simulated time owed to the next frame [s]
+  std::int64_t sliceWork_;
+  int maxPlanSlices_ = 0;
+  int heldFrames_ = 0;
   std::chrono::steady_clock::time_point lastFrame_;
   bool haveLastFrame_ = false;
   std::vector<Event> events_;

@@ -176,9 +176,9 @@ int runBenchDynamic(const BenchOptions& o) {
     progress.update(std::size_t(seed));
   }
   progress.clear();
-  std::vector<std::string> names;
+  std::vector<std::string> names;  // --no-bundled: the hard scenes alone
   for (const std::string& n : assets::scenarioNames())
-    if (n.rfind("moving_", 0) == 0) names.push_back(n);
+    if (o.bundled && n.rfind("moving_", 0) == 0) names.push_back(n);
   std::vector<std::vector<Figures>> builtIns(names.size(), std::vector<Figures>(variants.size()));
   for (std::size_t n = 0; n < names.size(); ++n) {
     const DynamicScene s = builtIn(names[n]);

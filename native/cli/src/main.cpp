@@ -111,7 +111,7 @@ int run(int argc, char** argv) {
       ->type_name("NAME");
   benchCmd->add_option("--maps", bench.maps, "suite: also every .map in DIR (its .map.scen where there is one)")
       ->type_name("DIR");
-  benchCmd->add_flag("!--no-bundled", bench.bundled, "suite: leave out the bundled maps");
+  benchCmd->add_flag("!--no-bundled", bench.bundled, "suite: leave out the bundled maps (dynamic: the moving_* scenarios)");
   benchCmd->add_option("--queries", bench.queries,
                        "suite: at most N queries per map, spread over the .scen (0 = all; default 200)")
       ->type_name("N");
