@@ -38,4 +38,13 @@ inline void requireSegmentsCover(const PlanResult& r) {
 
 inline io::Scenario scenario(const std::string& name) { return assets::loadScenario(name); }
 
+/// A moving obstacle of the simulation (radius, polyline and speed in cells and cells/s).
+inline MovingDisc disc(double radius, std::vector<Vec2> path, double speed) {
+  MovingDisc d;
+  d.radius = radius;
+  d.path = std::move(path);
+  d.speed = speed;
+  return d;
+}
+
 }  // namespace fstest

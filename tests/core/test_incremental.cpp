@@ -26,12 +26,20 @@ void requireGridRoute(const OccupancyGrid& g, const PlanResult& r, const Query& 
   }
 }
 
-MovingDisc disc(double radius, std::vector<Vec2> path, double speed) {
-  MovingDisc d;
-  d.radius = radius;
-  d.path = std::move(path);
-  d.speed = speed;
-  return d;
+// A lane 3 cells wide between two walls, `length` cells long.
+OccupancyGrid lane(int length) {
+  OccupancyGrid g(length, 5);
+  g.fillRect(0, 0, length - 1, 0);
+  g.fillRect(0, 4, length - 1, 4);
+  return g;
+}
+
+// The reference for a robot of radius 0.4 keeping `clearance`.
+SpaceTimeParams laneParams(double clearance) {
+  SpaceTimeParams p;
+  p.robotRadius = 0.4;
+  p.clearance = clearance;
+  return p;
 }
 
 }  // namespace
@@ -122,14 +130,10 @@ TEST_CASE("D* Lite: no path, a goal that moves, a blocked start", "[dstar][incre
 TEST_CASE("the space-time reference waits for a disc to clear a lane and keeps clear of it", "[spacetime][simulation]") {
   // A lane 3 cells wide; a disc sweeps across it at x = 20, so a robot driving at full speed would
   // meet it there; the reference times its way past.
-  OccupancyGrid g(40, 5);
-  g.fillRect(0, 0, 39, 0);
-  g.fillRect(0, 4, 39, 4);
+  const OccupancyGrid g = lane(40);
   const std::vector<MovingDisc> discs = {disc(0.8, {Vec2(20, 1), Vec2(20, 3)}, 1.0)};
   SpaceTimePlanner reference(g, discs);
-  SpaceTimeParams p;
-  p.robotRadius = 0.4;
-  p.clearance = 0.3;
+  const SpaceTimeParams p = laneParams(0.3);
   reference.setParams(p);
   const PlanResult& r = reference.plan({Vec2(2, 2), Vec2(37, 2)});
   REQUIRE(r.status == Status::Reached);
@@ -159,15 +163,10 @@ TEST_CASE("the space-time reference waits for a disc to clear a lane and keeps c
 
 TEST_CASE("the space-time reference keeps 0 when no trajectory keeps the clearance", "[spacetime][simulation]") {
   // The disc fills the lane but for a gap too narrow for the clearance asked.
-  OccupancyGrid g(30, 5);
-  g.fillRect(0, 0, 29, 0);
-  g.fillRect(0, 4, 29, 4);
+  const OccupancyGrid g = lane(30);
   const std::vector<MovingDisc> discs = {disc(0.45, {Vec2(15, 2)}, 0.0)};
   SpaceTimePlanner reference(g, discs);
-  SpaceTimeParams p;
-  p.robotRadius = 0.4;
-  p.clearance = 1.0;
-  reference.setParams(p);
+  reference.setParams(laneParams(1.0));
   const PlanResult& r = reference.plan({Vec2(2, 2), Vec2(27, 2)});
   REQUIRE(r.status == Status::Reached);
   CHECK(reference.keptClearance() == 0.0);

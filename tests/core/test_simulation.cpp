@@ -13,14 +13,6 @@ using namespace fstest;
 
 namespace {
 
-MovingDisc disc(double radius, std::vector<Vec2> path, double speed) {
-  MovingDisc d;
-  d.radius = radius;
-  d.path = std::move(path);
-  d.speed = speed;
-  return d;
-}
-
 int replanEvents(const Simulation& sim, ReplanReason reason) {
   int n = 0;
   for (const SimulationEvent& e : sim.events())
