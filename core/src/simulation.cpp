@@ -29,7 +29,7 @@ constexpr int kClearanceRings = 64;
 constexpr double kLookAheadSpacing = 0.25;
 // Most ticks a run may have (trajectory memory: 24 bytes a tick).
 constexpr double kMaxTicks = 2e6;
-// The plan may start this many cells from the robot's when its own cell is not free.
+// The plan may start this many cells from the robot's cell when that one is not free.
 constexpr int kPlanStartReach = 3;
 // Spacing of the samples of a step-aside ray [cells].
 constexpr double kRaySpacing = 0.5;
