@@ -398,7 +398,8 @@ void writeText(std::ostream& out, const std::vector<MapFigures>& maps, const Map
 }  // namespace
 
 int runBenchSuite(const BenchOptions& o) {
-  if (o.suite != "movingai") throw UsageError("--suite '" + o.suite + "': unknown (movingai)");
+  if (o.suite == "dynamic") return runBenchDynamic(o);
+  if (o.suite != "movingai") throw UsageError("--suite '" + o.suite + "': unknown (movingai, dynamic)");
   if (o.queries < 0) throw UsageError("--queries '" + std::to_string(o.queries) + "': must be 0 or more");
   const PlannerConfig config = applyFlags(defaultPlannerConfig(), o.planner);
   const std::vector<const Contender*> contenders = chooseContenders(o.planners.empty() ? kDefaultRows : o.planners);

@@ -57,6 +57,9 @@ struct BenchOptions {
 int runBench(const BenchOptions& options);
 /// `bench --suite movingai` (called by runBench).
 int runBenchSuite(const BenchOptions& options);
+/// `bench --suite dynamic` (bench_dynamic.cpp): the simulation on the seeded hard scenes
+/// (--queries of them, default 200) and the built-in moving_* scenarios.
+int runBenchDynamic(const BenchOptions& options);
 
 // The --max-memory budget and the scenario names (fieldstar/run.hpp).
 using run::loadScenarioFlag;

@@ -106,11 +106,12 @@ int run(int argc, char** argv) {
   benchCmd->add_option("--costs", bench.costs, "terrain costs: a PGM or PNG of the map's size; grey 0 is a wall, grey g costs 255 / g (white 1); the grid searches minimise the cost" " (one --scenario only)")->type_name("FILE");
   benchCmd->add_option("--suite", bench.suite,
                        "movingai: the hybrid against A*, A* PS, JPS, JPS PS and Theta* on every bundled Moving AI map "
-                       "(and --maps): time, reached, length / the octile optimum")
+                       "(and --maps): time, reached, length / the octile optimum; dynamic: the simulation on --queries seeded hard "
+                       "scenes (default 200) and the moving_* scenarios, for hybrid, A* and APF")
       ->type_name("NAME");
   benchCmd->add_option("--maps", bench.maps, "suite: also every .map in DIR (its .map.scen where there is one)")
       ->type_name("DIR");
-  benchCmd->add_flag("!--no-bundled", bench.bundled, "suite: leave out the bundled maps");
+  benchCmd->add_flag("!--no-bundled", bench.bundled, "suite: leave out the bundled maps (dynamic: the moving_* scenarios)");
   benchCmd->add_option("--planners", bench.planners,
                        "suite: the rows, comma-separated: astar, astar-ps, jps, jps-ps, theta, astar-taut, hybrid "
                        "(as the flags say), hybrid-astar, hybrid-jps (search astar / jps); default astar, astar-ps, "
