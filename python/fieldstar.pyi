@@ -138,6 +138,17 @@ class Simulation:
     heuristic: str
     scenario: str
     algo: str
+    min_disc_clearance: Optional[float]
+    min_static_clearance: Optional[float]
+    time_below_margin: float
+    plan_ms: float
+    plan_expansions: int
+    replan_ms: float
+    replan_expansions: float
+    incremental_replans: int
+    predict: str
+    prediction_horizon: float
+    safety_margin: float
     def __init__(
         self,
         scenario: PathLike,

@@ -20,6 +20,8 @@ sys.path.insert(0, MODULE_DIR)
 
 ALGORITHMS = ["astar", "jps", "theta", "apf", "modified-apf", "modified-astar", "hybrid"]
 TIME_FIELDS = ("time_ms", "field_ms")
+# A simulation's wall-clock figures: the first plan's and the mean replan's [ms].
+SIMULATION_TIME_FIELDS = ("plan_ms", "replan_ms")
 
 
 def run_cli(*args):
@@ -47,6 +49,15 @@ def without_times(text):
     """The JSON text parsed, its time fields dropped (they differ from run to run)."""
     value = json.loads(text)
     for key in TIME_FIELDS:
+        assert key in value
+        del value[key]
+    return value
+
+
+def simulation_without_times(text):
+    """A simulation's JSON text parsed, its wall-clock fields dropped."""
+    value = json.loads(text)
+    for key in SIMULATION_TIME_FIELDS:
         assert key in value
         del value[key]
     return value

@@ -11,7 +11,7 @@ import sys
 import numpy as np
 import pytest
 
-from conftest import ALGORITHMS, MODULE_DIR, ROOT, run_cli
+from conftest import ALGORITHMS, MODULE_DIR, ROOT, run_cli, simulation_without_times
 
 
 def test_parameters_are_the_cli_flags(fs):
@@ -81,7 +81,7 @@ def test_stepping_a_simulation_is_running_it(fs):
         if sim.finished:
             break
         sim.step()
-    assert sim.to_json() == whole.to_json()
+    assert simulation_without_times(sim.to_json()) == simulation_without_times(whole.to_json())
     assert sim.trajectory[0, 0] == 0.0 and sim.time == pytest.approx(whole.time)
     assert sim.plans == whole.plans and len(sim.events) == len(whole.events)
 

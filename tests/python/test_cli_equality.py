@@ -7,7 +7,7 @@ import os
 import numpy as np
 import pytest
 
-from conftest import ALGORITHMS, ASSETS, cli_json, moving_ai_grid, run_cli, without_times
+from conftest import ALGORITHMS, ASSETS, cli_json, moving_ai_grid, run_cli, simulation_without_times, without_times
 
 
 def scenario_names():
@@ -109,7 +109,7 @@ def test_attributes_are_the_json_fields(fs):
 def test_simulate_equals_the_cli(fs, name, algo):
     cli = json.loads(cli_json("simulate", "--scenario", name, "--algo", algo))
     sim = fs.simulate(name, algo=algo)
-    assert json.loads(sim.to_json()) == cli
+    assert simulation_without_times(sim.to_json()) == simulation_without_times(json.dumps(cli))
     assert sim.status == cli["status"] and sim.replans == cli["replans"] and sim.finished
     assert sim.trajectory.shape == (len(cli["trajectory"]), 3)
     assert np.allclose(sim.trajectory, np.array(cli["trajectory"]), atol=5e-4)
@@ -120,5 +120,5 @@ def test_simulation_flags_equal_the_cli(fs):
     sim = fs.Simulation("moving_door", dt=0.1, max_time=5, radius=0.8)
     assert sim.status == "running" and sim.time == 0.0
     assert sim.run() == cli["status"]
-    assert json.loads(sim.to_json()) == cli
+    assert simulation_without_times(sim.to_json()) == simulation_without_times(json.dumps(cli))
     assert sim.robot == cli["robot"] and sim.dt == 0.1 and sim.max_time == 5.0

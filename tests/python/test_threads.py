@@ -8,6 +8,8 @@ import threading
 import numpy as np
 import pytest
 
+from conftest import simulation_without_times
+
 
 def open_box(n):
     """An n x n open map whose far corner is walled off: A* expands every reachable cell."""
@@ -97,11 +99,11 @@ def test_threads_sharing_one_world_take_turns(fs):
 
 def test_threads_simulate_at_once(fs):
     names = ["moving_door", "moving_corridor", "moving_crowd"]
-    serial = [fs.simulate(n).to_json() for n in names]
+    serial = [simulation_without_times(fs.simulate(n).to_json()) for n in names]
     results = {}
 
     def work(k):
-        results[k] = fs.simulate(names[k]).to_json()
+        results[k] = simulation_without_times(fs.simulate(names[k]).to_json())
 
     threads = [threading.Thread(target=work, args=(k,)) for k in range(len(names))]
     for t in threads:
