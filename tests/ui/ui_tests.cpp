@@ -933,9 +933,9 @@ TEST_CASE("moving scenarios played in the demo end as `fieldstar simulate` ends 
 }
 
 TEST_CASE("a big map's plans run in slices over frames, and the run ends as `fieldstar simulate` ends it", "[ui][simulate][cli][slicing]") {
-  // moving_hall: 160x100 with walls and doors; its first plan alone is thousands of expansions.
-  // 500 units of planner work a frame stand for the frame budget a slow page would hit.
-  constexpr std::int64_t kSliceWork = 500;
+  // moving_hall: 160x100 with walls and doors; its first plan is some 50 units of work (JPS
+  // expansions and long APF steps). 8 units a frame stand for the budget a slow page would hit.
+  constexpr std::int64_t kSliceWork = 8;
   Harness h("scenario=moving_hall&autoplay=0&speed=max");
   REQUIRE(h.state()["simulation"]["active"] == true);
   h.app().simulation().setSlicing(kSliceWork, 1);
@@ -952,8 +952,10 @@ TEST_CASE("a big map's plans run in slices over frames, and the run ends as `fie
       ++held;
       run += 1;
       longest = std::max(longest, run);
-      CHECK(sim.time() == lastTime);
-      CHECK(sim.position() == lastRobot);
+      if (run > 1) {  // a frame that began planning may have run whole ticks before it
+        CHECK(sim.time() == lastTime);
+        CHECK(sim.position() == lastRobot);
+      }
       CHECK(h.state()["simulation"]["planning"] == true);
     } else {
       run = 0;
@@ -967,7 +969,7 @@ TEST_CASE("a big map's plans run in slices over frames, and the run ends as `fie
   const nlohmann::json cli = cliSimulate("--scenario moving_hall");
   INFO("held frames " << held << ", the longest plan over " << longest + 1 << " frames; first plan "
                       << cli["plan_expansions"] << " expansions");
-  // The first plan alone (thousands of expansions and APF steps) spans several frames.
+  // The first plan alone spans several frames.
   CHECK(longest + 1 >= 5);
   CHECK(page["status"] == cli["status"]);
   CHECK(page["time"] == cli["time"]);
@@ -1829,6 +1831,8 @@ TEST_CASE("Fit view is final from the first frames: the room for the status box 
     const nlohmann::json later = harness.state()["view"];
     CHECK(first == later);
   }
+}
+
 // ---- faults: the GL context lost, a device reset, a long session -------------------------------
 
 namespace {
@@ -1861,7 +1865,7 @@ void paintAcross(Harness& h) {
 
 }  // namespace
 
-TEST_CASE("a lost GL context: frames draw nothing while the run, the edits and the JS API go on; a new one draws again",
+TEST_CASE("a lost GL context: frames draw nothing while the run, the edits and the JS API go on, and a new one draws again",
           "[ui][graphics]") {
   Harness h("scenario=case1&algo=astar&speed=max");
   paintAcross(h);
