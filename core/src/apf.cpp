@@ -92,8 +92,9 @@ bool ApfPlannerBase::reachGoalIfClose() {
   return true;
 }
 
-bool ApfPlannerBase::stalled(std::int64_t limit) {
-  const double u = field_.potential(result_.path.back());
+bool ApfPlannerBase::stalled(std::int64_t limit) { return stalledAt(field_.potential(result_.path.back()), limit); }
+
+bool ApfPlannerBase::stalledAt(double u, std::int64_t limit) {
   // A new best must be better by a relative margin: an oscillation that converges on a point
   // improves by ever smaller amounts and would otherwise never count as stalled.
   if (u < bestPotential_ - kStallMargin * std::max(1.0, std::abs(bestPotential_))) {
@@ -161,7 +162,87 @@ ModifiedApfPlanner::ModifiedApfPlanner(const OccupancyGrid& grid, const Distance
   validate(modified_);
 }
 
+void ModifiedApfPlanner::start(const Query& query) {
+  ApfPlannerBase::start(query);
+  ahead_.valid = false;
+  if (longSteps()) here_ = field_.sample(query.start);
+}
+
+double ModifiedApfPlanner::provedFree(double rho) const {
+  // rho interpolates cell-centre distances minus half a cell: the true distance to a blocked
+  // square is at least rho - (sqrt 2 + sqrt 2 / 2 - 0.5) (1-Lipschitz corners within sqrt 2, a
+  // square within sqrt 2 / 2 of its centre). A robot disc's whole-cell grid blocks every cell
+  // within radius + sqrt 2 of an obstacle.
+  constexpr double kInterpolationSlack = 1.6214;
+  const double r = fieldParams_.footprintRadius;
+  return rho - kInterpolationSlack - (r > 0.0 ? r + 1.4143 : 0.0);
+}
+
+bool ModifiedApfPlanner::stepDown(const FieldSample& here, Vec2& next, FieldSample& there, double& freeRadius) const {
+  const Vec2 p = result_.path.back();
+  const double magnitude = here.force.norm();
+  const double reference = fieldParams_.attractiveGain * fieldParams_.attractiveDistance;
+  if (!(magnitude > apfParams_.forceEpsilon * reference) || !std::isfinite(magnitude)) return false;
+  const Vec2 direction = here.force / magnitude;
+  freeRadius = std::max(0.0, provedFree(here.rho));
+  double length = std::clamp(freeRadius, apfParams_.stepLength, apfParams_.maxStepLength);
+  // The shortest step tried: 1/8 of `step` (a minimum is then located to 1/8 cell).
+  const double shortest = apfParams_.stepLength / double(1 << std::min(apfParams_.maxStepHalvings, 3));
+  for (int attempt = 0; attempt < 64 && length >= shortest; ++attempt, length *= 0.5) {
+    const Vec2 q = p + length * direction;
+    if (!grid_->pointIsFree(q) || !grid_->segmentIsFree(p, q)) continue;
+    there = field_.sample(q);
+    if (there.potential < here.potential) {
+      next = q;
+      return true;
+    }
+  }
+  return false;
+}
+
+bool ModifiedApfPlanner::lookAhead() {
+  ahead_.valid = stepDown(here_, ahead_.to, ahead_.sample, ahead_.freeRadius);
+  if (!ahead_.valid) stopInLocalMinimum("no step along the force lowers the potential");
+  return ahead_.valid;
+}
+
+void ModifiedApfPlanner::advanceLong() {
+  if (reachGoalIfClose()) return;
+  if (result_.iterations >= apfParams_.maxIterations) {
+    finish(Status::IterationLimit, "iteration bound reached");
+    return;
+  }
+  if (!ahead_.valid && !lookAhead()) return;
+  ahead_.valid = false;
+  result_.path.push_back(ahead_.to);
+  ++result_.iterations;
+  pathChanged();
+  here_ = ahead_.sample;
+  // Algorithm 1 on the last three points, as with fixed steps; the mean point is sampled again.
+  const std::size_t n = result_.path.size();
+  if (n >= 3) {
+    const double angle = oscillationAngleDeg(result_.path[n - 3], result_.path[n - 2], result_.path[n - 1]);
+    if (angle < modified_.oscillationAngleDeg) {
+      result_.path[n - 1] = 0.5 * (result_.path[n - 2] + result_.path[n - 1]);
+      here_ = field_.sample(result_.path[n - 1]);
+      emit(EventType::Oscillation, result_.path[n - 1], angle);
+    }
+  }
+  // value: the radius of the disc around the step's start that the field proved free [cells].
+  emit(EventType::ApfStep, result_.path.back(), ahead_.freeRadius);
+  if (reachGoalIfClose()) return;
+  if (stalledAt(here_.potential, modified_.stallIterations)) {
+    stopInLocalMinimum("potential did not drop for " + std::to_string(modified_.stallIterations) + " steps", true);
+    return;
+  }
+  if (result_.iterations < apfParams_.maxIterations) lookAhead();
+}
+
 void ModifiedApfPlanner::advancePoint() {
+  if (longSteps()) {
+    advanceLong();
+    return;
+  }
   // Section 2.1, for each point of the path: 1. goal check, 2. oscillation check, 3. local-minimum
   // check. The start point only gets the goal check (there is no triangle and no history yet).
   if (!moveOneStep()) return;

@@ -366,6 +366,26 @@ double PotentialField::repulsiveForRho(double rho) const {
   return 0.5 * params_.repulsiveGain * t * t;
 }
 
+FieldSample PotentialField::sample(const Vec2& p) const {
+  FieldSample s;
+  Vec2 g = Vec2::Zero();
+  s.rho = distance_->rho(p, &g, params_.influenceDistance + params_.footprintRadius);
+  s.potential = attractivePotential(p);
+  s.force = attractiveForce(p);
+  const double r = std::max(s.rho - params_.footprintRadius, params_.minimumDistance);
+  if (r < params_.influenceDistance) {
+    const double t = 1.0 / r - 1.0 / params_.influenceDistance;
+    s.potential += 0.5 * params_.repulsiveGain * t * t;
+    s.force += (params_.repulsiveGain * t / (r * r)) * g;
+  }
+  if (hasCostTerm()) {
+    Vec2 costGradient = Vec2::Zero();
+    s.potential += params_.costGain * (sampleCost(p, &costGradient) - 1.0);
+    s.force -= params_.costGain * costGradient;
+  }
+  return s;
+}
+
 double PotentialField::repulsivePotential(const Vec2& p) const { return repulsiveForRho(distance_->rho(p)); }
 
 Vec2 PotentialField::repulsiveForce(const Vec2& p) const {

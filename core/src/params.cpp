@@ -70,6 +70,7 @@ void applyPaperMode(PlannerConfig& config) {
   config.modifiedApf.stallIterations = 0;
   config.shorten.mode = Shortening::Off;
   config.fusion.search = HybridSearch::AStar;  // the paper's modified A*
+  config.apf.maxStepLength = config.apf.stepLength;  // the paper's fixed steps
   config.field.costGain = 0.0;  // the paper's field knows no terrain costs
 }
 
@@ -184,6 +185,9 @@ const std::vector<ParameterInfo>& parameterTable() {
       FS_NUMBER("cost-gain", "APF: terrain cost as potential k_c (c - 1), so the descent slides off dear cells; 0 = cost-blind",
                 "1", K::Number, G::Field, 0.0, 1e9, field.costGain),
       FS_NUMBER("step", "APF step length", "cells", K::Number, G::Apf, 1e-3, 100.0, apf.stepLength),
+      FS_NUMBER("max-step",
+                "modified APF: steps as long as the distance field proves free, up to this; at or below step: fixed steps (paper mode)",
+                "cells", K::Number, G::Apf, 1e-3, 1000.0, apf.maxStepLength),
       FS_NUMBER("max-iterations", "APF iteration bound per run", "steps", K::Integer, G::Apf, 1, 1e9, apf.maxIterations),
       FS_NUMBER("goal-tolerance", "APF reaches the goal within this distance", "cells", K::Number, G::Apf, 1e-6, 1e6,
                 apf.goalTolerance),

@@ -21,27 +21,33 @@ struct Recorder : EventSink {
 TEST_CASE("Case I: APF and the hybrid reach the goal on the same path", "[fusion][case1]") {
   const auto s = scenario("case1");
   World w(s.grid, s.config.field);
-  const PlanResult apf = TraditionalApfPlanner(w.grid(), w.distance(), s.config.field, s.config.apf).plan(queryOf(s));
-  REQUIRE(apf.status == Status::Reached);
-  // Paper mode, and robust mode without shortening: exactly APF's path.
-  PlannerConfig unshortened = s.config, paper = s.config;
-  unshortened.shorten.mode = Shortening::Off;
+  PlannerConfig paper = s.config;
   applyPaperMode(paper);
-  for (const PlannerConfig& c : {paper, unshortened}) {
+  const PlanResult apf = TraditionalApfPlanner(w.grid(), w.distance(), paper.field, paper.apf).plan(queryOf(s));
+  REQUIRE(apf.status == Status::Reached);
+  // Robust mode's modified APF takes long steps (the field proves them free): fewer, same goal.
+  const PlanResult longSteps = makePlanner(Algorithm::ModifiedApf, w, s.config)->plan(queryOf(s));
+  REQUIRE(longSteps.status == Status::Reached);
+  CHECK(longSteps.iterations * 2 < apf.iterations);
+  requireValid(s.grid, longSteps, queryOf(s));
+  // Paper mode is exactly APF's path; robust mode without shortening exactly modified APF's.
+  PlannerConfig unshortened = s.config;
+  unshortened.shorten.mode = Shortening::Off;
+  for (const auto& [c, descent] : {std::pair{paper, apf}, std::pair{unshortened, longSteps}}) {
     const PlanResult hybrid = runHybrid(s, c);
     REQUIRE(hybrid.status == Status::Reached);
     REQUIRE(hybrid.localMinimumCount() == 0);
-    REQUIRE(hybrid.path == apf.path);
-    REQUIRE(hybrid.length == Approx(apf.length));
+    REQUIRE(hybrid.path == descent.path);
+    REQUIRE(hybrid.length == Approx(descent.length));
     REQUIRE(hybrid.rawLength == hybrid.length);
     REQUIRE(hybrid.segments.size() == 1);
     requireValid(s.grid, hybrid, queryOf(s));
   }
-  // Robust default: the same path shortened; raw_length is APF's length.
+  // Robust default: the same path shortened; raw_length is modified APF's length.
   const PlanResult hybrid = runHybrid(s, s.config);
   REQUIRE(hybrid.status == Status::Reached);
-  REQUIRE(hybrid.rawLength == Approx(apf.length));
-  REQUIRE(hybrid.length < apf.length);
+  REQUIRE(hybrid.rawLength == Approx(longSteps.length));
+  REQUIRE(hybrid.length < longSteps.length);
   REQUIRE(hybrid.countEvents(EventType::Shortened) == 1);
   REQUIRE(hybrid.segments.size() == 1);
   requireValid(s.grid, hybrid, queryOf(s));
@@ -286,7 +292,7 @@ TEST_CASE("every slicing of a hybrid run passes through the same states", "[fusi
     const auto whole = makePlanner(Algorithm::Hybrid, w, c);
     const PlanResult full = whole->plan(queryOf(s));
     const std::int64_t total = full.iterations + full.expansions;
-    REQUIRE(total > 400);
+    REQUIRE(total > 100);
     auto workOf = [](const PlanResult& r) { return r.iterations + r.expansions; };
     int compared = 0;
     for (std::int64_t k = 1; k < total; k += 1 + total / 150) {

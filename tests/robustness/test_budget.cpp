@@ -168,13 +168,21 @@ TEST_CASE("robust hybrid reaches where APF creeps up a two-cell corridor for its
   config.astar.heuristic = Heuristic::Manhattan;
   World world(grid, config.field);
   REQUIRE(makePlanner(Algorithm::AStar, world, config)->plan(q).status == Status::Reached);
+  // Fixed steps creep; long steps (the default) stop at once where no step lowers the potential.
+  PlannerConfig fixedSteps = config;
+  fixedSteps.apf.maxStepLength = fixedSteps.apf.stepLength;
+  const PlanResult creep = makePlanner(Algorithm::ModifiedApf, world, fixedSteps)->plan(q);
+  CHECK(creep.status != Status::Reached);  // the creep itself: bound or stall
+  CHECK(creep.iterations > 1000);
   const PlanResult apf = makePlanner(Algorithm::ModifiedApf, world, config)->plan(q);
-  CHECK(apf.status != Status::Reached);  // the creep itself: bound or stall
-  CHECK(apf.iterations > 1000);
-  const auto hybrid = makePlanner(Algorithm::Hybrid, world, config);
-  const PlanResult& r = hybrid->plan(q);
-  REQUIRE(r.status == Status::Reached);
-  const PathCheck check = validatePath(world.grid(), r.path, q.start, q.goal, 0.7072);
-  INFO(check.problem);
-  CHECK(check.valid);
+  CHECK(apf.status == Status::LocalMinimum);
+  CHECK(apf.iterations < 100);
+  for (const PlannerConfig& c : {config, fixedSteps}) {
+    const auto hybrid = makePlanner(Algorithm::Hybrid, world, c);
+    const PlanResult& r = hybrid->plan(q);
+    REQUIRE(r.status == Status::Reached);
+    const PathCheck check = validatePath(world.grid(), r.path, q.start, q.goal, 0.7072);
+    INFO(check.problem);
+    CHECK(check.valid);
+  }
 }

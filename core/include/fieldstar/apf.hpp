@@ -10,6 +10,12 @@
 //   points; below 35 degrees the newest point is replaced by the mean of the last two),
 //   3. local-minimum check on the 8 points around the current one (Fig. 3b).
 // It returns the path to the goal, or the local minimum and the path to it.
+//
+// With max-step above step (robust; docs/algorithm.md "long steps") each step of modified APF is
+// as long as the distance field proves the disc around the point free (sphere tracing, J. C.
+// Hart, "Sphere tracing", The Visual Computer 12, 1996), up to max-step, and one field sample
+// serves every test of the step: it must lower the potential (else it is halved; a point no
+// step down from is the local minimum), then goal, oscillation and stall are checked.
 #pragma once
 
 #include "fieldstar/config.hpp"
@@ -56,6 +62,8 @@ class ApfPlannerBase : public Planner {
   bool reachGoalIfClose();
   /// Tracks the best potential; true when it has not dropped for `limit` steps (0: never).
   bool stalled(std::int64_t limit);
+  /// The same with the potential of the current point already known.
+  bool stalledAt(double potential, std::int64_t limit);
   /// Emits LocalMinimum and finishes; `trimToBest` first cuts the path back to the best point.
   void stopInLocalMinimum(const std::string& why, bool trimToBest = false);
   /// One descent step from the current point; false when it cannot move (blocked or no force).
@@ -94,12 +102,36 @@ class ModifiedApfPlanner : public ApfPlannerBase {
   const ModifiedApfParams& modifiedParams() const { return modified_; }
   /// After LocalMinimum: where it is (the last path point).
   Vec2 localMinimum() const { return result_.path.back(); }
+  /// True when the steps are long: max-step above step, and no cost term in the field (a long
+  /// step would jump over dear cells it never sampled).
+  bool longSteps() const { return apfParams_.maxStepLength > apfParams_.stepLength && !field_.hasCostTerm(); }
+  /// A lower bound of the distance from p to the nearest blocked cell of the planner's grid, given
+  /// the distance field's rho at p: the disc of this radius around p is free [cells].
+  double provedFree(double rho) const;
 
  protected:
+  void start(const Query& query) override;
   void advancePoint() override;
 
  private:
+  /// One long step (sphere tracing); see the header comment.
+  void advanceLong();
+  /// The step from the current point (field sample `here`) along the force: the longest proved
+  /// free (up to max-step) that lowers the potential, halved until it does. False when none does.
+  bool stepDown(const FieldSample& here, Vec2& next, FieldSample& there, double& freeRadius) const;
+  /// The next step from the current point into ahead_; when there is none, the local minimum
+  /// (found in the step that reaches it, as the fixed steps' 8-point check finds it).
+  bool lookAhead();
+
+  struct LongStep {
+    bool valid = false;
+    Vec2 to = Vec2::Zero();
+    FieldSample sample;       // the field at `to`
+    double freeRadius = 0.0;  // proved free around the step's start [cells]
+  };
   ModifiedApfParams modified_;
+  FieldSample here_;  // the field at the current point (long steps)
+  LongStep ahead_;    // the next long step, found by lookAhead()
 };
 
 }  // namespace fieldstar

@@ -41,6 +41,11 @@ struct AStarParams {
 
 struct ApfParams {
   double stepLength = 1.0;             ///< length of one descent step [cells]
+  /// Modified APF: a step may be as long as the distance field proves the disc around the point
+  /// free, up to this (sphere tracing, docs/algorithm.md "long steps"); at or below stepLength
+  /// every step is stepLength long, as in the paper (paper mode), and so it is on a field with a
+  /// cost term (a long step would jump over dear cells it never sampled) [cells].
+  double maxStepLength = 8.0;
   std::int64_t maxIterations = 20000;  ///< iteration bound [steps]
   double goalTolerance = 1.0;          ///< the goal counts as reached within this distance [cells]
   /// Traditional APF declares a local minimum when the best potential seen has not dropped for
@@ -135,7 +140,8 @@ struct FusionParams {
   /// connectivity): once the hybrid has a path, the hedge runs on until its smallest f proves the
   /// bound, or it finds the optimum, whichever comes first; within the work bound either way.
   /// Needs the hedge (hedge-ratio > 0) and heuristic-weight 1; large values switch it off [1].
-  double lengthBound = 1.15;
+  /// 1 (the default): never longer than A*'s optimum; bench --suite movingai, docs/reproduction.md.
+  double lengthBound = 1.0;
 };
 
 /// How a planner's final path is shortened (fieldstar/shorten.hpp). The names are the

@@ -102,6 +102,13 @@ class DistanceField {
   const std::vector<Disc>* discs_ = nullptr;
 };
 
+/// The field at one point, from one sample of the distance field (and of the cost layer).
+struct FieldSample {
+  double potential = 0.0;
+  Vec2 force = Vec2::Zero();
+  double rho = 0.0;  ///< the obstacle distance there (DistanceField::rho) [cells]
+};
+
 /// A view of the total field for one goal and one set of gains. Cheap to copy; refers to the
 /// DistanceField, which must outlive it.
 class PotentialField {
@@ -137,6 +144,10 @@ class PotentialField {
     const Vec2 f = attractiveForce(p) + repulsiveForce(p);
     return hasCostTerm() ? Vec2(f + costForce(p)) : f;
   }
+  /// True when the field has terrain costs with a positive cost gain.
+  bool hasCostTerm() const { return costs_ != nullptr && params_.costGain > 0.0; }
+  /// potential(p), force(p) and the distance field's rho at p in one pass (the same values).
+  FieldSample sample(const Vec2& p) const;
 
   /// Repulsive potential for a given rho (the heat map evaluates it per cell).
   double repulsiveForRho(double rho) const;
@@ -144,7 +155,6 @@ class PotentialField {
   double costPotentialAtCell(int x, int y) const;
 
  private:
-  bool hasCostTerm() const { return costs_ != nullptr && params_.costGain > 0.0; }
   /// The bilinear cost sample at p and its gradient (walls as described at costPotential).
   double sampleCost(const Vec2& p, Vec2* gradient) const;
   const DistanceField* distance_;
