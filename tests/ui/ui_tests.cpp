@@ -345,9 +345,18 @@ TEST_CASE("compare mode runs every algorithm and fills the table", "[ui][compare
   }
   REQUIRE(s["compare"]["finished"] == true);
   const auto& rows = s["compare"]["rows"];
-  REQUIRE(rows.size() == 7);
+  REQUIRE(rows.size() == 10);
   std::map<std::string, std::string> status;
-  for (const auto& row : rows) status[row["id"].get<std::string>()] = row["status"].get<std::string>();
+  std::map<std::string, double> length;
+  for (const auto& row : rows) {
+    status[row["id"].get<std::string>()] = row["status"].get<std::string>();
+    length[row["id"].get<std::string>()] = row["length"].get<double>();
+  }
+  // The post-smoothed baselines beside the hybrid: JPS is as short as A*, smoothing shortens both.
+  for (const char* id : {"astar-ps", "jps", "jps-ps"}) CHECK(status[id] == "reached");
+  CHECK(length["jps"] == Approx(length["astar"]).epsilon(1e-9));
+  CHECK(length["astar-ps"] < length["astar"]);
+  CHECK(length["jps-ps"] < length["jps"]);
   CHECK(status["astar"] == "reached");
   CHECK(status["theta"] == "reached");
   CHECK(status["apf"] == "local_minimum");

@@ -29,7 +29,13 @@ void CompareRun::start() {
   setParameterText(paper, "mode", "paper");
   PlannerConfig paperAStar = config;
   paperAStar.astar = paperAStarParams();
+  // The fair baselines: the grid searches with the textbook line-of-sight post-smoothing (PS).
+  PlannerConfig smoothed = config;
+  smoothed.shorten.mode = Shortening::Greedy;
   add("astar", "A* (8-conn., octile)", Algorithm::AStar, config, palette::astarPath);
+  add("astar-ps", "A* PS (post-smoothed)", Algorithm::AStar, smoothed, Color{120, 170, 255, 255});
+  add("jps", "JPS", Algorithm::Jps, config, Color{150, 230, 90, 255});
+  add("jps-ps", "JPS PS (post-smoothed)", Algorithm::Jps, smoothed, Color{210, 250, 120, 255});
   add("astar-paper", "A* (4-conn., Manhattan: the paper's)", Algorithm::AStar, paperAStar, Color{255, 150, 0, 255});
   add("theta", "Theta*", Algorithm::ThetaStar, config, palette::thetaPath);
   add("apf", "traditional APF", Algorithm::Apf, config, palette::apfPath);
