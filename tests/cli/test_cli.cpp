@@ -474,14 +474,15 @@ TEST_CASE("bench prints the paper's Table 6 layout with the paper's figures and 
   REQUIRE(b["cases"].size() == 1);
   const json& c = b["cases"][0];
   CHECK(c["case"] == "case2");
-  REQUIRE(c["rows"].size() == 6);
+  REQUIRE(c["rows"].size() == 9);
   CHECK(c["rows"][0]["connectivity"] == 4);
   CHECK(c["rows"][0]["heuristic"] == "manhattan");
   CHECK(c["rows"][0]["paper_time_s"] == 2.084);
   CHECK(c["rows"][1]["status"] == "local_minimum");  // traditional APF fails in Case II, as in the paper
   CHECK(c["rows"][3]["algo"] == "hybrid");
   CHECK(c["rows"][3]["status"] == "reached");
-  for (const char* key : {"hybrid_time_over_astar_time", "hybrid_length_over_astar_length", "hybrid_length_over_theta_length"})
+  for (const char* key : {"hybrid_time_over_astar_time", "hybrid_length_over_astar_length", "hybrid_length_over_theta_length",
+                          "hybrid_length_over_astar_ps_length", "hybrid_time_over_astar_ps_time", "hybrid_time_over_jps_ps_time"})
     CHECK(c["ratios"][key]["ours"].is_number());
   // "shorter than A*" holds against the paper's 4-connected A*.
   CHECK(c["ratios"]["hybrid_length_over_astar_length"]["ours"].get<double>() < 1.0);

@@ -32,7 +32,7 @@ const char* kNoteCase1Fusion =
 const char* kNoteCase2Fusion = "the paper's Case II row 'the Modified APF' is its fusion (APF + A*, Table 5)";
 const char* kNoteCase2Modified = "the paper's Case II has no row for modified APF alone (its 'Modified APF' is the fusion)";
 
-enum class RowKind { AStar4, Apf, ModifiedApf, Hybrid, AStar8, Theta };
+enum class RowKind { AStar4, Apf, ModifiedApf, Hybrid, AStar8, Theta, AStarPs, Jps, JpsPs };
 
 struct RowSpec {
   RowKind kind;
@@ -48,6 +48,10 @@ const RowSpec kRows[] = {
     {RowKind::Hybrid, "hybrid", "hybrid (fusion manager)", false},
     {RowKind::AStar8, "astar-8", "A* (8-connected, octile) [ref]", true},
     {RowKind::Theta, "theta", "Theta* (8-connected) [ref]", true},
+    // The fair baselines: what a user would do instead (docs/reproduction.md).
+    {RowKind::AStarPs, "astar-ps", "A* PS (post-smoothed) [ref]", true},
+    {RowKind::Jps, "jps", "JPS (8-connected) [ref]", true},
+    {RowKind::JpsPs, "jps-ps", "JPS PS (post-smoothed) [ref]", true},
 };
 
 PaperFigure paperFigure(const std::string& scenario, RowKind kind) {
@@ -149,11 +153,17 @@ CaseResult measureCase(const std::string& name, const BenchOptions& o) {
         break;
       }
       case RowKind::AStar8:
-      case RowKind::Theta: {
+      case RowKind::Theta:
+      case RowKind::AStarPs:
+      case RowKind::Jps:
+      case RowKind::JpsPs: {
         const std::int64_t bound = rc.astar.maxExpansions;
         rc.astar = defaultAStarParams();  // 8-connected, octile
         rc.astar.maxExpansions = bound;
-        m.algo = spec.kind == RowKind::Theta ? Algorithm::ThetaStar : Algorithm::AStar;
+        m.algo = spec.kind == RowKind::Theta                                  ? Algorithm::ThetaStar
+                 : spec.kind == RowKind::Jps || spec.kind == RowKind::JpsPs ? Algorithm::Jps
+                                                                              : Algorithm::AStar;
+        if (spec.kind == RowKind::AStarPs || spec.kind == RowKind::JpsPs) rc.shorten.mode = Shortening::Greedy;
         break;
       }
       case RowKind::Apf: m.algo = Algorithm::Apf; break;
@@ -216,6 +226,8 @@ std::vector<Ratio> ratios(const CaseResult& c) {
   const Measured* a4 = c.find(RowKind::AStar4);
   const Measured* a8 = c.find(RowKind::AStar8);
   const Measured* th = c.find(RowKind::Theta);
+  const Measured* ps = c.find(RowKind::AStarPs);
+  const Measured* jps = c.find(RowKind::JpsPs);
   auto div = [](double a, double b) -> std::optional<double> {
     if (b <= 0.0) return std::nullopt;
     return a / b;
@@ -238,11 +250,19 @@ std::vector<Ratio> ratios(const CaseResult& c) {
     l8.ours = div(h->length, a8->length);
     t8.ours = div(h->medianMs, a8->medianMs);
   }
+  Ratio lps{"hybrid_length_over_astar_ps_length", "hybrid length / A* PS length", std::nullopt, std::nullopt};
+  Ratio tps{"hybrid_time_over_astar_ps_time", "hybrid time / A* PS time", std::nullopt, std::nullopt};
+  Ratio tjps{"hybrid_time_over_jps_ps_time", "hybrid time / JPS PS time", std::nullopt, std::nullopt};
+  if (reachedBoth(h, ps)) {
+    lps.ours = div(h->length, ps->length);
+    tps.ours = div(h->medianMs, ps->medianMs);
+  }
+  if (reachedBoth(h, jps)) tjps.ours = div(h->medianMs, jps->medianMs);
   if (h && a4 && h->paper.present && !h->paper.failed && a4->paper.present && !a4->paper.failed) {
     t.paper = h->paper.seconds / a4->paper.seconds;
     l.paper = h->paper.length / a4->paper.length;
   }
-  out = {t, l, lt, l8, t8};
+  out = {t, l, lt, l8, t8, lps, tps, tjps};
   return out;
 }
 
@@ -388,7 +408,8 @@ int runBench(const BenchOptions& o) {
   }
   out << "\n";
   for (std::size_t k = 0; k < notes.size(); ++k) out << "(" << char('a' + k) << ") " << notes[k] << "\n";
-  out << "[ref] rows are not in the paper: 8-connected A* and Theta* are the fair length references.\n";
+  out << "[ref] rows are not in the paper: 8-connected A* and Theta* are the fair length references; A* PS, JPS and\n"
+         "JPS PS (line-of-sight post-smoothing) are what a user would run instead of the hybrid.\n";
   out << "A* ratios use the paper's A* (4-connected, Manhattan).";
   if (!cases.empty())
     out << " The hybrid runs in " << cases.front().mode << " mode; its modified A* is " << cases.front().hybridSearch << ".";
