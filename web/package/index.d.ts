@@ -267,6 +267,8 @@ export interface State {
   timing: Timing;
   /** The page's memory figures, where the browser gives them (docs/embedding.md). */
   memory?: { [name: string]: unknown };
+  /** The WebGL context: lost now, and how many times it was lost and restored. */
+  graphics: { context_lost: boolean; losses: number; restores: number };
 }
 
 /** A map given to plan() / load(): Moving AI text, a bundled map name or a scenario-style object. */
@@ -393,8 +395,14 @@ export interface FieldstarViewAttributes {
   'escape-weight'?: string;
   'hedge-ratio'?: string;
   'length-bound'?: string;
-  shorten?: 'true' | 'false';
+  search?: 'astar' | 'jps';
+  'max-step'?: string;
+  shorten?: 'false' | 'true' | 'auto' | 'taut';
   'shortcut-clearance'?: string;
+  predict?: 'velocity' | 'none' | 'exact';
+  'prediction-horizon'?: string;
+  'safety-margin'?: string;
+  'incremental-replan'?: 'true' | 'false';
 }
 
 /** <fieldstar-view>: the fieldstar demo in an iframe, from any origin. */
