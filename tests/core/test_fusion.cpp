@@ -65,15 +65,17 @@ TEST_CASE("Case II: APF stops in a local minimum, the hybrid meets two and reach
   requireSegmentsCover(hybrid);
   // The first A* stretch ends at a border point, the last one reaches the goal (the paper's story).
   std::vector<int> handoffs;
-  int firstBorder = -1;
+  int firstBorder = -1, firstMinimum = -1;
   for (int i = 0; i < int(hybrid.events.size()); ++i) {
     const EventType t = hybrid.events[std::size_t(i)].type;
     if (t == EventType::HandoffToAStar) handoffs.push_back(i);
     if (t == EventType::BorderPoint && firstBorder < 0) firstBorder = i;
+    if (t == EventType::LocalMinimum && firstMinimum < 0) firstMinimum = i;
   }
   REQUIRE(handoffs.size() >= 2);
   const int firstHandoff = handoffs[0], secondHandoff = handoffs[1];
-  REQUIRE(firstHandoff >= 0);
+  REQUIRE(firstMinimum >= 0);
+  REQUIRE(firstHandoff > firstMinimum);  // A* takes over at a minimum APF met
   REQUIRE(firstBorder > firstHandoff);
   REQUIRE(secondHandoff > firstBorder);
   REQUIRE(hybrid.segments.back().algorithm == Algorithm::AStar);
