@@ -10,12 +10,16 @@ usage: warthog.py BINARY ALG [--min-seconds S] MAP SCEN [MAP SCEN ...]
 The time is warthog's own per-query timer (its "nanos" column: the search, not the path). As the
 fieldstar runners, warthog gets a warm-up pass and then whole passes until S seconds (default
 0.3) are timed, all in one process: the queries are written to a scenario file repeated that many
-times (after a short run that measures one pass), and the first pass's timings are dropped. Cells marked S in a map are walls for
-warthog (they are passable in the Moving AI format and for fieldstar), so a map with S cells is
-refused rather than compared on different terrain.
+times (after a short run that measures one pass), and the first pass's timings are dropped.
+Warthog reads S (swamp, passable in the Moving AI format and for fieldstar) as a wall, so it runs
+on a copy of each map with fieldstar's passable cells as '.' and all others '@' (cold.py's
+warthog_map).
 """
 import subprocess
 import sys
+import tempfile
+
+from cold import warthog_map
 
 
 def stem(path):
@@ -64,18 +68,15 @@ def main():
         return 2
     for i in range(0, len(rest), 2):
         map_path, scen_path = rest[i], rest[i + 1]
-        with open(map_path) as fh:
-            body = fh.read().split("map", 1)[-1]
-        if "S" in body:
-            print(f"{map_path}: has S cells, which warthog reads as walls; not compared", file=sys.stderr)
-            return 2
         with open(scen_path) as fh:
             lines = [l if l.endswith("\n") else l + "\n" for l in fh if len(l.split("\t")) >= 9]
-        probe = run_once(binary, alg, map_path, scen_path, lines, 2)  # warm-up + one pass
-        rows = probe[0]
-        per_pass = max(1, sum(r[1] for r in probe[1]))
-        passes = max(1, min(1000, int(min_seconds * 1e9 / per_pass) + 1))
-        timed = run_once(binary, alg, map_path, scen_path, lines, passes + 1)[1:]
+        with tempfile.TemporaryDirectory() as folder:
+            wmap = warthog_map(map_path, folder)
+            probe = run_once(binary, alg, wmap, scen_path, lines, 2)  # warm-up + one pass
+            rows = probe[0]
+            per_pass = max(1, sum(r[1] for r in probe[1]))
+            passes = max(1, min(1000, int(min_seconds * 1e9 / per_pass) + 1))
+            timed = run_once(binary, alg, wmap, scen_path, lines, passes + 1)[1:]
         total_ns = sum(r[1] for p in timed for r in p)
         n = len(rows)
         name = stem(map_path)
