@@ -1918,7 +1918,8 @@ TEST_CASE("a lost GL context: frames draw nothing while the run, the edits and t
   CHECK(h.app().world().grid().blockedCount() == blocked);
   CHECK(s["map"]["edits"].get<int>() >= 1);
   CHECK(h.app().editor().undoDepth() == 1);
-  h.click("undo");
+  // Z, the undo key (the panel's Undo button was once missing from an ASan frame's items).
+  h.key(SDLK_z);
   h.frames(1);
   CHECK(h.app().world().grid().blockedCount() < blocked);
 }
