@@ -218,20 +218,20 @@ async function budgetsAndBadText(context, problems) {
   // A map the page takes, on which the page's budget (1024 MB by the core's estimates, for
   // everything it runs at once) leaves no room for a hybrid plan() or the compare rows beside the
   // run on screen: both are refused with the figures; A*'s smaller plan() fits.
-  const wide = `type octile\nheight 2600\nwidth 2600\nmap\n${`${'.'.repeat(2600)}\n`.repeat(2600)}`;
+  const wide = `type octile\nheight 2400\nwidth 2400\nmap\n${`${'.'.repeat(2400)}\n`.repeat(2400)}`;
   const taken = await page.evaluate((text) => { try { return window.fieldstar.load({ map: text, autoplay: false }).map.width; } catch (e) { return e.message; } }, wide);
-  check(taken === 2600, 'a 2600 x 2600 map is within the page\'s budget', taken);
+  check(taken === 2400, 'a 2400 x 2400 map is within the page\'s budget', taken);
   const hybrid = await page.evaluate(() => { try { return window.fieldstar.plan({ algo: 'hybrid', path: false, events: false }).status; } catch (e) { return e.message; } });
-  check(/^fieldstar plan\(\): hybrid on a 2600x2600 map \(the page holds \d+ MB of its 1024 MB\) needs \d+ MB, limit \d+ MB/.test(hybrid),
+  check(/^fieldstar plan\(\): hybrid on a 2400x2400 map \(the page holds \d+ MB of its 1024 MB\) needs \d+ MB, limit \d+ MB/.test(hybrid),
     'plan() of the hybrid beside the run on screen is refused with the figures', hybrid.slice(0, 160));
   const astar = await page.evaluate(() => { try { return window.fieldstar.plan({ algo: 'astar', path: false, events: false }).status; } catch (e) { return e.message; } });
   check(astar === 'reached', 'plan() of A* fits beside it', astar.slice(0, 120));
   s = await page.evaluate(() => window.fieldstar.load({ compare: true, autoplay: false }));
-  const compareNotice = s.notices.find((n) => /compare on a 2600x2600 map/.test(n)) || '';
+  const compareNotice = s.notices.find((n) => /compare on a 2400x2400 map/.test(n)) || '';
   check(!s.compare.active && /needs \d+ MB, limit \d+ MB/.test(compareNotice), 'compare is refused with a notice naming the figures',
     compareNotice.slice(0, 160));
   const memory = s.memory;
-  console.log(`# a 2600 x 2600 map on the page: heap_in_use ${(memory.heap_in_use / 1048576).toFixed(0)} MB, wasm memory ${(memory.wasm_bytes / 1048576).toFixed(0)} MB`);
+  console.log(`# a 2400 x 2400 map on the page: heap_in_use ${(memory.heap_in_use / 1048576).toFixed(0)} MB, wasm memory ${(memory.wasm_bytes / 1048576).toFixed(0)} MB`);
   await page.evaluate(() => window.fieldstar.load({ scenario: 'case1', algo: 'astar', speed: 'max' }));
   await waitFinished(page, 60000);
   const again = await page.evaluate(() => window.fieldstar.load({ costs: [{ rect: [10, 10, 30, 30], cost: 4 }], speed: 'max' }));
