@@ -67,11 +67,11 @@ DynamicScene makeScene(std::uint64_t seed, const RobotParams& robot) {
 }
 
 // The rules every run keeps: one trajectory point per tick from the start, no tick longer than
-// speed * dt, a reached run clear of every obstacle and at the goal, a collision below 0. Returns
-// the largest step / (speed * dt).
+// speed * dt, a reached run clear of every obstacle and at the goal, a collision below 0 (a run that
+// finds no path before it moves has the start alone). Returns the largest step / (speed * dt).
 double checkRun(const Simulation& sim, const DynamicScene& scene) {
   const auto& tr = sim.trajectory();
-  REQUIRE(tr.size() >= 2);
+  REQUIRE(tr.size() >= (sim.status() == SimulationStatus::NoPath ? 1u : 2u));
   REQUIRE(tr.front().t == 0.0);
   REQUIRE(tr.front().p == scene.start);
   double worst = 0.0;
