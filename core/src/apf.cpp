@@ -140,6 +140,11 @@ bool ApfPlannerBase::moveOneStep() {
   return true;
 }
 
+void ApfPlannerBase::emitStep(double freeRadius) {
+  const std::size_t n = result_.path.size();
+  emit(EventType::ApfStep, result_.path[n - 1], freeRadius, result_.path[n - 2]);
+}
+
 // ---------------------------------------------------------------------------------------------
 
 TraditionalApfPlanner::TraditionalApfPlanner(const OccupancyGrid& grid, const DistanceField& distance,
@@ -148,7 +153,7 @@ TraditionalApfPlanner::TraditionalApfPlanner(const OccupancyGrid& grid, const Di
 
 void TraditionalApfPlanner::advancePoint() {
   if (!moveOneStep()) return;
-  emit(EventType::ApfStep, result_.path.back());
+  emitStep();
   if (stalled(apfParams_.stallIterations))
     stopInLocalMinimum("potential did not drop for " + std::to_string(apfParams_.stallIterations) + " steps");
 }
@@ -228,8 +233,7 @@ void ModifiedApfPlanner::advanceLong() {
       emit(EventType::Oscillation, result_.path[n - 1], angle);
     }
   }
-  // value: the radius of the disc around the step's start that the field proved free [cells].
-  emit(EventType::ApfStep, result_.path.back(), ahead_.freeRadius);
+  emitStep(ahead_.freeRadius);
   if (reachGoalIfClose()) return;
   if (stalledAt(here_.potential, modified_.stallIterations)) {
     stopInLocalMinimum("potential did not drop for " + std::to_string(modified_.stallIterations) + " steps", true);
@@ -258,7 +262,7 @@ void ModifiedApfPlanner::advancePoint() {
       emit(EventType::Oscillation, result_.path[n - 1], angle);
     }
   }
-  emit(EventType::ApfStep, result_.path.back());
+  emitStep();
   // 3. Local-minimum check on the 8 surrounding points (Fig. 3b).
   const Vec2 p = result_.path.back();
   const double ratio = forceCancellationRatio(field_, p, modified_.localMinimumProbeRadius);

@@ -71,6 +71,9 @@ class ApfPlannerBase : public Planner {
   /// The part both planners share: goal check, iteration bound, one descent step appended to the
   /// path. False when the run finished instead (Reached, IterationLimit or LocalMinimum).
   bool moveOneStep();
+  /// ApfStep for the step just appended: at = its end, to = its start, value = `freeRadius`, the
+  /// radius [cells] of the disc around the start that the field proved free (0: fixed steps).
+  void emitStep(double freeRadius = 0.0);
   /// Keeps the single segment covering the whole path.
   void pathChanged() { result_.segments.back().last = int(result_.path.size()) - 1; }
 

@@ -9,7 +9,8 @@
 namespace fieldstar {
 
 enum class EventType : std::uint8_t {
-  ApfStep,               ///< high volume: one gradient step (at = new point)
+  ApfStep,               ///< high volume: one gradient step (at = new point, to = the step's start;
+                         ///< value = the radius proved free around the start for a long step, else 0)
   NodeExpanded,          ///< high volume: one A* / Theta* expansion (at = cell centre)
   Oscillation,           ///< modified APF saw an angle below the limit (value = angle, degrees)
   LocalMinimum,          ///< an APF planner stopped in a local minimum (value = cancellation ratio)
@@ -41,7 +42,7 @@ struct Event {
   std::int64_t iteration = 0;            ///< the emitting run's work counter (steps + expansions)
   Vec2 at = Vec2::Zero();                ///< where it happened [cells]
   double value = 0.0;                    ///< meaning depends on the type (see EventType)
-  Vec2 to = Vec2::Zero();                ///< for handoffs and borders: the other end
+  Vec2 to = Vec2::Zero();                ///< for handoffs, borders and APF steps: the other end
 };
 
 /// Receives events as they happen. Set with Planner::setEventSink(); not owned.
