@@ -5,7 +5,7 @@
 add_library(fieldstar_app STATIC
   app.cpp app_api.cpp algorithms.cpp compare_run.cpp field_image.cpp frame_stats.cpp heat_map.cpp host.cpp
   map_editor.cpp map_view.cpp notices.cpp options.cpp overlays.cpp parameters_panel.cpp permalink.cpp run_controls.cpp scene.cpp
-  session.cpp simulation_view.cpp timeline.cpp ui.cpp replay.cpp app_media.cpp dropped_file.cpp touch.cpp memory_use.cpp)
+  session.cpp simulation_view.cpp timeline.cpp ui.cpp replay.cpp step_layer.cpp app_media.cpp dropped_file.cpp touch.cpp memory_use.cpp)
 target_include_directories(fieldstar_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fieldstar_app
   PUBLIC fieldstar_core fieldstar_io fieldstar_assets fieldstar_ui_deps nlohmann_json::nlohmann_json

@@ -46,16 +46,18 @@ App::App(SDL_Window* window, AppOptions options)
       editor_(session_, notices_),
       map_(session_, editor_),
       heatMap_(session_, options.layers, options.bench),
+      steps_(heatMap_.layers()),
       compare_(session_),
       timeline_(session_, map_),
-      replay_(session_, heatMap_, heatMap_.layers()),
+      replay_(session_, heatMap_, steps_, heatMap_.layers()),
       touch_(map_),
       parameters_(session_, notices_) {
-  for (SessionObserver* o : std::initializer_list<SessionObserver*>{&run_, &editor_, &map_, &heatMap_, &compare_, &timeline_, &simulation_, &replay_})
+  for (SessionObserver* o : std::initializer_list<SessionObserver*>{&run_, &editor_, &map_, &heatMap_, &steps_, &compare_, &timeline_, &simulation_, &replay_})
     session_.addObserver(o);
   map_.addOverlay(&heatMap_, MapOverlay::Depth::Field);
   map_.addOverlay(&compare_, MapOverlay::Depth::Paths);
   map_.addOverlay(&replay_, MapOverlay::Depth::Paths);
+  map_.addOverlay(&steps_, MapOverlay::Depth::Paths);
   map_.addOverlay(&timeline_, MapOverlay::Depth::Top);
   map_.addOverlay(&simulation_, MapOverlay::Depth::Paths);
   map_.setInput(&simulation_);

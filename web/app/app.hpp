@@ -34,6 +34,7 @@
 #include "run_controls.hpp"
 #include "scene.hpp"
 #include "session.hpp"
+#include "step_layer.hpp"
 #include "simulation_view.hpp"
 #include "timeline.hpp"
 #include "touch.hpp"
@@ -151,6 +152,8 @@ class App {
   const View& view() const { return map_.view(); }
   const std::vector<std::string>& notices() const { return notices_.lines(); }
   const FieldImage& fieldImage() const { return heatMap_.image(); }
+  /// The `steps` layer: the run's APF steps as drawn (the live run's, or the replayed run's).
+  const StepLayer& stepLayer() const { return steps_; }
   /// The map editor (tool, brush cost, undo), for tests that set what a slider would.
   MapEditor& editor() { return editor_; }
   std::int64_t frameCount() const { return stats_.frames(); }
@@ -206,6 +209,7 @@ class App {
   MapEditor editor_;
   MapView map_;
   HeatMap heatMap_;
+  StepLayer steps_;  // the `steps` layer; before the replay, which feeds it its run's steps
   CompareRun compare_;
   Timeline timeline_;
   Replay replay_;

@@ -117,6 +117,7 @@ std::string App::stateJson() const {
   j["guide"] = {{"url", guideUrl_}, {"opened", lastLink_}};
   j["last_export"] = {{"kind", lastExport_}, {"count", exports_}};
   j["replay"] = replay_.toJson();
+  j["steps"] = steps_.toJson();
   j["touch"] = touch_.toJson();
   // The GL context (lost: the page draws nothing until the browser restores it) and memory.
   j["graphics"] = {{"context_lost", graphics_.lost}, {"losses", graphics_.losses}, {"restores", graphics_.restores}};

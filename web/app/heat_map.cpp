@@ -132,6 +132,10 @@ void HeatMap::drawLayers(ItemRects& items) {
   check("legend", l.legend, "layer:legend");
   ImGui::SameLine();
   check("cost##layer", l.cost, "layer:cost");
+  ImGui::SameLine();
+  check("steps", l.steps, "layer:steps");
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("The modified APF's long steps and the disc around each start the distance field proved free");
   setLayers(l);
 }
 

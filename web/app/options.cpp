@@ -326,6 +326,7 @@ std::string layersToString(const Layers& l) {
   if (l.raw) s += ",raw";
   if (l.legend) s += ",legend";
   if (l.cost) s += ",cost";
+  if (l.steps) s += ",steps";
   return s;
 }
 
@@ -355,9 +356,10 @@ Layers parseLayers(std::string_view raw) {
     else if (item == "raw") l.raw = true;
     else if (item == "legend") l.legend = true;
     else if (item == "cost" || item == "costs") l.cost = true;
-    else if (item == "all") { l.field = FieldLayer::Total; l.arrows = l.search = l.path = l.markers = l.basin = l.raw = l.legend = true; }
+    else if (item == "steps") l.steps = true;
+    else if (item == "all") { l.field = FieldLayer::Total; l.arrows = l.search = l.path = l.markers = l.basin = l.raw = l.legend = l.steps = true; }
     else throw std::invalid_argument("unknown layer " + shown(item) +
-                                     " (total, attractive, repulsive, none, arrows, search, path, markers, basin, raw, legend, cost)");
+                                     " (total, attractive, repulsive, none, arrows, search, path, markers, basin, raw, legend, cost, steps)");
   }
   if (!any) throw std::invalid_argument("layers " + shown(std::string(raw)) + " names no layer");
   return l;

@@ -41,6 +41,8 @@ struct Layers {
   /// The cost layer the planners use (terrain and inflation, World::planningCosts) drawn as the
   /// heat map instead of the potential; off by default ("cost" in the list).
   bool cost = false;
+  /// The modified APF's long steps and the disc each proved free (StepLayer); off by default.
+  bool steps = false;
 };
 /// "total,search,path,markers,basin,raw,legend" style list (the `layers` URL parameter).
 std::string layersToString(const Layers& layers);

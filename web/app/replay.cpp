@@ -74,6 +74,7 @@ void Replay::work(std::int64_t units) {
     planner_ = makePlanner(session_.algorithm(), session_.world(), session_.config());
     planner_->setEventSink(this);
     searchArea_.runRestarted();  // the search area from nothing, as the replayed run paints it
+    steps_.runRestarted();
     searchReplayed_ = true;
     planner_->reset(session_.query());
   }
@@ -88,6 +89,7 @@ void Replay::work(std::int64_t units) {
 
 void Replay::onEvent(const Event& event) {
   if (event.type == EventType::NodeExpanded) searchArea_.runEvent(event);
+  else if (event.type == EventType::ApfStep) steps_.runEvent(event);
 }
 
 nlohmann::json Replay::toJson() const {

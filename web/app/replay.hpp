@@ -22,9 +22,10 @@ namespace fieldstar::app {
 class Replay : public SessionObserver, public MapOverlay, private EventSink {
  public:
   /// `searchArea` hears the replayed run's NodeExpanded events (and runRestarted() before them):
-  /// the heat map, whose search area then shows the run at k.
-  Replay(Session& session, SessionObserver& searchArea, const Layers& layers)
-      : session_(session), searchArea_(searchArea), layers_(layers) {}
+  /// the heat map, whose search area then shows the run at k; `steps` its ApfStep events (the
+  /// `steps` layer).
+  Replay(Session& session, SessionObserver& searchArea, SessionObserver& steps, const Layers& layers)
+      : session_(session), searchArea_(searchArea), steps_(steps), layers_(layers) {}
 
   /// Scrubs to iteration `k` (clamped to the run; at the end the replay ends and the live run shows).
   void scrub(std::int64_t k);
@@ -69,10 +70,11 @@ class Replay : public SessionObserver, public MapOverlay, private EventSink {
 
   Session& session_;
   SessionObserver& searchArea_;
+  SessionObserver& steps_;
   const Layers& layers_;
   std::int64_t target_ = -1;          // the iteration scrubbed to; -1: not replaying
   std::unique_ptr<Planner> planner_;  // the replayed run, at reached() (null until needed)
-  bool searchReplayed_ = false;       // the search area shows planner_'s, not the session's
+  bool searchReplayed_ = false;       // the search area and the steps show planner_'s, not the session's
 };
 
 }  // namespace fieldstar::app

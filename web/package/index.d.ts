@@ -261,6 +261,8 @@ export interface State {
     active: boolean; iteration: number; iterations: number; reached: number; event: number;
     path_points: number; status: Status; path_end?: Point;
   };
+  /** The `steps` layer: the run's APF steps, those with a proved-free disc, the circles drawn, the largest radius [cells]. */
+  steps: { shown: boolean; steps: number; discs: number; drawn_discs: number; max_radius: number };
   touch: { fingers: number; gesture: 'none' | 'pan' | 'start' | 'goal' | 'pinch'; pinches: number };
   /** The controls as drawn in the last frame (copy-link, play, tool:paint, window:panel, ...). */
   items: { [name: string]: ScreenRect };
