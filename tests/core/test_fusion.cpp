@@ -1,6 +1,8 @@
 // The fusion manager (paper section 2.3) on the scenario library, slicing, bounds and events.
 #include "helpers.hpp"
 
+#include <algorithm>
+
 using namespace fstest;
 
 namespace {
@@ -265,6 +267,40 @@ TEST_CASE("event sinks get high-volume events only on request, results keep the 
   std::vector<EventType> kept;
   for (const Event& e : ra.events) kept.push_back(e.type);
   REQUIRE(seen == kept);
+}
+
+TEST_CASE("apf_step events: each step from its start (to) to its end (at), long steps with the radius proved free", "[events][apf]") {
+  const auto s = scenario("case1");
+  World w(s.grid, s.config.field);
+  PlannerConfig paper = s.config;
+  applyPaperMode(paper);
+  for (const PlannerConfig& config : {s.config, paper}) {
+    const bool longSteps = config.apf.maxStepLength > config.apf.stepLength;
+    INFO((longSteps ? "long steps" : "fixed steps"));
+    Recorder r;
+    r.highVolume = true;
+    auto planner = makePlanner(Algorithm::ModifiedApf, w, config);
+    planner->setEventSink(&r);
+    const PlanResult result = planner->plan(queryOf(s));
+    REQUIRE(result.status == Status::Reached);
+    Vec2 start = queryOf(s).start;
+    long steps = 0, proved = 0;
+    for (const Event& e : r.events) {
+      if (e.type != EventType::ApfStep) continue;
+      ++steps;
+      REQUIRE(e.to == start);  // the steps chain: each starts where the last one ended
+      start = e.at;
+      if (!longSteps) {
+        REQUIRE(e.value == 0.0);
+        continue;
+      }
+      proved += e.value > 0.0;
+      // No longer than the proved radius (within [step, max-step]); the oscillation fix only shortens.
+      REQUIRE((e.at - e.to).norm() <= std::clamp(e.value, config.apf.stepLength, config.apf.maxStepLength) + 1e-9);
+    }
+    REQUIRE(steps == result.iterations);
+    if (longSteps) REQUIRE(proved * 2 > steps);
+  }
 }
 
 TEST_CASE("fusion parameters are validated", "[fusion]") {
