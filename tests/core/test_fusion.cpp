@@ -298,7 +298,9 @@ TEST_CASE("apf_step events: each step from its start (to) to its end (at), long 
       // No longer than the proved radius (within [step, max-step]); the oscillation fix only shortens.
       REQUIRE((e.at - e.to).norm() <= std::clamp(e.value, config.apf.stepLength, config.apf.maxStepLength) + 1e-9);
     }
-    REQUIRE(steps == result.iterations);
+    // Fixed steps: the step that reaches the goal is not reported (its goal check comes before the
+    // event, ModifiedApfPlanner::advancePoint); a long step is reported before its goal check.
+    REQUIRE(steps == result.iterations - (longSteps ? 0 : 1));
     if (longSteps) REQUIRE(proved * 2 > steps);
   }
 }
