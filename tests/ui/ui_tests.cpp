@@ -1141,7 +1141,7 @@ void checkSameSteps(const App& app, const std::vector<fieldstar::Event>& want) {
   }
 }
 
-TEST_CASE("the steps layer draws each long step's proved-free disc; paper mode's fixed steps draw none", "[ui][steps]") {
+TEST_CASE("the steps layer draws each long step's proved-free disc, and paper mode's fixed steps draw none", "[ui][steps]") {
   std::string link;
   std::size_t discs = 0;
   {
