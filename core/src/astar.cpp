@@ -46,8 +46,6 @@ void GridSearch::begin(Cell start, Cell goal, const AStarParams& params, SearchK
   params_ = params;
   kind_ = kind;
   costed_ = costs_ != nullptr;
-  heuristicScale_ = 1;
-  unit_ = double(kStraight);
   if (costed_) {
     if (costs_->width() != width_ || costs_->height() != height_)
       throw std::invalid_argument("cost map " + std::to_string(costs_->width()) + "x" + std::to_string(costs_->height()) +
@@ -58,8 +56,7 @@ void GridSearch::begin(Cell start, Cell goal, const AStarParams& params, SearchK
       params_.heuristic = Heuristic::Octile;
     }
     kind_ = SearchKind::AStar;
-    heuristicScale_ = 2u * std::uint64_t(costs_->minRaw());
-    unit_ = double(kStraight) * 2.0 * double(CostMap::kScale);
+    minCost_ = costs_->minCost();
   }
   prepare(kind_);  // nothing to do unless the grid changed or prepare() was not called
   SearchRecords& rec = *records_;
@@ -82,35 +79,37 @@ void GridSearch::begin(Cell start, Cell goal, const AStarParams& params, SearchK
   goalCell_ = std::uint32_t(grid_->index(goal.x, goal.y));
   reachedCell_ = goalCell_;
   rec.gs[startCell_] = packGs(0, openStamp());
-  if (costed_) rec.costG[startCell_] = 0;
+  if (costed_) rec.costG[startCell_] = costKey(0.0);
   rec.parent[startCell_] = startCell_;
   if (startCell_ == goalCell_) {
     found_ = true;
     return;
   }
-  std::uint64_t h;
+  std::uint64_t h, tie;
   switch (kind_ == SearchKind::JumpPoint ? Heuristic::Octile : params_.heuristic) {
     case Heuristic::Manhattan:
-      h = costed_ ? heuristicAt<Heuristic::Manhattan, true>(start.x, start.y) : heuristicAt<Heuristic::Manhattan>(start.x, start.y);
+      h = costed_ ? costKey(costedHeuristicAt<Heuristic::Manhattan>(start.x, start.y)) : heuristicAt<Heuristic::Manhattan>(start.x, start.y);
       break;
     case Heuristic::Octile:
-      h = costed_ ? heuristicAt<Heuristic::Octile, true>(start.x, start.y) : heuristicAt<Heuristic::Octile>(start.x, start.y);
+      h = costed_ ? costKey(costedHeuristicAt<Heuristic::Octile>(start.x, start.y)) : heuristicAt<Heuristic::Octile>(start.x, start.y);
       break;
     default:
-      h = costed_ ? heuristicAt<Heuristic::Euclidean, true>(start.x, start.y) : heuristicAt<Heuristic::Euclidean>(start.x, start.y);
+      h = costed_ ? costKey(costedHeuristicAt<Heuristic::Euclidean>(start.x, start.y)) : heuristicAt<Heuristic::Euclidean>(start.x, start.y);
       break;
   }
+  tie = costed_ ? costedTie(costValue(h)) : h;
   startH_ = h;
-  OpenList(*this).push(h, tieOf(h), startCell_);
+  OpenList(*this).push(h, tieOf(tie), startCell_);
 }
 
 template <int Connectivity, Heuristic H, bool Report, bool Costed>
 Status GridSearch::runAStar(std::int64_t budget, EventSink* sink, Algorithm tag, ExpansionTest* stopAt) {
-  // Costed (fieldstar/costs.hpp): g in the records' costG, a move costs stepCost * (raw a + raw b), and the
-  // goal ends the search when expanded (generating it no longer proves it optimal).
+  // Costed (fieldstar/costs.hpp): g in the records' costG as a double (costKey), a move costs its
+  // length times the mean of the two exact cell costs, and the goal ends the search when expanded
+  // (generating it no longer proves it optimal).
   std::uint64_t* gs = records_->gs.data();
   std::uint64_t* costG = Costed ? records_->costG.data() : nullptr;
-  const std::uint16_t* raw = Costed ? costs_->rawCells().data() : nullptr;
+  const double* cellCost = Costed ? costs_->costCells().data() : nullptr;
   std::uint32_t* parents = records_->parent.data();
   std::uint32_t* heapPos = records_->heapPos.data();
   const std::uint8_t* moves = graph_->moves();
@@ -120,8 +119,9 @@ Status GridSearch::runAStar(std::int64_t budget, EventSink* sink, Algorithm tag,
   constexpr std::uint64_t stepCost[8] = {kStraight, kStraight, kStraight, kStraight,
                                          kDiagonal, kDiagonal, kDiagonal, kDiagonal};
   constexpr std::uint32_t moveMask = Connectivity == 4 ? 0x0fu : 0xffu;
-  // Costed h is 2 kScale times larger: shifted so that the 32-bit tie still orders far cells.
-  constexpr int kCostedTieShift = 9;
+  constexpr double kHalfSqrt2 = 0.70710678118654752440;
+  // Half a move's length [cells]: times the sum of the two cells' costs it is the move's cost.
+  constexpr double halfLength[8] = {0.5, 0.5, 0.5, 0.5, kHalfSqrt2, kHalfSqrt2, kHalfSqrt2, kHalfSqrt2};
   const std::uint16_t opened = openStamp(), closed = closedStamp();
   OpenList open(*this);
   const std::int64_t maxExpansions = params_.maxExpansions;
@@ -166,32 +166,37 @@ Status GridSearch::runAStar(std::int64_t budget, EventSink* sink, Algorithm tag,
       const std::uint32_t nb = std::uint32_t(std::int64_t(cur) + offset[d]);
       const std::uint16_t st = stampOf(gs[nb]);
       if (st == closed) continue;
-      std::uint64_t gNew;
-      if constexpr (Costed) gNew = gcur + stepCost[d] * (std::uint64_t(raw[cur]) + raw[nb]);
-      else gNew = gcur + stepCost[d];
+      if constexpr (Costed) {
+        // Doubles: g and f are keys of their bits (costKey), which order as the values do.
+        const double gNew = costValue(gcur) + halfLength[d] * (cellCost[cur] + cellCost[nb]);
+        if (st == opened && !(gNew < costValue(costG[nb]))) continue;
+        const double hw = costedHeuristicAt<H>(cx + kMoveDx[d], cy + kMoveDy[d]);
+        costG[nb] = costKey(gNew);
+        parents[nb] = cur;
+        if (st == opened) {
+          open.siftUp(heapPos[nb], costKey(gNew + hw), tieOf(costedTie(hw)), nb);
+        } else {
+          gs[nb] = packGs(0, opened);
+          open.push(costKey(gNew + hw), tieOf(costedTie(hw)), nb);
+        }
+        continue;
+      }
+      const std::uint64_t gNew = gcur + stepCost[d];
       if (st == opened) {
-        const std::uint64_t gOld = Costed ? costG[nb] : gOf(gs[nb]);
+        const std::uint64_t gOld = gOf(gs[nb]);
         if (gNew >= gOld) continue;
-        if constexpr (Costed) costG[nb] = gNew;
-        else gs[nb] = packGs(gNew, opened);
+        gs[nb] = packGs(gNew, opened);
         parents[nb] = cur;
         const std::uint64_t hw = open.fAt(heapPos[nb]) - gOld;
-        open.siftUp(heapPos[nb], gNew + hw, tieOf(Costed ? hw >> kCostedTieShift : hw), nb);
+        open.siftUp(heapPos[nb], gNew + hw, tieOf(hw), nb);
       } else {
-        const std::uint64_t hw = heuristicAt<H, Costed>(cx + kMoveDx[d], cy + kMoveDy[d]);
-        if constexpr (Costed) {
-          costG[nb] = gNew;
-          gs[nb] = packGs(0, opened);
-        } else {
-          gs[nb] = packGs(gNew, opened);
-        }
+        const std::uint64_t hw = heuristicAt<H>(cx + kMoveDx[d], cy + kMoveDy[d]);
+        gs[nb] = packGs(gNew, opened);
         parents[nb] = cur;
-        open.push(gNew + hw, tieOf(Costed ? hw >> kCostedTieShift : hw), nb);
-        if constexpr (!Costed) {
-          if (nb == goalCell_) {  // generated: no path can beat it (see the class comment)
-            found_ = true;
-            return Status::Reached;
-          }
+        open.push(gNew + hw, tieOf(hw), nb);
+        if (nb == goalCell_) {  // generated: no path can beat it (see the class comment)
+          found_ = true;
+          return Status::Reached;
         }
       }
     }
@@ -458,7 +463,7 @@ std::vector<Cell> GridSearch::route() const {
 
 double GridSearch::routeCost() const {
   if (!found_) return std::numeric_limits<double>::infinity();
-  return double(costed_ ? records_->costG[reachedCell_] : gOf(records_->gs[reachedCell_])) / unit_;
+  return costed_ ? costValue(records_->costG[reachedCell_]) : unitsToCells(gOf(records_->gs[reachedCell_]));
 }
 
 bool GridSearch::expanded(std::size_t i) const {

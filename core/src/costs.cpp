@@ -14,7 +14,8 @@ namespace fieldstar {
 CostMap::CostMap(int width, int height) : width_(width), height_(height) {
   if (width <= 0 || height <= 0)
     throw std::invalid_argument("cost map size " + std::to_string(width) + "x" + std::to_string(height) + " must be positive");
-  raw_.assign(std::size_t(width) * std::size_t(height), std::uint16_t(kScale));
+  cost_.assign(std::size_t(width) * std::size_t(height), 1.0);
+  raw_.assign(cost_.size(), std::uint16_t(kScale));
 }
 
 std::uint16_t quantizeCost(double cost) {
@@ -23,13 +24,21 @@ std::uint16_t quantizeCost(double cost) {
   return std::uint16_t(std::lround(cost * double(CostMap::kScale)));
 }
 
+void CostMap::put(std::size_t i, double cost) {
+  cost_[i] = cost;
+  raw_[i] = cost == 0.0 ? 0 : quantizeCost(cost);
+}
+
 void CostMap::setCost(std::size_t i, double cost) {
-  raw_.at(i) = quantizeCost(cost);
+  const std::uint16_t r = quantizeCost(cost);  // checks the range
+  cost_.at(i) = cost;
+  raw_[i] = r;
   ++revision_;
 }
 
 void CostMap::setWall(std::size_t i) {
-  raw_.at(i) = 0;
+  cost_.at(i) = 0.0;
+  raw_[i] = 0;
   ++revision_;
 }
 
@@ -38,26 +47,28 @@ void CostMap::fillRect(int x0, int y0, int x1, int y1, double cost) {
   const int xa = std::max(0, std::min(x0, x1)), xb = std::min(width_ - 1, std::max(x0, x1));
   const int ya = std::max(0, std::min(y0, y1)), yb = std::min(height_ - 1, std::max(y0, y1));
   for (int y = ya; y <= yb; ++y)
-    for (int x = xa; x <= xb; ++x) raw_[index(x, y)] = r;
+    for (int x = xa; x <= xb; ++x) cost_[index(x, y)] = cost, raw_[index(x, y)] = r;
   ++revision_;
 }
 
 void CostMap::fillSegment(const Vec2& a, const Vec2& b, double halfWidth, double cost) {
   const std::uint16_t r = quantizeCost(cost);
-  forEachCellNearSegment(width_, height_, a, b, halfWidth, [&](int x, int y) { raw_[index(x, y)] = r; });
+  forEachCellNearSegment(width_, height_, a, b, halfWidth, [&](int x, int y) {
+    cost_[index(x, y)] = cost;
+    raw_[index(x, y)] = r;
+  });
   ++revision_;
 }
 
-std::uint16_t CostMap::minRaw() const {
+double CostMap::minCost() const {
   if (minRevision_ != revision_) {
-    std::uint16_t m = std::numeric_limits<std::uint16_t>::max();
-    bool any = false;
-    for (const std::uint16_t r : raw_)
-      if (r != 0) m = std::min(m, r), any = true;
-    minRaw_ = any ? m : std::uint16_t(kScale);
+    double m = std::numeric_limits<double>::infinity();
+    for (const double c : cost_)
+      if (c != 0.0) m = std::min(m, c);
+    minCost_ = std::isfinite(m) ? m : 1.0;
     minRevision_ = revision_;
   }
-  return minRaw_;
+  return minCost_;
 }
 
 CostMap CostMap::fromGrey(int width, int height, const std::vector<std::uint16_t>& grey, unsigned maxval) {
@@ -68,9 +79,9 @@ CostMap CostMap::fromGrey(int width, int height, const std::vector<std::uint16_t
   for (std::size_t i = 0; i < grey.size(); ++i) {
     const unsigned v = grey[i];
     if (v > maxval) throw std::invalid_argument("value " + std::to_string(v) + " exceeds maxval " + std::to_string(maxval));
-    // maxval / v in fixed point, rounded; a very dark grey of a 16-bit image saturates at kMaxCost.
-    out.raw_[i] = v == 0 ? 0
-                         : std::uint16_t(std::min<std::uint64_t>((std::uint64_t(maxval) * kScale + v / 2) / v, 65535));
+    // maxval / v exactly (rounded once, to double); a very dark grey of a 16-bit image saturates
+    // at kMaxCost.
+    out.put(i, v == 0 ? 0.0 : std::min(double(maxval) / double(v), kMaxCost));
   }
   ++out.revision_;
   return out;
@@ -99,8 +110,8 @@ CostMap combineCosts(const CostMap* terrain, const OccupancyGrid& grid, const Di
       }
       if (out.wall(i)) out.setCost(i, 1.0);  // a wall of the terrain that the grid left free
       if (!inflate) continue;
-      const std::uint16_t r = quantizeCost(inflationCost(double(distance->rhoAt(x, y)), params, robotRadius));
-      if (r > out.raw(i)) out.setCost(i, double(r) / double(CostMap::kScale));
+      const double c = inflationCost(double(distance->rhoAt(x, y)), params, robotRadius);
+      if (c > out.cost(i)) out.setCost(i, c);
     }
   return out;
 }

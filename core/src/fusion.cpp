@@ -171,7 +171,7 @@ void FusionPlanner::complete(const std::string& message, bool certify) {
   if (certify) {
     // The straight line is a lower bound of every route: most open-map paths are proved at once.
     // Under costs the straight line times the cheapest cell bounds every route's cost.
-    const double cheapest = costs_ != nullptr ? double(costs_->minRaw()) / double(CostMap::kScale) : 1.0;
+    const double cheapest = costs_ != nullptr ? costs_->minCost() : 1.0;
     if (!hedgeStarted_) {
       hedge_.begin(cellOf(query_.start), cellOf(query_.goal), config_.astar, searchKind());
       hedgeStarted_ = true;

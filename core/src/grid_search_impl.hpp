@@ -55,7 +55,7 @@ inline std::uint64_t euclideanCost(int dx, int dy) {
 
 namespace fieldstar {
 
-template <Heuristic H, bool Costed>
+template <Heuristic H>
 FIELDSTAR_HOT_INLINE std::uint64_t GridSearch::heuristicAt(int x, int y) const {
   using namespace search_detail;
   const std::uint32_t dx = std::uint32_t(std::abs(x - goalX_)), dy = std::uint32_t(std::abs(y - goalY_));
@@ -68,10 +68,23 @@ FIELDSTAR_HOT_INLINE std::uint64_t GridSearch::heuristicAt(int x, int y) const {
     // Rounded down: never above the octile cost, so it stays consistent with the step costs.
     h = std::uint64_t(std::sqrt(double(dx) * dx + double(dy) * dy) * double(kStraight));
   }
-  // Costed: every move costs at least its length times the cheapest cell (both ends count half).
-  if constexpr (Costed) h *= heuristicScale_;
   if (params_.heuristicWeight != 1.0) h = std::uint64_t(double(h) * params_.heuristicWeight);
   return h;
+}
+
+template <Heuristic H>
+FIELDSTAR_HOT_INLINE double GridSearch::costedHeuristicAt(int x, int y) const {
+  const double dx = double(std::abs(x - goalX_)), dy = double(std::abs(y - goalY_));
+  double h;
+  if constexpr (H == Heuristic::Octile) {
+    h = std::max(dx, dy) + (1.41421356237309504880 - 1.0) * std::min(dx, dy);
+  } else if constexpr (H == Heuristic::Manhattan) {
+    h = dx + dy;
+  } else {
+    h = std::sqrt(dx * dx + dy * dy);
+  }
+  // Every move costs at least its length times the cheapest cell (both ends count half).
+  return h * minCost_ * params_.heuristicWeight;
 }
 
 // a goes before b: smaller f, then smaller tie (= larger g). Written with & and | so that the

@@ -33,24 +33,27 @@ bool contains(const std::string& s, const std::string& part) { return s.find(par
 
 }  // namespace
 
-TEST_CASE("cost map: fixed point, walls, the grey rule and the cheapest cell", "[costs]") {
+TEST_CASE("cost map: exact costs and their 16-bit rounding, walls, the grey rule and the cheapest cell", "[costs]") {
   CostMap c(4, 3);
   CHECK(c.cost(0) == 1.0);
-  CHECK(c.minRaw() == CostMap::kScale);
+  CHECK(c.minCost() == 1.0);
+  CHECK(c.raw(0) == CostMap::kScale);
   c.setCost(5, 2.5);
   CHECK(c.cost(5) == 2.5);
-  c.setCost(6, 1.0 + 1.0 / 3.0);  // rounded to 1/256
-  CHECK(std::abs(c.cost(6) - 4.0 / 3.0) <= 0.5 / CostMap::kScale);
+  c.setCost(6, 1.0 + 1.0 / 3.0);  // kept exactly; raw is rounded to 1/256
+  CHECK(c.cost(6) == 1.0 + 1.0 / 3.0);
+  CHECK(c.raw(6) == 341);
   CHECK_THROWS_AS(c.setCost(1, 0.5), std::invalid_argument);
   CHECK_THROWS_AS(c.setCost(1, std::nan("")), std::invalid_argument);
   CHECK_THROWS_AS(c.setCost(1, 300.0), std::invalid_argument);
   for (std::size_t i = 0; i < c.cellCount(); ++i)
     if (i != 5) c.setCost(i, 3.0);
-  CHECK(c.minRaw() == std::uint16_t(2.5 * CostMap::kScale));
+  CHECK(c.minCost() == 2.5);
   const CostMap g = CostMap::fromGrey(3, 1, {0, 255, 128}, 255);
   CHECK(g.wall(0));
   CHECK(g.cost(1) == 1.0);
-  CHECK(std::abs(g.cost(2) - 255.0 / 128.0) <= 0.5 / CostMap::kScale);
+  CHECK(g.cost(2) == 255.0 / 128.0);  // exactly maxval / v
+  CHECK(g.raw(2) == 510);
   CHECK(CostMap::fromGrey(1, 1, {1}, 255).cost(0) == 255.0);
 }
 
@@ -87,7 +90,8 @@ TEST_CASE("world: terrain walls block cells, the combined layer is cached and re
   const MemoryEstimate plain = estimateMemory(Algorithm::AStar, 100, 100, defaultPlannerConfig());
   const MemoryEstimate costed = estimateMemory(Algorithm::AStar, 100, 100, defaultPlannerConfig(), true);
   CHECK(plain.costs == 0);
-  CHECK(costed.costs == 100 * 100 * (2 * 2 + 8));
+  CHECK(costed.costs == 100 * 100 * (2 * CostMap::bytesPerCell() + 8));
+  CHECK(CostMap::bytesPerCell() == 10);  // the exact double and its 16-bit rounding
 }
 
 TEST_CASE("inflation keeps a path off the walls but lets it through a one-cell door", "[costs]") {

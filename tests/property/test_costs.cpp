@@ -1,7 +1,8 @@
 // Terrain costs on seeded random trap maps: A* (4- and 8-connected) under costs finds the cost of
-// a reference Dijkstra in doubles (relative 1e-9: the search adds integers whose only rounding is
-// the diagonal, sqrt 2 to 5.4e-11 a step), and reports it as PlanResult::cost; JPS and Theta*
-// run the costed A*; the hybrid's A* parts use the costs. Inflation: monotone in cost-scaling.
+// a reference Dijkstra in doubles (relative 1e-9: the costed search adds the exact cell costs in
+// doubles), and reports it as PlanResult::cost; JPS and Theta* run the costed A*; the hybrid's A*
+// parts use the costs. Grey images (cost 255 / g) against a Dijkstra written here from the grey
+// values alone. Inflation: monotone in cost-scaling.
 #include "reference.hpp"
 
 #include "fieldstar/fieldstar.hpp"
@@ -9,8 +10,13 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <functional>
+#include <queue>
 #include <string>
+#include <utility>
+#include <vector>
 
 using namespace fieldstar;
 
@@ -75,6 +81,107 @@ TEST_CASE("costs: A*, JPS and Theta* under random terrain costs equal a referenc
     }
   }
   REQUIRE(reached > kMaps);  // most maps connect start and goal
+}
+
+namespace {
+
+// A random grey image over the map: grey 0 (a wall) on its blocked cells and on a few free ones,
+// else 1..255 (cost 255 / g: 1 to 255), mostly light with dark patches.
+std::vector<std::uint16_t> randomGrey(const OccupancyGrid& g, std::uint64_t seed) {
+  SplitMix64 rng(seed ^ 0x62E762E7ull);
+  std::vector<std::uint16_t> grey(g.cellCount());
+  for (int y = 0; y < g.height(); ++y)
+    for (int x = 0; x < g.width(); ++x) {
+      const std::uint64_t kind = rng.below(10);
+      const std::uint16_t v = kind == 0 ? 0 : kind < 3 ? std::uint16_t(1 + rng.below(255)) : std::uint16_t(200 + rng.below(56));
+      grey[g.index(x, y)] = g.blocked(x, y) ? 0 : v;
+    }
+  return grey;
+}
+
+// The optimum of 8-connected moves (no corner cutting, as A*), a move costing its length times
+// the mean of its two cells' costs 255 / g, computed from the grey values alone; grey 0 and
+// blocked cells are walls (infinite cost). Infinity when the goal is cut off.
+double greyDijkstra(const OccupancyGrid& g, const std::vector<std::uint16_t>& grey, Cell s, Cell t) {
+  const int w = g.width(), h = g.height();
+  auto open = [&](int x, int y) { return x >= 0 && y >= 0 && x < w && y < h && grey[g.index(x, y)] != 0; };
+  auto cost = [&](int x, int y) { return 255.0 / double(grey[g.index(x, y)]); };
+  std::vector<double> dist(g.cellCount(), std::numeric_limits<double>::infinity());
+  using Item = std::pair<double, std::size_t>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
+  dist[g.index(s.x, s.y)] = 0.0;
+  queue.push({0.0, g.index(s.x, s.y)});
+  while (!queue.empty()) {
+    const auto [d, i] = queue.top();
+    queue.pop();
+    if (d > dist[i]) continue;
+    const int x = int(i % std::size_t(w)), y = int(i / std::size_t(w));
+    if (x == t.x && y == t.y) return d;
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        if ((dx == 0 && dy == 0) || !open(x + dx, y + dy)) continue;
+        if (dx != 0 && dy != 0 && (!open(x + dx, y) || !open(x, y + dy))) continue;
+        const double step = (dx != 0 && dy != 0) ? std::sqrt(2.0) : 1.0;
+        const double nd = d + step * 0.5 * (cost(x, y) + cost(x + dx, y + dy));
+        const std::size_t j = g.index(x + dx, y + dy);
+        if (nd < dist[j]) dist[j] = nd, queue.push({nd, j});
+      }
+  }
+  return std::numeric_limits<double>::infinity();
+}
+
+// The cost of a route of neighbouring cell centres, move by move, from the grey values.
+double greyRouteCost(const std::vector<Vec2>& path, const OccupancyGrid& g, const std::vector<std::uint16_t>& grey) {
+  double total = 0.0;
+  for (std::size_t k = 1; k < path.size(); ++k) {
+    const Vec2 a = path[k - 1], b = path[k];
+    const double ca = 255.0 / grey[g.index(int(a.x()), int(a.y()))], cb = 255.0 / grey[g.index(int(b.x()), int(b.y()))];
+    total += (b - a).norm() * 0.5 * (ca + cb);
+  }
+  return total;
+}
+
+double relative(double a, double b) { return std::abs(a - b) / std::max(1.0, std::abs(b)); }
+
+}  // namespace
+
+TEST_CASE("costs: under grey-image costs A* is optimal in doubles and reports its path's exact cost", "[property][costs]") {
+  constexpr int kMaps = 200;
+  int reached = 0;
+  double worstOptimum = 0.0, worstCost = 0.0;
+  for (int seed = 0; seed < kMaps; ++seed) {
+    const fsref::TrapMap m = fsref::trapMap(std::uint64_t(seed) + 7700, 20, 50);
+    const std::vector<std::uint16_t> grey = randomGrey(m.grid, std::uint64_t(seed));
+    const CostMap costs = CostMap::fromGrey(m.grid.width(), m.grid.height(), grey, 255);
+    OccupancyGrid grid = m.grid;
+    blockWalls(grid, costs);
+    grid.setBlocked(m.start.x, m.start.y, false);
+    grid.setBlocked(m.goal.x, m.goal.y, false);
+    if (costs.wall(costs.index(m.start.x, m.start.y)) || costs.wall(costs.index(m.goal.x, m.goal.y))) continue;
+    const double expected = greyDijkstra(grid, grey, m.start, m.goal);
+    const Query q{centreOf(m.start), centreOf(m.goal)};
+    AStarPlanner astar(grid);
+    astar.setCosts(&costs);
+    const PlanResult& r = astar.plan(q);
+    INFO("seed " << seed << ", expected " << expected);
+    REQUIRE((r.status == Status::Reached) == std::isfinite(expected));
+    if (r.status != Status::Reached) continue;
+    ++reached;
+    REQUIRE(validatePath(grid, r.path, q.start, q.goal).valid);
+    const double actual = greyRouteCost(r.path, grid, grey);  // the returned path's own cost
+    worstOptimum = std::max(worstOptimum, relative(actual, expected));
+    worstCost = std::max(worstCost, relative(r.cost, actual));
+    REQUIRE(actual <= expected * (1.0 + 1e-6));  // optimal to 1e-6
+    REQUIRE(relative(r.cost, actual) <= 1e-9);   // cost is the path's cost
+    REQUIRE(relative(astar.search().routeCost(), actual) <= 1e-9);
+    ThetaStarPlanner theta(grid);  // Theta* runs the costed A*: the same exact cost
+    theta.setCosts(&costs);
+    REQUIRE(theta.plan(q).status == Status::Reached);
+    REQUIRE(relative(theta.result().cost, greyRouteCost(theta.result().path, grid, grey)) <= 1e-9);
+  }
+  WARN("grey costs: " << reached << " routes; worst relative excess over the optimum " << worstOptimum
+                      << ", worst relative error of cost " << worstCost);
+  REQUIRE(reached > kMaps / 2);
 }
 
 TEST_CASE("costs: uniform cost 1 gives the uncosted A*'s lengths, the heuristic weight 0 is Dijkstra", "[property][costs]") {

@@ -16,6 +16,7 @@
 #include "fieldstar/search_space.hpp"
 
 #include <cstdint>
+#include <cstring>
 #include <memory>
 #include <vector>
 
@@ -110,10 +111,13 @@ class GridSearch {
   bool found() const { return found_; }
   /// g + weight * h of the cell expanded last: with weight 1 and a consistent heuristic, a lower
   /// bound on the cost of any route to the goal not found yet [cells; cost x cells with costs].
-  double lastExpandedF() const { return double(lastF_) / unit_; }
+  double lastExpandedF() const { return costed_ ? costValue(lastF_) : unitsToCells(lastF_); }
   /// A lower bound on the cost of any route to the goal not found yet: the largest of the
   /// start's heuristic and lastExpandedF() (weight 1, consistent heuristic) [as lastExpandedF()].
-  double lowerBound() const { return double(std::max(lastF_, startH_)) / unit_; }
+  double lowerBound() const {
+    const std::uint64_t f = std::max(lastF_, startH_);  // costKey orders as the values do
+    return costed_ ? costValue(f) : unitsToCells(f);
+  }
   /// Cells from the start to the cell the search ended at (after Reached): every cell for A* and
   /// JPS (a JPS route is the jump points joined by their straight and diagonal runs), the
   /// turning points for Theta*.
@@ -152,8 +156,26 @@ class GridSearch {
   Status runJumpPointSearch(std::int64_t budget, EventSink* sink, Algorithm tag, ExpansionTest* stopAt);
 
   void pullString();
-  template <Heuristic H, bool Costed = false>
+  template <Heuristic H>
   std::uint64_t heuristicAt(int x, int y) const;
+  /// The costed search's heuristic: the distance times the cheapest cell's cost [cost x cells].
+  template <Heuristic H>
+  double costedHeuristicAt(int x, int y) const;
+  /// The costed search keeps g and f as doubles in 64-bit keys: the bits of a non-negative
+  /// double order as its value does, so the heap and the records serve both searches.
+  static std::uint64_t costKey(double v) {
+    std::uint64_t k;
+    std::memcpy(&k, &v, sizeof k);
+    return k;
+  }
+  static double costValue(std::uint64_t k) {
+    double v;
+    std::memcpy(&v, &k, sizeof v);
+    return v;
+  }
+  /// The costed tie (smaller h first among equal f): h in 2^-16 units of cost x cells.
+  static std::uint64_t costedTie(double h) { return h < 1e12 ? std::uint64_t(h * 65536.0) : ~std::uint64_t(0); }
+  static double unitsToCells(std::uint64_t units) { return double(units) / double(kStraightCost); }
   template <bool Costed>
   Status dispatchAStar(std::int64_t budget, EventSink* sink, Algorithm tag, ExpansionTest* stopAt, bool report);
   struct OpenList;  // the heap, worked on through local copies of its pointer and size
@@ -177,12 +199,11 @@ class GridSearch {
   int width_ = 0;
   int height_ = 0;
   double inverseWidth_ = 1.0;
-  // Costs: g of the costed search lives in records_->costG [units of 1 / (2 kScale
-  // kStraightCost) cost x cells], the stamps staying in gs.
+  // Costs: g of the costed search lives in records_->costG [costKey of cost x cells], the
+  // stamps staying in gs; with costs, lastF_ and startH_ are costKeys too.
   const CostMap* costs_ = nullptr;
   bool costed_ = false;
-  std::uint64_t heuristicScale_ = 1;  ///< 2 * the smallest raw cell cost (costed), else 1
-  double unit_ = double(kStraightCost);  ///< cost units per cell of route cost
+  double minCost_ = 1.0;  ///< the cheapest cell's cost (the costed heuristic's factor)
   std::uint32_t heapSize_ = 0;
   std::vector<std::uint32_t> jumpTrail_;
   std::uint32_t startCell_ = 0, goalCell_ = 0, reachedCell_ = 0;

@@ -19,13 +19,15 @@ namespace fieldstar {
 
 class DistanceField;
 
-/// Costs per cell as fixed point: raw = cost * kScale, in 16 bits, so that the searches add
-/// integers (exact sums and ties) and a cell costs 2 bytes. raw 0 marks a wall (grey 0).
+/// Costs per cell, exact in double (a grey g of maxval costs exactly maxval / g), so that
+/// pathCost and the costed searches use the documented formula itself. Beside each cost the map
+/// keeps it rounded to 1 / kScale in 16 bits ("raw"): the page's permalink and drawing encode
+/// costs that way. raw 0 (and cost 0) marks a wall (grey 0).
 class CostMap {
  public:
   static constexpr std::uint32_t kScale = 256;  ///< raw units per unit of cost
   static constexpr double kMinCost = 1.0;       ///< the cost of open ground (white)
-  static constexpr double kMaxCost = 65535.0 / kScale;  ///< the largest representable cost (about 256)
+  static constexpr double kMaxCost = 65535.0 / kScale;  ///< the largest cost (about 256; raw fits 16 bits)
 
   CostMap() = default;
   /// A width x height map with every cell at cost 1. Throws std::invalid_argument for
@@ -34,18 +36,19 @@ class CostMap {
 
   int width() const { return width_; }
   int height() const { return height_; }
-  std::size_t cellCount() const { return raw_.size(); }
-  bool empty() const { return raw_.empty(); }
+  std::size_t cellCount() const { return cost_.size(); }
+  bool empty() const { return cost_.empty(); }
   std::size_t index(int x, int y) const { return std::size_t(y) * std::size_t(width_) + std::size_t(x); }
 
-  /// The cost of cell i as stored (a multiple of 1 / kScale); 0 for a wall.
-  double cost(std::size_t i) const { return double(raw_[i]) / double(kScale); }
+  /// The exact cost of cell i; 0 for a wall.
+  double cost(std::size_t i) const { return cost_[i]; }
   double cost(int x, int y) const { return cost(index(x, y)); }
+  const std::vector<double>& costCells() const { return cost_; }
   bool wall(std::size_t i) const { return raw_[i] == 0; }
+  /// The cost of cell i rounded to the nearest 1 / kScale (the permalink's encoding).
   std::uint16_t raw(std::size_t i) const { return raw_[i]; }
   const std::vector<std::uint16_t>& rawCells() const { return raw_; }
-  /// Sets cell i to `cost` rounded to the nearest 1 / kScale. Throws std::invalid_argument
-  /// unless kMinCost <= cost <= kMaxCost.
+  /// Sets cell i to exactly `cost`. Throws std::invalid_argument unless kMinCost <= cost <= kMaxCost.
   void setCost(std::size_t i, double cost);
   void setWall(std::size_t i);
   /// Every cell with its centre in the inclusive rectangle gets `cost` (parts outside are ignored).
@@ -53,9 +56,9 @@ class CostMap {
   /// Every cell with its centre within `halfWidth` of the segment a-b [cells] gets `cost` (the
   /// demo's cost brush; the same cells as OccupancyGrid::fillSegment). Range as setCost.
   void fillSegment(const Vec2& a, const Vec2& b, double halfWidth, double cost);
-  /// The smallest raw cost of a non-wall cell (kScale when every cell is a wall): the heuristic's
-  /// factor, which keeps it admissible.
-  std::uint16_t minRaw() const;
+  /// The smallest exact cost of a non-wall cell (1 when every cell is a wall): the costed
+  /// heuristic's factor, which keeps it admissible.
+  double minCost() const;
   /// Changes with every edit (searches and caches compare it).
   std::uint64_t revision() const { return revision_; }
 
@@ -64,22 +67,25 @@ class CostMap {
   static CostMap fromGrey(int width, int height, const std::vector<std::uint16_t>& grey, unsigned maxval);
 
   friend bool operator==(const CostMap& a, const CostMap& b) {
-    return a.width_ == b.width_ && a.height_ == b.height_ && a.raw_ == b.raw_;
+    return a.width_ == b.width_ && a.height_ == b.height_ && a.cost_ == b.cost_;
   }
 
-  /// Memory of one cost layer [bytes per cell].
-  static constexpr std::size_t bytesPerCell() { return sizeof(std::uint16_t); }
+  /// Memory of one cost layer [bytes per cell]: the exact cost and its 16-bit rounding.
+  static constexpr std::size_t bytesPerCell() { return sizeof(double) + sizeof(std::uint16_t); }
 
  private:
   int width_ = 0;
   int height_ = 0;
+  void put(std::size_t i, double cost);  // cost and raw together (cost 0: a wall)
+  std::vector<double> cost_;
   std::vector<std::uint16_t> raw_;
   std::uint64_t revision_ = 0;
   mutable std::uint64_t minRevision_ = ~std::uint64_t(0);
-  mutable std::uint16_t minRaw_ = 0;
+  mutable double minCost_ = 1.0;
 };
 
-/// Round `cost` to the stored fixed point (see CostMap).
+/// `cost` rounded to the nearest 1 / CostMap::kScale (CostMap::raw); throws std::invalid_argument
+/// unless kMinCost <= cost <= kMaxCost.
 std::uint16_t quantizeCost(double cost);
 
 /// The nav2 inflation layer's cost at distance d from the nearest obstacle surface [cells]:
