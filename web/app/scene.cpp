@@ -131,8 +131,8 @@ Scene loadScene(const std::string& rawId) {
 }
 
 CostMap terrainOrNone(CostMap costs) {
-  for (const std::uint16_t raw : costs.rawCells())
-    if (raw != CostMap::kScale) return costs;
+  for (const double c : costs.costCells())
+    if (c != 1.0) return costs;
   return CostMap();
 }
 
