@@ -141,6 +141,37 @@ double greyRouteCost(const std::vector<Vec2>& path, const OccupancyGrid& g, cons
   return total;
 }
 
+// The line integral of the grey costs along a polyline (cell (x, y) is the unit square around
+// (x, y); walls and cells outside count 1): every edge crossing of a segment collected and
+// sorted, each piece at the cost of the cell holding its midpoint.
+double greyLineIntegral(const std::vector<Vec2>& path, const OccupancyGrid& g, const std::vector<std::uint16_t>& grey) {
+  auto costAt = [&](double px, double py) {
+    const int x = int(std::floor(px + 0.5)), y = int(std::floor(py + 0.5));
+    if (x < 0 || y < 0 || x >= g.width() || y >= g.height() || grey[g.index(x, y)] == 0) return 1.0;
+    return 255.0 / grey[g.index(x, y)];
+  };
+  double total = 0.0;
+  for (std::size_t k = 1; k < path.size(); ++k) {
+    const Vec2 a = path[k - 1], b = path[k];
+    std::vector<double> ts = {0.0, 1.0};
+    for (int axis = 0; axis < 2; ++axis) {
+      const double from = a[axis], to = b[axis];
+      if (from == to) continue;
+      for (double e = std::floor(std::min(from, to) - 0.5) + 0.5; e <= std::max(from, to); e += 1.0) {
+        const double t = (e - from) / (to - from);
+        if (t > 0.0 && t < 1.0) ts.push_back(t);
+      }
+    }
+    std::sort(ts.begin(), ts.end());
+    const double len = (b - a).norm();
+    for (std::size_t i = 1; i < ts.size(); ++i) {
+      const double tm = 0.5 * (ts[i - 1] + ts[i]);
+      total += (ts[i] - ts[i - 1]) * len * costAt(a.x() + tm * (b.x() - a.x()), a.y() + tm * (b.y() - a.y()));
+    }
+  }
+  return total;
+}
+
 double relative(double a, double b) { return std::abs(a - b) / std::max(1.0, std::abs(b)); }
 
 }  // namespace
@@ -182,6 +213,29 @@ TEST_CASE("costs: under grey-image costs A* is optimal in doubles and reports it
   WARN("grey costs: " << reached << " routes; worst relative excess over the optimum " << worstOptimum
                       << ", worst relative error of cost " << worstCost);
   REQUIRE(reached > kMaps / 2);
+}
+
+TEST_CASE("costs: every planner's cost under grey-image costs is its path's exact line integral", "[property][costs]") {
+  int checked = 0;
+  for (int seed = 0; seed < 60; ++seed) {
+    const fsref::TrapMap m = fsref::trapMap(std::uint64_t(seed) + 7900, 20, 50);
+    const std::vector<std::uint16_t> grey = randomGrey(m.grid, std::uint64_t(seed) + 11);
+    if (grey[m.grid.index(m.start.x, m.start.y)] == 0 || grey[m.grid.index(m.goal.x, m.goal.y)] == 0) continue;
+    World world(m.grid);
+    world.setCosts(CostMap::fromGrey(m.grid.width(), m.grid.height(), grey, 255));
+    const PlannerConfig config = defaultPlannerConfig();
+    const Query q{centreOf(m.start), centreOf(m.goal)};
+    for (Algorithm a : {Algorithm::AStar, Algorithm::ThetaStar, Algorithm::Jps, Algorithm::Hybrid, Algorithm::Apf,
+                        Algorithm::ModifiedApf, Algorithm::ModifiedAStar}) {
+      const auto planner = makePlanner(a, world, config);
+      const PlanResult& r = planner->plan(q);
+      if (r.path.size() < 2) continue;
+      INFO("seed " << seed << ", " << algorithmName(a) << ", cost " << r.cost);
+      REQUIRE(relative(r.cost, greyLineIntegral(r.path, world.grid(), grey)) <= 1e-9);
+      ++checked;
+    }
+  }
+  REQUIRE(checked > 100);
 }
 
 TEST_CASE("costs: uniform cost 1 gives the uncosted A*'s lengths, the heuristic weight 0 is Dijkstra", "[property][costs]") {
