@@ -49,7 +49,9 @@ enum class SearchKind : std::uint8_t {
 /// Inside (docs/performance.md has the measurements):
 /// - path costs are integers: a straight step costs kStraightCost, a diagonal kDiagonalCost, a
 ///   Pell convergent of sqrt(2) from above (error 5.4e-11 cells per diagonal step), so equal
-///   costs tie exactly and the octile heuristic is exactly consistent;
+///   costs tie exactly and the octile heuristic is exactly consistent; under terrain costs g and
+///   f are doubles over the exact cell costs instead (costKey), so the route is optimal for the
+///   documented formula (docs/algorithm.md, "Terrain costs");
 /// - 16 bytes per cell in three dense arrays (g with a 16-bit stamp, parent, heap position);
 ///   stamps mark a cell as belonging to the current search, so nothing is cleared between
 ///   queries;
