@@ -23,13 +23,7 @@ namespace fieldstar::python {
 
 namespace {
 
-/// The message as the CLI prints it (main.cpp: one line).
-std::string oneLine(std::string s) {
-  for (char& ch : s)
-    if (ch == '\n' || ch == '\r') ch = ' ';
-  while (!s.empty() && s.back() == ' ') s.pop_back();
-  return s;
-}
+using run::oneLine;  // the message as the CLI prints it
 
 /// A reader's refusal of a map the memory budget cannot afford ("needs N MB, limit M MB", written
 /// by gridSizeProblem in core/io/src/text.hpp) is a MemoryError like the planners' own refusal.

@@ -221,48 +221,41 @@ struct Ratio {
   std::optional<double> paper;
 };
 
+/// The hybrid against one peer row: its time or its length over the peer's.
+struct RatioSpec {
+  const char* key;
+  const char* label;
+  RowKind peer;
+  bool time;  // else length
+};
+
+const RatioSpec kRatios[] = {
+    {"hybrid_time_over_astar_time", "hybrid time / A* time", RowKind::AStar4, true},
+    {"hybrid_length_over_astar_length", "hybrid length / A* length", RowKind::AStar4, false},
+    {"hybrid_length_over_theta_length", "hybrid length / Theta* length", RowKind::Theta, false},
+    {"hybrid_length_over_astar8_length", "hybrid length / A* (8-conn) length", RowKind::AStar8, false},
+    {"hybrid_time_over_astar8_time", "hybrid time / A* (8-conn) time", RowKind::AStar8, true},
+    {"hybrid_length_over_astar_ps_length", "hybrid length / A* PS length", RowKind::AStarPs, false},
+    {"hybrid_time_over_astar_ps_time", "hybrid time / A* PS time", RowKind::AStarPs, true},
+    {"hybrid_time_over_jps_ps_time", "hybrid time / JPS PS time", RowKind::JpsPs, true},
+};
+
 std::vector<Ratio> ratios(const CaseResult& c) {
   const Measured* h = c.find(RowKind::Hybrid);
-  const Measured* a4 = c.find(RowKind::AStar4);
-  const Measured* a8 = c.find(RowKind::AStar8);
-  const Measured* th = c.find(RowKind::Theta);
-  const Measured* ps = c.find(RowKind::AStarPs);
-  const Measured* jps = c.find(RowKind::JpsPs);
-  auto div = [](double a, double b) -> std::optional<double> {
-    if (b <= 0.0) return std::nullopt;
-    return a / b;
-  };
-  auto reachedBoth = [](const Measured* x, const Measured* y) {
-    return x && y && x->status == Status::Reached && y->status == Status::Reached;
-  };
+  auto usable = [](const PaperFigure& f) { return f.present && !f.failed; };
   std::vector<Ratio> out;
-  Ratio t{"hybrid_time_over_astar_time", "hybrid time / A* time", std::nullopt, std::nullopt};
-  Ratio l{"hybrid_length_over_astar_length", "hybrid length / A* length", std::nullopt, std::nullopt};
-  Ratio lt{"hybrid_length_over_theta_length", "hybrid length / Theta* length", std::nullopt, std::nullopt};
-  Ratio l8{"hybrid_length_over_astar8_length", "hybrid length / A* (8-conn) length", std::nullopt, std::nullopt};
-  Ratio t8{"hybrid_time_over_astar8_time", "hybrid time / A* (8-conn) time", std::nullopt, std::nullopt};
-  if (reachedBoth(h, a4)) {
-    t.ours = div(h->medianMs, a4->medianMs);
-    l.ours = div(h->length, a4->length);
+  for (const RatioSpec& spec : kRatios) {
+    Ratio r{spec.key, spec.label, std::nullopt, std::nullopt};
+    const Measured* peer = c.find(spec.peer);
+    if (h && peer && h->status == Status::Reached && peer->status == Status::Reached) {
+      const double mine = spec.time ? h->medianMs : h->length, theirs = spec.time ? peer->medianMs : peer->length;
+      if (theirs > 0.0) r.ours = mine / theirs;
+    }
+    // The paper's own ratio exists against its A* only.
+    if (h && peer && spec.peer == RowKind::AStar4 && usable(h->paper) && usable(peer->paper))
+      r.paper = spec.time ? h->paper.seconds / peer->paper.seconds : h->paper.length / peer->paper.length;
+    out.push_back(r);
   }
-  if (reachedBoth(h, th)) lt.ours = div(h->length, th->length);
-  if (reachedBoth(h, a8)) {
-    l8.ours = div(h->length, a8->length);
-    t8.ours = div(h->medianMs, a8->medianMs);
-  }
-  Ratio lps{"hybrid_length_over_astar_ps_length", "hybrid length / A* PS length", std::nullopt, std::nullopt};
-  Ratio tps{"hybrid_time_over_astar_ps_time", "hybrid time / A* PS time", std::nullopt, std::nullopt};
-  Ratio tjps{"hybrid_time_over_jps_ps_time", "hybrid time / JPS PS time", std::nullopt, std::nullopt};
-  if (reachedBoth(h, ps)) {
-    lps.ours = div(h->length, ps->length);
-    tps.ours = div(h->medianMs, ps->medianMs);
-  }
-  if (reachedBoth(h, jps)) tjps.ours = div(h->medianMs, jps->medianMs);
-  if (h && a4 && h->paper.present && !h->paper.failed && a4->paper.present && !a4->paper.failed) {
-    t.paper = h->paper.seconds / a4->paper.seconds;
-    l.paper = h->paper.length / a4->paper.length;
-  }
-  out = {t, l, lt, l8, t8, lps, tps, tjps};
   return out;
 }
 

@@ -17,12 +17,7 @@
 namespace fieldstar::cli {
 namespace {
 
-std::string oneLine(std::string s) {
-  for (char& ch : s)
-    if (ch == '\n' || ch == '\r') ch = ' ';
-  while (!s.empty() && s.back() == ' ') s.pop_back();
-  return s;
-}
+using run::oneLine;
 
 /// The planner flags: --algo and one flag per parameterTable() row (generated, so a new
 /// parameter gets its flag for free). Values stay text; applyFlags validates them.

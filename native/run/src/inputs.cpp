@@ -79,6 +79,13 @@ PlannerConfig applyFlags(PlannerConfig config, const PlannerFlags& flags) {
   return config;
 }
 
+std::string oneLine(std::string s) {
+  for (char& ch : s)
+    if (ch == '\n' || ch == '\r') ch = ' ';
+  while (!s.empty() && s.back() == ' ') s.pop_back();
+  return s;
+}
+
 bool parseDouble(const std::string& text, double& out) {
   if (text.empty() || std::isspace(static_cast<unsigned char>(text.front()))) return false;
   const char* begin = text.c_str();

@@ -47,6 +47,9 @@ Algorithm parseAlgorithmFlag(const std::string& value);
 /// InputError "--NAME 'TEXT': why" or "invalid configuration: why".
 PlannerConfig applyFlags(PlannerConfig base, const PlannerFlags& flags);
 
+/// An error message as one line: newlines become spaces, trailing spaces go (the CLI's stderr,
+/// the Python module's exceptions).
+std::string oneLine(std::string message);
 /// A decimal number, the whole string (NaN and infinities parse; the caller refuses them).
 bool parseDouble(const std::string& text, double& out);
 /// "(x,y)".
