@@ -97,6 +97,14 @@ using G = ParameterGroup;
     NAME, DESC, UNIT, KIND, GROUP, LO, HI, {}, [](const PlannerConfig& c) { return double(c.FIELD); }, \
         [](PlannerConfig& c, double v) { c.FIELD = static_cast<decltype(c.FIELD)>(v); }                \
   }
+// A fusion parameter with no effect: accepted and range-checked, with a notice (ParameterInfo::deprecation).
+#define FS_DEPRECATED(NAME, UNIT, LO, HI, FIELD)                                                            \
+  ParameterInfo {                                                                                          \
+    NAME, "no effect (robust escapes stop at the basin border); kept for compatibility", UNIT, K::Integer, \
+        G::Fusion, LO, HI, {}, [](const PlannerConfig& c) { return double(c.FIELD); },                    \
+        [](PlannerConfig& c, double v) { c.FIELD = static_cast<decltype(c.FIELD)>(v); },                  \
+        "has no effect: the robust escapes stop at the basin border (docs/algorithm.md, section 6)"      \
+  }
 #define FS_BOOL(NAME, DESC, GROUP, FIELD)                                                                  \
   ParameterInfo {                                                                                         \
     NAME, DESC, "bool", K::Bool, G::GROUP, 0, 1, {"false", "true"},                                       \
@@ -217,10 +225,8 @@ const std::vector<ParameterInfo>& parameterTable() {
               fusion.replanStretch),
       FS_NUMBER("max-handoffs", "fusion manager: bound on APF -> A* handoffs", "handoffs", K::Integer, G::Fusion, 1, 1e6,
                 fusion.maxHandoffs),
-      FS_NUMBER("max-border-probes", "no effect (robust escapes stop at the basin border); kept for compatibility",
-                "probes", K::Integer, G::Fusion, 1, 1e6, fusion.maxBorderProbes),
-      FS_NUMBER("border-probe-skip", "no effect (robust escapes stop at the basin border); kept for compatibility",
-                "points", K::Integer, G::Fusion, 0, 1e6, fusion.borderProbeSkip),
+      FS_DEPRECATED("max-border-probes", "probes", 1, 1e6, fusion.maxBorderProbes),
+      FS_DEPRECATED("border-probe-skip", "points", 0, 1e6, fusion.borderProbeSkip),
       FS_NUMBER("minimum-merge-radius", "two local minima closer than this are the same", "cells", K::Number, G::Fusion,
                 0.0, 1e6, fusion.minimumMergeRadius),
       FS_NUMBER("minimum-progress", "robust: an escape ends only where descent leads to the goal or to a minimum this much closer",
@@ -259,6 +265,7 @@ const std::vector<ParameterInfo>& parameterTable() {
 }
 #undef FS_NUMBER
 #undef FS_BOOL
+#undef FS_DEPRECATED
 
 double ParameterInfo::defaultValue() const { return get(defaultPlannerConfig()); }
 

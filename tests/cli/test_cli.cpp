@@ -281,6 +281,20 @@ TEST_CASE("every parameter of the table has a validated flag", "[cli]") {
   }
 }
 
+TEST_CASE("a parameter with no effect is accepted with one notice on stderr and changes nothing", "[cli]") {
+  const Run plain = run("plan --scenario case2 --algo hybrid --format text");
+  for (const std::string flag : {"--max-border-probes 3", "--border-probe-skip 7"}) {
+    INFO(flag);
+    const Run r = run("plan --scenario case2 --algo hybrid --format text " + flag);
+    CHECK(r.code == plain.code);
+    CHECK(r.out == plain.out);
+    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+    CHECK(r.err.find(flag.substr(0, flag.find(' '))) != std::string::npos);
+    CHECK(r.err.find("no effect") != std::string::npos);
+  }
+  CHECK(plain.err.empty());
+}
+
 TEST_CASE("plan -o writes the file and nothing to stdout and text format works", "[cli]") {
   const std::string path = tmpPath("case1.json");
   const Run r = run("plan --scenario case1 -o " + quote(path));

@@ -238,7 +238,7 @@ TEST_CASE("costs: every planner's cost under grey-image costs is its path's exac
   REQUIRE(checked > 100);
 }
 
-TEST_CASE("costs: uniform cost 1 gives the uncosted A*'s lengths, the heuristic weight 0 is Dijkstra", "[property][costs]") {
+TEST_CASE("costs: uniform cost 1 gives the uncosted A*'s lengths, the uniform Dijkstra's optimum", "[property][costs]") {
   for (int seed = 0; seed < 100; ++seed) {
     const fsref::TrapMap m = fsref::trapMap(std::uint64_t(seed) + 9100, 20, 50);
     const CostMap ones(m.grid.width(), m.grid.height());
@@ -252,6 +252,7 @@ TEST_CASE("costs: uniform cost 1 gives the uncosted A*'s lengths, the heuristic 
     REQUIRE(a.status == b.status);
     if (a.status != Status::Reached) continue;
     REQUIRE(close(plain.search().routeCost(), costed.search().routeCost()));
+    REQUIRE(close(costed.search().routeCost(), fsref::dijkstra(m.grid, m.start, m.goal, 8)));
     REQUIRE(close(a.cost, a.length));  // without costs the cost is the length
     REQUIRE(close(b.cost, a.length));
   }

@@ -1,5 +1,5 @@
 // The same bad inputs through the `fieldstar` binary: exit 2 with one line naming the problem,
-// never a crash (exit 139 before for deep JSON), a hang (a FIFO) or a run that eats the machine.
+// never a crash (a stack overflow on deep JSON), a hang (a FIFO) or a run that eats the machine.
 #include "../cli/cli_run.hpp"
 
 #include <catch2/catch.hpp>

@@ -45,7 +45,7 @@ std::string scenarioWith(const std::string& obstacle, const std::string& start =
 }  // namespace
 
 TEST_CASE("JSON nested 100000 deep is refused with the limit, not a stack overflow", "[robustness][json]") {
-  const std::string deep = nested(100000);  // SIGSEGV (exit 139) in the CLI before the limit
+  const std::string deep = nested(100000);  // a recursive parser with no depth limit overflows the stack here
   REQUIRE_THROWS_WITH(io::parseScenario(deep, "d.json", nullptr),
                       Catch::Contains("d.json:1: JSON nested deeper than 64 levels"));
   REQUIRE_THROWS_WITH(io::parseJson(deep, "options"), Catch::Contains("nested deeper than 64"));
@@ -120,7 +120,7 @@ TEST_CASE("shapes far outside the map are clamped to it: rect, circle, segment",
   // Corners entirely outside the map draw nothing.
   REQUIRE(io::parseScenario(scenarioWith(R"({"rect":[-1e30,0,-5,7]},{"rect":[9,0,1e30,7]})"), "r.json", nullptr)
               .grid.blockedCount() == 0);
-  // A circle of radius 3e9 covers the map like one of radius 1e9 (it used to draw nothing).
+  // A circle of radius 3e9 covers the map like one of radius 1e9 (a radius squared past int range must not wrap).
   for (const char* r : {"1e9", "3e9", "1e300"})
     REQUIRE_THROWS_WITH(io::parseScenario(scenarioWith(std::string(R"({"circle":[5,5,)") + r + "]}"), "c.json", nullptr),
                         Catch::Contains("start [1,6] is outside the map or on an obstacle"));
@@ -185,7 +185,7 @@ TEST_CASE("files: a FIFO and a directory are refused by name, without blocking",
   const std::string fifo = scratch("pipe.map");
   std::filesystem::remove(fifo);
   REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
-  // Opening a FIFO for reading used to block for ever waiting for a writer.
+  // Opening a FIFO for reading blocks for ever waiting for a writer: it is refused before it is opened.
   REQUIRE_THROWS_WITH(io::readFile(fifo), Catch::Contains("pipe.map: is not a regular file"));
   REQUIRE_THROWS_WITH(io::loadMap(fifo), Catch::Contains("is not a regular file"));
   const std::string dir = scratch("folder.map");

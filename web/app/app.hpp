@@ -98,8 +98,6 @@ class App {
   void setGuideUrl(std::string url) { guideUrl_ = std::move(url); }
   /// What opening a link hands the URL to (the page navigates); natively SDL_OpenURL.
   void setLinkHandler(std::function<void(const std::string&)> handler) { linkHandler_ = std::move(handler); }
-  /// The last link opened ("" before any).
-  const std::string& lastLink() const { return lastLink_; }
   /// The page's URL without query and hash ("https://host/demo/index.html"); natively "index.html".
   void setPageUrl(std::string url) { pageUrl_ = std::move(url); }
   /// What "Copy link" / "Copy embed code" hand the text to (the browser's clipboard, SDL's).
@@ -113,7 +111,6 @@ class App {
   }
   /// The last export ("png", "svg", "json"; "" before any) and its count.
   const std::string& lastExport() const { return lastExport_; }
-  int exports() const { return exports_; }
   // ---- the graphics context ----------------------------------------------------------------
   /// The GL context is gone (the browser's webglcontextlost): frames stop drawing (no GL call at
   /// all) and everything else goes on: the run, the simulation, the JS API, the map and its edits.
@@ -122,7 +119,6 @@ class App {
   /// object the app made in the old one is forgotten and made again by the next frame (Dear
   /// ImGui's shaders, buffers and font texture, the heat map's texture), which draws again.
   void onGraphicsRestored();
-  bool graphicsLost() const { return graphics_.lost; }
   /// The last text a copy button produced ("" before any), and which one ("link", "embed").
   const std::string& lastCopy() const { return lastCopy_; }
   const std::string& lastCopyKind() const { return lastCopyKind_; }
@@ -133,7 +129,6 @@ class App {
   /// "speed-max", "scenario", "scenario:case2", "algo", "algo:hybrid", "tool:paint", "compare", ...);
   /// nullptr when it was not drawn.
   const Rect* itemRect(const std::string& name) const { return items_.find(name); }
-  std::vector<std::string> itemNames() const { return items_.names(); }
   /// Reads the framebuffer back at the end of the next frame (before the swap).
   void requestCapture() { captureRequested_ = true; }
   struct Capture {

@@ -50,7 +50,6 @@ class FieldImage {
 
   /// Rows changed since the last takeDirty() (inclusive); false when none.
   bool takeDirty(int& y0, int& y1);
-  bool fullyDirty() const { return fullDirty_; }
   void markAllDirty() { fullDirty_ = true; }
   /// Time the last compute() took [ms].
   double computeMs() const { return computeMs_; }

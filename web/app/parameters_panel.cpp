@@ -13,6 +13,7 @@ void ParametersPanel::draw(ItemRects& items) {
   const PlannerConfig defaults = defaultPlannerConfig();
   for (const ParameterInfo& p : parameterTable()) {
     if (p.name == "mode") continue;  // chosen with the algorithm ("hybrid (paper)")
+    if (!p.deprecation.empty()) continue;  // no effect: accepted from URLs and files, no control
     const std::string name(p.name);
     const double v = p.get(c);
     if (p.kind == ParameterKind::Choice || p.kind == ParameterKind::Bool) {

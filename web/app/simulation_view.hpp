@@ -48,8 +48,6 @@ class SimulationView : public SessionObserver, public MapOverlay, public MapInpu
   /// plan a frame runs (0: as many as the frame's budget allows; the tests fix it, so the frames a
   /// plan takes do not depend on the machine's speed).
   void setSlicing(std::int64_t sliceWork, int maxPlanSlicesPerFrame);
-  /// Frames of this run that ended with a tick waiting for its plan.
-  int heldFrames() const { return heldFrames_; }
   /// True when there is no run to go on with (finished, or not active).
   bool finished() const { return sim_ == nullptr || sim_->finished(); }
   /// The run (nullptr when not active).

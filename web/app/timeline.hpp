@@ -29,7 +29,6 @@ class Timeline : public SessionObserver, public MapOverlay {
     replayRow_ = row;
     replayIteration_ = iteration;
   }
-  int replayRow() const { return replayRow_; }
 
  private:
   void select(int index);

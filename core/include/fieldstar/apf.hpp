@@ -43,8 +43,6 @@ class ApfPlannerBase : public Planner {
  public:
   /// Changes the field gains for the next reset() (the fusion manager lowers the repulsive gain).
   void setFieldParams(const FieldParams& params) { fieldParams_ = params; }
-  const FieldParams& fieldParams() const { return fieldParams_; }
-  const ApfParams& apfParams() const { return apfParams_; }
   /// The field of the current run (goal = the query goal).
   const PotentialField& field() const { return field_; }
   /// Where the run is now.
@@ -102,7 +100,6 @@ class ModifiedApfPlanner : public ApfPlannerBase {
                      const FieldParams& field = defaultFieldParams(),
                      const ApfParams& apf = defaultApfParams(),
                      const ModifiedApfParams& modified = defaultModifiedApfParams());
-  const ModifiedApfParams& modifiedParams() const { return modified_; }
   /// After LocalMinimum: where it is (the last path point).
   Vec2 localMinimum() const { return result_.path.back(); }
   /// True when the steps are long: max-step above step, and no cost term in the field (a long

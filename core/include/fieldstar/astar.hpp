@@ -134,7 +134,6 @@ class GridSearch {
   double routeCost() const;
   /// True when cell index i was expanded in the current search (for drawing the search area).
   bool expanded(std::size_t i) const;
-  std::size_t expandedCount() const { return std::size_t(expansions_); }
   SearchKind kind() const { return kind_; }
   /// JPS: the jump points expanded so far, in order (row-major cell indices).
   const std::vector<std::uint32_t>& expandedJumpPoints() const { return jumpTrail_; }

@@ -36,6 +36,9 @@ struct ParameterInfo {
   std::vector<std::string_view> choices;  ///< Choice: the value names, by index
   double (*get)(const PlannerConfig&);    ///< the value as a number (Bool 0/1, Choice the index)
   void (*set)(PlannerConfig&, double);    ///< unchecked; use setParameter()
+  /// Non-empty for a parameter that has no effect any more: why, for the one-line notice the
+  /// CLI prints when it is given (it is still accepted and validated); the demo shows no control.
+  std::string_view deprecation = {};
 
   /// The default (from defaultPlannerConfig()).
   double defaultValue() const;

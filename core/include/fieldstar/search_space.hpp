@@ -38,7 +38,6 @@ class SearchGraph {
   bool current() const;
   /// Builds the bit rows and columns for the grid as it is (once per grid revision).
   void buildBits();
-  bool hasBits() const { return bitsReady_; }
 
   /// Per cell, bit d set when move d is legal (grid_search_impl.hpp: W E N S NW NE SW SE; a
   /// diagonal needs both orthogonal neighbours free).

@@ -70,6 +70,9 @@ PlannerConfig applyFlags(PlannerConfig config, const PlannerFlags& flags) {
         if (why.compare(0, prefix.size(), prefix) == 0) why = why.substr(prefix.size());
       throw InputError("--" + name + " '" + text + "': " + why);
     }
+    if (!table[i].deprecation.empty())  // accepted and checked, but the user should know
+      std::fprintf(stderr, "fieldstar: --%s %s; it is accepted for compatibility\n", name.c_str(),
+                   std::string(table[i].deprecation).c_str());
   }
   try {
     validate(config);
