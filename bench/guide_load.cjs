@@ -23,7 +23,7 @@
 const fs = require('fs');
 const os = require('os');
 const path = require('path');
-const { spawn } = require('child_process');
+const { serveSite } = require(path.join(__dirname, '..', 'scripts', 'lib', 'serve_site.cjs'));
 const { chromium } = require('playwright-core');
 
 const launchArgs = ['--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--ignore-gpu-blocklist', '--no-sandbox',
@@ -55,20 +55,6 @@ function parseArgs(argv) {
     if (!fs.existsSync(path.join(site, 'explained', 'index.html'))) throw new Error(`--site '${site}' holds no guide (explained/index.html)`);
   if (!Number.isInteger(a.rounds) || a.rounds < 1 || a.rounds > 100) throw new Error('--rounds must be 1..100');
   return a;
-}
-
-function serve(dir) {
-  return new Promise((resolve, reject) => {
-    const child = spawn('python3', [path.join(__dirname, '..', 'scripts', 'lib', 'serve_site.py'), '--directory', dir, '--port', '0'],
-                        { stdio: ['ignore', 'pipe', 'inherit'] });
-    let out = '';
-    const timer = setTimeout(() => reject(new Error('the static server did not start in 20 s')), 20000);
-    child.stdout.on('data', (d) => {
-      out += d;
-      const m = /on (http:\/\/127\.0\.0\.1:\d+\/)/.exec(out);
-      if (m) { clearTimeout(timer); resolve({ child, url: m[1] }); }
-    });
-  });
 }
 
 // PSS [kB] summed over the Chromium processes this benchmark started (children of this node
@@ -226,7 +212,7 @@ async function main() {
       fs.cpSync(site, dir, { recursive: true });
       fs.writeFileSync(path.join(dir, 'one-view.html'), ONE_PAGE);
       const label = a.sites.length === 1 ? 'site' : `${i + 1}:${path.basename(path.resolve(site))}`;
-      variants.push({ label, dir, server: await serve(dir) });
+      variants.push({ label, dir, server: await serveSite(dir) });
       rows[label] = [];
     }
     console.log(`machine: ${os.cpus().length} cores, load average ${os.loadavg().map((x) => x.toFixed(2)).join(' ')}`);

@@ -10,7 +10,7 @@ const fs = require('fs');
 const os = require('os');
 const path = require('path');
 const { spawnSync } = require('child_process');
-const { env, launch, check, watch: watchInto, waitFinished, finish, run } = require('./harness.cjs');
+const { env, launch, check, watch: watchInto, waitFinished, finish, run, toScreen, clickItem: clickPageItem } = require('./harness.cjs');
 
 const { root, base, outDir, cli } = env;
 
@@ -90,18 +90,7 @@ async function main() {
     const before = await page.evaluate(() => window.fieldstar.load({ costs: [], layers: 'total,path,legend', speed: 'max' }));
     let t = await waitFinished(page, 30000);
     check(before.map.costed === 0 && t.cost === t.length, 'load({costs: []}) clears the costs', `cost ${t.cost}`);
-    const centre = (r) => [(r[0] + r[2]) / 2, (r[1] + r[3]) / 2];
-    const clickItem = async (name) => {
-      const st = await page.evaluate(() => window.fieldstar.state());
-      const at = centre(st.items[name]);
-      await page.mouse.move(at[0], at[1]);
-      await page.waitForTimeout(50);
-      await page.mouse.down();
-      await page.waitForTimeout(80);
-      await page.mouse.up();
-      await page.waitForTimeout(80);
-    };
-    const toScreen = (v, c) => [v.origin[0] + (c[0] + 0.5) * v.scale, v.origin[1] + (c[1] + 0.5) * v.scale];
+    const clickItem = (name) => clickPageItem(page, name);
     await clickItem('tool:cost');
     const a = toScreen(t.view, [t.start[0] - 12, t.start[1]]), b = toScreen(t.view, [t.start[0] + 12, t.start[1]]);
     await page.mouse.move(a[0], a[1]);

@@ -12,7 +12,7 @@ const http = require('http');
 const { spawnSync } = require('child_process');
 const path = require('path');
 const zlib = require('zlib');
-const { env, launch, check, watch, waitFinished, finish, run } = require('./harness.cjs');
+const { env, launch, check, watch, waitFinished, finish, run, toScreen, clickItem: clickPageItem } = require('./harness.cjs');
 const { decodePng, countNear, VIRIDIS } = require('./png.cjs');
 
 const { base, outDir, cli } = env;
@@ -244,7 +244,6 @@ async function main() {
       const s0 = await waitFinished(page, 30000);
       const size = await page.evaluate(() => { const c = document.getElementById('canvas'); return [c.width, c.height, innerWidth, innerHeight]; });
       check(size[0] === 2 * size[2] && size[1] === 2 * size[3], 'HiDPI: the canvas has devicePixelRatio x its CSS size', size.join(' x '));
-      const toScreen = (v, c) => [v.origin[0] + (c[0] + 0.5) * v.scale, v.origin[1] + (c[1] + 0.5) * v.scale];
       const from = toScreen(s0.view, s0.goal);
       const target = [s0.goal[0] - 40, s0.goal[1] + 30];
       const to = toScreen(s0.view, target);
@@ -341,18 +340,7 @@ async function main() {
       await page.goto(`${base}?scenario=case1&algo=hybrid&speed=max`, { waitUntil: 'load' });
       await page.evaluate(() => window.fieldstarReady);
       let s = await waitFinished(page, 30000);
-      const toScreen = (v, c) => [v.origin[0] + (c[0] + 0.5) * v.scale, v.origin[1] + (c[1] + 0.5) * v.scale];
-      const centre = (r) => [(r[0] + r[2]) / 2, (r[1] + r[3]) / 2];
-      const clickItem = async (name) => {
-        const st = await page.evaluate(() => window.fieldstar.state());
-        const at = centre(st.items[name]);
-        await page.mouse.move(at[0], at[1]);
-        await page.waitForTimeout(50);
-        await page.mouse.down();
-        await page.waitForTimeout(80);
-        await page.mouse.up();
-        await page.waitForTimeout(80);
-      };
+      const clickItem = (name) => clickPageItem(page, name);
       // A wall across the path, a third of the way along it.
       const p = s.result.path[Math.floor(s.result.path.length / 3)];
       const blockedBefore = s.map.blocked;

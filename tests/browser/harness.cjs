@@ -57,6 +57,24 @@ async function waitFor(page, predicate, timeoutMs) {
 // Until the plan has finished.
 function waitFinished(page, timeoutMs) { return waitFor(page, (s) => s.finished, timeoutMs); }
 
+// The centre of an item's rectangle [x0, y0, x1, y1] of state().items, and a map cell's centre
+// on the screen for a state().view ({origin, scale}) [CSS px].
+const centre = (r) => [(r[0] + r[2]) / 2, (r[1] + r[3]) / 2];
+const toScreen = (v, c) => [v.origin[0] + (c[0] + 0.5) * v.scale, v.origin[1] + (c[1] + 0.5) * v.scale];
+
+// Clicks the page's item `name` (state().items) the way a person does: move, press, release,
+// with pauses the app sees as separate frames.
+async function clickItem(page, name) {
+  const st = await page.evaluate(() => window.fieldstar.state());
+  const at = centre(st.items[name]);
+  await page.mouse.move(at[0], at[1]);
+  await page.waitForTimeout(50);
+  await page.mouse.down();
+  await page.waitForTimeout(80);
+  await page.mouse.up();
+  await page.waitForTimeout(80);
+}
+
 // The last line (every check passed, or how many failed) and the exit code: 0 or 1.
 function finish(what) {
   console.log(failures === 0 ? `# all ${what} checks passed` : `# ${failures} ${what} check(s) failed`);
@@ -66,4 +84,4 @@ function finish(what) {
 // Runs the test's async main; an exception fails the run with its stack.
 function run(main) { main().catch((e) => { console.error(e); process.exit(1); }); }
 
-module.exports = { env, launchArgs, launch, check, watch, waitFor, waitFinished, finish, run };
+module.exports = { env, launchArgs, launch, check, watch, waitFor, waitFinished, finish, run, centre, toScreen, clickItem };

@@ -7,7 +7,7 @@
 const fs = require('fs');
 const path = require('path');
 const zlib = require('zlib');
-const { env, launch, check, watch, waitFor, finish, run } = require('./harness.cjs');
+const { env, launch, check, watch, waitFor, finish, run, centre, toScreen } = require('./harness.cjs');
 
 const { base, outDir } = env;
 // An 8-bit greyscale PNG (colour type 0, no interlace) of w x h bytes, for the drop test.
@@ -40,8 +40,6 @@ function encodeGreyPng(w, h, pixels) {
                         chunk('IDAT', zlib.deflateSync(Buffer.concat(rows))), chunk('IEND', Buffer.alloc(0))]);
 }
 
-const centre = (r) => [(r[0] + r[2]) / 2, (r[1] + r[3]) / 2];
-const toScreen = (v, c) => [v.origin[0] + (c[0] + 0.5) * v.scale, v.origin[1] + (c[1] + 0.5) * v.scale];
 
 async function main() {
   const browser = await launch();

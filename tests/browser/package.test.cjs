@@ -11,7 +11,8 @@
 const fs = require('fs');
 const os = require('os');
 const path = require('path');
-const { spawn, spawnSync } = require('child_process');
+const { serveSite } = require(path.join(__dirname, '..', '..', 'scripts', 'lib', 'serve_site.cjs'));
+const { spawnSync } = require('child_process');
 const { env, launch, check, watch, finish, run } = require('./harness.cjs');
 
 const tarball = process.env.FS_PACKAGE || '';
@@ -21,20 +22,6 @@ function npmInstall(project) {
   fs.writeFileSync(path.join(project, 'package.json'), JSON.stringify({ name: 'consumer', version: '1.0.0', private: true }));
   return spawnSync('npm', ['install', '--offline', '--no-audit', '--no-fund', '--ignore-scripts', '--loglevel=error', tarball],
                    { cwd: project, encoding: 'utf8', env: { ...process.env, npm_config_update_notifier: 'false' }, timeout: 300000 });
-}
-
-function serve(dir) {
-  return new Promise((resolve, reject) => {
-    const child = spawn('python3', [path.join(env.root, 'scripts', 'lib', 'serve_site.py'), '--directory', dir, '--port', '0'],
-                        { stdio: ['ignore', 'pipe', 'inherit'] });
-    let out = '';
-    const timer = setTimeout(() => reject(new Error('the static server did not start in 20 s')), 20000);
-    child.stdout.on('data', (d) => {
-      out += d;
-      const m = /on (http:\/\/127\.0\.0\.1:\d+\/)/.exec(out);
-      if (m) { clearTimeout(timer); resolve({ child, url: m[1] }); }
-    });
-  });
 }
 
 const CONSUMER_PAGE = `<!doctype html>
@@ -114,7 +101,7 @@ async function main() {
     check(/\| `src` \|/.test(readme) && /\| `loading` \|/.test(readme), 'the README has the attribute table');
 
     fs.writeFileSync(path.join(project, 'index.html'), CONSUMER_PAGE);
-    server = await serve(project);
+    server = await serveSite(project);
     browser = await launch();
     const page = await browser.newPage({ viewport: { width: 800, height: 600 } });
     const problems = watch(page, 'consumer');

@@ -45,10 +45,10 @@ def cli_error(*args):
     return err[len("fieldstar: "):-1]
 
 
-def without_times(text):
-    """The JSON text parsed, its time fields dropped (they differ from run to run)."""
+def without_times(text, keys=TIME_FIELDS):
+    """The JSON text parsed, its time fields dropped (they differ from run to run); each must be there."""
     value = json.loads(text)
-    for key in TIME_FIELDS:
+    for key in keys:
         assert key in value
         del value[key]
     return value
@@ -56,11 +56,7 @@ def without_times(text):
 
 def simulation_without_times(text):
     """A simulation's JSON text parsed, its wall-clock fields dropped."""
-    value = json.loads(text)
-    for key in SIMULATION_TIME_FIELDS:
-        assert key in value
-        del value[key]
-    return value
+    return without_times(text, SIMULATION_TIME_FIELDS)
 
 
 def moving_ai_grid(path):
