@@ -26,6 +26,15 @@ void expectOnlyReadErrors(const char* what, F&& f) {
   }
 }
 
+/// The readers' limits for fuzzing: small enough that every input is cheap; the limits
+/// themselves are what is tested [cells].
+inline fieldstar::io::ReadLimits fuzzLimits() {
+  fieldstar::io::ReadLimits limits;
+  limits.maxCells = 1 << 20;
+  limits.maxDimension = 4096;
+  return limits;
+}
+
 [[noreturn]] inline void fail(const char* message) {
   std::fprintf(stderr, "property violated: %s\n", message);
   std::abort();

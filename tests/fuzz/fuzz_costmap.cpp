@@ -10,9 +10,7 @@
 // the limits, costs in [1, kMaxCost] or walls, and the PGM writer's round trip keeps the walls.
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view bytes(reinterpret_cast<const char*>(data), size);
-  fieldstar::io::ReadLimits limits;
-  limits.maxCells = 1 << 20;
-  limits.maxDimension = 4096;
+  const fieldstar::io::ReadLimits limits = fsfuzz::fuzzLimits();
   fsfuzz::expectOnlyReadErrors("parseCostMap", [&] {
     const fieldstar::CostMap c = fieldstar::io::parseCostMap(bytes, "fuzz.costs", limits);
     if (c.width() <= 0 || c.height() <= 0 || c.cellCount() != std::size_t(c.width()) * std::size_t(c.height()))

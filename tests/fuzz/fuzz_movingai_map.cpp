@@ -8,9 +8,7 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
-  fieldstar::io::ReadLimits limits;
-  limits.maxCells = 1 << 20;  // keep each input cheap; the limit itself is what is tested
-  limits.maxDimension = 4096;
+  const fieldstar::io::ReadLimits limits = fsfuzz::fuzzLimits();
   fsfuzz::expectOnlyReadErrors("parseMovingAiMap", [&] {
     const fieldstar::OccupancyGrid g = fieldstar::io::parseMovingAiMap(text, "fuzz.map", limits);
     if (g.width() <= 0 || g.height() <= 0 || g.cellCount() != std::size_t(g.width()) * std::size_t(g.height()))

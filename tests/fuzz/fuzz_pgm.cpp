@@ -11,9 +11,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   // First byte picks the threshold (0..1, including both ends); the rest is the file.
   const double threshold = double(data[0]) / 255.0;
   const std::string_view bytes(reinterpret_cast<const char*>(data + 1), size - 1);
-  fieldstar::io::ReadLimits limits;
-  limits.maxCells = 1 << 20;
-  limits.maxDimension = 4096;
+  const fieldstar::io::ReadLimits limits = fsfuzz::fuzzLimits();
   fsfuzz::expectOnlyReadErrors("parsePgm", [&] {
     const fieldstar::OccupancyGrid g = fieldstar::io::parsePgm(bytes, "fuzz.pgm", threshold, limits);
     if (g.width() <= 0 || g.height() <= 0 || g.cellCount() != std::size_t(g.width()) * std::size_t(g.height()))

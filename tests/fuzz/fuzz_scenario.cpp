@@ -24,9 +24,7 @@ std::optional<std::string> resolve(const std::string& path) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view json(reinterpret_cast<const char*>(data), size);
-  fieldstar::io::ReadLimits limits;
-  limits.maxCells = 1 << 20;
-  limits.maxDimension = 4096;
+  const fieldstar::io::ReadLimits limits = fsfuzz::fuzzLimits();
   fsfuzz::expectOnlyReadErrors("parseScenario", [&] {
     const fieldstar::io::Scenario s = fieldstar::io::parseScenario(json, "fuzz.json", resolve, limits);
     const auto& g = s.grid;
