@@ -2,6 +2,7 @@
 #   fieldstar_bench      field build, A* (4/8-connected, Moving AI queries), APF descent, hybrid
 #   fieldstar_peer_astar A* over every query of a Moving AI .scen (used by bench/peers/run)
 #   fieldstar_scale      8-connected A* corner to corner on random maps (time + peak memory)
+#   fieldstar_core_bench A*, JPS, hybrid and field build, also built as wasm (bench/wasm/run)
 find_package(benchmark REQUIRED)
 
 add_executable(fieldstar_bench fieldstar_bench.cpp)
@@ -13,3 +14,5 @@ target_link_libraries(fieldstar_peer_astar PRIVATE fieldstar::io fieldstar::core
 
 add_executable(fieldstar_scale scale.cpp)
 target_link_libraries(fieldstar_scale PRIVATE fieldstar::core fieldstar_warnings)
+
+add_subdirectory(wasm)

@@ -30,12 +30,16 @@ else()
   message(FATAL_ERROR "FIELDSTAR_WASM_EXCEPTIONS is '${FIELDSTAR_WASM_EXCEPTIONS}': use wasm or js")
 endif()
 
+# Further flags on every wasm target, compile and link alike (a ;-list, e.g. "-msimd128;-flto"):
+# bench/wasm/run --flags compares them against native.
+set(FIELDSTAR_WASM_FLAGS "" CACHE STRING "further compile and link flags of every wasm target (a ;-list)")
+
 add_library(fieldstar_wasm_options INTERFACE)
 target_compile_options(fieldstar_wasm_options INTERFACE
-  $<$<NOT:$<CONFIG:Debug>>:${FIELDSTAR_WASM_OPTIMIZE}> ${_fs_exceptions_flag})
+  $<$<NOT:$<CONFIG:Debug>>:${FIELDSTAR_WASM_OPTIMIZE}> ${_fs_exceptions_flag} ${FIELDSTAR_WASM_FLAGS})
 # The link step optimises (binaryen) and must know how exceptions are caught.
 target_link_options(fieldstar_wasm_options INTERFACE
-  $<$<NOT:$<CONFIG:Debug>>:${FIELDSTAR_WASM_OPTIMIZE}> ${_fs_exceptions_flag})
+  $<$<NOT:$<CONFIG:Debug>>:${FIELDSTAR_WASM_OPTIMIZE}> ${_fs_exceptions_flag} ${FIELDSTAR_WASM_FLAGS})
 
 # fieldstar_wasm_target(T...): T gets the wasm flags (build tree only; never part of the export).
 function(fieldstar_wasm_target)
