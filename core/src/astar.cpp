@@ -206,62 +206,111 @@ Status GridSearch::runAStar(std::int64_t budget, EventSink* sink, Algorithm tag,
   return Status::Running;
 }
 
+namespace {
+
+// Lazy Theta*'s arrays, as raw pointers taken once per run() call.
+struct ThetaArrays {
+  std::uint64_t* gs;
+  std::uint32_t* parents;
+  std::uint32_t* heapPos;
+  const std::uint8_t* moves;
+  const SearchGraph* sight;  ///< the line-of-sight graph's bit rows
+  std::uint32_t w;
+  std::uint16_t opened, closed;
+  std::uint64_t diagonalCost;  ///< a diagonal step at Theta*'s (Euclidean) cost [cost units]
+  std::int64_t offset[8];      ///< cell index steps of the moves
+};
+
+// The move bit (grid_search_impl.hpp's order) of the step (dx, dy) in [-1, 1]^2 at index
+// (dy + 1) * 3 + dx + 1; 0 for no step.
+constexpr std::uint8_t kStepBit[9] = {1u << 4, 1u << 2, 1u << 5, 1u << 0, 0, 1u << 1, 1u << 6, 1u << 3, 1u << 7};
+
+/// The parent an expanded cell (cx, cy) keeps: its own, `parent` at row `py`, when in sight (a
+/// single legal move needs no test, its segment only touches free cells), else its best expanded
+/// neighbour ("path 1", which exists: an expanded neighbour generated the cell). Returns the
+/// cell's g; counts the tests.
+FIELDSTAR_HOT_INLINE std::uint64_t settleParent(const ThetaArrays& a, std::uint32_t cur, int cx, int cy, std::uint32_t parent,
+                                                std::uint32_t py, std::uint64_t g, std::int64_t& checks) {
+  if (parent == cur) return g;
+  const int px = int(parent - py * a.w);
+  const int dx = px - cx, dy = int(py) - cy;
+  if (unsigned(dx + 1) <= 2u && unsigned(dy + 1) <= 2u && (a.moves[cur] & kStepBit[(dy + 1) * 3 + dx + 1]) != 0) return g;
+  ++checks;
+  if (a.sight->lineOfSight(px, int(py), cx, cy)) return g;
+  std::uint64_t best = std::numeric_limits<std::uint64_t>::max();
+  std::uint32_t bestParent = parent;
+  for (std::uint32_t mask = a.moves[cur]; mask != 0; mask &= mask - 1) {
+    const int d = __builtin_ctz(mask);
+    const std::uint32_t nb = std::uint32_t(std::int64_t(cur) + a.offset[d]);
+    if (stampOf(a.gs[nb]) != a.closed) continue;
+    const std::uint64_t cand = gOf(a.gs[nb]) + (d < 4 ? kStraight : a.diagonalCost);
+    if (cand < best) best = cand, bestParent = nb;
+  }
+  a.parents[cur] = bestParent;
+  return best;
+}
+
+/// Generates the neighbours of an expanded cell (cx, cy) with its parent `pp`, at row `ppyu`, as
+/// theirs ("path 2"; the line of sight is checked when they are expanded). `heuristic(x, y)` is
+/// h [cost units].
+template <class Open, class HeuristicAt>
+FIELDSTAR_HOT_INLINE void relaxFromParent(const ThetaArrays& a, Open& open, std::uint32_t cur, int cx, int cy, std::uint32_t pp,
+                                          std::uint32_t ppyu, std::uint32_t moveMask, const HeuristicAt& heuristic) {
+  const int ppx = int(pp - ppyu * a.w), ppy = int(ppyu);
+  const std::uint64_t gpp = gOf(a.gs[pp]);
+  for (std::uint32_t mask = a.moves[cur] & moveMask; mask != 0; mask &= mask - 1) {
+    const int d = __builtin_ctz(mask);
+    const std::uint32_t nb = std::uint32_t(std::int64_t(cur) + a.offset[d]);
+    const std::uint64_t word = a.gs[nb];
+    const std::uint16_t st = stampOf(word);
+    if (st == a.closed) continue;
+    const int nx = cx + kMoveDx[d], ny = cy + kMoveDy[d];
+    const int ex = nx - ppx, ey = ny - ppy;
+    if (st == a.opened) {
+      const std::uint64_t gOld = gOf(word);
+      // The distance is at least the longer axis (euclideanCost rounds to no less): most open
+      // neighbours fail on that alone, without the square root.
+      if (gpp + std::uint64_t(std::max(std::abs(ex), std::abs(ey))) * kStraight >= gOld) continue;
+      const std::uint64_t gNew = gpp + euclideanCost(ex, ey);
+      if (gNew >= gOld) continue;
+      a.gs[nb] = packGs(gNew, a.opened);
+      a.parents[nb] = pp;
+      const std::uint64_t hw = open.fAt(a.heapPos[nb]) - gOld;
+      open.siftUp(a.heapPos[nb], gNew + hw, tieOf(hw), nb);
+    } else {
+      const std::uint64_t gNew = gpp + euclideanCost(ex, ey);
+      const std::uint64_t hw = heuristic(nx, ny);
+      a.gs[nb] = packGs(gNew, a.opened);
+      a.parents[nb] = pp;
+      open.push(gNew + hw, tieOf(hw), nb);
+    }
+  }
+}
+
+}  // namespace
+
 template <Heuristic H, bool Report>
 Status GridSearch::runLazyTheta(std::int64_t budget, EventSink* sink, Algorithm tag, ExpansionTest* stopAt) {
   // Lazy Theta* (Nash, Koenig, Tovey 2010): a generated node takes its generator's parent
   // ("path 2") without checking the line of sight; the one check comes when the node is
   // expanded, and if it fails the node falls back to its best expanded neighbour ("path 1").
-  std::uint64_t* gs = records_->gs.data();
-  std::uint32_t* parents = records_->parent.data();
-  std::uint32_t* heapPos = records_->heapPos.data();
-  const std::uint8_t* moves = graph_->moves();
-  const std::uint32_t w = std::uint32_t(width_);
-  const std::int64_t iw = std::int64_t(w);
-  const std::int64_t offset[8] = {-1, 1, -iw, iw, -iw - 1, -iw + 1, iw - 1, iw + 1};
-  const std::uint64_t diagonalCost = euclideanCost(1, 1);
+  const std::int64_t iw = std::int64_t(width_);
+  const ThetaArrays a{records_->gs.data(), records_->parent.data(), records_->heapPos.data(), graph_->moves(), losGraph_,
+                      std::uint32_t(width_), openStamp(), closedStamp(), euclideanCost(1, 1),
+                      {-1, 1, -iw, iw, -iw - 1, -iw + 1, iw - 1, iw + 1}};
   const std::uint32_t moveMask = params_.connectivity == 4 ? 0x0fu : 0xffu;
-  const std::uint16_t opened = openStamp(), closed = closedStamp();
+  auto heuristic = [this](int x, int y) { return heuristicAt<H>(x, y); };
   OpenList open(*this);
   const std::int64_t maxExpansions = params_.maxExpansions;
   for (std::int64_t done = 0; done < budget; ++done) {
     if (open.empty()) return Status::NoPath;
     lastF_ = open.topF();
     const std::uint32_t cur = open.pop();
-    std::uint64_t gcur = gOf(gs[cur]);
-    const std::uint32_t cyu = cur / w;
-    const int cy = int(cyu), cx = int(cur - cyu * w);
-    const std::uint32_t parent = parents[cur];
-    if (parent != cur) {
-      const std::uint32_t pyu = parent / w;
-      const int px = int(parent - pyu * w), py = int(pyu);
-      const int adx = std::abs(px - cx), ady = std::abs(py - cy);
-      // A single legal move needs no test: its segment only touches free cells.
-      bool adjacent = false;
-      if (adx <= 1 && ady <= 1) {
-        for (int d = 0; d < 8; ++d)
-          if (kMoveDx[d] == px - cx && kMoveDy[d] == py - cy) adjacent = (moves[cur] >> d) & 1u;
-      }
-      if (!adjacent) {
-        ++losChecks_;
-        if (!lineOfSight(parent, cur)) {
-          std::uint64_t best = std::numeric_limits<std::uint64_t>::max();
-          std::uint32_t bestParent = parent;
-          std::uint32_t mask = moves[cur];
-          while (mask != 0) {
-            const int d = __builtin_ctz(mask);
-            mask &= mask - 1;
-            const std::uint32_t nb = std::uint32_t(std::int64_t(cur) + offset[d]);
-            if (stampOf(gs[nb]) != closed) continue;
-            const std::uint64_t cand = gOf(gs[nb]) + (d < 4 ? kStraight : diagonalCost);
-            if (cand < best) best = cand, bestParent = nb;
-          }
-          // The node was generated by an expanded neighbour, so one exists.
-          gcur = best;
-          parents[cur] = bestParent;
-        }
-      }
-    }
-    gs[cur] = packGs(gcur, closed);
+    const std::uint32_t cyu = rowOf(cur);
+    const int cy = int(cyu), cx = int(cur - cyu * a.w);
+    const std::uint32_t parent = a.parents[cur], parentRow = rowOf(parent);
+    const std::uint64_t gcur = settleParent(a, cur, cx, cy, parent, parentRow, gOf(a.gs[cur]), losChecks_);
+    a.gs[cur] = packGs(gcur, a.closed);
     ++expansions_;
     if constexpr (Report) {
       Event e;
@@ -278,33 +327,8 @@ Status GridSearch::runLazyTheta(std::int64_t budget, EventSink* sink, Algorithm 
       return Status::Reached;
     }
     if (expansions_ >= maxExpansions) return Status::IterationLimit;
-    const std::uint32_t pp = parents[cur];
-    const std::uint32_t ppyu = pp / w;
-    const int ppx = int(pp - ppyu * w), ppy = int(ppyu);
-    const std::uint64_t gpp = gOf(gs[pp]);
-    std::uint32_t mask = moves[cur] & moveMask;
-    while (mask != 0) {
-      const int d = __builtin_ctz(mask);
-      mask &= mask - 1;
-      const std::uint32_t nb = std::uint32_t(std::int64_t(cur) + offset[d]);
-      const std::uint16_t st = stampOf(gs[nb]);
-      if (st == closed) continue;
-      const int nx = cx + kMoveDx[d], ny = cy + kMoveDy[d];
-      const std::uint64_t gNew = gpp + euclideanCost(nx - ppx, ny - ppy);
-      if (st == opened) {
-        const std::uint64_t gOld = gOf(gs[nb]);
-        if (gNew >= gOld) continue;
-        gs[nb] = packGs(gNew, opened);
-        parents[nb] = pp;
-        const std::uint64_t hw = open.fAt(heapPos[nb]) - gOld;
-        open.siftUp(heapPos[nb], gNew + hw, tieOf(hw), nb);
-      } else {
-        const std::uint64_t hw = heuristicAt<H>(nx, ny);
-        gs[nb] = packGs(gNew, opened);
-        parents[nb] = pp;
-        open.push(gNew + hw, tieOf(hw), nb);
-      }
-    }
+    const std::uint32_t pp = a.parents[cur];  // the parent, or the neighbour it fell back to
+    relaxFromParent(a, open, cur, cx, cy, pp, pp == parent ? parentRow : rowOf(pp), moveMask, heuristic);
   }
   return Status::Running;
 }

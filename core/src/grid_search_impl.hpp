@@ -45,10 +45,11 @@ inline std::uint64_t octileCost(std::uint32_t dx, std::uint32_t dy) {
   return std::uint64_t(hi) * kStraight + std::uint64_t(lo) * (kDiagonal - kStraight);
 }
 
-/// Straight-line distance in cost units (Theta*'s edge cost), rounded.
+/// Straight-line distance in cost units (Theta*'s edge cost), rounded. Converted through a
+/// signed integer (the same value, far below 2^63): x86-64 has no unsigned conversion instruction.
 inline std::uint64_t euclideanCost(int dx, int dy) {
   const double d = std::sqrt(double(dx) * dx + double(dy) * dy);
-  return std::uint64_t(d * double(kStraight) + 0.5);
+  return std::uint64_t(std::int64_t(d * double(kStraight) + 0.5));
 }
 
 }  // namespace fieldstar::search_detail
@@ -66,7 +67,7 @@ FIELDSTAR_HOT_INLINE std::uint64_t GridSearch::heuristicAt(int x, int y) const {
     h = std::uint64_t(dx + dy) * kStraight;
   } else {
     // Rounded down: never above the octile cost, so it stays consistent with the step costs.
-    h = std::uint64_t(std::sqrt(double(dx) * dx + double(dy) * dy) * double(kStraight));
+    h = std::uint64_t(std::int64_t(std::sqrt(double(dx) * dx + double(dy) * dy) * double(kStraight)));
   }
   if (params_.heuristicWeight != 1.0) h = std::uint64_t(double(h) * params_.heuristicWeight);
   return h;

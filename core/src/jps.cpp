@@ -132,41 +132,116 @@ struct JumpView {
       if ((SY > 0 ? scanUp(col, colStride, py) : scanDown(col, colStride, py)) != 0) return k;
     }
   }
+
+  /// The jump from (x, y) in move direction d: the distance to its jump point, or 0. One
+  /// instantiation per direction: no direction tests inside the runs.
+  std::uint32_t jump(int d, int x, int y) const {
+    switch (d) {
+      case 0: return straight<-1, 0>(x, y);
+      case 1: return straight<1, 0>(x, y);
+      case 2: return straight<0, -1>(x, y);
+      case 3: return straight<0, 1>(x, y);
+      case 4: return diagonal<-1, -1>(x, y);
+      case 5: return diagonal<1, -1>(x, y);
+      case 6: return diagonal<-1, 1>(x, y);
+      default: return diagonal<1, 1>(x, y);
+    }
+  }
+
+  bool freeAt(int x, int y) const { return bitAt(rows + std::size_t(y + 1) * rowStride, std::uint32_t(x + 1)); }
+
+  /// Successor directions of (cx, cy) reached from (px, py): the natural ones of the travel
+  /// direction and the forced ones (a neighbour that opens past a blocked cell behind), then
+  /// only the legal moves. Every direction from the start (`fromStart`).
+  std::uint32_t successorDirections(int cx, int cy, int px, int py, bool fromStart) const {
+    std::uint32_t dirs = 0xffu;
+    if (!fromStart) {
+      const int tx = (cx > px) - (cx < px), ty = (cy > py) - (cy < py);
+      if (tx != 0 && ty != 0) {
+        dirs = moveBit(tx, 0) | moveBit(0, ty) | moveBit(tx, ty);
+      } else if (ty == 0) {
+        dirs = moveBit(tx, 0);
+        if (freeAt(cx, cy - 1) && !freeAt(cx - tx, cy - 1)) dirs |= moveBit(0, -1) | moveBit(tx, -1);
+        if (freeAt(cx, cy + 1) && !freeAt(cx - tx, cy + 1)) dirs |= moveBit(0, 1) | moveBit(tx, 1);
+      } else {
+        dirs = moveBit(0, ty);
+        if (freeAt(cx - 1, cy) && !freeAt(cx - 1, cy - ty)) dirs |= moveBit(-1, 0) | moveBit(-1, ty);
+        if (freeAt(cx + 1, cy) && !freeAt(cx + 1, cy - ty)) dirs |= moveBit(1, 0) | moveBit(1, ty);
+      }
+    }
+    return dirs & moves[std::size_t(cy) * width + std::size_t(cx)];
+  }
+
+  /// The goal (gx, gy) seen from (x, y) along a diagonal run then a straight one (the
+  /// octile-shortest way there).
+  bool goalInSight(int x, int y, int gx, int gy) const {
+    const int dx = gx - x, dy = gy - y;
+    const int sx = (dx > 0) - (dx < 0), sy = (dy > 0) - (dy < 0);
+    const int diagonal = std::min(std::abs(dx), std::abs(dy));
+    const std::uint32_t bit = moveBit(sx, sy);
+    for (int i = 0; i < diagonal; ++i) {
+      if ((moves[std::size_t(y) * width + std::size_t(x)] & bit) == 0) return false;
+      x += sx;
+      y += sy;
+    }
+    if (x != gx)
+      return freeRun(rows + std::size_t(y + 1) * rowStride, std::uint32_t(x + 1), sx > 0) >= std::uint32_t(std::abs(gx - x));
+    if (y != gy)
+      return freeRun(cols + std::size_t(x + 1) * colStride, std::uint32_t(y + 1), sy > 0) >= std::uint32_t(std::abs(gy - y));
+    return true;
+  }
 };
+
+/// JPS's arrays, as raw pointers taken once per run() call.
+struct JumpRecords {
+  std::uint64_t* gs;
+  std::uint32_t* parents;
+  std::uint32_t* heapPos;
+  std::uint16_t opened, closed;
+};
+
+/// Jumps from the expanded cell (cx, cy) in each direction of `dirs` and relaxes the jump points
+/// found. `heuristic(x, y)` is the octile h [cost units].
+template <class Open, class HeuristicAt>
+FIELDSTAR_HOT_INLINE void relaxJumps(const JumpView& view, const JumpRecords& r, Open& open, std::uint32_t cur, int cx,
+                                     int cy, std::uint64_t gcur, std::uint32_t dirs, const HeuristicAt& heuristic) {
+  while (dirs != 0) {
+    const int d = __builtin_ctz(dirs);
+    dirs &= dirs - 1;
+    const std::uint32_t k = view.jump(d, cx, cy);
+    if (k == 0) continue;
+    const int jx = cx + int(k) * kMoveDx[d], jy = cy + int(k) * kMoveDy[d];
+    const std::uint32_t nb = std::uint32_t(jy) * view.width + std::uint32_t(jx);
+    const std::uint64_t word = r.gs[nb];
+    const std::uint16_t st = stampOf(word);
+    if (st == r.closed) continue;
+    const std::uint64_t gNew = gcur + std::uint64_t(k) * (d < 4 ? kStraight : kDiagonal);
+    if (st == r.opened) {
+      const std::uint64_t gOld = gOf(word);
+      if (gNew >= gOld) continue;
+      r.gs[nb] = packGs(gNew, r.opened);
+      r.parents[nb] = cur;
+      const std::uint64_t hw = open.fAt(r.heapPos[nb]) - gOld;
+      open.siftUp(r.heapPos[nb], gNew + hw, tieOf(hw), nb);
+    } else {
+      const std::uint64_t hw = heuristic(jx, jy);
+      r.gs[nb] = packGs(gNew, r.opened);
+      r.parents[nb] = cur;
+      open.push(gNew + hw, tieOf(hw), nb);
+    }
+  }
+}
 
 }  // namespace
 
 template <bool Report>
 Status GridSearch::runJumpPoint(std::int64_t budget, EventSink* sink, Algorithm tag, ExpansionTest* stopAt) {
-  std::uint64_t* gs = records_->gs.data();
-  std::uint32_t* parents = records_->parent.data();
-  std::uint32_t* heapPos = records_->heapPos.data();
-  const std::uint8_t* moves = graph_->moves();
   const std::uint32_t w = std::uint32_t(width_);
-  const std::uint64_t* rows = graph_->rowBits();
-  const std::uint64_t* cols = graph_->colBits();
-  const std::size_t rs = graph_->rowStride(), cs = graph_->colStride();
-  const std::uint16_t opened = openStamp(), closed = closedStamp();
+  const JumpRecords r{records_->gs.data(), records_->parent.data(), records_->heapPos.data(), openStamp(), closedStamp()};
+  const JumpView view{graph_->rowBits(), graph_->colBits(), graph_->rowStride(), graph_->colStride(), graph_->moves(), w};
   const std::int64_t maxExpansions = params_.maxExpansions;
+  auto heuristic = [this](int x, int y) { return heuristicAt<Heuristic::Octile>(x, y); };
   OpenList open(*this);
-  auto freeAt = [&](int x, int y) { return bitAt(rows + std::size_t(y + 1) * rs, std::uint32_t(x + 1)); };
-  const JumpView view{rows, cols, rs, cs, moves, w};
-  // The goal seen along a diagonal run then a straight one (the octile-shortest way there).
-  auto goalInSight = [&](int x, int y) {
-    const int dx = goalX_ - x, dy = goalY_ - y;
-    const int sx = (dx > 0) - (dx < 0), sy = (dy > 0) - (dy < 0);
-    const int diagonal = std::min(std::abs(dx), std::abs(dy));
-    const std::uint32_t bit = moveBit(sx, sy);
-    for (int i = 0; i < diagonal; ++i) {
-      if ((moves[std::size_t(y) * w + std::size_t(x)] & bit) == 0) return false;
-      x += sx;
-      y += sy;
-    }
-    if (x != goalX_) return freeRun(rows + std::size_t(y + 1) * rs, std::uint32_t(x + 1), sx > 0) >= std::uint32_t(std::abs(goalX_ - x));
-    if (y != goalY_) return freeRun(cols + std::size_t(x + 1) * cs, std::uint32_t(y + 1), sy > 0) >= std::uint32_t(std::abs(goalY_ - y));
-    return true;
-  };
-
   for (std::int64_t done = 0; done < budget; ++done) {
     if (open.empty()) return Status::NoPath;
     lastF_ = open.topF();
@@ -175,8 +250,8 @@ Status GridSearch::runJumpPoint(std::int64_t budget, EventSink* sink, Algorithm 
       found_ = true;
       return Status::Reached;
     }
-    const std::uint64_t gcur = gOf(gs[cur]);
-    gs[cur] = packGs(gcur, closed);
+    const std::uint64_t gcur = gOf(r.gs[cur]);
+    r.gs[cur] = packGs(gcur, r.closed);
     ++expansions_;
     jumpTrail_.push_back(cur);
     const int cy = int(cur / w), cx = int(cur - std::uint32_t(cy) * w);
@@ -193,72 +268,19 @@ Status GridSearch::runJumpPoint(std::int64_t budget, EventSink* sink, Algorithm 
       reachedCell_ = cur;
       return Status::Reached;
     }
-    // Successor directions: the natural ones of the travel direction and the forced ones (a
-    // neighbour that opens past a blocked cell behind), then only the legal moves.
-    std::uint32_t dirs = 0xffu;
-    const std::uint32_t parent = parents[cur];
-    if (parent != cur) {
-      const int py = int(parent / w), px = int(parent - std::uint32_t(py) * w);
-      const int tx = (cx > px) - (cx < px), ty = (cy > py) - (cy < py);
-      if (tx != 0 && ty != 0) {
-        dirs = moveBit(tx, 0) | moveBit(0, ty) | moveBit(tx, ty);
-      } else if (ty == 0) {
-        dirs = moveBit(tx, 0);
-        if (freeAt(cx, cy - 1) && !freeAt(cx - tx, cy - 1)) dirs |= moveBit(0, -1) | moveBit(tx, -1);
-        if (freeAt(cx, cy + 1) && !freeAt(cx - tx, cy + 1)) dirs |= moveBit(0, 1) | moveBit(tx, 1);
-      } else {
-        dirs = moveBit(0, ty);
-        if (freeAt(cx - 1, cy) && !freeAt(cx - 1, cy - ty)) dirs |= moveBit(-1, 0) | moveBit(-1, ty);
-        if (freeAt(cx + 1, cy) && !freeAt(cx + 1, cy - ty)) dirs |= moveBit(1, 0) | moveBit(1, ty);
-      }
-    }
-    dirs &= moves[cur];
+    const std::uint32_t parent = r.parents[cur];
+    const int py = int(parent / w), px = int(parent - std::uint32_t(py) * w);
+    const std::uint32_t dirs = view.successorDirections(cx, cy, px, py, parent == cur);
     // The goal in a successor direction and in sight: the run to it is an octile-shortest path
     // from here, and its cost is exactly the f of this node, the smallest on the open list.
-    {
-      const int dx = goalX_ - cx, dy = goalY_ - cy;
-      if ((dirs & moveBit((dx > 0) - (dx < 0), (dy > 0) - (dy < 0))) != 0 && goalInSight(cx, cy)) {
-        gs[goalCell_] = packGs(gcur + octileCost(std::uint32_t(std::abs(dx)), std::uint32_t(std::abs(dy))), opened);
-        parents[goalCell_] = cur;
-        found_ = true;
-        return Status::Reached;
-      }
+    const int dx = goalX_ - cx, dy = goalY_ - cy;
+    if ((dirs & moveBit((dx > 0) - (dx < 0), (dy > 0) - (dy < 0))) != 0 && view.goalInSight(cx, cy, goalX_, goalY_)) {
+      r.gs[goalCell_] = packGs(gcur + octileCost(std::uint32_t(std::abs(dx)), std::uint32_t(std::abs(dy))), r.opened);
+      r.parents[goalCell_] = cur;
+      found_ = true;
+      return Status::Reached;
     }
-    while (dirs != 0) {
-      const int d = __builtin_ctz(dirs);
-      dirs &= dirs - 1;
-      std::uint32_t k = 0;
-      switch (d) {  // one instantiation per direction: no direction tests inside the runs
-        case 0: k = view.straight<-1, 0>(cx, cy); break;
-        case 1: k = view.straight<1, 0>(cx, cy); break;
-        case 2: k = view.straight<0, -1>(cx, cy); break;
-        case 3: k = view.straight<0, 1>(cx, cy); break;
-        case 4: k = view.diagonal<-1, -1>(cx, cy); break;
-        case 5: k = view.diagonal<1, -1>(cx, cy); break;
-        case 6: k = view.diagonal<-1, 1>(cx, cy); break;
-        default: k = view.diagonal<1, 1>(cx, cy); break;
-      }
-      if (k == 0) continue;
-      const int jx = cx + int(k) * kMoveDx[d], jy = cy + int(k) * kMoveDy[d];
-      const std::uint32_t nb = std::uint32_t(jy) * w + std::uint32_t(jx);
-      const std::uint64_t word = gs[nb];
-      const std::uint16_t st = stampOf(word);
-      if (st == closed) continue;
-      const std::uint64_t gNew = gcur + std::uint64_t(k) * (d < 4 ? kStraight : kDiagonal);
-      if (st == opened) {
-        const std::uint64_t gOld = gOf(word);
-        if (gNew >= gOld) continue;
-        gs[nb] = packGs(gNew, opened);
-        parents[nb] = cur;
-        const std::uint64_t hw = open.fAt(heapPos[nb]) - gOld;
-        open.siftUp(heapPos[nb], gNew + hw, tieOf(hw), nb);
-      } else {
-        const std::uint64_t hw = heuristicAt<Heuristic::Octile>(jx, jy);
-        gs[nb] = packGs(gNew, opened);
-        parents[nb] = cur;
-        open.push(gNew + hw, tieOf(hw), nb);
-      }
-    }
+    relaxJumps(view, r, open, cur, cx, cy, gcur, dirs, heuristic);
     if (expansions_ >= maxExpansions) return Status::IterationLimit;
     if (stopAt != nullptr && stopAt->pause()) return Status::Running;
   }

@@ -97,22 +97,46 @@ inline bool allSet(const std::uint64_t* row, std::uint32_t lo, std::uint32_t hi)
   return (row[whi] & last) == last;
 }
 
-/// floor(n / d) for d > 0, kept up to date while n grows by a fixed step (no division per row).
-struct SteppedFloor {
-  std::int64_t q, r;    // n = q d + r, 0 <= r < d
-  std::int64_t d, sq, sr;  // the step = sq d + sr, 0 <= sr < d
-  SteppedFloor(std::int64_t n, std::int64_t divisor, std::int64_t step) : d(divisor) {
-    q = n / d, r = n % d;
-    if (r < 0) r += d, --q;
-    sq = step / d, sr = step % d;
-    if (sr < 0) sr += d, --sq;
-  }
+/// allSet for the short runs of a line-of-sight walk: up to 57 bits from one unaligned 64-bit
+/// load (every row has a guard word after it), no loop and no word-boundary branch.
+inline bool runSet(const std::uint64_t* row, std::uint32_t lo, std::uint32_t hi) {
+  const std::uint32_t n = hi - lo + 1;
+  if (n > 57) return allSet(row, lo, hi);
+  std::uint64_t v;
+  std::memcpy(&v, reinterpret_cast<const unsigned char*>(row) + (lo >> 3), sizeof v);
+  const std::uint64_t mask = ~std::uint64_t(0) >> (64 - n);
+  return ((v >> (lo & 7)) & mask) == mask;
+}
+
+/// floor((X + dy) / D) (walkRows' upper column bound) at the half-row lines X(2j + 1), j = y0,
+/// y0 + 1, ...: q with remainder r; X grows by 2 dx = sq D + stepR from one line to the next.
+struct HalfRowBound {
+  std::int64_t q, r, sq, stepR, d;
   void advance() {
     q += sq;
-    r += sr;
+    r += stepR;
     if (r >= d) r -= d, ++q;
   }
 };
+
+/// walkRows' rows in padded columns, for a segment toward higher x (Rightward) or lower x: in
+/// each row from where the segment enters it to where it leaves; `rowCount` rows, then the last
+/// row up to the end column `x1p`. The lower bound where it leaves is hi.q less one when hi.r is 0.
+template <bool Rightward>
+bool walkRowRuns(const std::uint64_t* row, std::size_t stride, HalfRowBound hi, std::int64_t x0p, std::int64_t x1p,
+                 int rowCount) {
+  std::int64_t entered = x0p;
+  for (int k = 0; k < rowCount; ++k, row += stride) {
+    const std::int64_t leaveLo = hi.q - (hi.r == 0), leaveHi = hi.q;
+    hi.advance();
+    if (!(Rightward ? runSet(row, std::uint32_t(entered), std::uint32_t(leaveHi))
+                    : runSet(row, std::uint32_t(leaveLo), std::uint32_t(entered))))
+      return false;
+    entered = Rightward ? leaveLo : leaveHi;
+  }
+  return Rightward ? runSet(row, std::uint32_t(entered), std::uint32_t(x1p))
+                   : runSet(row, std::uint32_t(x1p), std::uint32_t(entered));
+}
 
 /// The closed cells a segment between cell centres touches, walked row by row: (x0, y0) ->
 /// (x1, y1) with 0 < y1 - y0 <= |x1 - x0|. In row j the segment spans y in [j - 1/2, j + 1/2]
@@ -120,27 +144,18 @@ struct SteppedFloor {
 /// between X(2j - 1) and X(2j + 1) with X(Y2) = D x0 + (Y2 - 2 y0) dx, and it touches the columns
 /// from ceil((Xlo - dy) / D) to floor((Xhi + dy) / D). `rows` is the padded bit rows (or columns).
 bool walkRows(const std::uint64_t* rows, std::size_t stride, int x0, int y0, int x1, int y1) {
-  const std::int64_t dx = x1 - x0, dy = y1 - y0, d = 2 * dy;
-  const std::int64_t start = d * x0;
-  // Floors of (X + dy) / D (upper column bound) and (X + dy - 1) / D (lower: the ceiling of
-  // (X - dy) / D), at the half-row lines X(2j + 1), j = y0, y0 + 1, ...
-  SteppedFloor hiAt(start + dx + dy, d, 2 * dx);
-  SteppedFloor loAt(start + dx + dy - 1, d, 2 * dx);
-  std::int64_t prevLo = x0, prevHi = x0;  // the start point's own column
-  for (int j = y0; j <= y1; ++j) {
-    std::int64_t nextLo, nextHi;  // the bounds from where the segment leaves row j
-    if (j == y1) {
-      nextLo = nextHi = x1;
-    } else {
-      nextLo = loAt.q, nextHi = hiAt.q;
-      loAt.advance();
-      hiAt.advance();
-    }
-    const std::int64_t lo = dx >= 0 ? prevLo : nextLo, hi = dx >= 0 ? nextHi : prevHi;
-    if (!allSet(rows + std::size_t(j + 1) * stride, std::uint32_t(lo + 1), std::uint32_t(hi + 1))) return false;
-    prevLo = nextLo, prevHi = nextHi;
-  }
-  return true;
+  const std::int32_t dx = x1 - x0, dy = y1 - y0;
+  // The one division: dx = sq dy + sr with 0 <= sr < dy, so 2 dx = sq D + 2 sr.
+  std::int32_t sq = dx / dy, sr = dx % dy;
+  if (sr < 0) sr += dy, --sq;
+  // At X(2 y0 + 1) = D x0 + dx the bound is x0 + q with dx + dy = (sq + 1) dy + sr = q D + r:
+  // q = floor((sq + 1) / 2), r = sr plus dy when sq + 1 is odd. Padded columns: one more.
+  const std::int64_t sq1 = std::int64_t(sq) + 1;
+  const HalfRowBound hi{x0 + 1 + (sq1 >= 0 ? sq1 / 2 : -((1 - sq1) / 2)), (sq1 & 1) * std::int64_t(dy) + sr, sq,
+                        2 * std::int64_t(sr), 2 * std::int64_t(dy)};
+  const std::uint64_t* row = rows + std::size_t(y0 + 1) * stride;
+  return dx >= 0 ? walkRowRuns<true>(row, stride, hi, x0 + 1, x1 + 1, dy)
+                 : walkRowRuns<false>(row, stride, hi, x0 + 1, x1 + 1, dy);
 }
 
 }  // namespace
