@@ -1,6 +1,8 @@
 // fieldstar: the parameter table, and the validation and defaults derived from it.
 #include "fieldstar/params.hpp"
 
+#include "fieldstar/parse.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -316,10 +318,9 @@ void setParameterText(PlannerConfig& config, std::string_view name, std::string_
     else if (p.kind == K::Bool && (text == "1" || text == "0")) value = text == "1" ? 1.0 : 0.0;
     else refuse(p, shown, p.kind == K::Bool ? "must be true or false" : "must be " + choiceList(p));
   } else {
-    const std::string s(text);
-    char* end = nullptr;
-    value = s.empty() || std::isspace(static_cast<unsigned char>(s.front())) ? 0.0 : std::strtod(s.c_str(), &end);
-    if (s.empty() || end != s.c_str() + s.size()) refuse(p, shown, "is not a number");
+    const std::optional<double> number = parseStrictNumber(text);
+    if (!number) refuse(p, shown, "is not a number");
+    value = *number;
   }
   check(p, value, shown);
   p.set(config, value);

@@ -1,7 +1,7 @@
 add_executable(fieldstar_core_tests
   main.cpp test_grid_field.cpp test_astar.cpp test_jps.cpp test_apf.cpp test_fusion.cpp test_escape.cpp test_io.cpp test_simulation.cpp test_clearance.cpp
   test_incremental.cpp
-  test_costs.cpp test_search_space.cpp test_threads.cpp png_writer.cpp)
+  test_costs.cpp test_search_space.cpp test_threads.cpp test_parse.cpp png_writer.cpp)
 set_source_files_properties(png_writer.cpp PROPERTIES COMPILE_OPTIONS "-w")
 target_link_libraries(fieldstar_core_tests PRIVATE fieldstar::core fieldstar::io fieldstar::assets Catch2::Catch2
                       Threads::Threads fieldstar_warnings)

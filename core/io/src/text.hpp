@@ -2,6 +2,7 @@
 #pragma once
 
 #include "fieldstar/io/read_error.hpp"
+#include "fieldstar/parse.hpp"
 
 #include <algorithm>
 #include <array>
@@ -104,11 +105,9 @@ inline std::optional<long long> parseInteger(std::string_view s) {
 
 /// The whole string as a finite decimal number, or nullopt.
 inline std::optional<double> parseNumber(std::string_view s) {
-  if (s.empty() || s.size() > 64) return std::nullopt;
-  const std::string copy(s);
-  char* end = nullptr;
-  const double v = std::strtod(copy.c_str(), &end);
-  if (end != copy.c_str() + copy.size() || !std::isfinite(v)) return std::nullopt;
+  if (s.size() > 64) return std::nullopt;
+  const std::optional<double> v = parseStrictNumber(s);
+  if (!v || !std::isfinite(*v)) return std::nullopt;
   return v;
 }
 

@@ -1,6 +1,8 @@
 // fieldstar CLI: shared helpers.
 #include "common.hpp"
 
+#include "fieldstar/parse.hpp"
+
 #include <unistd.h>
 
 #include <cerrno>
@@ -13,23 +15,9 @@
 namespace fieldstar::cli {
 
 Cell parseCellFlag(const std::string& flag, const std::string& value) {
-  const auto comma = value.find(',');
-  auto parseInt = [&](const std::string& part, int& out) {
-    if (part.empty()) return false;
-    std::size_t i = (part[0] == '-' || part[0] == '+') ? 1 : 0;
-    if (i == part.size()) return false;
-    for (std::size_t k = i; k < part.size(); ++k)
-      if (part[k] < '0' || part[k] > '9') return false;
-    errno = 0;
-    const long v = std::strtol(part.c_str(), nullptr, 10);
-    if (errno == ERANGE || v < -1000000000L || v > 1000000000L) return false;
-    out = int(v);
-    return true;
-  };
-  Cell c;
-  if (comma == std::string::npos || !parseInt(value.substr(0, comma), c.x) || !parseInt(value.substr(comma + 1), c.y))
-    throw UsageError(flag + " '" + value + "': expected X,Y with integer cell coordinates (x = column, y = row)");
-  return c;
+  const std::optional<Cell> c = parseCellPair(value);
+  if (!c) throw UsageError(flag + " '" + value + "': expected X,Y with integer cell coordinates (x = column, y = row)");
+  return *c;
 }
 
 int exitCodeFor(Status s) {

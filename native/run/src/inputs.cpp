@@ -4,6 +4,7 @@
 #include "fieldstar/assets.hpp"
 #include "fieldstar/io/costmap.hpp"
 #include "fieldstar/io/files.hpp"
+#include "fieldstar/parse.hpp"
 
 #include <sys/stat.h>
 
@@ -87,13 +88,9 @@ std::string oneLine(std::string s) {
 }
 
 bool parseDouble(const std::string& text, double& out) {
-  if (text.empty() || std::isspace(static_cast<unsigned char>(text.front()))) return false;
-  const char* begin = text.c_str();
-  char* end = nullptr;
-  errno = 0;
-  const double v = std::strtod(begin, &end);
-  if (end != begin + text.size()) return false;
-  out = v;  // overflow gives +-inf (refused later as not finite), underflow a denormal or 0
+  const std::optional<double> v = parseStrictNumber(text);
+  if (!v) return false;
+  out = *v;  // overflow gives +-inf (refused later as not finite), underflow a denormal or 0
   return true;
 }
 
