@@ -68,118 +68,140 @@ Cell point(const Context& cx, const json& root, const std::string& key) {
               clampToInt(double(integer(cx, v[1], key, key + "[1]", -(1LL << 30), 1LL << 30)))};
 }
 
-OccupancyGrid buildMap(const Context& cx, const json& map, const Resolver& resolve, const ReadLimits& limits) {
-  if (!map.is_object()) cx.fail("map", "map: " + shortDump(map) + " is not an object");
-  auto sizeOf = [&](const char* key) {
-    if (!map.contains(key)) cx.fail("map", std::string("map: missing \"") + key + "\"");
-    return clampToInt(double(integer(cx, map[key], key, std::string("map.") + key, 1, limits.maxDimension)));
-  };
-  // Per side, cells and memory budget, before the grid is allocated.
-  auto checkCells = [&](long long w, long long h) {
-    if (const std::string problem = detail::gridSizeProblem(limits, w, h, "map"); !problem.empty()) cx.fail("map", problem);
-  };
-  // The generators' own range errors (std::invalid_argument) name the file too.
-  auto generated = [&](const char* key, auto&& make) -> OccupancyGrid {
-    try {
-      return make();
-    } catch (const std::invalid_argument& e) {
-      cx.fail(key, std::string("map: ") + e.what());
-    }
-  };
-  if (map.contains("file")) {
-    if (!map["file"].is_string()) cx.fail("file", "map.file: " + shortDump(map["file"]) + " is not a string");
-    const std::string path = map["file"].get<std::string>();
-    std::optional<std::string> content;
-    try {
-      if (resolve) content = resolve(path);
-    } catch (const ReadError& e) {  // e.g. "maps/x.map: is a directory"
-      cx.fail("file", std::string("map.file: ") + e.what());
-    }
-    if (!content) cx.fail("file", "map.file: cannot read '" + path + "'");
-    return parseMapFile(*content, path, limits);
+/// map.width or map.height: an integer from 1 to the reader's largest side.
+int mapSide(const Context& cx, const json& map, const char* key, const ReadLimits& limits) {
+  if (!map.contains(key)) cx.fail("map", std::string("map: missing \"") + key + "\"");
+  return clampToInt(double(integer(cx, map[key], key, std::string("map.") + key, 1, limits.maxDimension)));
+}
+
+/// Per side, cells and memory budget, before the grid is allocated.
+void checkMapCells(const Context& cx, const ReadLimits& limits, long long w, long long h) {
+  if (const std::string problem = detail::gridSizeProblem(limits, w, h, "map"); !problem.empty()) cx.fail("map", problem);
+}
+
+/// Runs a generator; its own range errors (std::invalid_argument) name the file too.
+template <class Make>
+OccupancyGrid generated(const Context& cx, const char* key, Make&& make) {
+  try {
+    return make();
+  } catch (const std::invalid_argument& e) {
+    cx.fail(key, std::string("map: ") + e.what());
   }
-  if (map.contains("generator")) {
-    const std::string gen = map["generator"].is_string() ? map["generator"].get<std::string>() : "";
-    const auto seed = std::uint64_t(map.contains("seed") ? integer(cx, map["seed"], "seed", "map.seed", 0, 1LL << 53) : 1);
-    if (gen == "random") {
-      const int w = sizeOf("width"), h = sizeOf("height");
-      checkCells(w, h);
-      const double density = map.contains("density") ? number(cx, map["density"], "density", "map.density") : 0.2;
-      if (density < 0 || density > 1) cx.fail("density", "map.density: " + std::to_string(density) + " must be in [0, 1]");
-      OccupancyGrid g = generated("generator", [&] { return randomClutter(w, h, density, seed); });
-      // "clear" areas keep the start and goal surroundings open.
-      if (map.contains("clear"))
-        for (const json& c : map["clear"]) {
-          if (!c.is_array() || c.size() != 3) cx.fail("clear", "map.clear: " + shortDump(c) + " is not [cx, cy, r]");
-          g.fillCircle(number(cx, c[0], "clear", "map.clear"), number(cx, c[1], "clear", "map.clear"),
-                       number(cx, c[2], "clear", "map.clear"), false);
-        }
-      return g;
-    }
-    if (gen == "maze") {
-      auto get = [&](const char* k, long long def) {
-        return clampToInt(double(map.contains(k) ? integer(cx, map[k], k, std::string("map.") + k, 1, 4096) : def));
-      };
-      const int cols = get("cols", 10), rows = get("rows", 10), corridor = get("corridor", 4), wall = get("wall", 2);
-      const MazeSize size = mazeSize(cols, rows, corridor, wall);
-      checkCells(size.width, size.height);
-      return generated("generator", [&] { return maze(cols, rows, corridor, wall, seed); });
-    }
-    cx.fail("generator", "map.generator: " + shortDump(map["generator"]) + " is not \"random\" or \"maze\"");
+}
+
+/// "file": a Moving AI .map or a PGM, read through `resolve`.
+OccupancyGrid mapFromFile(const Context& cx, const json& map, const Resolver& resolve, const ReadLimits& limits) {
+  if (!map["file"].is_string()) cx.fail("file", "map.file: " + shortDump(map["file"]) + " is not a string");
+  const std::string path = map["file"].get<std::string>();
+  std::optional<std::string> content;
+  try {
+    if (resolve) content = resolve(path);
+  } catch (const ReadError& e) {  // e.g. "maps/x.map: is a directory"
+    cx.fail("file", std::string("map.file: ") + e.what());
   }
-  if (map.contains("rows")) {
-    const json& rows = map["rows"];
-    if (!rows.is_array() || rows.empty()) cx.fail("rows", "map.rows: not a non-empty array of strings");
-    std::string text = "type octile\nheight " + std::to_string(rows.size()) + "\nwidth ";
-    std::string body;
-    std::size_t width = 0;
-    for (std::size_t i = 0; i < rows.size(); ++i) {
-      if (!rows[i].is_string()) cx.fail("rows", "map.rows[" + std::to_string(i) + "]: " + shortDump(rows[i]) + " is not a string");
-      const std::string r = rows[i].get<std::string>();
-      if (i == 0) width = r.size();
-      body += r + "\n";
-    }
-    text += std::to_string(width) + "\nmap\n" + body;
-    try {
-      return parseMovingAiMap(text, cx.source + " (map.rows)", limits);
-    } catch (const ReadError& e) {
-      cx.fail("rows", std::string("map.rows: ") + e.what());
-    }
+  if (!content) cx.fail("file", "map.file: cannot read '" + path + "'");
+  return parseMapFile(*content, path, limits);
+}
+
+/// "generator": "random" (clutter of map.density, with "clear" circles kept open) or "maze".
+OccupancyGrid generatedMap(const Context& cx, const json& map, const ReadLimits& limits) {
+  const std::string gen = map["generator"].is_string() ? map["generator"].get<std::string>() : "";
+  const auto seed = std::uint64_t(map.contains("seed") ? integer(cx, map["seed"], "seed", "map.seed", 0, 1LL << 53) : 1);
+  if (gen == "random") {
+    const int w = mapSide(cx, map, "width", limits), h = mapSide(cx, map, "height", limits);
+    checkMapCells(cx, limits, w, h);
+    const double density = map.contains("density") ? number(cx, map["density"], "density", "map.density") : 0.2;
+    if (density < 0 || density > 1) cx.fail("density", "map.density: " + std::to_string(density) + " must be in [0, 1]");
+    OccupancyGrid g = generated(cx, "generator", [&] { return randomClutter(w, h, density, seed); });
+    // "clear" areas keep the start and goal surroundings open.
+    if (map.contains("clear"))
+      for (const json& c : map["clear"]) {
+        if (!c.is_array() || c.size() != 3) cx.fail("clear", "map.clear: " + shortDump(c) + " is not [cx, cy, r]");
+        g.fillCircle(number(cx, c[0], "clear", "map.clear"), number(cx, c[1], "clear", "map.clear"),
+                     number(cx, c[2], "clear", "map.clear"), false);
+      }
+    return g;
   }
-  const int w = sizeOf("width"), h = sizeOf("height");
-  checkCells(w, h);
+  if (gen == "maze") {
+    auto get = [&](const char* k, long long def) {
+      return clampToInt(double(map.contains(k) ? integer(cx, map[k], k, std::string("map.") + k, 1, 4096) : def));
+    };
+    const int cols = get("cols", 10), rows = get("rows", 10), corridor = get("corridor", 4), wall = get("wall", 2);
+    const MazeSize size = mazeSize(cols, rows, corridor, wall);
+    checkMapCells(cx, limits, size.width, size.height);
+    return generated(cx, "generator", [&] { return maze(cols, rows, corridor, wall, seed); });
+  }
+  cx.fail("generator", "map.generator: " + shortDump(map["generator"]) + " is not \"random\" or \"maze\"");
+}
+
+/// "rows": the map drawn as strings in Moving AI characters, one per row.
+OccupancyGrid mapFromRows(const Context& cx, const json& map, const ReadLimits& limits) {
+  const json& rows = map["rows"];
+  if (!rows.is_array() || rows.empty()) cx.fail("rows", "map.rows: not a non-empty array of strings");
+  std::string text = "type octile\nheight " + std::to_string(rows.size()) + "\nwidth ";
+  std::string body;
+  std::size_t width = 0;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    if (!rows[i].is_string()) cx.fail("rows", "map.rows[" + std::to_string(i) + "]: " + shortDump(rows[i]) + " is not a string");
+    const std::string r = rows[i].get<std::string>();
+    if (i == 0) width = r.size();
+    body += r + "\n";
+  }
+  text += std::to_string(width) + "\nmap\n" + body;
+  try {
+    return parseMovingAiMap(text, cx.source + " (map.rows)", limits);
+  } catch (const ReadError& e) {
+    cx.fail("rows", std::string("map.rows: ") + e.what());
+  }
+}
+
+/// Draws map.obstacles[i] (a rect, circle or segment; "clear": true carves it free) into `g`.
+void drawObstacle(const Context& cx, OccupancyGrid& g, const json& o, std::size_t i) {
+  const int w = g.width(), h = g.height();
+  const std::string path = "map.obstacles[" + std::to_string(i) + "]";
+  auto nums = [&](const char* kind, std::size_t n) {
+    const json& a = o[kind];
+    if (!a.is_array() || a.size() != n)
+      cx.fail(kind, path + "." + kind + ": " + shortDump(a) + " needs " + std::to_string(n) + " numbers");
+    std::vector<double> v;
+    for (std::size_t k = 0; k < n; ++k) v.push_back(number(cx, a[k], kind, path + "." + kind));
+    return v;
+  };
+  const bool clear = o.contains("clear") && o["clear"].is_boolean() && o["clear"].get<bool>();
+  if (o.contains("rect")) {
+    const auto v = nums("rect", 4);
+    // Corners far outside the map are clamped to just outside it: the same cells, no UB.
+    g.fillRect(clampToInt(v[0], -1, w), clampToInt(v[1], -1, h), clampToInt(v[2], -1, w), clampToInt(v[3], -1, h), !clear);
+  } else if (o.contains("circle")) {
+    const auto v = nums("circle", 3);
+    g.fillCircle(v[0], v[1], v[2], !clear);
+  } else if (o.contains("segment")) {
+    const auto v = nums("segment", 5);
+    g.fillSegment(Vec2(v[0], v[1]), Vec2(v[2], v[3]), v[4], !clear);
+  } else {
+    cx.fail("obstacles", path + ": " + shortDump(o) + " is not a rect, circle or segment");
+  }
+}
+
+/// map.width x map.height free cells with map.obstacles drawn in.
+OccupancyGrid mapFromShapes(const Context& cx, const json& map, const ReadLimits& limits) {
+  const int w = mapSide(cx, map, "width", limits), h = mapSide(cx, map, "height", limits);
+  checkMapCells(cx, limits, w, h);
   OccupancyGrid g(w, h);
   if (map.contains("obstacles")) {
     const json& obs = map["obstacles"];
     if (!obs.is_array()) cx.fail("obstacles", "map.obstacles: not an array");
-    for (std::size_t i = 0; i < obs.size(); ++i) {
-      const json& o = obs[i];
-      const std::string path = "map.obstacles[" + std::to_string(i) + "]";
-      auto nums = [&](const char* kind, std::size_t n) {
-        const json& a = o[kind];
-        if (!a.is_array() || a.size() != n)
-          cx.fail(kind, path + "." + kind + ": " + shortDump(a) + " needs " + std::to_string(n) + " numbers");
-        std::vector<double> v;
-        for (std::size_t k = 0; k < n; ++k) v.push_back(number(cx, a[k], kind, path + "." + kind));
-        return v;
-      };
-      const bool clear = o.contains("clear") && o["clear"].is_boolean() && o["clear"].get<bool>();
-      if (o.contains("rect")) {
-        const auto v = nums("rect", 4);
-        // Corners far outside the map are clamped to just outside it: the same cells, no UB.
-        g.fillRect(clampToInt(v[0], -1, w), clampToInt(v[1], -1, h), clampToInt(v[2], -1, w), clampToInt(v[3], -1, h), !clear);
-      } else if (o.contains("circle")) {
-        const auto v = nums("circle", 3);
-        g.fillCircle(v[0], v[1], v[2], !clear);
-      } else if (o.contains("segment")) {
-        const auto v = nums("segment", 5);
-        g.fillSegment(Vec2(v[0], v[1]), Vec2(v[2], v[3]), v[4], !clear);
-      } else {
-        cx.fail("obstacles", path + ": " + shortDump(o) + " is not a rect, circle or segment");
-      }
-    }
+    for (std::size_t i = 0; i < obs.size(); ++i) drawObstacle(cx, g, obs[i], i);
   }
   return g;
+}
+
+OccupancyGrid buildMap(const Context& cx, const json& map, const Resolver& resolve, const ReadLimits& limits) {
+  if (!map.is_object()) cx.fail("map", "map: " + shortDump(map) + " is not an object");
+  if (map.contains("file")) return mapFromFile(cx, map, resolve, limits);
+  if (map.contains("generator")) return generatedMap(cx, map, limits);
+  if (map.contains("rows")) return mapFromRows(cx, map, limits);
+  return mapFromShapes(cx, map, limits);
 }
 
 // Coordinates of moving obstacles: finite and within this of the origin [cells].

@@ -155,17 +155,20 @@ std::string xmlEscape(const std::string& s) {
   return out;
 }
 
-std::string renderSvg(const SvgScene& s) {
-  const OccupancyGrid& grid = *s.grid;
-  const PlanResult& r = *s.result;
-  Layout L;
-  L.width = grid.width();
-  L.height = grid.height();
-  L.scale = kMapPixels / double(std::max(L.width, L.height));
+namespace {
 
-  // --- Heat map: log10(1 + U) of the total potential at every free cell centre.
+/// The heat map's pixels: log10(1 + U) of the total potential at every free cell centre, one pixel
+/// per `sub` x `sub` cells (sub > 1 only on maps above kMaxImageCells).
+struct HeatImage {
+  int sub = 1, iw = 0, ih = 0;  // cells per pixel side; image size [px]
+  double vmax = 1.0, umax = 0.0;  // the largest log10(1 + U) and U drawn
+  std::vector<std::uint8_t> rgb;
+};
+
+HeatImage heatImage(const SvgScene& s, const Layout& L, bool tinted) {
+  const OccupancyGrid& grid = *s.grid;
   const PotentialField field = PotentialField(*s.distance, s.field, s.goal).withCosts(s.costs);
-  const bool tinted = s.terrain != nullptr && s.terrain->cellCount() == grid.cellCount();
+  HeatImage h;
   int sub = 1;
   while (std::size_t((L.width + sub - 1) / sub) * std::size_t((L.height + sub - 1) / sub) > kMaxImageCells) ++sub;
   const int iw = (L.width + sub - 1) / sub, ih = (L.height + sub - 1) / sub;
@@ -183,41 +186,62 @@ std::string renderSvg(const SvgScene& s) {
       umax = std::max(umax, u);
     }
   if (vmax <= 0.0) vmax = 1.0;
-  std::vector<std::uint8_t> rgb(std::size_t(iw) * std::size_t(ih) * 3);
+  h.rgb.resize(std::size_t(iw) * std::size_t(ih) * 3);
   for (std::size_t k = 0; k < heat.size(); ++k) {
     Color c = heat[k] < 0.0 ? palette::obstacle : heatColor(heat[k] / vmax);
     if (tinted && heat[k] >= 0.0) {
       const int x = int(k % std::size_t(iw)) * sub, y = int(k / std::size_t(iw)) * sub;
       c = tintForTerrain(c, s.terrain->cost(x, y));
     }
-    rgb[3 * k] = c.r;
-    rgb[3 * k + 1] = c.g;
-    rgb[3 * k + 2] = c.b;
+    h.rgb[3 * k] = c.r;
+    h.rgb[3 * k + 1] = c.g;
+    h.rgb[3 * k + 2] = c.b;
   }
+  h.sub = sub;
+  h.iw = iw;
+  h.ih = ih;
+  h.vmax = vmax;
+  h.umax = umax;
+  return h;
+}
 
-  // --- Search area overlay.
+/// The search area overlay (RGBA, the heat map's size) and how many cells the search expanded;
+/// empty without an expanded set of the map's size.
+struct SearchImage {
   std::size_t searched = 0;
   std::vector<std::uint8_t> rgba;
-  if (s.expanded.size() == grid.cellCount()) {
-    rgba.assign(std::size_t(iw) * std::size_t(ih) * 4, 0);
-    for (int y = 0; y < L.height; ++y)
-      for (int x = 0; x < L.width; ++x) {
-        if (!s.expanded[grid.index(x, y)]) continue;
-        ++searched;
-        const std::size_t k = std::size_t(y / sub) * std::size_t(iw) + std::size_t(x / sub);
-        rgba[4 * k] = palette::searchArea.r;
-        rgba[4 * k + 1] = palette::searchArea.g;
-        rgba[4 * k + 2] = palette::searchArea.b;
-        rgba[4 * k + 3] = palette::searchArea.a;
-      }
-  }
+};
 
-  // --- Key (legend row(s) under the map).
-  struct KeyItem {
-    enum Kind { Line, Square, Dot, Diamond, Ring } kind;
-    Color color;
-    std::string label;
-  };
+SearchImage searchImage(const SvgScene& s, const Layout& L, const HeatImage& h) {
+  const OccupancyGrid& grid = *s.grid;
+  SearchImage out;
+  if (s.expanded.size() != grid.cellCount()) return out;
+  out.rgba.assign(std::size_t(h.iw) * std::size_t(h.ih) * 4, 0);
+  for (int y = 0; y < L.height; ++y)
+    for (int x = 0; x < L.width; ++x) {
+      if (!s.expanded[grid.index(x, y)]) continue;
+      ++out.searched;
+      const std::size_t k = std::size_t(y / h.sub) * std::size_t(h.iw) + std::size_t(x / h.sub);
+      out.rgba[4 * k] = palette::searchArea.r;
+      out.rgba[4 * k + 1] = palette::searchArea.g;
+      out.rgba[4 * k + 2] = palette::searchArea.b;
+      out.rgba[4 * k + 3] = palette::searchArea.a;
+    }
+  return out;
+}
+
+/// One entry of the key under the map: a symbol and its label.
+struct KeyItem {
+  enum Kind { Line, Square, Dot, Diamond, Ring } kind;
+  Color color;
+  std::string label;
+};
+
+/// The key's entries: the segment kinds the path has, the search area, the events, start, goal,
+/// obstacles and (with a terrain) the dearest cost.
+std::vector<KeyItem> keyItems(const SvgScene& s, std::size_t searched, bool tinted) {
+  const OccupancyGrid& grid = *s.grid;
+  const PlanResult& r = *s.result;
   bool hasApf = false, hasAStar = false, hasTheta = false;
   for (const Segment& seg : r.segments) {
     const std::string n = std::string(segmentName(seg.algorithm));
@@ -254,46 +278,40 @@ std::string renderSvg(const SvgScene& s) {
                      "terrain cost above 1 (up to " + format("%.3g", dearest) + ")"});
     }
   }
-  // Flow the items into rows no wider than the map.
-  const double keyTop = L.oy + L.mapH() + 10.0;
-  const double rowHeight = 20.0;
-  std::vector<std::pair<double, int>> placed;  // x, row
-  {
-    double x = L.ox;
-    int row = 0;
-    for (const KeyItem& item : key) {
-      const double w = 26.0 + textWidth(item.label, kFont) + 18.0;
-      if (x > L.ox && x + w > L.ox + std::max(L.mapW(), 420.0)) {
-        x = L.ox;
-        ++row;
-      }
-      placed.emplace_back(x, row);
-      x += w;
+  return key;
+}
+
+constexpr double kKeyRowHeight = 20.0;  // [px]
+
+/// Flows the key's items into rows no wider than the map: each item's (x [px], row).
+std::vector<std::pair<double, int>> placeKey(const std::vector<KeyItem>& key, const Layout& L) {
+  std::vector<std::pair<double, int>> placed;
+  double x = L.ox;
+  int row = 0;
+  for (const KeyItem& item : key) {
+    const double w = 26.0 + textWidth(item.label, kFont) + 18.0;
+    if (x > L.ox && x + w > L.ox + std::max(L.mapW(), 420.0)) {
+      x = L.ox;
+      ++row;
     }
+    placed.emplace_back(x, row);
+    x += w;
   }
-  const int rows = placed.empty() ? 0 : placed.back().second + 1;
+  return placed;
+}
 
-  const double legendX = L.ox + std::max(L.mapW(), 0.0) + 18.0;
-  const double barTop = L.oy + 22.0, barHeight = std::min(std::max(L.mapH() * 0.75, 120.0), 420.0), barWidth = 18.0;
-  const double totalW = std::max(legendX + kLegendWidth, L.ox + 420.0 + kMargin);
-  const double totalH = std::max(keyTop + rows * rowHeight + 8.0, barTop + barHeight + 60.0);
-
-  std::ostringstream out;
+/// The <defs> with the heat map's colour ramp, for the legend's bar.
+std::string heatGradientDefs() {
   std::ostringstream defs;
   defs << "<defs><linearGradient id=\"heat\" x1=\"0\" y1=\"1\" x2=\"0\" y2=\"0\">\n";
   for (int k = 0; k <= 16; ++k)
     defs << "<stop offset=\"" << num(k / 16.0) << "\" stop-color=\"" << hex(heatColor(k / 16.0)) << "\"/>\n";
   defs << "</linearGradient></defs>\n";
-  openDocument(out, totalW, totalH, s.title, s.subtitle, defs.str(), L.ox);
+  return defs.str();
+}
 
-  // Map: heat map with obstacles, search area, frame.
-  out << "<g id=\"map\">\n";
-  mapImage(out, L, "field", iw, ih, 3, rgb);
-  if (searched > 0) mapImage(out, L, "search-area", iw, ih, 4, rgba);
-  mapFrame(out, L);
-  out << "</g>\n";
-
-  // Path: a white halo, then each segment in its algorithm's colour.
+/// The path: a white halo, then each segment in its algorithm's colour.
+void writePath(std::ostringstream& out, const Layout& L, const PlanResult& r) {
   out << "<g id=\"path\">\n";
   if (r.path.size() > 1) {
     polyline(out, L, r.path, 0, int(r.path.size()) - 1, "#ffffff", 5.0, 0.8);
@@ -308,8 +326,11 @@ std::string renderSvg(const SvgScene& s) {
     }
   }
   out << "</g>\n";
+}
 
-  // Markers.
+/// Rejected borders, local minima, border points, start and goal.
+void writeMarkers(std::ostringstream& out, const Layout& L, const SvgScene& s) {
+  const PlanResult& r = *s.result;
   out << "<g id=\"markers\">\n";
   for (const Event& e : r.events) {
     if (e.type == EventType::BorderRejected) {
@@ -324,29 +345,39 @@ std::string renderSvg(const SvgScene& s) {
   circle(out, L.X(s.start.x()), L.Y(s.start.y()), 7.0, palette::start, "#ffffff", 2.0);
   circle(out, L.X(s.goal.x()), L.Y(s.goal.y()), 7.0, palette::goal, "#ffffff", 2.0);
   out << "</g>\n";
+}
 
-  // Colour legend: log10(1 + U), ticks at powers of ten.
+/// Where the colour legend's bar sits, right of the map [px].
+struct LegendBar {
+  double x, top, height, width;
+};
+
+/// The colour legend: log10(1 + U), ticks at powers of ten.
+void writePotentialLegend(std::ostringstream& out, const Layout& L, const LegendBar& bar, const HeatImage& h) {
   out << "<g id=\"legend\">\n";
-  text(out, legendX, L.oy + 10.0, "total potential U", kFont, " font-weight=\"bold\"");
-  out << "<rect x=\"" << num(legendX) << "\" y=\"" << num(barTop) << "\" width=\"" << num(barWidth) << "\" height=\""
-      << num(barHeight) << "\" fill=\"url(#heat)\" stroke=\"#444\" stroke-width=\"0.8\"/>\n";
+  text(out, bar.x, L.oy + 10.0, "total potential U", kFont, " font-weight=\"bold\"");
+  out << "<rect x=\"" << num(bar.x) << "\" y=\"" << num(bar.top) << "\" width=\"" << num(bar.width) << "\" height=\""
+      << num(bar.height) << "\" fill=\"url(#heat)\" stroke=\"#444\" stroke-width=\"0.8\"/>\n";
   auto tick = [&](double v, const std::string& label) {
-    const double y = barTop + barHeight * (1.0 - std::clamp(v / vmax, 0.0, 1.0));
-    out << "<line x1=\"" << num(legendX + barWidth) << "\" y1=\"" << num(y) << "\" x2=\"" << num(legendX + barWidth + 5)
+    const double y = bar.top + bar.height * (1.0 - std::clamp(v / h.vmax, 0.0, 1.0));
+    out << "<line x1=\"" << num(bar.x + bar.width) << "\" y1=\"" << num(y) << "\" x2=\"" << num(bar.x + bar.width + 5)
         << "\" y2=\"" << num(y) << "\" stroke=\"#444\" stroke-width=\"1\"/>\n";
-    text(out, legendX + barWidth + 8.0, y + 4.0, label, 11.0);
+    text(out, bar.x + bar.width + 8.0, y + 4.0, label, 11.0);
   };
   tick(0.0, "0");
-  for (int k = 0; std::pow(10.0, k) <= umax && k < 40; ++k) tick(std::log10(1.0 + std::pow(10.0, k)), tickLabel(k));
-  text(out, legendX, barTop + barHeight + 18.0, "log scale, 1 + U", 11.0);
-  text(out, legendX, barTop + barHeight + 33.0, format("max %.3g", umax), 11.0);
+  for (int k = 0; std::pow(10.0, k) <= h.umax && k < 40; ++k) tick(std::log10(1.0 + std::pow(10.0, k)), tickLabel(k));
+  text(out, bar.x, bar.top + bar.height + 18.0, "log scale, 1 + U", 11.0);
+  text(out, bar.x, bar.top + bar.height + 33.0, format("max %.3g", h.umax), 11.0);
   out << "</g>\n";
+}
 
-  // Key.
+/// The key's symbols and labels at their places (placeKey), rows from `keyTop` [px] down.
+void writeKey(std::ostringstream& out, const std::vector<KeyItem>& key, const std::vector<std::pair<double, int>>& placed,
+              double keyTop) {
   out << "<g id=\"key\">\n";
   for (std::size_t k = 0; k < key.size(); ++k) {
     const KeyItem& item = key[k];
-    const double x = placed[k].first, y = keyTop + placed[k].second * rowHeight + 10.0;
+    const double x = placed[k].first, y = keyTop + placed[k].second * kKeyRowHeight + 10.0;
     switch (item.kind) {
       case KeyItem::Line:
         out << "<line x1=\"" << num(x) << "\" y1=\"" << num(y) << "\" x2=\"" << num(x + 20) << "\" y2=\"" << num(y)
@@ -367,6 +398,42 @@ std::string renderSvg(const SvgScene& s) {
     text(out, x + 26.0, y + 4.0, item.label, kFont);
   }
   out << "</g>\n";
+}
+
+}  // namespace
+
+std::string renderSvg(const SvgScene& s) {
+  const OccupancyGrid& grid = *s.grid;
+  Layout L;
+  L.width = grid.width();
+  L.height = grid.height();
+  L.scale = kMapPixels / double(std::max(L.width, L.height));
+
+  const bool tinted = s.terrain != nullptr && s.terrain->cellCount() == grid.cellCount();
+  const HeatImage heat = heatImage(s, L, tinted);
+  const SearchImage search = searchImage(s, L, heat);
+  const std::vector<KeyItem> key = keyItems(s, search.searched, tinted);
+  const double keyTop = L.oy + L.mapH() + 10.0;
+  const std::vector<std::pair<double, int>> placed = placeKey(key, L);
+  const int rows = placed.empty() ? 0 : placed.back().second + 1;
+
+  const double legendX = L.ox + std::max(L.mapW(), 0.0) + 18.0;
+  const LegendBar bar{legendX, L.oy + 22.0, std::min(std::max(L.mapH() * 0.75, 120.0), 420.0), 18.0};
+  const double totalW = std::max(legendX + kLegendWidth, L.ox + 420.0 + kMargin);
+  const double totalH = std::max(keyTop + rows * kKeyRowHeight + 8.0, bar.top + bar.height + 60.0);
+
+  std::ostringstream out;
+  openDocument(out, totalW, totalH, s.title, s.subtitle, heatGradientDefs(), L.ox);
+  // Map: heat map with obstacles, search area, frame.
+  out << "<g id=\"map\">\n";
+  mapImage(out, L, "field", heat.iw, heat.ih, 3, heat.rgb);
+  if (search.searched > 0) mapImage(out, L, "search-area", heat.iw, heat.ih, 4, search.rgba);
+  mapFrame(out, L);
+  out << "</g>\n";
+  writePath(out, L, *s.result);
+  writeMarkers(out, L, s);
+  writePotentialLegend(out, L, bar, heat);
+  writeKey(out, key, placed, keyTop);
   out << "</svg>\n";
   return out.str();
 }
