@@ -9,7 +9,7 @@ endif()
 
 add_executable(fieldstar_cli
   src/main.cpp src/common.cpp src/report.cpp src/plan.cpp src/batch.cpp src/bench.cpp src/bench_suite.cpp src/bench_dynamic.cpp
-  src/scenarios.cpp src/simulate.cpp)
+  src/scenarios.cpp src/simulate.cpp src/flags.cpp)
 set_target_properties(fieldstar_cli PROPERTIES OUTPUT_NAME fieldstar)
 target_include_directories(fieldstar_cli PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/src")
 target_link_libraries(fieldstar_cli PRIVATE fieldstar::core fieldstar::io fieldstar::assets fieldstar::run CLI11::CLI11

@@ -5,6 +5,8 @@
 
 #include "fieldstar/assets.hpp"
 
+#include <CLI/CLI.hpp>
+
 #include <algorithm>
 #include <fstream>
 #include <optional>
@@ -273,99 +275,86 @@ std::string paperLength(const PaperFigure& f) {
 
 Json optionalJson(const std::optional<double>& v) { return v ? Json(*v) : Json(nullptr); }
 
-}  // namespace
-
-int runBench(const BenchOptions& o) {
-  if (o.format != "text" && o.format != "json") throw UsageError("--format '" + o.format + "': must be text or json");
-  if (o.repeat < 1 || o.repeat > 100000) throw UsageError("--repeat '" + std::to_string(o.repeat) + "': must be 1 to 100000");
-  requireMemoryFlag(o.maxMemoryMB);
-  if (!o.costs.empty() && (!o.suite.empty() || o.scenario == "all"))
-    throw UsageError("--costs " + o.costs + ": needs a single --scenario NAME (the cost map is of one map's size)");
-  if (!o.suite.empty()) return runBenchSuite(o);
-  std::vector<std::string> names;
-  if (o.scenario == "all") {
-    names = {"case1", "case2"};  // the paper's two cases
-  } else {
-    const auto known = assets::scenarioNames();
-    if (std::find(known.begin(), known.end(), o.scenario) == known.end()) {
-      std::string list;
-      for (const auto& n : known) list += (list.empty() ? "" : ", ") + n;
-      throw UsageError("--scenario '" + o.scenario + "': unknown (all, " + list + ")");
-    }
-    names = {o.scenario};
+/// The cases --scenario names: "all" is the paper's two; any other name must be a built-in scenario.
+std::vector<std::string> benchCaseNames(const std::string& scenario) {
+  if (scenario == "all") return {"case1", "case2"};  // the paper's two cases
+  const auto known = assets::scenarioNames();
+  if (std::find(known.begin(), known.end(), scenario) == known.end()) {
+    std::string list;
+    for (const auto& n : known) list += (list.empty() ? "" : ", ") + n;
+    throw UsageError("--scenario '" + scenario + "': unknown (all, " + list + ")");
   }
+  return {scenario};
+}
 
-  Output output(o.output);
-  std::ostream& out = output.stream();
-  std::vector<CaseResult> cases;
-  for (const std::string& n : names) cases.push_back(measureCase(n, o));
-  const std::string machine = machineDescription();
-
-  bool ok = true;
+/// Whether the rows the paper compares (its A* and the hybrid) reached the goal in every case.
+bool paperRowsReached(const std::vector<CaseResult>& cases) {
   for (const CaseResult& c : cases)
     for (const Measured& m : c.rows)
-      if ((m.spec.kind == RowKind::AStar4 || m.spec.kind == RowKind::Hybrid) && m.status != Status::Reached) ok = false;
+      if ((m.spec.kind == RowKind::AStar4 || m.spec.kind == RowKind::Hybrid) && m.status != Status::Reached) return false;
+  return true;
+}
 
-  if (o.format == "json") {
-    Json j;
-    j["repeat"] = o.repeat;
-    j["machine"] = machine;
-    j["time"] = "median planning time in ms over `repeat` runs after one warm-up run; field build excluded";
-    Json jc = Json::array();
-    for (const CaseResult& c : cases) {
-      Json x;
-      x["case"] = c.name;
-      x["label"] = caseLabel(c.name);
-      x["size"] = Json::array({c.width, c.height});
-      x["start"] = cellJson(c.start);
-      x["goal"] = cellJson(c.goal);
-      x["mode"] = c.mode;
-      x["field_ms"] = roundTo(c.fieldMs, 6);
-      Json rows = Json::array();
-      for (const Measured& m : c.rows) {
-        Json r;
-        r["row"] = m.spec.key;
-        r["label"] = m.spec.label;
-        r["algo"] = std::string(algorithmName(m.algo));
-        r["connectivity"] = m.connectivity;
-        r["heuristic"] = m.heuristic;
-        r["reference"] = m.spec.reference;
-        r["status"] = std::string(statusName(m.status));
-        r["time_ms"] = roundTo(m.medianMs, 6);
-        r["min_ms"] = roundTo(m.minMs, 6);
-        r["max_ms"] = roundTo(m.maxMs, 6);
-        r["length"] = m.length;
-        r["expansions"] = m.expansions;
-        r["iterations"] = m.iterations;
-        r["local_minima"] = m.localMinima;
-        r["deterministic"] = m.deterministic;
-        if (m.paper.present && !m.paper.failed) {
-          r["paper_time_s"] = m.paper.seconds;
-          r["paper_length"] = m.paper.length;
-        } else {
-          r["paper_time_s"] = nullptr;
-          r["paper_length"] = nullptr;
-        }
-        r["paper_reached"] = m.paper.present ? Json(!m.paper.failed) : Json(nullptr);
-        if (!m.paper.note.empty()) r["paper_note"] = m.paper.note;
-        rows.push_back(r);
-      }
-      x["rows"] = rows;
-      Json rj;
-      for (const Ratio& ra : ratios(c)) rj[ra.key] = Json{{"ours", optionalJson(ra.ours)}, {"paper", optionalJson(ra.paper)}};
-      x["ratios"] = rj;
-      jc.push_back(x);
-    }
-    j["cases"] = jc;
-    out << j.dump(2) << "\n";
-    output.finish();
-    return ok ? kExitReached : kExitNotReached;
+Json rowJson(const Measured& m) {
+  Json r;
+  r["row"] = m.spec.key;
+  r["label"] = m.spec.label;
+  r["algo"] = std::string(algorithmName(m.algo));
+  r["connectivity"] = m.connectivity;
+  r["heuristic"] = m.heuristic;
+  r["reference"] = m.spec.reference;
+  r["status"] = std::string(statusName(m.status));
+  r["time_ms"] = roundTo(m.medianMs, 6);
+  r["min_ms"] = roundTo(m.minMs, 6);
+  r["max_ms"] = roundTo(m.maxMs, 6);
+  r["length"] = m.length;
+  r["expansions"] = m.expansions;
+  r["iterations"] = m.iterations;
+  r["local_minima"] = m.localMinima;
+  r["deterministic"] = m.deterministic;
+  if (m.paper.present && !m.paper.failed) {
+    r["paper_time_s"] = m.paper.seconds;
+    r["paper_length"] = m.paper.length;
+  } else {
+    r["paper_time_s"] = nullptr;
+    r["paper_length"] = nullptr;
   }
+  r["paper_reached"] = m.paper.present ? Json(!m.paper.failed) : Json(nullptr);
+  if (!m.paper.note.empty()) r["paper_note"] = m.paper.note;
+  return r;
+}
 
-  out << "Table 6 of the paper (Case, Algorithm, Time, Distance), ours beside the paper's.\n";
-  out << "Ours: median planning time of " << o.repeat << " run" << (o.repeat == 1 ? "" : "s")
-      << " after one warm-up run (field build excluded, listed below), length in cells.\n";
-  out << "Machine: " << machine << ".\n\n";
+Json caseJson(const CaseResult& c) {
+  Json x;
+  x["case"] = c.name;
+  x["label"] = caseLabel(c.name);
+  x["size"] = Json::array({c.width, c.height});
+  x["start"] = cellJson(c.start);
+  x["goal"] = cellJson(c.goal);
+  x["mode"] = c.mode;
+  x["field_ms"] = roundTo(c.fieldMs, 6);
+  Json rows = Json::array();
+  for (const Measured& m : c.rows) rows.push_back(rowJson(m));
+  x["rows"] = rows;
+  Json rj;
+  for (const Ratio& ra : ratios(c)) rj[ra.key] = Json{{"ours", optionalJson(ra.ours)}, {"paper", optionalJson(ra.paper)}};
+  x["ratios"] = rj;
+  return x;
+}
+
+void writeBenchJson(std::ostream& out, int repeat, const std::string& machine, const std::vector<CaseResult>& cases) {
+  Json j;
+  j["repeat"] = repeat;
+  j["machine"] = machine;
+  j["time"] = "median planning time in ms over `repeat` runs after one warm-up run; field build excluded";
+  Json jc = Json::array();
+  for (const CaseResult& c : cases) jc.push_back(caseJson(c));
+  j["cases"] = jc;
+  out << j.dump(2) << "\n";
+}
+
+/// Table 6 with ours beside the paper's figures; returns the notes its rows mark (a), (b), ...
+std::vector<std::string> writeTable(std::ostream& out, const std::vector<CaseResult>& cases) {
   const char* rowFmt = "%-8s %-31s %-14s %11s %9s   %10s %14s%s\n";
   out << format(rowFmt, "Case", "Algorithm", "Status", "Time", "Distance", "Paper time", "Paper distance", "");
   out << format(rowFmt, "--------", "-------------------------------", "--------------", "-----------", "---------",
@@ -387,6 +376,10 @@ int runBench(const BenchOptions& o) {
       first = false;
     }
   }
+  return notes;
+}
+
+void writeRatios(std::ostream& out, const std::vector<CaseResult>& cases) {
   out << "\nRatios (the paper's claims: the hybrid is faster and shorter than A*)\n";
   const char* ratioFmt = "%-8s %-36s %10s %10s\n";
   out << format(ratioFmt, "Case", "Ratio", "ours", "paper");
@@ -400,6 +393,10 @@ int runBench(const BenchOptions& o) {
     }
   }
   out << "\n";
+}
+
+/// The notes, what the [ref] rows are, the hybrid's mode and each case's map and field build.
+void writeFooter(std::ostream& out, const std::vector<std::string>& notes, const std::vector<CaseResult>& cases) {
   for (std::size_t k = 0; k < notes.size(); ++k) out << "(" << char('a' + k) << ") " << notes[k] << "\n";
   out << "[ref] rows are not in the paper: 8-connected A* and Theta* are the fair length references; A* PS, JPS and\n"
          "JPS PS (line-of-sight post-smoothing) are what a user would run instead of the hybrid.\n";
@@ -411,8 +408,60 @@ int runBench(const BenchOptions& o) {
     out << format("%s: %dx%d cells, start (%d,%d), goal (%d,%d), distance field built in %.3f ms; hybrid met %d local minima.\n",
                   caseLabel(c.name).c_str(), c.width, c.height, c.start.x, c.start.y, c.goal.x, c.goal.y, c.fieldMs,
                   c.find(RowKind::Hybrid) ? c.find(RowKind::Hybrid)->localMinima : 0);
+}
+
+void writeBenchText(std::ostream& out, int repeat, const std::string& machine, const std::vector<CaseResult>& cases) {
+  out << "Table 6 of the paper (Case, Algorithm, Time, Distance), ours beside the paper's.\n";
+  out << "Ours: median planning time of " << repeat << " run" << (repeat == 1 ? "" : "s")
+      << " after one warm-up run (field build excluded, listed below), length in cells.\n";
+  out << "Machine: " << machine << ".\n\n";
+  const std::vector<std::string> notes = writeTable(out, cases);
+  writeRatios(out, cases);
+  writeFooter(out, notes, cases);
+}
+
+}  // namespace
+
+int runBench(const BenchOptions& o) {
+  if (o.format != "text" && o.format != "json") throw UsageError("--format '" + o.format + "': must be text or json");
+  if (o.repeat < 1 || o.repeat > 100000) throw UsageError("--repeat '" + std::to_string(o.repeat) + "': must be 1 to 100000");
+  requireMemoryFlag(o.maxMemoryMB);
+  if (!o.costs.empty() && (!o.suite.empty() || o.scenario == "all"))
+    throw UsageError("--costs " + o.costs + ": needs a single --scenario NAME (the cost map is of one map's size)");
+  if (!o.suite.empty()) return runBenchSuite(o);
+  const std::vector<std::string> names = benchCaseNames(o.scenario);
+
+  Output output(o.output);
+  std::vector<CaseResult> cases;
+  for (const std::string& n : names) cases.push_back(measureCase(n, o));
+  const std::string machine = machineDescription();
+  if (o.format == "json") writeBenchJson(output.stream(), o.repeat, machine, cases);
+  else writeBenchText(output.stream(), o.repeat, machine, cases);
   output.finish();
-  return ok ? kExitReached : kExitNotReached;
+  return paperRowsReached(cases) ? kExitReached : kExitNotReached;
+}
+
+Command benchCommand() {
+  const auto o = std::make_shared<BenchOptions>();
+  Command c;
+  c.name = "bench";
+  c.description = "The paper's Table 6 (Case, Algorithm, Time, Distance): ours beside the paper's";
+  c.addFlags = [o](CLI::App& app) {
+    app.add_option("--scenario", o->scenario, "case1 | case2 | all (the paper's two cases; default all) or any built-in")
+        ->type_name("NAME");
+    addCostsFlag(app, o->costs, "(one --scenario only)");
+    addBenchSuiteFlags(&app, *o);
+    app.add_option("--queries", o->queries, "suite: at most N queries per map, spread over the .scen (0 = all; default 200)")
+        ->type_name("N");
+    app.add_option("--repeat", o->repeat, "runs per row; the median time is reported (suite: the minimum per query; default 5)")
+        ->type_name("N");
+    addFormatFlag(app, o->format, "text | json (default text)");
+    addOutputFlag(app, o->output);
+    addMemoryFlag(app, o->maxMemoryMB);
+  };
+  c.planner = &o->planner;  // no --algo: bench runs every algorithm
+  c.run = [o] { return runBench(*o); };
+  return c;
 }
 
 }  // namespace fieldstar::cli

@@ -1,17 +1,38 @@
-// fieldstar CLI: the commands. main.cpp parses the line (CLI11) into these structs; each command
-// returns its exit code and throws UsageError (exit 2) for bad usage or input.
+// fieldstar CLI: the commands. Each command's file defines its Command (its flags parse into one of
+// these structs) and its run function, which returns the exit code and throws UsageError (exit 2)
+// for bad usage or input; main.cpp parses the line with CLI11 and runs the command given.
 #pragma once
 
 #include "common.hpp"
+#include "flags.hpp"
 
 #include "fieldstar/io/read_error.hpp"
 #include "fieldstar/io/scenario.hpp"
 #include "fieldstar/memory.hpp"
 
+#include <functional>
 #include <string>
 #include <vector>
 
 namespace fieldstar::cli {
+
+/// One subcommand of `fieldstar`: main.cpp adds each of commandTable() to CLI11 in order, then
+/// runs the one on the command line. The functions share the command's options (captured state).
+struct Command {
+  std::string name;
+  std::string description;                  ///< the line in `fieldstar --help`
+  std::function<void(CLI::App&)> addFlags;  ///< adds the command's own flags to its CLI11 subcommand
+  PlannerFlags* planner = nullptr;          ///< non-null: the planner flags follow the command's own
+  std::string defaultAlgo;                  ///< --algo's default in its help; "": no --algo
+  std::function<int()> run;                 ///< runs the command once parsed; returns the exit code
+};
+
+/// The commands, in `fieldstar --help` order (each defined in its own file).
+Command planCommand();
+Command batchCommand();
+Command benchCommand();
+Command simulateCommand();
+Command scenariosCommand();
 
 struct PlanOptions {
   PlannerFlags planner;
@@ -55,6 +76,8 @@ struct BenchOptions {
   double maxMemoryMB = kDefaultMemoryLimitMB;  ///< --max-memory
 };
 int runBench(const BenchOptions& options);
+/// bench's --suite, --maps, --no-bundled and --planners (main.cpp, beside the other planner lists).
+void addBenchSuiteFlags(CLI::App* benchCmd, BenchOptions& bench);
 /// `bench --suite movingai` (called by runBench).
 int runBenchSuite(const BenchOptions& options);
 /// `bench --suite dynamic` (bench_dynamic.cpp): the simulation on the seeded hard scenes

@@ -5,6 +5,8 @@
 
 #include "fieldstar/run.hpp"
 
+#include <CLI/CLI.hpp>
+
 #include <memory>
 
 namespace fieldstar::cli {
@@ -43,6 +45,28 @@ int runPlan(const PlanOptions& o) {
   }
   output.finish();
   return exitCodeFor(result.status);
+}
+
+Command planCommand() {
+  const auto o = std::make_shared<PlanOptions>();
+  Command c;
+  c.name = "plan";
+  c.description = "Plan one query (a built-in scenario or a map with start and goal)";
+  c.addFlags = [o](CLI::App& app) {
+    addScenarioFlag(app, o->scenario);
+    app.add_option("--map", o->map, "a Moving AI .map or a PGM image")->type_name("FILE");
+    addCostsFlag(app, o->costs);
+    app.add_option("--start", o->start, "start cell X,Y (x = column, y = row); overrides the scenario's")
+        ->type_name("X,Y");
+    app.add_option("--goal", o->goal, "goal cell X,Y; overrides the scenario's")->type_name("X,Y");
+    addFormatFlag(app, o->format, "json | text | svg (default json)");
+    addOutputFlag(app, o->output);
+    addMemoryFlag(app, o->maxMemoryMB);
+  };
+  c.planner = &o->planner;
+  c.defaultAlgo = "hybrid";
+  c.run = [o] { return runPlan(*o); };
+  return c;
 }
 
 }  // namespace fieldstar::cli

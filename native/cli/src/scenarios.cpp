@@ -4,6 +4,8 @@
 
 #include "fieldstar/assets.hpp"
 
+#include <CLI/CLI.hpp>
+
 #include <algorithm>
 
 namespace fieldstar::cli {
@@ -44,6 +46,19 @@ int runScenarios(const ScenariosOptions& o) {
   output.finish();
   if (!firstError.empty()) throw UsageError(firstError);
   return kExitReached;
+}
+
+Command scenariosCommand() {
+  const auto o = std::make_shared<ScenariosOptions>();
+  Command c;
+  c.name = "scenarios";
+  c.description = "List the built-in scenarios, one line each";
+  c.addFlags = [o](CLI::App& app) {
+    addFormatFlag(app, o->format, "text | json (default text)");
+    addOutputFlag(app, o->output);
+  };
+  c.run = [o] { return runScenarios(*o); };
+  return c;
 }
 
 }  // namespace fieldstar::cli

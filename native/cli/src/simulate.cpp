@@ -5,6 +5,8 @@
 
 #include "fieldstar/run.hpp"
 
+#include <CLI/CLI.hpp>
+
 #include <memory>
 
 namespace fieldstar::cli {
@@ -70,6 +72,27 @@ int runSimulate(const SimulateOptions& o) {
   }
   output.finish();
   return sim->status() == SimulationStatus::Reached ? kExitReached : kExitNotReached;
+}
+
+Command simulateCommand() {
+  const auto o = std::make_shared<SimulateOptions>();
+  Command c;
+  c.name = "simulate";
+  c.description = "Drive a robot (the scenario's \"robot\") toward the goal among moving obstacles (\"moving\"), "
+                  "replanning when needed; exit 0 reached without collision, 1 otherwise";
+  c.addFlags = [o](CLI::App& app) {
+    addScenarioFlag(app, o->scenario);
+    addCostsFlag(app, o->costs);
+    app.add_option("--dt", o->dt, "tick length [s] (default 0.05)")->type_name("S");
+    app.add_option("--max-time", o->maxTime, "the run ends with timeout at this time [s] (default 60)")->type_name("S");
+    addFormatFlag(app, o->format, "json | text | svg (default json)");
+    addOutputFlag(app, o->output);
+    addMemoryFlag(app, o->maxMemoryMB);
+  };
+  c.planner = &o->planner;
+  c.defaultAlgo = "hybrid";
+  c.run = [o] { return runSimulate(*o); };
+  return c;
 }
 
 }  // namespace fieldstar::cli
