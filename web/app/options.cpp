@@ -6,6 +6,7 @@
 #include "fieldstar/assets.hpp"
 #include "fieldstar/io/json.hpp"
 #include "fieldstar/params.hpp"
+#include "fieldstar/parse.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -77,12 +78,7 @@ bool boolean(const json& v, const std::string& key, const std::string& fallback)
 std::optional<double> number(const json& v) {
   if (v.is_number()) return v.get<double>();
   if (!v.is_string()) return std::nullopt;
-  const std::string s = v.get<std::string>();
-  if (s.empty() || std::isspace(static_cast<unsigned char>(s.front()))) return std::nullopt;
-  char* end = nullptr;
-  const double d = std::strtod(s.c_str(), &end);
-  if (end != s.c_str() + s.size()) return std::nullopt;
-  return d;
+  return parseStrictNumber(v.get<std::string>());
 }
 
 /// "X,Y" with integer X and Y (the CLI's --start), or [x, y] from JSON (rounded to the cell).
@@ -95,22 +91,9 @@ Cell cell(const json& v, const std::string& key) {
     return Cell{int(std::lround(x)), int(std::lround(y))};
   }
   if (!v.is_string()) throw bad;
-  const std::string s = v.get<std::string>();
-  const std::size_t comma = s.find(',');
-  auto integer = [&](const std::string& part, int& out) {
-    std::size_t i = (!part.empty() && (part[0] == '-' || part[0] == '+')) ? 1 : 0;
-    if (i >= part.size()) return false;
-    for (std::size_t k = i; k < part.size(); ++k)
-      if (part[k] < '0' || part[k] > '9') return false;
-    errno = 0;
-    const long long n = std::strtoll(part.c_str(), nullptr, 10);
-    if (errno == ERANGE || std::abs(double(n)) > kMaxCoordinate) return false;
-    out = int(n);
-    return true;
-  };
-  Cell c;
-  if (comma == std::string::npos || !integer(s.substr(0, comma), c.x) || !integer(s.substr(comma + 1), c.y)) throw bad;
-  return c;
+  const std::optional<Cell> c = parseCellPair(v.get<std::string>(), kMaxCoordinate);
+  if (!c) throw bad;
+  return *c;
 }
 
 /// A planner parameter's value as the scenario reader and the CLI take it: strings as they are,
