@@ -1,5 +1,5 @@
-// Runs the built `fieldstar` binary as a process, for the CLI tests (tests/cli) and the robustness
-// tests (tests/robustness). The including target defines FIELDSTAR_CLI_PATH and FIELDSTAR_TEST_TMP.
+// Runs the built `fieldstar` binary as a process: the one CLI runner of the C++ tests (tests/cli, tests/robustness
+// and tests/ui). The including target defines FIELDSTAR_CLI_PATH and FIELDSTAR_TEST_TMP.
 #pragma once
 
 #include <catch2/catch.hpp>

@@ -10,7 +10,8 @@ add_executable(fieldstar_ui_tests ui_tests.cpp)
 target_link_libraries(fieldstar_ui_tests PRIVATE fieldstar_app Catch2::Catch2)
 target_link_libraries(fieldstar_ui_tests PRIVATE ${CMAKE_DL_LIBS})
 if(TARGET fieldstar_cli)
-  target_compile_definitions(fieldstar_ui_tests PRIVATE FIELDSTAR_CLI_PATH="$<TARGET_FILE:fieldstar_cli>")
+  target_compile_definitions(fieldstar_ui_tests PRIVATE FIELDSTAR_CLI_PATH="$<TARGET_FILE:fieldstar_cli>"
+                             FIELDSTAR_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
   add_dependencies(fieldstar_ui_tests fieldstar_cli)
 endif()
 catch_discover_tests(fieldstar_ui_tests EXTRA_ARGS --warn NoTests

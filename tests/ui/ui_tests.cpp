@@ -16,6 +16,10 @@
 
 #include <nlohmann/json.hpp>
 
+#ifdef FIELDSTAR_CLI_PATH
+#include "../cli/cli_run.hpp"  // runs the built `fieldstar` (the one CLI runner of the tests)
+#endif
+
 #include <dlfcn.h>
 #include <link.h>
 #include <unistd.h>
@@ -507,17 +511,10 @@ TEST_CASE("the JS API's options are the URL's: same keys, same values, errors in
 namespace {
 
 nlohmann::json cliPlan(const std::string& args) {
-  const std::string command = std::string("'") + FIELDSTAR_CLI_PATH + "' plan --format json " + args + " 2>/dev/null";
-  FILE* pipe = ::popen(command.c_str(), "r");
-  REQUIRE(pipe != nullptr);
-  std::string out;
-  char buffer[65536];
-  std::size_t n;
-  while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) out.append(buffer, n);
-  const int status = ::pclose(pipe);
-  INFO("fieldstar plan " << args << " (status " << status << ")");
-  REQUIRE(!out.empty());
-  return nlohmann::json::parse(out);
+  const fscli::Run r = fscli::run("plan --format json " + args);
+  INFO("fieldstar plan " << args << " (exit " << r.code << "): " << r.err);
+  REQUIRE(!r.out.empty());
+  return nlohmann::json::parse(r.out);
 }
 
 /// Every field the CLI prints is in the page's answer with the same value (times excepted: they
@@ -870,17 +867,10 @@ TEST_CASE("dragging the goal during a simulation hands it to the running robot, 
 #ifdef FIELDSTAR_CLI_PATH
 namespace {
 nlohmann::json cliSimulate(const std::string& args) {
-  const std::string command = std::string("'") + FIELDSTAR_CLI_PATH + "' simulate --format json " + args + " 2>/dev/null";
-  FILE* pipe = ::popen(command.c_str(), "r");
-  REQUIRE(pipe != nullptr);
-  std::string out;
-  char buffer[65536];
-  std::size_t n;
-  while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) out.append(buffer, n);
-  ::pclose(pipe);
-  INFO("fieldstar simulate " << args);
-  REQUIRE(!out.empty());
-  return nlohmann::json::parse(out);
+  const fscli::Run r = fscli::run("simulate --format json " + args);
+  INFO("fieldstar simulate " << args << " (exit " << r.code << "): " << r.err);
+  REQUIRE(!r.out.empty());
+  return nlohmann::json::parse(r.out);
 }
 }  // namespace
 
@@ -1238,14 +1228,7 @@ TEST_CASE("Save SVG hands over the CLI's figure of the run", "[ui][export]") {
   CHECK(text.find("data:image/png;base64,") != std::string::npos);
 #ifdef FIELDSTAR_CLI_PATH
   // The same bytes as `fieldstar plan --format svg` but for the measured time in the subtitle.
-  const std::string command = std::string("'") + FIELDSTAR_CLI_PATH + "' plan --scenario case2 --algo hybrid --format svg";
-  FILE* pipe = ::popen(command.c_str(), "r");
-  REQUIRE(pipe != nullptr);
-  std::string cli;
-  char buffer[65536];
-  std::size_t n;
-  while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) cli.append(buffer, n);
-  ::pclose(pipe);
+  const std::string cli = fscli::run("plan --scenario case2 --algo hybrid --format svg").out;
   auto withoutTime = [](std::string svg) {  // the subtitle is in the <desc> and in a <text>
     int found = 0;
     for (std::size_t at = svg.find(" APF steps, "); at != std::string::npos; at = svg.find(" APF steps, ", at + 1)) {
