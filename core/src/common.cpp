@@ -5,6 +5,7 @@
 #include "fieldstar/debug_draw.hpp"
 #include "fieldstar/events.hpp"
 #include "fieldstar/planner.hpp"
+#include "fieldstar/registry.hpp"
 #include "fieldstar/shorten.hpp"
 #include "fieldstar/types.hpp"
 
@@ -35,26 +36,13 @@ std::string_view statusName(Status s) {
 }
 
 std::string_view algorithmName(Algorithm a) {
-  switch (a) {
-    case Algorithm::AStar: return "astar";
-    case Algorithm::Apf: return "apf";
-    case Algorithm::ModifiedApf: return "modified-apf";
-    case Algorithm::ModifiedAStar: return "modified-astar";
-    case Algorithm::Hybrid: return "hybrid";
-    case Algorithm::ThetaStar: return "theta";
-    case Algorithm::Jps: return "jps";
-  }
-  return "unknown";
+  const PlannerInfo* p = findPlanner(a);
+  return p != nullptr ? p->id : "unknown";
 }
 
 std::string_view segmentName(Algorithm a) {
-  switch (a) {
-    case Algorithm::Apf:
-    case Algorithm::ModifiedApf: return "apf";
-    case Algorithm::AStar:
-    case Algorithm::ModifiedAStar: return "astar";
-    default: return algorithmName(a);
-  }
+  const PlannerInfo* p = findPlanner(a);
+  return p != nullptr ? p->segment : "unknown";
 }
 
 std::string_view eventName(EventType t) {
@@ -79,13 +67,8 @@ std::string_view eventName(EventType t) {
 }
 
 Color colorFor(Algorithm a) {
-  switch (a) {
-    case Algorithm::AStar:
-    case Algorithm::ModifiedAStar:
-    case Algorithm::Jps: return palette::astarPath;
-    case Algorithm::ThetaStar: return palette::thetaPath;
-    default: return palette::apfPath;
-  }
+  const PlannerInfo* p = findPlanner(a);
+  return p != nullptr ? p->color : palette::apfPath;
 }
 
 int PlanResult::countEvents(EventType t) const {
@@ -117,6 +100,11 @@ std::string invalidQueryMessage(Status s) {
 
 Planner::Planner(const OccupancyGrid& grid, Algorithm algorithm) : grid_(&grid), algorithm_(algorithm) {
   result_.algorithm = algorithm;
+}
+
+const std::vector<Vec2>& Planner::knownMinima() const {
+  static const std::vector<Vec2> none;
+  return none;
 }
 
 void Planner::reset(const Query& query) {

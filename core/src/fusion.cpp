@@ -149,6 +149,18 @@ bool FusionPlanner::isKnownSink(std::uint32_t sink) const {
   return isKnownMinimum(centreOf(basins_.cellAt(sink)));
 }
 
+std::string_view FusionPlanner::phaseName() const {
+  switch (phase()) {
+    case Phase::Apf: return "apf";
+    case Phase::AStar: return "astar";
+    case Phase::Stretch: return "stretch";
+    case Phase::Hedge: return "hedge";
+    case Phase::Certify: return "certify";
+    case Phase::Done: return "done";
+  }
+  return "";
+}
+
 const Planner* FusionPlanner::activePlanner() const {
   switch (phase()) {
     case Phase::Apf: return &apf_;

@@ -2,6 +2,7 @@
 #include "fieldstar/memory.hpp"
 
 #include "fieldstar/astar.hpp"
+#include "fieldstar/registry.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -14,36 +15,18 @@ namespace {
 
 constexpr double kGridBytes = 1.0;         // OccupancyGrid: one byte per cell
 constexpr double kFieldBytes = 4.0;        // DistanceField: rho as a float (gradients are taken from it)
-constexpr double kPointBytes = sizeof(Vec2);
-constexpr double kCellBytes = sizeof(Cell);
 // A shortest path visits a cell at most once and, with no shortcut through a neighbour, at most
 // about every other cell of the map (a serpentine of one-cell corridors and walls).
 constexpr double kPathCellsPerCell = 0.5;
 
-// The hybrid's basin labels (BasinMap: sink and stamp per cell, and a walk scratch that can hold
-// every cell of one descent).
-constexpr double kBasinBytes = 3 * 4.0;
-
-bool needsField(Algorithm a) { return a != Algorithm::AStar && a != Algorithm::ThetaStar && a != Algorithm::Jps; }
-bool needsSearch(Algorithm a) { return a != Algorithm::Apf && a != Algorithm::ModifiedApf; }
-// The hybrid runs two searches over the grid: the escapes (modified A*) and the A* hedge.
-double searchesOf(Algorithm a) { return a == Algorithm::Hybrid ? 2.0 : needsSearch(a) ? 1.0 : 0.0; }
-double searchBytesPerCell(Algorithm a) {
-  return searchesOf(a) * double(GridSearch::bytesPerCell()) + (a == Algorithm::Hybrid ? kBasinBytes : 0.0);
+// The registry row's terms (fieldstar/registry.hpp); an unregistered planner adds nothing.
+PlannerMemory memoryOf(Algorithm a) {
+  const PlannerInfo* p = findPlanner(a);
+  return p != nullptr ? p->memory : PlannerMemory{false, 0.0, 0.0, 0.0, 0.0, 0.0, false};
 }
 
-// Bytes kept per route point: A*/Theta*: the cell route and the path; modified A*: also its own
-// route copy and border candidates; the hybrid: also the manager's path, the hedge's route (cells
-// and points) and the shortened copy.
-double bytesPerRoutePoint(Algorithm a) {
-  switch (a) {
-    case Algorithm::AStar:
-    case Algorithm::ThetaStar:
-    case Algorithm::Jps: return kCellBytes + kPointBytes;
-    case Algorithm::ModifiedAStar: return kCellBytes + 2 * kPointBytes + sizeof(int);
-    case Algorithm::Hybrid: return 2 * kCellBytes + 5 * kPointBytes + sizeof(int);
-    default: return 0.0;
-  }
+double searchBytesPerCell(const PlannerMemory& m) {
+  return m.searches * double(GridSearch::bytesPerCell()) + m.extraBytesPerCell;
 }
 
 std::uint64_t saturate(double bytes) {
@@ -62,41 +45,35 @@ std::uint64_t megabytesRoundedUp(std::uint64_t bytes) {
 }
 
 double memoryBytesPerCell(Algorithm a) {
+  const PlannerMemory m = memoryOf(a);
   double b = kGridBytes;
-  if (needsField(a)) b += kFieldBytes;
-  if (needsSearch(a)) b += searchBytesPerCell(a) + kPathCellsPerCell * bytesPerRoutePoint(a);
+  if (m.field) b += kFieldBytes;
+  if (m.searches > 0.0) b += searchBytesPerCell(m) + kPathCellsPerCell * m.bytesPerRoutePoint;
   return b;
 }
 
 MemoryEstimate estimateMemory(Algorithm a, long long width, long long height, const PlannerConfig& config, bool terrain) {
+  const PlannerMemory m = memoryOf(a);
   const double cells = double(std::max(0LL, width)) * double(std::max(0LL, height));
   MemoryEstimate e;
   // A robot radius adds the inflated grids (centres, cells: 1 byte each), the distance transform
   // they are built from (4 bytes, while building) and the copy made on the way (1 byte).
   const double inflation = config.footprint.radius > 0.0 ? 7.0 : 0.0;
   e.grid = saturate(cells * (kGridBytes + inflation));
-  if (needsField(a)) e.field = saturate(cells * kFieldBytes);
+  if (m.field) e.field = saturate(cells * kFieldBytes);
   const bool inflate = config.costs.inflationRadius > 0.0;
   if (inflate) e.field = saturate(cells * kFieldBytes);  // the inflation cost reads rho
   if (terrain || inflate)
     e.costs = saturate(cells * (double(CostMap::bytesPerCell()) * (terrain ? 2.0 : 1.0) +
-                                searchesOf(a) * double(GridSearch::costedBytesPerCell())));
-  if (needsSearch(a)) {
-    e.search = saturate(cells * searchBytesPerCell(a));
-    e.path = saturate(cells * kPathCellsPerCell * bytesPerRoutePoint(a));
+                                m.searches * double(GridSearch::costedBytesPerCell())));
+  if (m.searches > 0.0) {
+    e.search = saturate(cells * searchBytesPerCell(m));
+    e.path = saturate(cells * kPathCellsPerCell * m.bytesPerRoutePoint);
   }
-  // APF history: one point per step; modified APF also keeps an oscillation event per step.
+  // The APF history at the iteration bound: the row's runs (one per handoff more for the hybrid).
   const double steps = double(config.apf.maxIterations) + 2.0;
-  switch (a) {
-    case Algorithm::Apf: e.history = saturate(steps * kPointBytes); break;
-    case Algorithm::ModifiedApf: e.history = saturate(steps * (kPointBytes + sizeof(Event))); break;
-    case Algorithm::Hybrid:
-      // The manager keeps every APF run it accepts (at most one per handoff, plus the first),
-      // and the main, stretch and probe planners hold one run each.
-      e.history = saturate((double(config.fusion.maxHandoffs) + 4.0) * steps * (kPointBytes + sizeof(Event)));
-      break;
-    default: break;
-  }
+  const double runs = m.historyPerHandoff ? double(config.fusion.maxHandoffs) + m.historyRuns : m.historyRuns;
+  if (m.historyBytesPerStep > 0.0) e.history = saturate(runs * steps * m.historyBytesPerStep);
   return e;
 }
 

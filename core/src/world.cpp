@@ -1,15 +1,14 @@
 // fieldstar: World and the planner factory.
 #include "fieldstar/world.hpp"
 
-#include "fieldstar/apf.hpp"
-#include "fieldstar/astar.hpp"
-#include "fieldstar/fusion.hpp"
-#include "fieldstar/jps.hpp"
-#include "fieldstar/modified_astar.hpp"
+#include "fieldstar/planner.hpp"
+#include "fieldstar/registry.hpp"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 namespace fieldstar {
 
@@ -133,38 +132,17 @@ const CostMap* World::planningCosts(const PlannerConfig& config) const {
 }
 
 std::unique_ptr<Planner> makePlanner(Algorithm algorithm, const World& world, const PlannerConfig& config) {
+  const PlannerInfo* row = findPlanner(algorithm);
+  if (row == nullptr) throw std::invalid_argument("makePlanner: no planner is registered for Algorithm value " +
+                                                  std::to_string(int(algorithm)));
   world.requireMemoryFor(algorithm, config);
   validate(config.footprint);
   const double radius = config.footprint.radius;
-  // The static map unless discs are stamped on it, inflated for the robot: over cell centres for
-  // the searches along centres, over whole cells for the planners whose points lie anywhere.
-  auto centres = [&]() -> const OccupancyGrid& { return world.searchGrid(radius, Inflation::Centres); };
-  auto cells = [&]() -> const OccupancyGrid& { return world.searchGrid(radius, Inflation::Cells); };
+  // The row's factory takes the static map unless discs are stamped on it, inflated for the robot.
   PlannerConfig c = config;
   c.field = fieldParamsFor(config);
-  SearchWorkspace* ws = &world.workspace();
-  std::unique_ptr<Planner> planner;
-  switch (algorithm) {
-    case Algorithm::AStar: planner = std::make_unique<AStarPlanner>(centres(), c.astar, ws); break;
-    case Algorithm::ThetaStar: {
-      auto theta = std::make_unique<ThetaStarPlanner>(centres(), c.astar, ws);
-      theta->setLineOfSightGrid(cells());  // a line between two clear centres may pass nearer a corner
-      planner = std::move(theta);
-      break;
-    }
-    case Algorithm::Jps: planner = std::make_unique<JpsPlanner>(centres(), c.astar, ws); break;
-    case Algorithm::Apf: planner = std::make_unique<TraditionalApfPlanner>(cells(), world.distance(), c.field, c.apf); break;
-    case Algorithm::ModifiedApf:
-      planner = std::make_unique<ModifiedApfPlanner>(cells(), world.distance(), c.field, c.apf, c.modifiedApf);
-      break;
-    case Algorithm::ModifiedAStar:
-      planner = std::make_unique<ModifiedAStarPlanner>(cells(), world.distance(), c.field, c.astar, c.modifiedAStar, ws);
-      break;
-    case Algorithm::Hybrid:
-      // The field parts on whole cells, the hedge A* on centres (it then reaches where A* does).
-      planner = std::make_unique<FusionPlanner>(cells(), world.distance(), c, radius > 0.0 ? &centres() : nullptr, ws);
-      break;
-  }
+  std::unique_ptr<Planner> planner = row->make(world, c);
+  auto cells = [&]() -> const OccupancyGrid& { return world.searchGrid(radius, Inflation::Cells); };
   if (planner != nullptr && radius > 0.0) planner->setFootprint(world.planningGrid(), radius);
   if (planner != nullptr) planner->setCosts(world.planningCosts(config));  // nullptr: uniform
   // The post-process of `shorten` (the hybrid shortens inside its run): its segments keep off
@@ -177,9 +155,7 @@ std::unique_ptr<Planner> makePlanner(Algorithm algorithm, const World& world, co
 }
 
 std::optional<Algorithm> parseAlgorithm(std::string_view name) {
-  for (Algorithm a : {Algorithm::AStar, Algorithm::Apf, Algorithm::ModifiedApf, Algorithm::ModifiedAStar,
-                      Algorithm::Hybrid, Algorithm::ThetaStar, Algorithm::Jps})
-    if (algorithmName(a) == name) return a;
+  if (const PlannerInfo* p = findPlanner(name)) return p->algorithm;
   return std::nullopt;
 }
 

@@ -228,6 +228,7 @@ class AStarPlanner : public Planner {
                SearchWorkspace* workspace = nullptr);
   const GridSearch& search() const { return search_; }
   const AStarParams& params() const { return params_; }
+  bool inSearchPhase() const override { return true; }
   /// See GridSearch::setLineOfSightGrid (Theta* for a robot disc).
   void setLineOfSightGrid(const OccupancyGrid& grid) {
     search_.setLineOfSightGrid(grid);

@@ -23,5 +23,6 @@
 #include "fieldstar/space_time.hpp"
 #include "fieldstar/clearance.hpp"
 #include "fieldstar/planner.hpp"
+#include "fieldstar/registry.hpp"
 #include "fieldstar/types.hpp"
 #include "fieldstar/world.hpp"

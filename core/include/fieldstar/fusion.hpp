@@ -41,9 +41,16 @@ class FusionPlanner : public Planner {
   /// Certify: robust mode has a path and lets the hedge prove it within length-bound.
   enum class Phase : std::uint8_t { Apf, AStar, Stretch, Hedge, Certify, Done };
   Phase phase() const { return finished() ? Phase::Done : phase_; }
+  /// The escape (modified A*), the hedge and its certification search the grid.
+  bool inSearchPhase() const override {
+    const Phase p = phase();
+    return p == Phase::AStar || p == Phase::Hedge || p == Phase::Certify;
+  }
+  bool hasPhases() const override { return true; }
+  std::string_view phaseName() const override;
   /// The planner working in the current phase (for drawing its live state).
   const Planner* activePlanner() const;
-  const std::vector<Vec2>& knownMinima() const { return minima_; }
+  const std::vector<Vec2>& knownMinima() const override { return minima_; }
   /// Robust mode: the basins of the run's field (labels are filled in as escapes ask for them).
   BasinMap& basins() { return basins_; }
   /// Robust mode: the sink of the local minimum being escaped from, BasinMap::kNone otherwise.

@@ -30,6 +30,7 @@ class ModifiedAStarPlanner : public Planner {
                        const ModifiedAStarParams& params = defaultModifiedAStarParams(),
                        SearchWorkspace* workspace = nullptr);
   void setFieldParams(const FieldParams& field) { fieldParams_ = field; }
+  bool inSearchPhase() const override { return true; }
   /// The search parameters for the next reset() (the robust escape searches greedier than A*).
   void setAStarParams(const AStarParams& astar) { astar_ = astar; }
   /// The rule that ends the search at a border cell (not owned; nullptr: the paper's search to

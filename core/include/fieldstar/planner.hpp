@@ -15,6 +15,7 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace fieldstar {
@@ -94,6 +95,15 @@ class Planner {
   const PlanResult& result() const { return result_; }
   /// Draws the current state: path so far, markers (search areas come through events).
   virtual void debugDraw(DebugDraw& draw) const;
+  /// True while the current work is a grid search, whose units (node expansions) are cheaper than
+  /// APF steps (the demo paces its runs by it).
+  virtual bool inSearchPhase() const { return false; }
+  /// True for a planner that moves through named phases (the hybrid).
+  virtual bool hasPhases() const { return false; }
+  /// The current phase ("apf", "astar", "stretch", "hedge", "certify", "done"); "" without phases.
+  virtual std::string_view phaseName() const { return ""; }
+  /// The local minima the run has met so far, in order (empty for a planner that keeps none).
+  virtual const std::vector<Vec2>& knownMinima() const;
 
   /// reset() then step() until done.
   const PlanResult& plan(const Query& query);
