@@ -8,6 +8,7 @@
 //   tool options:  --size WxH  --gles | --gl  --frames N  --until-finished
 //                  --screenshot FILE.png  --state  --perf  --help
 // Headless: SDL_VIDEODRIVER=offscreen fieldstar-demo --until-finished --screenshot out.png
+#include "algorithms.hpp"
 #include "app.hpp"
 #include "host.hpp"
 #include "permalink.hpp"
@@ -29,8 +30,11 @@ void usage() {
       "fieldstar-demo: the fieldstar browser demo on the desktop (SDL2 + Dear ImGui + OpenGL)\n"
       "\n"
       "demo options (the same names as the page's URL parameters):\n"
-      "  --scenario NAME      case1, case2, ... or map:NAME for a bundled Moving AI map\n"
-      "  --algo NAME          astar, theta, jps, apf, modified-apf, hybrid (hybrid-paper)\n"
+      "  --scenario NAME      case1, case2, ... or map:NAME for a bundled Moving AI map");
+  std::string algos;
+  for (const fieldstar::app::AlgorithmEntry& a : fieldstar::app::algorithmEntries()) algos += (algos.empty() ? "" : ", ") + a.id;
+  std::printf("  --algo NAME          %s\n", algos.c_str());
+  std::puts(
       "  --mode robust|paper  fusion manager mode\n"
       "  --speed N|max        APF steps per frame (A*: 50x as many expansions), or max\n"
       "  --autoplay 0|1  --ui full|minimal  --layers total,arrows,search,path,markers,legend\n"

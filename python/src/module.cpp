@@ -80,9 +80,7 @@ py::list parameters() {
 
 py::list algorithms() {
   py::list out;
-  for (Algorithm a : {Algorithm::AStar, Algorithm::Jps, Algorithm::ThetaStar, Algorithm::Apf, Algorithm::ModifiedApf,
-                      Algorithm::ModifiedAStar, Algorithm::Hybrid})
-    out.append(std::string(algorithmName(a)));
+  for (const PlannerInfo& p : planners()) out.append(std::string(p.id));
   return out;
 }
 

@@ -80,9 +80,9 @@ std::string App::stateJson() const {
   // planning costs along the path, cost x cells; equal to length without costs).
   j["length"] = run["length"];
   j["cost"] = run["cost"];
-  if (const auto* f = dynamic_cast<const FusionPlanner*>(&session_.planner())) {
+  if (session_.planner().hasPhases()) {
     j["phase"] = session_.phaseName();
-    j["known_minima"] = f->knownMinima().size();
+    j["known_minima"] = session_.planner().knownMinima().size();
   }
   j["first_astar_ends_at"] = session_.firstAStarEnd();
   j["result"] = std::move(run);

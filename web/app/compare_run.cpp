@@ -4,18 +4,65 @@
 #include "timing.hpp"
 
 #include "fieldstar/io/run_json.hpp"
+#include "fieldstar/registry.hpp"
+
+#include <cstdint>
+#include <string_view>
+#include <utility>
 
 namespace fieldstar::app {
+
+namespace {
+
+/// A row beside a planner's own, with another configuration.
+enum class Variant : std::uint8_t { PostSmoothed, PaperAStar, PaperMode };
+struct VariantRow {
+  Algorithm algorithm;
+  const char* id;
+  const char* label;
+  Variant variant;
+  Color color;
+};
+// The fair baselines: the grid searches with the textbook line-of-sight post-smoothing (PS); the
+// paper's own A* and the hybrid's paper mode.
+constexpr VariantRow kVariants[] = {
+    {Algorithm::AStar, "astar-ps", "A* PS (post-smoothed)", Variant::PostSmoothed, Color{120, 170, 255, 255}},
+    {Algorithm::AStar, "astar-paper", "A* (4-conn., Manhattan: the paper's)", Variant::PaperAStar, Color{255, 150, 0, 255}},
+    {Algorithm::Jps, "jps-ps", "JPS PS (post-smoothed)", Variant::PostSmoothed, Color{210, 250, 120, 255}},
+    {Algorithm::Hybrid, "hybrid-paper", "hybrid (paper)", Variant::PaperMode, Color{255, 105, 190, 255}},
+};
+// The table's colours where planners share a segment colour (the others draw in colorFor's).
+constexpr std::pair<Algorithm, Color> kRowColors[] = {
+    {Algorithm::Jps, Color{150, 230, 90, 255}},
+    {Algorithm::ModifiedApf, Color{0, 210, 230, 255}},
+    {Algorithm::Hybrid, Color{255, 255, 255, 255}},
+};
+
+Color rowColor(const PlannerInfo& p) {
+  for (const auto& [a, c] : kRowColors)
+    if (a == p.algorithm) return c;
+  return p.color;
+}
+
+PlannerConfig variantConfig(const PlannerConfig& config, Variant v) {
+  PlannerConfig c = config;
+  if (v == Variant::PostSmoothed) c.shorten.mode = Shortening::Greedy;
+  if (v == Variant::PaperAStar) c.astar = paperAStarParams();
+  if (v == Variant::PaperMode) setParameterText(c, "mode", "paper");
+  return c;
+}
+
+}  // namespace
 
 void CompareRun::start() {
   if (!active_) tabRequest_ = true;
   rows_.clear();
   cursor_ = 0;
   active_ = true;
-  auto add = [&](const char* id, const char* label, Algorithm a, PlannerConfig c, Color color) {
+  auto add = [&](std::string_view id, std::string_view label, Algorithm a, PlannerConfig c, Color color) {
     Row row;
-    row.id = id;
-    row.label = label;
+    row.id = std::string(id);
+    row.label = std::string(label);
     row.algorithm = a;
     row.config = std::move(c);
     row.color = color;
@@ -25,23 +72,13 @@ void CompareRun::start() {
   PlannerConfig robust = config;
   robust.fusion.mode = FusionMode::Robust;
   if (robust.modifiedApf.stallIterations == 0) robust.modifiedApf.stallIterations = defaultModifiedApfParams().stallIterations;
-  PlannerConfig paper = config;
-  setParameterText(paper, "mode", "paper");
-  PlannerConfig paperAStar = config;
-  paperAStar.astar = paperAStarParams();
-  // The fair baselines: the grid searches with the textbook line-of-sight post-smoothing (PS).
-  PlannerConfig smoothed = config;
-  smoothed.shorten.mode = Shortening::Greedy;
-  add("astar", "A* (8-conn., octile)", Algorithm::AStar, config, palette::astarPath);
-  add("astar-ps", "A* PS (post-smoothed)", Algorithm::AStar, smoothed, Color{120, 170, 255, 255});
-  add("jps", "JPS", Algorithm::Jps, config, Color{150, 230, 90, 255});
-  add("jps-ps", "JPS PS (post-smoothed)", Algorithm::Jps, smoothed, Color{210, 250, 120, 255});
-  add("astar-paper", "A* (4-conn., Manhattan: the paper's)", Algorithm::AStar, paperAStar, Color{255, 150, 0, 255});
-  add("theta", "Theta*", Algorithm::ThetaStar, config, palette::thetaPath);
-  add("apf", "traditional APF", Algorithm::Apf, config, palette::apfPath);
-  add("modified-apf", "modified APF", Algorithm::ModifiedApf, config, Color{0, 210, 230, 255});
-  add("hybrid", "hybrid (robust)", Algorithm::Hybrid, robust, Color{255, 255, 255, 255});
-  add("hybrid-paper", "hybrid (paper)", Algorithm::Hybrid, paper, Color{255, 105, 190, 255});
+  // Every listed planner as the page has it configured (the hybrid in robust mode), then its variants.
+  for (const PlannerInfo& p : planners()) {
+    if (!p.listed) continue;
+    add(p.id, p.label, p.algorithm, p.algorithm == Algorithm::Hybrid ? robust : config, rowColor(p));
+    for (const VariantRow& v : kVariants)
+      if (v.algorithm == p.algorithm) add(v.id, v.label, v.algorithm, variantConfig(config, v.variant), v.color);
+  }
   if (admit_ && !admit_(rowsMemory())) {
     rows_.clear();
     active_ = tabRequest_ = false;

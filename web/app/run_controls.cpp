@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string_view>
+#include <utility>
 
 namespace fieldstar::app {
 
@@ -22,15 +24,18 @@ constexpr std::int64_t kSlice = 8192;
 /// Below this map width [px] the status box shows shorter lines.
 constexpr float kNarrowMapWidth = 520.0f;
 
-const char* phaseLabel(FusionPlanner::Phase phase) {
-  switch (phase) {
-    case FusionPlanner::Phase::Apf: return "modified APF";
-    case FusionPlanner::Phase::AStar: return "modified A* (escape)";
-    case FusionPlanner::Phase::Stretch: return "stretch re-plan (APF)";
-    case FusionPlanner::Phase::Hedge: return "A* from the start (hedge)";
-    case FusionPlanner::Phase::Certify: return "certifying the length (A*)";
-    case FusionPlanner::Phase::Done: return "done";
-  }
+/// A phase name (Planner::phaseName) for people.
+const char* phaseLabel(std::string_view phase) {
+  static constexpr std::pair<std::string_view, const char*> kLabels[] = {
+      {"apf", "modified APF"},
+      {"astar", "modified A* (escape)"},
+      {"stretch", "stretch re-plan (APF)"},
+      {"hedge", "A* from the start (hedge)"},
+      {"certify", "certifying the length (A*)"},
+      {"done", "done"},
+  };
+  for (const auto& [name, label] : kLabels)
+    if (name == phase) return label;
   return "?";
 }
 
@@ -119,8 +124,8 @@ void RunControls::drawPickers(ItemRects& items) {
   const std::string algo = session_.algorithmId();
   if (ImGui::BeginCombo("Algorithm", algorithmEntryLabel(algo))) {
     items.keep("algo");
-    for (const AlgorithmEntry& a : kAlgorithms) {
-      if (ImGui::Selectable(a.label, algo == a.id)) session_.selectAlgorithm(a.id);
+    for (const AlgorithmEntry& a : algorithmEntries()) {
+      if (ImGui::Selectable(a.label.c_str(), algo == a.id)) session_.selectAlgorithm(a.id);
       items.track(std::string("algo:") + a.id);
     }
     ImGui::EndCombo();
@@ -164,9 +169,9 @@ void RunControls::drawControls(ItemRects& items) {
                                                  : Color{255, 170, 90, 255};
   ImGui::TextColored(toVec4(sc), "%s%s", std::string(statusName(r.status)).c_str(),
                      r.status == Status::Running ? (session_.playing() ? "" : " (paused)") : "");
-  if (const auto* f = dynamic_cast<const FusionPlanner*>(&session_.planner())) {
+  if (session_.planner().hasPhases()) {
     ImGui::SameLine();
-    ImGui::TextDisabled("phase: %s", phaseLabel(f->phase()));
+    ImGui::TextDisabled("phase: %s", phaseLabel(session_.planner().phaseName()));
   }
   // cost: the path's line integral of the planning costs [cost x cells]; the length without costs.
   ImGui::Text("length %.1f cells, cost %.1f, %d local minima", r.length, r.cost, r.localMinimumCount());

@@ -194,35 +194,9 @@ void Session::step(std::int64_t budget) {
   runPlannerMs_ += msSince(stepStart_);
 }
 
-bool Session::aStarPhase() const {
-  switch (algorithm_) {
-    case Algorithm::AStar:
-    case Algorithm::ThetaStar:
-    case Algorithm::Jps:
-    case Algorithm::ModifiedAStar: return true;
-    case Algorithm::Hybrid:
-      if (const auto* f = dynamic_cast<const FusionPlanner*>(planner_.get())) {
-        const FusionPlanner::Phase p = f->phase();
-        return p == FusionPlanner::Phase::AStar || p == FusionPlanner::Phase::Hedge || p == FusionPlanner::Phase::Certify;
-      }
-      return false;
-    default: return false;
-  }
-}
+bool Session::aStarPhase() const { return planner_ != nullptr && planner_->inSearchPhase(); }
 
-std::string Session::phaseName() const {
-  const auto* f = dynamic_cast<const FusionPlanner*>(planner_.get());
-  if (f == nullptr) return "";
-  switch (f->phase()) {
-    case FusionPlanner::Phase::Apf: return "apf";
-    case FusionPlanner::Phase::AStar: return "astar";
-    case FusionPlanner::Phase::Stretch: return "stretch";
-    case FusionPlanner::Phase::Hedge: return "hedge";
-    case FusionPlanner::Phase::Certify: return "certify";
-    case FusionPlanner::Phase::Done: return "done";
-  }
-  return "";
-}
+std::string Session::phaseName() const { return planner_ != nullptr ? std::string(planner_->phaseName()) : std::string(); }
 
 void Session::onEvent(const Event& e) {
   for (SessionObserver* o : observers_) o->runEvent(e);

@@ -56,7 +56,7 @@ class Session : private EventSink {
   const World& world() const { return *world_; }
   Query query() const { return Query{centreOf(scene_.start), centreOf(scene_.goal)}; }
   Algorithm algorithm() const { return algorithm_; }
-  /// The kAlgorithms id: "hybrid-paper" for the hybrid in paper mode, else algorithmName().
+  /// The algorithmEntries() id: "hybrid-paper" for the hybrid in paper mode, else algorithmName().
   std::string algorithmId() const;
   /// Map edits since the scene was loaded.
   long edits() const { return edits_; }
@@ -67,7 +67,7 @@ class Session : private EventSink {
   /// Loads a scene by id (the picker): the hybrid stays in paper mode; starts playing. A failure
   /// leaves a notice and the scene as it was.
   void loadScene(const std::string& id);
-  /// Picks a kAlgorithms entry; restarts and plays.
+  /// Picks an algorithmEntries() entry; restarts and plays.
   void selectAlgorithm(const std::string& id);
   /// The JS API's load() on the same map: start, goal and parameters at once, and the terrain
   /// costs when given (load({costs}): its map with the cost map's walls); restarts.

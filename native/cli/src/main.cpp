@@ -3,6 +3,7 @@
 #include "commands.hpp"
 
 #include "fieldstar/io/read_error.hpp"
+#include "fieldstar/registry.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -25,7 +26,7 @@ using run::oneLine;
 std::vector<CLI::Option*> addPlannerFlags(CLI::App& app, PlannerFlags& f, const std::string& defaultAlgo) {
   if (!defaultAlgo.empty())
     app.add_option("--algo", f.algo,
-                   "astar | apf | modified-apf | hybrid | theta | jps (hybrid = the fusion manager; default " + defaultAlgo + ")")
+                   plannerIdList(false, " | ") + " (hybrid = the fusion manager; default " + defaultAlgo + ")")
         ->type_name("ALGO");
   const auto& table = parameterTable();
   f.values.assign(table.size(), std::string());

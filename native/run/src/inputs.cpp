@@ -4,6 +4,7 @@
 #include "fieldstar/assets.hpp"
 #include "fieldstar/io/costmap.hpp"
 #include "fieldstar/io/files.hpp"
+#include "fieldstar/registry.hpp"
 
 #include <sys/stat.h>
 
@@ -18,9 +19,6 @@ namespace fieldstar::run {
 
 namespace {
 
-constexpr Algorithm kAlgorithms[] = {Algorithm::AStar,  Algorithm::Apf,       Algorithm::ModifiedApf, Algorithm::Hybrid,
-                                     Algorithm::ThetaStar, Algorithm::Jps, Algorithm::ModifiedAStar};
-
 std::string numberText(double v) {
   char text[64];
   std::snprintf(text, sizeof text, "%g", v);
@@ -31,9 +29,7 @@ std::string numberText(double v) {
 
 Algorithm parseAlgorithmFlag(const std::string& value) {
   if (const auto a = parseAlgorithm(value)) return *a;
-  std::string names;
-  for (Algorithm a : kAlgorithms) names += (names.empty() ? "" : ", ") + std::string(algorithmName(a));
-  throw InputError("--algo '" + value + "': unknown algorithm (" + names + ")");
+  throw InputError("--algo '" + value + "': unknown algorithm (" + plannerIdList(true) + ")");
 }
 
 bool PlannerFlags::give(std::string_view name, std::string text) {
