@@ -77,7 +77,8 @@ void checkPlanJson(const json& j) {
   REQUIRE(j["segments"].is_array());
   int expectedFirst = 0;
   for (const json& s : j["segments"]) {
-    const std::set<std::string> algos = {"apf", "astar", "theta", "jps"};
+    std::set<std::string> algos;  // the registry's segment names
+    for (const fieldstar::PlannerInfo& p : fieldstar::planners()) algos.insert(std::string(p.segment));
     CHECK(algos.count(s["algo"].get<std::string>()) == 1);
     CHECK(s["first"].get<int>() == expectedFirst);  // consecutive segments share their joint
     CHECK(s["last"].get<int>() >= s["first"].get<int>());
@@ -189,8 +190,10 @@ TEST_CASE("plan case2 with the hybrid meets local minima and hands off to A-star
 }
 
 TEST_CASE("plan runs every algorithm by name and exits 1 when the goal is not reached", "[cli]") {
-  for (const char* algo : {"astar", "apf", "modified-apf", "hybrid", "theta"}) {
-    const json j = planJson(std::string("--scenario case1 --algo ") + algo, 0);
+  for (const fieldstar::PlannerInfo& p : fieldstar::planners()) {
+    if (!p.listed) continue;
+    const std::string algo(p.id);
+    const json j = planJson("--scenario case1 --algo " + algo, 0);
     CHECK(j["algo"] == algo);
   }
   const json theta = planJson("--scenario case1 --algo theta", 0);

@@ -7,3 +7,9 @@ target_link_libraries(fieldstar_core_tests PRIVATE fieldstar::core fieldstar::io
                       Threads::Threads fieldstar_warnings)
 catch_discover_tests(fieldstar_core_tests EXTRA_ARGS --warn NoTests TEST_PREFIX "core: ")
 fieldstar_thread_tests(fieldstar_core_tests "[threads],[simulation]")
+
+# The registry's tests register a test-only planner: their own process, out of the loops above.
+add_executable(fieldstar_registry_tests main.cpp test_registry.cpp)
+target_link_libraries(fieldstar_registry_tests PRIVATE fieldstar::core Catch2::Catch2 fieldstar_warnings)
+target_compile_definitions(fieldstar_registry_tests PRIVATE FIELDSTAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+catch_discover_tests(fieldstar_registry_tests EXTRA_ARGS --warn NoTests TEST_PREFIX "registry: ")

@@ -142,8 +142,8 @@ TEST_CASE("every planner keeps a disc of the radius clear of obstacles and the m
     for (int q = 0; q < 3; ++q) {
       const Cell s = randomFreeCell(centres, rng), t = randomFreeCell(centres, rng);
       if (s.x < 0 || t.x < 0) continue;
-      for (const Algorithm algo : {Algorithm::AStar, Algorithm::Jps, Algorithm::ThetaStar, Algorithm::Apf,
-                                   Algorithm::ModifiedApf, Algorithm::Hybrid}) {
+      for (const PlannerInfo& info : planners()) {
+        const Algorithm algo = info.algorithm;
         PlannerConfig config;
         config.footprint.radius = radius;
         const auto planner = makePlanner(algo, world, config);

@@ -124,7 +124,10 @@ TEST_CASE("every planner returns a valid path whenever it says Reached, on every
   for (const std::string& name : assets::scenarioNames()) {
     const auto s = scenario(name);
     World w(s.grid, s.config.field);
-    for (Algorithm a : {Algorithm::AStar, Algorithm::ThetaStar, Algorithm::Apf, Algorithm::ModifiedApf, Algorithm::Hybrid}) {
+    for (const PlannerInfo& p : planners()) {
+      // Modified A* alone (not listed: the hybrid's escape) says Reached at the border it finds.
+      if (!p.listed) continue;
+      const Algorithm a = p.algorithm;
       for (FusionMode mode : {FusionMode::Robust, FusionMode::Paper}) {
         PlannerConfig c = s.config;
         c.fusion.mode = mode;
@@ -179,7 +182,9 @@ TEST_CASE("sliced runs give exactly the one-shot result for every planner", "[fu
   for (const char* name : {"case2", "two_traps", "maze"}) {
     const auto s = scenario(name);
     World w(s.grid, s.config.field);
-    for (Algorithm a : {Algorithm::AStar, Algorithm::Apf, Algorithm::ModifiedApf, Algorithm::Hybrid}) {
+    for (const PlannerInfo& info : planners()) {
+      const Algorithm a = info.algorithm;
+      INFO(name << " / " << info.id);
       auto one = makePlanner(a, w, s.config);
       const PlanResult full = one->plan(queryOf(s));
       for (long budget : {1L, 7L, 500L}) {
@@ -216,11 +221,13 @@ TEST_CASE("paper mode follows the first border point and is bounded by maxHandof
 TEST_CASE("unreachable goal: every planner ends, A* and the hybrid with no_path", "[fusion][bounds]") {
   const auto s = scenario("unreachable");
   World w(s.grid, s.config.field);
-  for (Algorithm a : {Algorithm::AStar, Algorithm::ThetaStar, Algorithm::Hybrid}) {
+  for (const PlannerInfo& p : planners()) {
+    if (!p.searches && !p.hasPhases) continue;  // the APF planners end without knowing
     for (FusionMode mode : {FusionMode::Robust, FusionMode::Paper}) {
       PlannerConfig c = s.config;
       c.fusion.mode = mode;
-      REQUIRE(makePlanner(a, w, c)->plan(queryOf(s)).status == Status::NoPath);
+      INFO(p.id);
+      REQUIRE(makePlanner(p.algorithm, w, c)->plan(queryOf(s)).status == Status::NoPath);
     }
   }
   REQUIRE(makePlanner(Algorithm::Apf, w, s.config)->plan(queryOf(s)).status == Status::LocalMinimum);
@@ -229,7 +236,9 @@ TEST_CASE("unreachable goal: every planner ends, A* and the hybrid with no_path"
 TEST_CASE("cancel callback and deadline stop every planner", "[fusion][bounds]") {
   const auto s = scenario("case2");
   World w(s.grid, s.config.field);
-  for (Algorithm a : {Algorithm::AStar, Algorithm::Apf, Algorithm::ModifiedApf, Algorithm::Hybrid}) {
+  for (const PlannerInfo& info : planners()) {
+    const Algorithm a = info.algorithm;
+    INFO(info.id);
     auto p = makePlanner(a, w, s.config);
     Termination cancel;
     cancel.cancel = [] { return true; };

@@ -176,7 +176,9 @@ TEST_CASE("A World's planners borrow the same search records query after query",
 TEST_CASE("Borrowed records give the same result as fresh ones, for every planner that searches", "[search][workspace]") {
   const io::Scenario s = scenario("maze");
   World world(s.grid, s.config.field);
-  for (Algorithm a : {Algorithm::AStar, Algorithm::Jps, Algorithm::ThetaStar, Algorithm::Hybrid, Algorithm::ModifiedAStar}) {
+  for (const PlannerInfo& p : planners()) {
+    if (!(p.memory.searches > 0.0)) continue;
+    const Algorithm a = p.algorithm;
     INFO(algorithmName(a));
     // A query of another kind first, so the borrowed records carry another search's stamps.
     makePlanner(Algorithm::Jps, world, s.config)->plan(Query{centreOf(s.goal), centreOf(s.start)});

@@ -225,8 +225,8 @@ TEST_CASE("costs: every planner's cost under grey-image costs is its path's exac
     world.setCosts(CostMap::fromGrey(m.grid.width(), m.grid.height(), grey, 255));
     const PlannerConfig config = defaultPlannerConfig();
     const Query q{centreOf(m.start), centreOf(m.goal)};
-    for (Algorithm a : {Algorithm::AStar, Algorithm::ThetaStar, Algorithm::Jps, Algorithm::Hybrid, Algorithm::Apf,
-                        Algorithm::ModifiedApf, Algorithm::ModifiedAStar}) {
+    for (const PlannerInfo& info : planners()) {
+      const Algorithm a = info.algorithm;
       const auto planner = makePlanner(a, world, config);
       const PlanResult& r = planner->plan(q);
       if (r.path.size() < 2) continue;

@@ -210,8 +210,8 @@ TEST_CASE("random trap maps: start equal to goal, endpoints outside the map or N
     INFO(describe(std::uint64_t(100000 + i), m));
     World world(m.grid, robust.field);
     const OccupancyGrid& g = world.grid();
-    for (Algorithm a : {Algorithm::AStar, Algorithm::ThetaStar, Algorithm::Jps, Algorithm::Apf, Algorithm::ModifiedApf,
-                        Algorithm::Hybrid}) {
+    for (const PlannerInfo& info : planners()) {
+      const Algorithm a = info.algorithm;
       INFO(algorithmName(a));
       auto p = makePlanner(a, world, robust);
       const Query same{centreOf(m.start), centreOf(m.start)};

@@ -52,8 +52,8 @@ TEST_CASE("the estimate covers what a run really allocates", "[robustness][budge
   // Measured through operator new: the grid, the field, the search, the path and the history are
   // all counted, so the estimate must be at least what the run allocated.
   for (const char* name : {"case2", "maze", "utrap"}) {
-    for (Algorithm a : {Algorithm::AStar, Algorithm::Apf, Algorithm::ModifiedApf, Algorithm::Hybrid, Algorithm::ThetaStar,
-                        Algorithm::Jps, Algorithm::ModifiedAStar}) {
+    for (const PlannerInfo& p : planners()) {
+      const Algorithm a = p.algorithm;
       INFO(name << " " << algorithmName(a));
       io::Scenario s = assets::loadScenario(name);
       const MemoryEstimate e = estimateMemory(a, s.grid.width(), s.grid.height(), s.config);
@@ -73,7 +73,9 @@ TEST_CASE("a planner made again on the same world allocates nothing per cell", "
   const OccupancyGrid grid = io::parseMovingAiMap(*assets::find("maps/64room_000.map"), "64room_000.map");
   const std::size_t cells = grid.cellCount();
   const Query q{Vec2(202, 124), Vec2(394, 432)};  // across the map, 410 cells
-  for (Algorithm a : {Algorithm::AStar, Algorithm::Jps, Algorithm::ThetaStar, Algorithm::ModifiedAStar, Algorithm::Hybrid}) {
+  for (const PlannerInfo& p : planners()) {
+    if (!(p.memory.searches > 0.0)) continue;  // the planners with search arrays to borrow
+    const Algorithm a = p.algorithm;
     INFO(algorithmName(a));
     const PlannerConfig config = defaultPlannerConfig();
     World world(grid, config.field);
