@@ -102,11 +102,18 @@ void GridSearch::begin(Cell start, Cell goal, const AStarParams& params, SearchK
   OpenList(*this).push(h, tieOf(tie), startCell_);
 }
 
+namespace {
+// A* steps' costs by move (grid_search_impl.hpp's order: 4 straight, then 4 diagonal) [cost units].
+constexpr std::uint64_t kStepCost[8] = {kStraight, kStraight, kStraight, kStraight, kDiagonal, kDiagonal, kDiagonal, kDiagonal};
+constexpr double kHalfSqrt2 = 0.70710678118654752440;
+// Half a move's length [cells]: times the sum of the two cells' costs it is the move's cost.
+constexpr double kHalfLength[8] = {0.5, 0.5, 0.5, 0.5, kHalfSqrt2, kHalfSqrt2, kHalfSqrt2, kHalfSqrt2};
+}  // namespace
+
+// Costed (fieldstar/costs.hpp): g in the records' costG as a double (costKey), a move costs its length times the
+// mean of the two exact cell costs, and the goal ends the search when expanded (generating it proves nothing).
 template <int Connectivity, Heuristic H, bool Report, bool Costed>
 Status GridSearch::runAStar(std::int64_t budget, EventSink* sink, Algorithm tag, ExpansionTest* stopAt) {
-  // Costed (fieldstar/costs.hpp): g in the records' costG as a double (costKey), a move costs its
-  // length times the mean of the two exact cell costs, and the goal ends the search when expanded
-  // (generating it no longer proves it optimal).
   std::uint64_t* gs = records_->gs.data();
   std::uint64_t* costG = Costed ? records_->costG.data() : nullptr;
   const double* cellCost = Costed ? costs_->costCells().data() : nullptr;
@@ -116,48 +123,27 @@ Status GridSearch::runAStar(std::int64_t budget, EventSink* sink, Algorithm tag,
   const std::uint32_t w = std::uint32_t(width_);
   const std::int64_t iw = std::int64_t(w);
   const std::int64_t offset[8] = {-1, 1, -iw, iw, -iw - 1, -iw + 1, iw - 1, iw + 1};
-  constexpr std::uint64_t stepCost[8] = {kStraight, kStraight, kStraight, kStraight,
-                                         kDiagonal, kDiagonal, kDiagonal, kDiagonal};
   constexpr std::uint32_t moveMask = Connectivity == 4 ? 0x0fu : 0xffu;
-  constexpr double kHalfSqrt2 = 0.70710678118654752440;
-  // Half a move's length [cells]: times the sum of the two cells' costs it is the move's cost.
-  constexpr double halfLength[8] = {0.5, 0.5, 0.5, 0.5, kHalfSqrt2, kHalfSqrt2, kHalfSqrt2, kHalfSqrt2};
   const std::uint16_t opened = openStamp(), closed = closedStamp();
   OpenList open(*this);
-  const std::int64_t maxExpansions = params_.maxExpansions;
   for (std::int64_t done = 0; done < budget; ++done) {
     if (open.empty()) return Status::NoPath;
     lastF_ = open.topF();
     const std::uint32_t cur = open.pop();
-    std::uint64_t gcur;
-    if constexpr (Costed) {
-      gcur = costG[cur];
-      gs[cur] = packGs(0, closed);
-    } else {
-      gcur = gOf(gs[cur]);
-      gs[cur] = packGs(gcur, closed);
-    }
+    const std::uint64_t gcur = Costed ? costG[cur] : gOf(gs[cur]);  // costed: g lives in costG
+    gs[cur] = packGs(Costed ? 0 : gcur, closed);
     ++expansions_;
     const std::uint32_t cyu = cur / w;
     const int cy = int(cyu), cx = int(cur - cyu * w);
-    if constexpr (Report) {
-      Event e;
-      e.type = EventType::NodeExpanded;
-      e.algorithm = tag;
-      e.iteration = expansions_;
-      e.at = Vec2(cx, cy);
-      sink->onEvent(e);
-    }
+    if constexpr (Report) reportExpansion(sink, tag, expansions_, cx, cy);
     if (stopAt != nullptr && stopAt->stopAt(cur)) {
       found_ = true;
       reachedCell_ = cur;
       return Status::Reached;
     }
-    if constexpr (Costed) {
-      if (cur == goalCell_) {
-        found_ = true;
-        return Status::Reached;
-      }
+    if (Costed && cur == goalCell_) {
+      found_ = true;
+      return Status::Reached;
     }
     std::uint32_t mask = moves[cur] & moveMask;
     while (mask != 0) {
@@ -168,7 +154,7 @@ Status GridSearch::runAStar(std::int64_t budget, EventSink* sink, Algorithm tag,
       if (st == closed) continue;
       if constexpr (Costed) {
         // Doubles: g and f are keys of their bits (costKey), which order as the values do.
-        const double gNew = costValue(gcur) + halfLength[d] * (cellCost[cur] + cellCost[nb]);
+        const double gNew = costValue(gcur) + kHalfLength[d] * (cellCost[cur] + cellCost[nb]);
         if (st == opened && !(gNew < costValue(costG[nb]))) continue;
         const double hw = costedHeuristicAt<H>(cx + kMoveDx[d], cy + kMoveDy[d]);
         costG[nb] = costKey(gNew);
@@ -181,7 +167,7 @@ Status GridSearch::runAStar(std::int64_t budget, EventSink* sink, Algorithm tag,
         }
         continue;
       }
-      const std::uint64_t gNew = gcur + stepCost[d];
+      const std::uint64_t gNew = gcur + kStepCost[d];
       if (st == opened) {
         const std::uint64_t gOld = gOf(gs[nb]);
         if (gNew >= gOld) continue;
@@ -200,7 +186,7 @@ Status GridSearch::runAStar(std::int64_t budget, EventSink* sink, Algorithm tag,
         }
       }
     }
-    if (expansions_ >= maxExpansions) return Status::IterationLimit;
+    if (expansions_ >= params_.maxExpansions) return Status::IterationLimit;
     if (stopAt != nullptr && stopAt->pause()) return Status::Running;
   }
   return Status::Running;
@@ -312,14 +298,7 @@ Status GridSearch::runLazyTheta(std::int64_t budget, EventSink* sink, Algorithm 
     const std::uint64_t gcur = settleParent(a, cur, cx, cy, parent, parentRow, gOf(a.gs[cur]), losChecks_);
     a.gs[cur] = packGs(gcur, a.closed);
     ++expansions_;
-    if constexpr (Report) {
-      Event e;
-      e.type = EventType::NodeExpanded;
-      e.algorithm = tag;
-      e.iteration = expansions_;
-      e.at = Vec2(cx, cy);
-      sink->onEvent(e);
-    }
+    if constexpr (Report) reportExpansion(sink, tag, expansions_, cx, cy);
     if (cur == goalCell_ || (stopAt != nullptr && stopAt->stopAt(cur))) {
       found_ = true;
       reachedCell_ = cur;

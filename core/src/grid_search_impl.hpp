@@ -97,6 +97,16 @@ FIELDSTAR_HOT_INLINE bool goesBefore(std::uint64_t fa, std::uint32_t ta, std::ui
 // The open list: a binary heap with decrease-key (each node records its heap position). Made
 // on the stack for one run() call so that the compiler keeps its pointer and size in registers;
 // the size goes back to the GridSearch when it is destroyed.
+/// Tells a sink that wants every expansion about the one at cell (cx, cy).
+inline void reportExpansion(EventSink* sink, Algorithm tag, std::int64_t iteration, int cx, int cy) {
+  Event e;
+  e.type = EventType::NodeExpanded;
+  e.algorithm = tag;
+  e.iteration = iteration;
+  e.at = Vec2(cx, cy);
+  sink->onEvent(e);
+}
+
 struct GridSearch::OpenList {
   GridSearch& search;
   HeapItem* h;

@@ -255,14 +255,7 @@ Status GridSearch::runJumpPoint(std::int64_t budget, EventSink* sink, Algorithm 
     ++expansions_;
     jumpTrail_.push_back(cur);
     const int cy = int(cur / w), cx = int(cur - std::uint32_t(cy) * w);
-    if constexpr (Report) {
-      Event e;
-      e.type = EventType::NodeExpanded;
-      e.algorithm = tag;
-      e.iteration = expansions_;
-      e.at = Vec2(cx, cy);
-      sink->onEvent(e);
-    }
+    if constexpr (Report) reportExpansion(sink, tag, expansions_, cx, cy);
     if (stopAt != nullptr && stopAt->stopAt(cur)) {
       found_ = true;
       reachedCell_ = cur;
