@@ -1,6 +1,6 @@
 # fieldstar::core: grid, field and planners. No SDL, ImGui, GL or file-system dependency.
 add_library(fieldstar_core STATIC
-  src/basins.cpp src/big_alloc.cpp src/common.cpp src/grid.cpp src/field.cpp src/astar.cpp src/jps.cpp src/memory.cpp
+  src/basins.cpp src/big_alloc.cpp src/common.cpp src/events.cpp src/grid.cpp src/field.cpp src/astar.cpp src/jps.cpp src/memory.cpp
   src/apf.cpp src/modified_astar.cpp src/fusion.cpp src/params.cpp src/path.cpp src/world.cpp src/simulation.cpp src/dstar_lite.cpp src/space_time.cpp src/clearance.cpp src/generate.cpp src/colormap.cpp src/costs.cpp src/search_space.cpp src/shorten.cpp)
 add_library(fieldstar::core ALIAS fieldstar_core)
 # The field build's sqrt per cell vectorises only when sqrt need not set errno (nothing reads it).

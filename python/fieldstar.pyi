@@ -42,6 +42,7 @@ class Result:
     connectivity: int
     heuristic: str
     radius: float
+    version: int
     @property
     def path(self) -> npt.NDArray[np.float64]:
         """The path: float64 array of shape (N, 2), points (x, y) [cells], start first."""
@@ -136,6 +137,7 @@ class Simulation:
     mode: str
     connectivity: int
     heuristic: str
+    version: int
     scenario: str
     algo: str
     min_disc_clearance: Optional[float]

@@ -57,26 +57,7 @@ std::string_view segmentName(Algorithm a) {
   }
 }
 
-std::string_view eventName(EventType t) {
-  switch (t) {
-    case EventType::ApfStep: return "apf_step";
-    case EventType::NodeExpanded: return "node_expanded";
-    case EventType::Oscillation: return "oscillation";
-    case EventType::LocalMinimum: return "local_minimum";
-    case EventType::HandoffToAStar: return "handoff";
-    case EventType::HandoffToApf: return "handoff";
-    case EventType::BorderPoint: return "border";
-    case EventType::BorderRejected: return "border_rejected";
-    case EventType::RepulsiveGainChanged: return "repulsion";
-    case EventType::SegmentJoined: return "segment";
-    case EventType::HedgeWon: return "hedge";
-    case EventType::Descent: return "descent";
-    case EventType::Shortened: return "shortened";
-    case EventType::Replan: return "replan";
-    case EventType::Finished: return "finished";
-  }
-  return "unknown";
-}
+std::string_view eventName(EventType t) { return eventInfo(t).name; }
 
 Color colorFor(Algorithm a) {
   switch (a) {

@@ -3,6 +3,7 @@
 
 #include "fieldstar/io/files.hpp"
 #include "fieldstar/io/pgm.hpp"
+#include "fieldstar/io/run_json.hpp"
 
 using namespace fstest;
 using fieldstar::io::ReadError;
@@ -139,4 +140,29 @@ TEST_CASE("the scenario library has the required scenarios and each one loads", 
   REQUIRE(c2.goal == Cell{400, 50});
   REQUIRE(c2.expected.hybridFirstAStarEndsAt == "border");
   for (const char* map : {"arena", "lak304d", "64room_000"}) REQUIRE(assets::find(std::string("maps/") + map + ".map.scen"));
+}
+
+TEST_CASE("the event table has one row per type and the JSON writes each row's keys", "[io][events]") {
+  const auto& table = fieldstar::eventTable();
+  REQUIRE(table.size() == std::size_t(fieldstar::EventType::Finished) + 1);
+  for (std::size_t i = 0; i < table.size(); ++i) {
+    const fieldstar::EventInfo& info = table[i];
+    CHECK(std::size_t(info.type) == i);
+    CHECK(fieldstar::eventName(info.type) == info.name);
+    CHECK_FALSE(info.label.empty());
+    CHECK(info.valueMeaning.empty() == (info.valueKind == fieldstar::EventValue::None));
+    fieldstar::Event e;
+    e.type = info.type;
+    e.value = 1.0;
+    e.to = fieldstar::Vec2(3.0, 4.0);
+    const auto j = fieldstar::io::eventJson(e);
+    CHECK(j["type"] == std::string(info.name));
+    for (const char* key : {"type", "at", "iteration", "value", "algo", "planner"}) CHECK(j.contains(key));
+    if (!info.valueKey.empty()) CHECK(j.contains(std::string(info.valueKey)));
+    if (!info.toKey.empty()) CHECK(j[std::string(info.toKey)] == fieldstar::io::Json::array({3.0, 4.0}));
+    CHECK(j.contains("to") == info.toIsOtherEnd);
+  }
+  // The run JSON says its format's version; a result alone (a compare row) does not.
+  CHECK(fieldstar::io::planJson(fieldstar::io::RunInfo{}, fieldstar::PlanResult{})["version"] == fieldstar::io::kRunJsonVersion);
+  CHECK_FALSE(fieldstar::io::resultJson(fieldstar::PlanResult{}).contains("version"));
 }

@@ -47,19 +47,11 @@ std::string_view algorithmLabel(Algorithm a) {
 }
 
 std::string eventLabel(const Event& e) {
-  switch (e.type) {
-    case EventType::HandoffToAStar: return e.value > 0.5 ? "handoff APF -> A* (all the way)" : "handoff APF -> A*";
-    case EventType::HandoffToApf: return "handoff A* -> APF";
-    case EventType::LocalMinimum: return "local minimum";
-    case EventType::BorderPoint: return "border point";
-    case EventType::BorderRejected: return "border rejected";
-    case EventType::RepulsiveGainChanged: return "repulsive gain";
-    case EventType::SegmentJoined: return "segment (" + std::string(segmentName(e.algorithm)) + ")";
-    case EventType::Oscillation: return "oscillation";
-    case EventType::Finished: return "finished";
-    case EventType::Replan: return "replan (" + std::string(replanReasonName(ReplanReason(int(e.value)))) + ")";
-    default: return std::string(eventName(e.type));
-  }
+  std::string label(eventInfo(e.type).label);  // the event table's, with what the value says for these three
+  if (e.type == EventType::HandoffToAStar && e.allTheWay()) label += " (all the way)";
+  if (e.type == EventType::SegmentJoined) label += " (" + std::string(segmentName(e.algorithm)) + ")";
+  if (e.type == EventType::Replan) label += " (" + std::string(replanReasonName(e.replanReason())) + ")";
+  return label;
 }
 
 }  // namespace fieldstar::app

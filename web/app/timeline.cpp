@@ -27,6 +27,15 @@ ImU32 eventColor(EventType t) {
     default: return IM_COL32(200, 200, 200, 160);
   }
 }
+
+/// The event table's meaning of `value` and `to` for the type: the value column's tooltip.
+std::string eventMeaning(EventType t) {
+  const EventInfo& info = eventInfo(t);
+  std::string text;
+  if (!info.valueMeaning.empty()) text = "value: " + std::string(info.valueMeaning);
+  if (!info.toMeaning.empty()) text += (text.empty() ? "" : "\n") + std::string("to: ") + std::string(info.toMeaning);
+  return text;
+}
 }  // namespace
 
 void Timeline::select(int index) {
@@ -35,19 +44,34 @@ void Timeline::select(int index) {
 }
 
 void Timeline::draw(ItemRects& items) {
-  const ImGuiIO& io = ImGui::GetIO();
-  const PlanResult& r = session_.result();
   const bool simulated = this->simulated();
-  const auto& events = this->events();
-  // Planner time [ms] of each event; simulated time [s] while the robot is simulated.
-  const auto& times = simulated ? simulation_->eventTimes() : session_.eventTimesMs();
-  ImGui::Text("%zu events", events.size());
+  ImGui::Text("%zu events", events().size());
   ImGui::SameLine();
   if (simulated)
     ImGui::TextDisabled("(along simulated time; every plan's events and the replans with their reason; a replan's iteration is its tick)");
   else
     ImGui::TextDisabled("(iteration = APF steps + A* expansions so far; click an event to centre the view on it)");
+  drawStrip(items);
+  drawTable(items);
+}
 
+double Timeline::stripTotal(float& progress) const {
+  const PlanResult& r = session_.result();
+  if (simulated()) {  // the strip is the run's time so far [s]
+    progress = 1.0f;
+    return std::max(simulation_->simulation() != nullptr ? simulation_->simulation()->time() : 0.0, 1e-9);
+  }
+  double total = double(std::max<std::int64_t>(1, r.iterations + r.expansions));
+  for (const Event& e : events()) total = std::max(total, double(e.iteration));
+  progress = float(double(r.iterations + r.expansions) / total);
+  return total;
+}
+
+void Timeline::drawStrip(ItemRects& items) {
+  const bool simulated = this->simulated();
+  const auto& events = this->events();
+  // Planner time [ms] of each event; simulated time [s] while the robot is simulated.
+  const auto& times = simulated ? simulation_->eventTimes() : session_.eventTimesMs();
   // The strip: one tick per event along the run's work.
   const float stripH = 26.0f;
   const ImVec2 p0 = ImGui::GetCursorScreenPos();
@@ -58,31 +82,24 @@ void Timeline::draw(ItemRects& items) {
   const bool stripClicked = ImGui::IsItemClicked();
   ImDrawList* dl = ImGui::GetWindowDrawList();
   dl->AddRectFilled(p0, ImVec2(p0.x + stripW, p0.y + stripH), IM_COL32(40, 40, 46, 255), 3.0f);
-  double total = double(std::max<std::int64_t>(1, r.iterations + r.expansions));
-  for (const Event& e : events) total = std::max(total, double(e.iteration));
-  float progress = float(double(r.iterations + r.expansions) / total);
-  if (simulated) {  // the strip is the run's time so far
-    total = std::max(simulation_->simulation() != nullptr ? simulation_->simulation()->time() : 0.0, 1e-9);
-    progress = 1.0f;
-  }
+  float progress = 0.0f;
+  const double total = stripTotal(progress);
   dl->AddRectFilled(ImVec2(p0.x, p0.y + stripH - 4), ImVec2(p0.x + stripW * progress, p0.y + stripH), IM_COL32(120, 120, 140, 255));
   if (replayIteration_ >= 0) {  // the replay's cursor
     const float x = p0.x + 4.0f + (stripW - 8.0f) * float(double(replayIteration_) / total);
     dl->AddTriangleFilled(ImVec2(x - 5, p0.y), ImVec2(x + 5, p0.y), ImVec2(x, p0.y + 7), IM_COL32(255, 255, 255, 255));
   }
+  const float mouseX = ImGui::GetIO().MousePos.x;
   int hovered = -1;
   float bestDx = 6.0f;
   for (std::size_t i = 0; i < events.size(); ++i) {
     const Event& e = events[i];
     const double along = simulated ? (i < times.size() ? times[i] : 0.0) : double(e.iteration);
     const float x = p0.x + 4.0f + (stripW - 8.0f) * float(along / total);
-    const bool major = e.type == EventType::LocalMinimum || e.type == EventType::HandoffToAStar ||
-                       e.type == EventType::HandoffToApf || e.type == EventType::BorderPoint ||
-                       e.type == EventType::Finished || e.type == EventType::Replan;
-    const float top = major ? p0.y + 2.0f : p0.y + 10.0f;
+    const float top = eventInfo(e.type).major ? p0.y + 2.0f : p0.y + 10.0f;
     dl->AddLine(ImVec2(x, top), ImVec2(x, p0.y + stripH - 5.0f), eventColor(e.type), int(i) == selected_ ? 4.0f : 2.0f);
-    if (stripHovered && std::abs(io.MousePos.x - x) < bestDx) {
-      bestDx = std::abs(io.MousePos.x - x);
+    if (stripHovered && std::abs(mouseX - x) < bestDx) {
+      bestDx = std::abs(mouseX - x);
       hovered = int(i);
     }
   }
@@ -91,7 +108,10 @@ void Timeline::draw(ItemRects& items) {
     ImGui::SetTooltip("#%d %s at (%.1f, %.1f), iteration %lld", hovered, eventLabel(e).c_str(), e.at.x(), e.at.y(), (long long)e.iteration);
     if (stripClicked) select(hovered);
   }
+}
 
+void Timeline::drawTable(ItemRects& items) {
+  const auto& events = this->events();
   // Narrower than the columns need (a phone): every column keeps its width and the table scrolls
   // sideways, the row number staying in view.
   const bool narrow = ImGui::GetContentRegionAvail().x < kTableMinWidth;
@@ -99,62 +119,51 @@ void Timeline::draw(ItemRects& items) {
                              ImGuiTableFlags_Resizable |
                              (narrow ? ImGuiTableFlags_ScrollX | ImGuiTableFlags_SizingFixedFit : ImGuiTableFlags_SizingStretchProp);
   const ImGuiTableColumnFlags stretch = narrow ? ImGuiTableColumnFlags_WidthFixed : ImGuiTableColumnFlags_None;
-  if (ImGui::BeginTable("events", 7, tf, ImVec2(0, ImGui::GetContentRegionAvail().y))) {
-    ImGui::TableSetupScrollFreeze(1, 1);
-    ImGui::TableSetupColumn("#", ImGuiTableColumnFlags_WidthFixed, 36.0f);
-    ImGui::TableSetupColumn("iteration", ImGuiTableColumnFlags_WidthFixed, 70.0f);
-    ImGui::TableSetupColumn(simulated ? "time [s]" : "time [ms]", ImGuiTableColumnFlags_WidthFixed, 70.0f);
-    ImGui::TableSetupColumn("event", stretch, narrow ? 190.0f : 0.0f);
-    ImGui::TableSetupColumn("planner", ImGuiTableColumnFlags_WidthFixed, 95.0f);
-    ImGui::TableSetupColumn("position", ImGuiTableColumnFlags_WidthFixed, 110.0f);
-    ImGui::TableSetupColumn("value", stretch, narrow ? 190.0f : 0.0f);
-    ImGui::TableHeadersRow();
-    ImGuiListClipper clipper;
-    clipper.Begin(int(events.size()));
-    const bool scrollToReplay = replayScroll_ && replayRow_ >= 0 && replayRow_ < int(events.size());
-    if (scrollToReplay) clipper.ForceDisplayRangeByIndices(replayRow_, replayRow_ + 1);
-    replayScroll_ = false;
-    while (clipper.Step()) {
-      for (int i = clipper.DisplayStart; i < clipper.DisplayEnd; ++i) {
-        const Event& e = events[std::size_t(i)];
-        ImGui::TableNextRow();
-        ImGui::TableNextColumn();
-        char id[32];
-        std::snprintf(id, sizeof id, "%d", i);
-        if (ImGui::Selectable(id, selected_ == i || replayRow_ == i, ImGuiSelectableFlags_SpanAllColumns)) select(i);
-        if (scrollToReplay && i == replayRow_) ImGui::SetScrollHereY(0.5f);
-        items.track(std::string("event:") + id);
-        ImGui::TableNextColumn();
-        ImGui::Text("%lld", (long long)e.iteration);
-        ImGui::TableNextColumn();
-        if (std::size_t(i) < times.size()) ImGui::Text("%.2f", times[std::size_t(i)]);
-        else ImGui::TextDisabled("-");
-        ImGui::TableNextColumn();
-        ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(eventColor(e.type)), "%s", eventLabel(e).c_str());
-        ImGui::TableNextColumn();
-        ImGui::TextUnformatted(std::string(algorithmLabel(e.algorithm)).c_str());
-        ImGui::TableNextColumn();
-        ImGui::Text("(%.1f, %.1f)", e.at.x(), e.at.y());
-        ImGui::TableNextColumn();
-        switch (e.type) {
-          case EventType::LocalMinimum: ImGui::Text("force ratio %.3f", e.value); break;
-          case EventType::Oscillation: ImGui::Text("angle %.1f deg", e.value); break;
-          case EventType::RepulsiveGainChanged: ImGui::Text("gain %.4g", e.value); break;
-          case EventType::BorderPoint: ImGui::Text("minimum (%.1f, %.1f)", e.to.x(), e.to.y()); break;
-          case EventType::BorderRejected: ImGui::Text("probe ended (%.1f, %.1f)", e.to.x(), e.to.y()); break;
-          case EventType::SegmentJoined: ImGui::Text("from path index %d", int(e.value)); break;
-          case EventType::Finished: ImGui::Text("%s", std::string(statusName(Status(int(e.value)))).c_str()); break;
-          case EventType::HandoffToAStar: ImGui::Text("toward the goal (%.0f, %.0f)", e.to.x(), e.to.y()); break;
-          case EventType::HedgeWon: ImGui::Text("%.0f expansions", e.value); break;
-          case EventType::Descent: ImGui::Text("down to (%.1f, %.1f)", e.to.x(), e.to.y()); break;
-          case EventType::Shortened: ImGui::Text("%.1f cells shorter", e.value); break;
-          case EventType::Replan: ImGui::Text("%s", std::string(replanReasonName(ReplanReason(int(e.value)))).c_str()); break;
-          default: break;
-        }
-      }
-    }
-    ImGui::EndTable();
-  }
+  if (!ImGui::BeginTable("events", 7, tf, ImVec2(0, ImGui::GetContentRegionAvail().y))) return;
+  ImGui::TableSetupScrollFreeze(1, 1);
+  ImGui::TableSetupColumn("#", ImGuiTableColumnFlags_WidthFixed, 36.0f);
+  ImGui::TableSetupColumn("iteration", ImGuiTableColumnFlags_WidthFixed, 70.0f);
+  ImGui::TableSetupColumn(simulated() ? "time [s]" : "time [ms]", ImGuiTableColumnFlags_WidthFixed, 70.0f);
+  ImGui::TableSetupColumn("event", stretch, narrow ? 190.0f : 0.0f);
+  ImGui::TableSetupColumn("planner", ImGuiTableColumnFlags_WidthFixed, 95.0f);
+  ImGui::TableSetupColumn("position", ImGuiTableColumnFlags_WidthFixed, 110.0f);
+  ImGui::TableSetupColumn("value", stretch, narrow ? 190.0f : 0.0f);
+  ImGui::TableHeadersRow();
+  ImGuiListClipper clipper;
+  clipper.Begin(int(events.size()));
+  const bool scrollToReplay = replayScroll_ && replayRow_ >= 0 && replayRow_ < int(events.size());
+  if (scrollToReplay) clipper.ForceDisplayRangeByIndices(replayRow_, replayRow_ + 1);
+  replayScroll_ = false;
+  while (clipper.Step())
+    for (int i = clipper.DisplayStart; i < clipper.DisplayEnd; ++i) drawRow(items, i, scrollToReplay && i == replayRow_);
+  ImGui::EndTable();
+}
+
+void Timeline::drawRow(ItemRects& items, int i, bool scrollHere) {
+  const auto& times = simulated() ? simulation_->eventTimes() : session_.eventTimesMs();
+  const Event& e = events()[std::size_t(i)];
+  ImGui::TableNextRow();
+  ImGui::TableNextColumn();
+  char id[32];
+  std::snprintf(id, sizeof id, "%d", i);
+  if (ImGui::Selectable(id, selected_ == i || replayRow_ == i, ImGuiSelectableFlags_SpanAllColumns)) select(i);
+  if (scrollHere) ImGui::SetScrollHereY(0.5f);
+  items.track(std::string("event:") + id);
+  ImGui::TableNextColumn();
+  ImGui::Text("%lld", (long long)e.iteration);
+  ImGui::TableNextColumn();
+  if (std::size_t(i) < times.size()) ImGui::Text("%.2f", times[std::size_t(i)]);
+  else ImGui::TextDisabled("-");
+  ImGui::TableNextColumn();
+  ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(eventColor(e.type)), "%s", eventLabel(e).c_str());
+  ImGui::TableNextColumn();
+  ImGui::TextUnformatted(std::string(algorithmLabel(e.algorithm)).c_str());
+  ImGui::TableNextColumn();
+  ImGui::Text("(%.1f, %.1f)", e.at.x(), e.at.y());
+  ImGui::TableNextColumn();
+  ImGui::TextUnformatted(eventDetail(e).c_str());
+  const std::string legend = eventMeaning(e.type);
+  if (!legend.empty() && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", legend.c_str());
 }
 
 void Timeline::drawOnMap(const MapCanvas& canvas) const {

@@ -33,6 +33,11 @@ class Timeline : public SessionObserver, public MapOverlay {
 
  private:
   void select(int index);
+  /// The strip's length (iterations, or simulated seconds) and how much of it the run has done [0, 1].
+  double stripTotal(float& progress) const;
+  void drawStrip(ItemRects& items);
+  void drawTable(ItemRects& items);
+  void drawRow(ItemRects& items, int row, bool scrollHere);
   bool simulated() const { return simulation_ != nullptr && simulation_->active(); }
   const std::vector<Event>& events() const { return simulated() ? simulation_->events() : session_.result().events; }
   const Session& session_;

@@ -30,6 +30,7 @@ export interface PlanEvent {
   value: number;
   /** The planner that emitted it. */
   algo: Algorithm;
+  /** = algo; kept in version 2 of the run JSON, dropped in the next. */
   planner: Algorithm;
   /** handoff: to_astar or to_apf. */
   direction?: 'to_astar' | 'to_apf';
@@ -40,11 +41,11 @@ export interface PlanEvent {
   from?: 'apf' | 'astar';
   handoff_to?: 'apf' | 'astar';
   all_the_way?: boolean;
-  /** local_minimum: the force cancellation ratio. */
+  /** local_minimum: the force cancellation ratio = value, rounded; kept in version 2, dropped in the next. */
   ratio?: number;
-  /** oscillation: the angle [deg]. */
+  /** oscillation: the angle [deg] = value, rounded; kept in version 2, dropped in the next. */
   angle?: number;
-  /** repulsion: the repulsive gain. */
+  /** repulsion: the repulsive gain = value, rounded; kept in version 2, dropped in the next. */
   gain?: number;
   route_index?: number;
   /** border: the local minimum it leaves. */
@@ -103,6 +104,8 @@ export interface PlanResult {
   heuristic: 'manhattan' | 'octile' | 'euclidean';
   /** The robot's radius [cells]. */
   radius: number;
+  /** The run JSON's format version (io::kRunJsonVersion): 2. */
+  version: number;
   /** The page's map size. */
   map: { width: number; height: number };
 }
@@ -129,6 +132,8 @@ export interface SimulationResult {
   mode: 'robust' | 'paper';
   connectivity: 4 | 8;
   heuristic: 'manhattan' | 'octile' | 'euclidean';
+  /** The run JSON's format version (io::kRunJsonVersion): 2. */
+  version: number;
 }
 
 /** fieldstar::simulationStatusName. */

@@ -4,6 +4,7 @@
 #include "fieldstar/clearance.hpp"
 
 #include <cmath>
+#include <optional>
 
 namespace fieldstar::io {
 
@@ -17,10 +18,28 @@ std::string text(std::string_view s) { return std::string(s); }
 /// A rounded number, or null for an infinity (no disc at all: no clearance to one).
 Json finiteOrNull(double v, int decimals) { return std::isfinite(v) ? Json(roundTo(v, decimals)) : Json(nullptr); }
 
-/// Events whose `to` is the other end of something: handoffs, border points, rejected borders.
-bool hasOtherEnd(EventType t) {
-  return t == EventType::HandoffToAStar || t == EventType::HandoffToApf || t == EventType::BorderPoint ||
-         t == EventType::BorderRejected;
+/// The readable copy of an event's value, as its kind reads.
+Json readableValue(const Event& e, EventValue kind) {
+  switch (kind) {
+    case EventValue::Measure: return roundTo(e.value, kValueDecimals);
+    case EventValue::Count: return e.index();
+    case EventValue::Flag: return e.allTheWay();
+    case EventValue::Status: return text(statusName(e.status()));
+    case EventValue::ReplanReason: return text(replanReasonName(e.replanReason()));
+    case EventValue::None: break;
+  }
+  return nullptr;
+}
+
+/// A handoff's ends under names of their own ("apf", "astar").
+struct HandoffEnds {
+  const char* from;
+  const char* to;
+};
+std::optional<HandoffEnds> handoffEnds(EventType t) {
+  if (t == EventType::HandoffToAStar) return HandoffEnds{"apf", "astar"};
+  if (t == EventType::HandoffToApf) return HandoffEnds{"astar", "apf"};
+  return std::nullopt;
 }
 
 /// The result's fields; with `info`, field_ms after time_ms and the run's context at the end.
@@ -63,6 +82,7 @@ Json build(const PlanResult& r, const RunInfo* info, const RunJsonOptions& optio
   j["connectivity"] = info->config.astar.connectivity;
   j["heuristic"] = text(heuristicName(info->config.astar.heuristic));
   j["radius"] = info->config.footprint.radius;
+  j["version"] = kRunJsonVersion;
   return j;
 }
 }  // namespace
@@ -79,47 +99,27 @@ Json pointJson(const Vec2& p) { return Json::array({roundTo(p.x(), kPointDecimal
 Json cellJson(Cell c) { return Json::array({c.x, c.y}); }
 
 Json eventJson(const Event& e) {
+  const EventInfo& info = eventInfo(e.type);
+  const auto handoff = handoffEnds(e.type);
   Json j;
-  j["type"] = text(eventName(e.type));
+  j["type"] = text(info.name);
   j["at"] = pointJson(e.at);
   j["iteration"] = e.iteration;
   j["value"] = e.value;
   j["algo"] = text(algorithmName(e.algorithm));
-  if (e.type == EventType::HandoffToAStar) j["direction"] = "to_astar";
-  if (e.type == EventType::HandoffToApf) j["direction"] = "to_apf";
-  if (e.type == EventType::Finished) j["status"] = text(statusName(Status(int(e.value))));
-  if (hasOtherEnd(e.type)) j["to"] = pointJson(e.to);
-  // Readable copies of `value` and `to` under names of their own.
+  if (handoff) j["direction"] = std::string("to_") + handoff->to;
+  // A status is a field of its own, not a copy: it comes with the fields above, before the copies.
+  if (info.valueKind == EventValue::Status) j[std::string(info.valueKey)] = readableValue(e, info.valueKind);
+  if (info.toIsOtherEnd) j["to"] = pointJson(e.to);
+  // Readable copies of `value` and `to` under names of their own (the table's keys).
   j["planner"] = text(algorithmName(e.algorithm));
-  const double readable = roundTo(e.value, kValueDecimals);
-  switch (e.type) {
-    case EventType::HandoffToAStar:
-      j["from"] = "apf";
-      j["handoff_to"] = "astar";
-      j["all_the_way"] = e.value > 0.5;
-      break;
-    case EventType::HandoffToApf:
-      j["from"] = "astar";
-      j["handoff_to"] = "apf";
-      break;
-    case EventType::LocalMinimum: j["ratio"] = readable; break;
-    case EventType::Oscillation: j["angle"] = readable; break;
-    case EventType::RepulsiveGainChanged: j["gain"] = readable; break;
-    case EventType::BorderPoint:
-      j["route_index"] = int(e.value);
-      j["minimum"] = pointJson(e.to);
-      break;
-    case EventType::BorderRejected:
-      j["route_index"] = int(e.value);
-      j["probe_end"] = pointJson(e.to);
-      break;
-    case EventType::Replan: j["reason"] = text(replanReasonName(ReplanReason(int(e.value)))); break;
-    case EventType::SegmentJoined:
-      j["segment"] = text(segmentName(e.algorithm));
-      j["first"] = int(e.value);
-      break;
-    default: break;
+  if (handoff) {
+    j["from"] = handoff->from;
+    j["handoff_to"] = handoff->to;
   }
+  if (e.type == EventType::SegmentJoined) j["segment"] = text(segmentName(e.algorithm));
+  if (!info.valueKey.empty() && info.valueKind != EventValue::Status) j[std::string(info.valueKey)] = readableValue(e, info.valueKind);
+  if (!info.toKey.empty()) j[std::string(info.toKey)] = pointJson(e.to);
   return j;
 }
 
@@ -183,6 +183,7 @@ Json simulationJson(const RunInfo& info, const Simulation& sim, const RunJsonOpt
   j["mode"] = text(fusionModeName(info.config.fusion.mode));
   j["connectivity"] = info.config.astar.connectivity;
   j["heuristic"] = text(heuristicName(info.config.astar.heuristic));
+  j["version"] = kRunJsonVersion;
   return j;
 }
 

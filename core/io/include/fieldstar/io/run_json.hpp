@@ -5,12 +5,16 @@
 //
 //   {"algo", "status", "length", "raw_length", "clearance", "time_ms", "field_ms", "expansions", "path",
 //    "segments", "events", "iterations", "local_minima", "message", "scenario" | "map", "size", "start",
-//    "goal", "mode", "connectivity", "heuristic", "radius"}
+//    "goal", "mode", "connectivity", "heuristic", "radius", "version"}
 // clearance is null for an empty path; it appears only when RunInfo::grid is given.
+// "version" (kRunJsonVersion) is in the plan and simulate objects, not in resultJson's.
 // An event: {"type", "at", "iteration", "value", "algo" (the planner that emitted it), by type
-// "direction", "status", "to" (the other end, a point); then the additions the page has always
-// shown: "planner", "from", "handoff_to", "all_the_way", "ratio", "angle", "gain", "route_index",
-// "minimum", "probe_end", "segment", "first"}.
+// "direction", "status", "to" (the other end, a point); then readable copies under names of their
+// own: "planner" (= "algo"), "from", "handoff_to", the value's key ("all_the_way", "ratio",
+// "angle", "gain", "route_index", "reason", "first") and the to's ("minimum", "probe_end"),
+// "segment"}. The keys per type come from the event table (eventInfo, fieldstar/events.hpp).
+// Version 2 keeps the duplicates ("planner" beside "algo", "ratio" / "angle" / "gain" beside
+// "value"); the next version drops them (docs/embedding.md).
 #pragma once
 
 #include "fieldstar/config.hpp"
@@ -22,6 +26,9 @@
 #include <string>
 
 namespace fieldstar::io {
+
+/// The run JSON's format version: the "version" field of planJson and simulationJson.
+constexpr int kRunJsonVersion = 2;
 
 /// Objects keep their fields in the order written (the CLI prints them in that order).
 using Json = nlohmann::ordered_json;
@@ -58,7 +65,7 @@ Json eventJson(const Event& e);
 Json segmentJson(const Segment& s);  ///< {"algo": segmentName, "first", "last", "planner"}
 
 /// The result alone: algo, status, length, raw_length, time_ms, expansions, path, segments, events,
-/// iterations, local_minima, message (a compare row, a run in progress).
+/// iterations, local_minima, message (a compare row, a run in progress); no version.
 Json resultJson(const PlanResult& result, const RunJsonOptions& options = {});
 /// The `plan` object: the result with field_ms and what the run was about (the CLI's JSON).
 Json planJson(const RunInfo& info, const PlanResult& result, const RunJsonOptions& options = {});
@@ -71,7 +78,7 @@ Json planJson(const RunInfo& info, const PlanResult& result, const RunJsonOption
 /// replan), incremental_replans (replans that repaired the last search), events (the planner's,
 /// each with "time"; "replan" with its "reason"), message, robot, dt, max_time, moving (the
 /// count), predict, prediction_horizon [s], safety_margin [cells], then what the run was about as
-/// in planJson.
+/// in planJson, and version.
 Json simulationJson(const RunInfo& info, const Simulation& sim, const RunJsonOptions& options = {});
 
 }  // namespace fieldstar::io
