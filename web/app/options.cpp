@@ -141,119 +141,176 @@ void scenario(AppOptions& o, const std::string& name, const std::string& shownNa
   o.given.insert("scenario");
 }
 
+void applyScenario(AppOptions& o, const std::string& key, const json& v) { scenario(o, text(v, key, "a scenario name"), shown(v)); }
+
+void applyMap(AppOptions& o, const std::string& key, const json& v) {
+  if (v.is_object() || (v.is_string() && v.get<std::string>().find('\n') != std::string::npos)) {
+    o.map = v;  // a map of the caller's own (JS API): resolved with start and goal
+    o.given.insert("map");
+    return;
+  }
+  const std::string name = text(v, key, "a bundled map name, Moving AI map text or a map object");
+  const std::string id = name.rfind("map:", 0) == 0 ? name : "map:" + name;
+  if (resolveScenarioId(id).empty()) throw Problem{"map: no bundled map " + shown(v), ", showing '" + AppOptions().scenario + "'"};
+  scenario(o, id, shown(v));
+}
+
+void applyCosts(AppOptions& o, const std::string&, const json& v) {
+  json c = v;
+  if (v.is_string()) {  // from the URL: the JSON text
+    try {
+      c = io::parseJson(v.get<std::string>(), "costs");
+    } catch (const std::exception& e) {
+      throw Problem{std::string("costs: ") + e.what(), ", using the scenario's"};
+    }
+  }
+  if (!c.is_array() && !c.is_object())
+    throw Problem{"costs " + shown(v) + " is neither an array of {rect, cost} regions nor {regions: [...]}", ", using the scenario's"};
+  o.costs = std::move(c);
+  o.given.insert("costs");
+}
+
+void applyEnd(AppOptions& o, const std::string& key, const json& v) {
+  (key == "start" ? o.start : o.goal) = cell(v, key);
+  o.given.insert(key);
+}
+
+/// "compare" given as an algo or a mode: the comparison table.
+void compareAll(AppOptions& o) {
+  o.compare = true;
+  o.given.insert("compare");
+}
+
+void applyAlgo(AppOptions& o, const std::string&, const json& v) {
+  const Problem bad{"unknown algo " + shown(v) + " (" + algorithmList() + ")", ", using '" + AppOptions().algo + "'"};
+  if (!v.is_string()) throw bad;
+  if (lower(v.get<std::string>()) == "compare") return compareAll(o);
+  const AlgorithmEntry* a = findAlgorithm(v.get<std::string>());
+  if (a == nullptr) throw bad;
+  o.algo = a->paperMode ? std::string(algorithmName(a->algorithm)) : a->id;
+  o.given.insert("algo");
+  if (a->paperMode) {
+    o.mode = "paper";
+    o.given.insert("mode");
+  }
+}
+
+void applyMode(AppOptions& o, const std::string&, const json& v) {
+  const ParameterInfo& p = *findParameter("mode");
+  std::string choices;
+  for (std::string_view c : p.choices) choices += (choices.empty() ? "" : ", ") + std::string(c);
+  const Problem bad{"unknown mode " + shown(v) + " (" + choices + ")", ", using the scenario's"};
+  if (!v.is_string()) throw bad;
+  const std::string m = lower(v.get<std::string>());
+  if (m == "compare") return compareAll(o);
+  if (std::find(p.choices.begin(), p.choices.end(), m) == p.choices.end()) throw bad;
+  o.mode = m;
+  o.given.insert("mode");
+}
+
+void applyAutoplay(AppOptions& o, const std::string& key, const json& v) {
+  o.autoplay = boolean(v, key, ", using 1");
+  o.given.insert("autoplay");
+}
+
+void applySpeed(AppOptions& o, const std::string&, const json& v) {
+  if (v.is_string() && lower(v.get<std::string>()) == "max") {
+    o.speedMax = true;
+  } else {
+    const auto d = number(v);
+    if (!d || !std::isfinite(*d) || *d <= 0.0 || *d > kMaxSpeed)
+      throw Problem{"speed " + shown(v) + " is not a positive number or 'max'", ", using " + std::to_string(int(AppOptions().speed))};
+    o.speed = *d;
+    o.speedMax = false;
+  }
+  o.given.insert("speed");
+}
+
+void applyUi(AppOptions& o, const std::string&, const json& v) {
+  const std::string u = v.is_string() ? lower(v.get<std::string>()) : std::string();
+  if (u != "full" && u != "minimal") throw Problem{"ui " + shown(v) + " is not full or minimal", ", using full"};
+  o.minimalUi = u == "minimal";
+  o.given.insert("ui");
+}
+
+/// The 0/1 switches: compare, bench, path, events, simulate.
+void applySwitch(AppOptions& o, const std::string& key, const json& v) {
+  bool& flag = key == "compare" ? o.compare : key == "bench" ? o.bench : key == "path" ? o.path : key == "events" ? o.events : o.simulate;
+  flag = boolean(v, key, "");
+  o.given.insert(key);
+}
+
+void applyTimeLimit(AppOptions& o, const std::string& key, const json& v) {
+  const auto d = number(v);
+  if (!d || !std::isfinite(*d) || *d <= 0.0 || *d > kMaxTimeLimitMs)
+    throw Problem{"time_limit_ms " + shown(v) + " is not a number of milliseconds in (0, " + std::to_string(int(kMaxTimeLimitMs)) + "]",
+                  ", using " + std::to_string(int(AppOptions().timeLimitMs))};
+  o.timeLimitMs = *d;
+  o.given.insert(key);
+}
+
+void applyLayers(AppOptions& o, const std::string& key, const json& v) {
+  try {
+    o.layers = parseLayers(text(v, key, "a layer list"));
+  } catch (const std::invalid_argument& e) {
+    throw Problem{e.what(), ", using the default"};
+  }
+  o.given.insert("layers");
+}
+
+void applyParameters(AppOptions& o, const std::string&, const json& v) {
+  if (!v.is_object()) throw Problem{"parameters: " + shown(v) + " is not an object", ""};
+  for (auto it = v.begin(); it != v.end(); ++it) {
+    const ParameterInfo* p = findParameter(it.key());
+    if (p == nullptr) throw Problem{"unknown parameter " + shownKey(it.key()), ""};
+    parameter(o, *p, *it);
+  }
+}
+
+/// One option of the page (URL parameter, JS API key) and the desktop demo (--NAME): the one list
+/// behind apply() and optionsHelp(). Every planner parameter is an option too (by its CLI name).
+struct OptionEntry {
+  std::vector<std::string_view> names;  ///< the first is the one the help shows; the rest are aliases
+  std::string_view value;               ///< what the value looks like, for the help
+  void (*apply)(AppOptions&, const std::string& key, const json& value);  ///< throws Problem
+  std::string_view help;
+};
+
+const std::vector<OptionEntry>& optionTable() {
+  static const std::vector<OptionEntry> table = {
+      {{"scenario"}, "NAME", applyScenario, "case1, case2, ... or map:NAME for a bundled Moving AI map"},
+      {{"map"}, "NAME", applyMap, "a bundled Moving AI map (the JS API: its text or a map object too)"},
+      {{"costs"}, "JSON", applyCosts, "terrain cost regions: [{rect: [x0, y0, x1, y1], cost}, ...] or {regions: [...]}"},
+      {{"start"}, "X,Y", applyEnd, "the query's start cell"},
+      {{"goal"}, "X,Y", applyEnd, "the query's goal cell"},
+      {{"algo", "algorithm"}, "NAME", applyAlgo, "astar, theta, jps, apf, modified-apf, hybrid (hybrid-paper), or compare"},
+      {{"mode"}, "robust|paper", applyMode, "fusion manager mode (compare: the comparison table)"},
+      {{"autoplay", "play"}, "0|1", applyAutoplay, "start the run at once"},
+      {{"speed"}, "N|max", applySpeed, "APF steps per frame (A*: 50x as many expansions), or max"},
+      {{"ui"}, "full|minimal", applyUi, "the control panels, or the map alone"},
+      {{"layers"}, "LIST", applyLayers, "total,arrows,search,path,markers,basin,raw,legend,cost,steps (or none, all)"},
+      {{"compare"}, "0|1", applySwitch, "run every algorithm and show the comparison table"},
+      {{"bench"}, "0|1", applySwitch, "rebuild the heat map every frame (frame-time figures)"},
+      {{"simulate"}, "0|1", applySwitch, "drive the robot among the moving obstacles"},
+      {{"path"}, "0|1", applySwitch, "plan(): include the path in the answer"},
+      {{"events"}, "0|1", applySwitch, "plan(): include the events in the answer"},
+      {{"time_limit_ms"}, "MS", applyTimeLimit, "plan(): stop with an error after this long"},
+      {{"parameters"}, "{NAME: VALUE}", applyParameters, "JS API: planner parameters as an object"},
+  };
+  return table;
+}
+
+const OptionEntry* findOption(const std::string& key) {
+  for (const OptionEntry& entry : optionTable())
+    if (std::find(entry.names.begin(), entry.names.end(), key) != entry.names.end()) return &entry;
+  return nullptr;
+}
+
 /// Applies one option; throws Problem for a bad value (the option is then left as it was).
 void apply(AppOptions& o, const std::string& key, const json& v) {
-  const AppOptions defaults;
-  if (key == "scenario") {
-    scenario(o, text(v, key, "a scenario name"), shown(v));
-  } else if (key == "map") {
-    if (v.is_object() || (v.is_string() && v.get<std::string>().find('\n') != std::string::npos)) {
-      o.map = v;  // a map of the caller's own (JS API): resolved with start and goal
-      o.given.insert("map");
-      return;
-    }
-    const std::string name = text(v, key, "a bundled map name, Moving AI map text or a map object");
-    if (resolveScenarioId(name.rfind("map:", 0) == 0 ? name : "map:" + name).empty())
-      throw Problem{"map: no bundled map " + shown(v), ", showing '" + defaults.scenario + "'"};
-    scenario(o, name.rfind("map:", 0) == 0 ? name : "map:" + name, shown(v));
-  } else if (key == "costs") {
-    json c = v;
-    if (v.is_string()) {  // from the URL: the JSON text
-      try {
-        c = io::parseJson(v.get<std::string>(), "costs");
-      } catch (const std::exception& e) {
-        throw Problem{std::string("costs: ") + e.what(), ", using the scenario's"};
-      }
-    }
-    if (!c.is_array() && !c.is_object())
-      throw Problem{"costs " + shown(v) + " is neither an array of {rect, cost} regions nor {regions: [...]}", ", using the scenario's"};
-    o.costs = std::move(c);
-    o.given.insert("costs");
-  } else if (key == "start" || key == "goal") {
-    (key == "start" ? o.start : o.goal) = cell(v, key);
-    o.given.insert(key);
-  } else if (key == "algo" || key == "algorithm") {
-    const Problem bad{"unknown algo " + shown(v) + " (" + algorithmList() + ")", ", using '" + defaults.algo + "'"};
-    if (!v.is_string()) throw bad;
-    if (lower(v.get<std::string>()) == "compare") {
-      o.compare = true;
-      o.given.insert("compare");
-      return;
-    }
-    const AlgorithmEntry* a = findAlgorithm(v.get<std::string>());
-    if (a == nullptr) throw bad;
-    o.algo = a->paperMode ? std::string(algorithmName(a->algorithm)) : a->id;
-    o.given.insert("algo");
-    if (a->paperMode) {
-      o.mode = "paper";
-      o.given.insert("mode");
-    }
-  } else if (key == "mode") {
-    const ParameterInfo& p = *findParameter("mode");
-    std::string choices;
-    for (std::string_view c : p.choices) choices += (choices.empty() ? "" : ", ") + std::string(c);
-    const Problem bad{"unknown mode " + shown(v) + " (" + choices + ")", ", using the scenario's"};
-    if (!v.is_string()) throw bad;
-    const std::string m = lower(v.get<std::string>());
-    if (m == "compare") {
-      o.compare = true;
-      o.given.insert("compare");
-      return;
-    }
-    if (std::find(p.choices.begin(), p.choices.end(), m) == p.choices.end()) throw bad;
-    o.mode = m;
-    o.given.insert("mode");
-  } else if (key == "autoplay" || key == "play") {
-    o.autoplay = boolean(v, key, ", using 1");
-    o.given.insert("autoplay");
-  } else if (key == "speed") {
-    if (v.is_string() && lower(v.get<std::string>()) == "max") {
-      o.speedMax = true;
-    } else {
-      const auto d = number(v);
-      if (!d || !std::isfinite(*d) || *d <= 0.0 || *d > kMaxSpeed)
-        throw Problem{"speed " + shown(v) + " is not a positive number or 'max'",
-                      ", using " + std::to_string(int(defaults.speed))};
-      o.speed = *d;
-      o.speedMax = false;
-    }
-    o.given.insert("speed");
-  } else if (key == "ui") {
-    const std::string u = v.is_string() ? lower(v.get<std::string>()) : std::string();
-    if (u != "full" && u != "minimal") throw Problem{"ui " + shown(v) + " is not full or minimal", ", using full"};
-    o.minimalUi = u == "minimal";
-    o.given.insert("ui");
-  } else if (key == "compare" || key == "bench" || key == "path" || key == "events" || key == "simulate") {
-    bool& flag = key == "compare" ? o.compare : key == "bench" ? o.bench : key == "path" ? o.path : key == "events" ? o.events : o.simulate;
-    flag = boolean(v, key, "");
-    o.given.insert(key);
-  } else if (key == "time_limit_ms") {
-    const auto d = number(v);
-    if (!d || !std::isfinite(*d) || *d <= 0.0 || *d > kMaxTimeLimitMs)
-      throw Problem{"time_limit_ms " + shown(v) + " is not a number of milliseconds in (0, " +
-                        std::to_string(int(kMaxTimeLimitMs)) + "]",
-                    ", using " + std::to_string(int(defaults.timeLimitMs))};
-    o.timeLimitMs = *d;
-    o.given.insert(key);
-  } else if (key == "layers") {
-    try {
-      o.layers = parseLayers(text(v, key, "a layer list"));
-    } catch (const std::invalid_argument& e) {
-      throw Problem{e.what(), ", using the default"};
-    }
-    o.given.insert("layers");
-  } else if (key == "parameters") {
-    if (!v.is_object()) throw Problem{"parameters: " + shown(v) + " is not an object", ""};
-    for (auto it = v.begin(); it != v.end(); ++it) {
-      const ParameterInfo* p = findParameter(it.key());
-      if (p == nullptr) throw Problem{"unknown parameter " + shownKey(it.key()), ""};
-      parameter(o, *p, *it);
-    }
-  } else if (const ParameterInfo* p = findParameter(key)) {
-    parameter(o, *p, v);
-  } else {
-    throw Problem{"unknown parameter " + shownKey(key), " ignored", true};
-  }
+  if (const OptionEntry* entry = findOption(key)) return entry->apply(o, key, v);
+  if (const ParameterInfo* p = findParameter(key)) return parameter(o, *p, v);
+  throw Problem{"unknown parameter " + shownKey(key), " ignored", true};
 }
 
 int hexValue(char c) {
@@ -289,6 +346,18 @@ std::string messageLine(std::string_view text) {
     if (static_cast<unsigned char>(c) < 32 || c == 127) c = '?';
   if (line.size() > kMaxMessageBytes) line = std::string(prefixAtCharacter(line, kMaxMessageBytes - 3)) + "...";
   return line;
+}
+
+std::string optionsHelp(std::string_view flagPrefix) {
+  std::string text;
+  for (const OptionEntry& entry : optionTable()) {
+    std::string usage = "  " + std::string(flagPrefix) + std::string(entry.names.front()) + " " + std::string(entry.value);
+    usage.resize(std::max<std::size_t>(usage.size() + 1, 28), ' ');
+    text += usage + std::string(entry.help) + "\n";
+  }
+  std::string usage = "  " + std::string(flagPrefix) + "NAME VALUE";
+  usage.resize(28, ' ');
+  return text + usage + "any planner parameter by its CLI flag name (fieldstar plan --help)\n";
 }
 
 std::string queryEscape(const std::string& v) {

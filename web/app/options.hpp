@@ -115,6 +115,10 @@ constexpr std::size_t kMaxMessageBytes = 300;
 /// writing it would throw), at most kMaxMessageBytes ("..." marks a cut, at a character boundary).
 std::string messageLine(std::string_view text);
 
+/// One line per option ("  --speed N|max   APF steps per frame ..."), then the planner parameters
+/// line: the desktop demo's --help (flagPrefix "--"), from the table apply() uses.
+std::string optionsHelp(std::string_view flagPrefix);
+
 /// Escapes a query value for parseQuery ('%', '&', '+', '=', '#').
 std::string queryEscape(const std::string& value);
 
