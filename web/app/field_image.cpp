@@ -37,14 +37,23 @@ void FieldImage::compute(const World& world, const FieldParams& params, const Ve
     computeMs_ = msSince(t0);
     return;
   }
+  const float hi = potentials(world, params, goal, planning);
+  const auto [logLo, logTop] = logRange(grid, hi);
+  colour(grid, logLo, logTop);
+  if (terrain != nullptr && terrain->cellCount() == n) tintTerrain(grid, *terrain);
+  recompose();
+  computeMs_ = msSince(t0);
+}
+
+float FieldImage::potentials(const World& world, const FieldParams& params, const Vec2& goal, const CostMap* planning) {
+  // The potential of every free cell (blocked: -1).
+  const OccupancyGrid& grid = world.grid();
   const DistanceField& dist = world.distance();
-  scratch_.resize(n);
+  scratch_.resize(grid.cellCount());
   const auto& cells = grid.cells();
   const PotentialField field = PotentialField(dist, params, goal).withCosts(planning);
-
-  // 1. The potential of every free cell (blocked: -1).
   float hi = 0.0f;
-  if (layer != FieldLayer::None) {
+  if (layer_ != FieldLayer::None) {
     for (int y = 0; y < height_; ++y) {
       for (int x = 0; x < width_; ++x) {
         const std::size_t i = grid.index(x, y);
@@ -53,27 +62,31 @@ void FieldImage::compute(const World& world, const FieldParams& params, const Ve
           continue;
         }
         double u = 0.0;
-        if (layer != FieldLayer::Repulsive) u += field.attractivePotential(Vec2(double(x), double(y)));
-        if (layer != FieldLayer::Attractive) u += field.repulsiveForRho(dist.rhoAt(x, y));
-        if (layer == FieldLayer::Total) u += field.costPotentialAtCell(x, y);  // 0 without costs
+        if (layer_ != FieldLayer::Repulsive) u += field.attractivePotential(Vec2(double(x), double(y)));
+        if (layer_ != FieldLayer::Attractive) u += field.repulsiveForRho(dist.rhoAt(x, y));
+        if (layer_ == FieldLayer::Total) u += field.costPotentialAtCell(x, y);  // 0 without costs
         const float uf = float(u);
         scratch_[i] = uf;
         if (uf > hi) hi = uf;
       }
     }
   }
-  if (!(hi > 0.0f)) hi = 1.0f;
+  return hi > 0.0f ? hi : 1.0f;
+}
 
-  // 2. Log scale. The colour range spans the 1st to the 99.5th percentile of log(U) over the
-  // free cells with U > 0 (from a histogram), so neither the goal's zero nor the steep walls next
-  // to obstacles flatten the rest of the map into one colour; values outside are clamped, U = 0
+std::pair<float, float> FieldImage::logRange(const OccupancyGrid& grid, float hi) {
+  // Log scale. The colour range spans the 1st to the 99.5th percentile of log(U) over the free
+  // cells with U > 0 (from a histogram), so neither the goal's zero nor the steep walls next to
+  // obstacles flatten the rest of the map into one colour; values outside are clamped, U = 0
   // (beyond the repulsive influence distance) gets the lowest colour.
+  const auto& cells = grid.cells();
+  const std::size_t n = grid.cellCount();
   const float logHi = std::log(hi), logFloor = logHi - float(std::log(1e7));
   constexpr int bins = 2048;
   std::array<std::uint32_t, bins> hist{};
   std::size_t counted = 0;
   const float toBin = float(bins - 1) / (logHi - logFloor);
-  if (layer != FieldLayer::None) {
+  if (layer_ != FieldLayer::None) {
     for (std::size_t i = 0; i < n; ++i) {
       const float u = scratch_[i];
       if (cells[i] != 0) continue;
@@ -104,8 +117,13 @@ void FieldImage::compute(const World& world, const FieldParams& params, const Ve
   }
   lo_ = std::exp(double(logLo));
   hi_ = std::exp(double(logTop));
+  return {logLo, logTop};
+}
 
-  // 3. Colours through the colour map.
+void FieldImage::colour(const OccupancyGrid& grid, float logLo, float logTop) {
+  // Colours through the colour map.
+  const auto& cells = grid.cells();
+  const std::size_t n = grid.cellCount();
   const auto& lut = lut_;
   const float invRange = 255.0f / (logTop - logLo);
   const Color obstacle = palette::obstacle;
@@ -114,7 +132,7 @@ void FieldImage::compute(const World& world, const FieldParams& params, const Ve
     Color c;
     if (cells[i] != 0) {
       c = obstacle;
-    } else if (layer == FieldLayer::None) {
+    } else if (layer_ == FieldLayer::None) {
       c = kFreeNoField;
     } else {
       const float t = (scratch_[i] - logLo) * invRange;  // -inf for U = 0
@@ -125,9 +143,6 @@ void FieldImage::compute(const World& world, const FieldParams& params, const Ve
     out[2] = c.b;
     out[3] = 255;
   }
-  if (terrain != nullptr && terrain->cellCount() == n) tintTerrain(grid, *terrain);
-  recompose();
-  computeMs_ = msSince(t0);
 }
 
 void FieldImage::computeCost(const OccupancyGrid& grid, const CostMap& costs) {

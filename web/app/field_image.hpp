@@ -13,6 +13,7 @@
 
 #include <array>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 namespace fieldstar::app {
@@ -69,6 +70,11 @@ class FieldImage {
   void recompose();
   void blend(std::size_t i);
   void computeCost(const OccupancyGrid& grid, const CostMap& costs);
+  /// compute()'s steps for the potential: scratch_ = U per free cell, returning the largest (1 when none > 0);
+  /// then scratch_ = log U with the colour range (lo_, hi_ and its logs); then base_'s colours.
+  float potentials(const World& world, const FieldParams& params, const Vec2& goal, const CostMap* planning);
+  std::pair<float, float> logRange(const OccupancyGrid& grid, float hi);
+  void colour(const OccupancyGrid& grid, float logLo, float logTop);
   void tintTerrain(const OccupancyGrid& grid, const CostMap& terrain);
   double lo_ = 1.0, hi_ = 1.0;
   bool showsCost_ = false;

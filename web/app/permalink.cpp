@@ -148,6 +148,52 @@ void applyGridDiff(OccupancyGrid& grid, const GridDiff& d) {
     throw std::invalid_argument("permalink: map edits cover " + std::to_string(at) + " of the map's " + std::to_string(cells) + " cells");
 }
 
+namespace {
+/// The map's edits against `base` (the same size): none, or the runs of unchanged / flipped cells.
+void putGridEdits(std::string& payload, const OccupancyGrid& base, const OccupancyGrid& grid, bool fromEmpty) {
+  if (!fromEmpty && base == grid) {
+    payload += char(kNoEdits);
+    return;
+  }
+  payload += char(fromEmpty ? kEmptyBase : kScenarioBase);
+  std::vector<std::uint64_t> runs;
+  bool flip = false;
+  std::uint64_t run = 0;
+  const std::vector<std::uint8_t>& a = base.cells();
+  const std::vector<std::uint8_t>& b = grid.cells();
+  for (std::size_t i = 0; i < b.size(); ++i) {
+    if (((a[i] != 0) != (b[i] != 0)) != flip) {
+      runs.push_back(run);
+      run = 0;
+      flip = !flip;
+    }
+    ++run;
+  }
+  runs.push_back(run);
+  putVarint(payload, std::uint64_t(grid.width()));
+  putVarint(payload, std::uint64_t(grid.height()));
+  putVarint(payload, runs.size());
+  for (const std::uint64_t r : runs) putVarint(payload, r);
+}
+
+/// The terrain costs, whole, as runs of equal raw values.
+void putCosts(std::string& payload, const CostMap& costs) {
+  payload += char(kCostsSection);
+  putVarint(payload, std::uint64_t(costs.width()));
+  putVarint(payload, std::uint64_t(costs.height()));
+  std::vector<std::pair<std::uint64_t, std::uint16_t>> runs;
+  for (const std::uint16_t raw : costs.rawCells()) {
+    if (runs.empty() || runs.back().second != raw) runs.emplace_back(0, raw);
+    ++runs.back().first;
+  }
+  putVarint(payload, runs.size());
+  for (const auto& [count, raw] : runs) {
+    putVarint(payload, count);
+    putVarint(payload, raw);
+  }
+}
+}  // namespace
+
 std::string encodePermalink(const Scene& scene, Algorithm algorithm, const Layers& layers) {
   const std::string scenarioId = resolveScenarioId(scene.id);
   const bool custom = scenarioId.empty() || scenarioId != scene.id;
@@ -190,48 +236,12 @@ std::string encodePermalink(const Scene& scene, Algorithm algorithm, const Layer
   const bool sameSize = baseGrid.width() == scene.grid.width() && baseGrid.height() == scene.grid.height();
   if (!sameSize) baseGrid = OccupancyGrid(scene.grid.width(), scene.grid.height());
   const bool fromEmpty = custom || !sameSize;
-  if (!fromEmpty && baseGrid == scene.grid) {
-    payload += char(kNoEdits);
-  } else {
-    payload += char(fromEmpty ? kEmptyBase : kScenarioBase);
-    std::vector<std::uint64_t> runs;
-    bool flip = false;
-    std::uint64_t run = 0;
-    const std::vector<std::uint8_t>& a = baseGrid.cells();
-    const std::vector<std::uint8_t>& b = scene.grid.cells();
-    for (std::size_t i = 0; i < b.size(); ++i) {
-      if (((a[i] != 0) != (b[i] != 0)) != flip) {
-        runs.push_back(run);
-        run = 0;
-        flip = !flip;
-      }
-      ++run;
-    }
-    runs.push_back(run);
-    putVarint(payload, std::uint64_t(scene.grid.width()));
-    putVarint(payload, std::uint64_t(scene.grid.height()));
-    putVarint(payload, runs.size());
-    for (const std::uint64_t r : runs) putVarint(payload, r);
-  }
+  putGridEdits(payload, baseGrid, scene.grid, fromEmpty);
   // The terrain costs, whole, when they differ from the base's (an empty map is cost 1 everywhere).
   const CostMap ones(scene.grid.width(), scene.grid.height());
   const CostMap& costs = scene.costs.empty() ? ones : scene.costs;
   const CostMap& baseCosts = baseTerrain.empty() || baseTerrain.cellCount() != costs.cellCount() ? ones : baseTerrain;
-  if (!(costs == baseCosts)) {
-    payload += char(kCostsSection);
-    putVarint(payload, std::uint64_t(costs.width()));
-    putVarint(payload, std::uint64_t(costs.height()));
-    std::vector<std::pair<std::uint64_t, std::uint16_t>> runs;
-    for (const std::uint16_t raw : costs.rawCells()) {
-      if (runs.empty() || runs.back().second != raw) runs.emplace_back(0, raw);
-      ++runs.back().first;
-    }
-    putVarint(payload, runs.size());
-    for (const auto& [count, raw] : runs) {
-      putVarint(payload, count);
-      putVarint(payload, raw);
-    }
-  }
+  if (!(costs == baseCosts)) putCosts(payload, costs);
   return "s=" + base64url(payload);
 }
 
