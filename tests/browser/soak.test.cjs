@@ -11,7 +11,7 @@ const { env, launch, check, watch, waitFor, waitFinished, finish, run } = requir
 
 const { base } = env;
 
-// The native test's requests (tests/ui/ui_tests.cpp, kSoakPlans), as JS objects.
+// The native test's requests (tests/ui/ui_faults.cpp, kSoakPlans), as JS objects.
 const PLANS = [
   { scenario: 'utrap', algo: 'astar' },
   { scenario: 'utrap', algo: 'hybrid' },

@@ -6,7 +6,9 @@ if(NOT TARGET fieldstar_app)
   message(STATUS "tests/ui: skipped (configure with -DFIELDSTAR_BUILD_DEMO=ON)")
   return()
 endif()
-add_executable(fieldstar_ui_tests ui_tests.cpp)
+# One file per part of the demo; ui_harness.hpp is their shared fixture.
+add_executable(fieldstar_ui_tests ui_main.cpp ui_options.cpp ui_run.cpp ui_compare.cpp ui_api.cpp ui_permalink.cpp
+  ui_simulate.cpp ui_timeline.cpp ui_layers.cpp ui_input.cpp ui_costs.cpp ui_layout.cpp ui_faults.cpp)
 target_link_libraries(fieldstar_ui_tests PRIVATE fieldstar_app Catch2::Catch2)
 target_link_libraries(fieldstar_ui_tests PRIVATE ${CMAKE_DL_LIBS})
 if(TARGET fieldstar_cli)
