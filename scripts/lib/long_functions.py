@@ -6,8 +6,9 @@ with `)` (optionally followed by const / noexcept / override / a trailing return
 member-initialiser list). Bodies of namespaces, classes, structs, enums and initialiser lists are
 not functions; lambdas count toward the function that holds them.
 
-Usage: long_functions.py [--max N] [--all] FILE_OR_DIR...
+Usage: long_functions.py [--max N] [--all] [--except FILE:NAME]... FILE_OR_DIR...
 Exit 1 when a function is over --max (default 80) lines, 0 otherwise; --all lists every function.
+--except names a data table (one row per line), which may be longer (default: the parameter table).
 """
 import argparse
 import os
@@ -157,6 +158,8 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--max", type=int, default=80, help="the longest allowed function [lines] (default 80)")
     parser.add_argument("--all", action="store_true", help="list every function, longest first")
+    parser.add_argument("--except", dest="exempt", action="append", default=None, metavar="FILE:NAME",
+                        help="a data table allowed to be longer (default: core/src/params.cpp:parameterTable)")
     parser.add_argument("paths", nargs="+")
     args = parser.parse_args()
     rows = []
@@ -164,7 +167,8 @@ def main():
         for name, start, end, length in functions(path):
             rows.append((length, path, start, name))
     rows.sort(key=lambda r: (-r[0], r[1], r[2]))
-    over = [r for r in rows if r[0] > args.max]
+    exempt = set(args.exempt if args.exempt is not None else ["core/src/params.cpp:parameterTable"])
+    over = [r for r in rows if r[0] > args.max and f"{os.path.normpath(r[1])}:{r[3]}" not in exempt]
     for length, path, start, name in rows if args.all else over:
         print(f"{length:5d}  {path}:{start}  {name}")
     return 1 if over else 0
