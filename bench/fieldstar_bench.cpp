@@ -83,7 +83,7 @@ void BM_MovingAi(benchmark::State& state, const std::string& map, Algorithm algo
   AStarPlanner astar(grid, defaultAStarParams());
   JpsPlanner jps(grid, defaultAStarParams());
   ThetaStarPlanner theta(grid, defaultAStarParams());
-  AStarPlanner& planner = algo == Algorithm::Jps ? static_cast<AStarPlanner&>(jps)
+  AStarPlanner& planner = algo == Algorithm::Jps         ? static_cast<AStarPlanner&>(jps)
                           : algo == Algorithm::ThetaStar ? static_cast<AStarPlanner&>(theta)
                                                          : astar;
   std::int64_t expansions = 0, sightTests = 0;

@@ -53,10 +53,10 @@ int main(int argc, char** argv) {
   const double searchMs = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
   rusage ru{};
   getrusage(RUSAGE_SELF, &ru);
-  std::printf("w %d h %d cells %lld density %.2f world %d status %s expansions %ld length %.3f "
-              "search_ms %.2f field_ms %.2f ns_per_exp %.1f peak_mb %.1f\n",
-              w, h, (long long)w * h, density, withWorld ? 1 : 0,
-              r.status == Status::Reached ? "reached" : "not_reached", r.expansions, r.length, searchMs, fieldMs,
-              r.expansions > 0 ? searchMs * 1e6 / double(r.expansions) : 0.0, double(ru.ru_maxrss) / 1024.0);
+  std::printf(
+      "w %d h %d cells %lld density %.2f world %d status %s expansions %ld length %.3f "
+      "search_ms %.2f field_ms %.2f ns_per_exp %.1f peak_mb %.1f\n",
+      w, h, (long long)w * h, density, withWorld ? 1 : 0, r.status == Status::Reached ? "reached" : "not_reached", r.expansions,
+      r.length, searchMs, fieldMs, r.expansions > 0 ? searchMs * 1e6 / double(r.expansions) : 0.0, double(ru.ru_maxrss) / 1024.0);
   return r.status == Status::Reached ? 0 : 1;
 }

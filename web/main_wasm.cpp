@@ -22,7 +22,11 @@ namespace {
 // Start-up marks for the page's window.fieldstarTiming (milliseconds since navigation start):
 // where the time before the first frame goes (docs/performance.md, "start-up").
 void markStartup(const char* name) {
-  EM_ASM({ if (Module.fieldstarMark) Module.fieldstarMark(UTF8ToString($0)); }, name);
+  EM_ASM(
+      {
+        if (Module.fieldstarMark) Module.fieldstarMark(UTF8ToString($0));
+      },
+      name);
 }
 
 struct WebDemo {
@@ -39,7 +43,11 @@ void frame(void* arg) {
   demo->app.frame();
   if (!demo->attached) {
     demo->attached = true;
-    EM_ASM({ if (Module.fieldstarAttach) Module.fieldstarAttach($0); }, demo);
+    EM_ASM(
+        {
+          if (Module.fieldstarAttach) Module.fieldstarAttach($0);
+        },
+        demo);
   }
 }
 
@@ -68,9 +76,7 @@ EMSCRIPTEN_KEEPALIVE const char* fs_state(void* demo) { return reply(demo, stati
 EMSCRIPTEN_KEEPALIVE const char* fs_plan(void* demo, const char* options) {
   return reply(demo, static_cast<WebDemo*>(demo)->app.planJson(options != nullptr ? options : ""));
 }
-EMSCRIPTEN_KEEPALIVE const char* fs_permalink(void* demo) {
-  return reply(demo, static_cast<WebDemo*>(demo)->app.permalink());
-}
+EMSCRIPTEN_KEEPALIVE const char* fs_permalink(void* demo) { return reply(demo, static_cast<WebDemo*>(demo)->app.permalink()); }
 EMSCRIPTEN_KEEPALIVE const char* fs_load(void* demo, const char* options) {
   return reply(demo, static_cast<WebDemo*>(demo)->app.loadJson(options != nullptr ? options : ""));
 }
@@ -116,14 +122,25 @@ int main(int argc, char** argv) {
     markStartup("app_ready_ms");
     if (argc > 3) demo->app.setPageUrl(argv[3]);
     demo->app.setExportHandler([](const std::string& kind, const std::string& text) {
-      EM_ASM({ if (Module.fieldstarDownload) Module.fieldstarDownload(UTF8ToString($0), UTF8ToString($1)); },
-             kind.c_str(), text.c_str());
+      EM_ASM(
+          {
+            if (Module.fieldstarDownload) Module.fieldstarDownload(UTF8ToString($0), UTF8ToString($1));
+          },
+          kind.c_str(), text.c_str());
     });
     demo->app.setCopyHandler([](const std::string& text) {
-      EM_ASM({ if (Module.fieldstarCopy) Module.fieldstarCopy(UTF8ToString($0)); }, text.c_str());
+      EM_ASM(
+          {
+            if (Module.fieldstarCopy) Module.fieldstarCopy(UTF8ToString($0));
+          },
+          text.c_str());
     });
     demo->app.setLinkHandler([](const std::string& url) {
-      EM_ASM({ if (Module.fieldstarOpen) Module.fieldstarOpen(UTF8ToString($0)); }, url.c_str());
+      EM_ASM(
+          {
+            if (Module.fieldstarOpen) Module.fieldstarOpen(UTF8ToString($0));
+          },
+          url.c_str());
     });
     emscripten_set_webglcontextlost_callback("#canvas", demo, EM_FALSE, onContextLost);
     emscripten_set_webglcontextrestored_callback("#canvas", demo, EM_FALSE, onContextRestored);
@@ -132,7 +149,11 @@ int main(int argc, char** argv) {
     frame(demo);
     emscripten_set_main_loop_arg(frame, demo, 0, 1);
   } catch (const std::exception& e) {
-    EM_ASM({ if (Module.fieldstarFail) Module.fieldstarFail(UTF8ToString($0)); }, e.what());
+    EM_ASM(
+        {
+          if (Module.fieldstarFail) Module.fieldstarFail(UTF8ToString($0));
+        },
+        e.what());
     return 1;
   }
   return 0;

@@ -68,8 +68,7 @@ inline int runQueries(int argc, char** argv) {
     else if (a == "--scope" && i + 1 < argc) scope = argv[++i];
     else files.push_back(a);
   }
-  if (files.empty() || files.size() % 2 != 0 || (algo != "astar" && algo != "jps") ||
-      (scope != "plan" && scope != "search")) {
+  if (files.empty() || files.size() % 2 != 0 || (algo != "astar" && algo != "jps") || (scope != "plan" && scope != "search")) {
     std::fprintf(stderr, "usage: %s [--min-seconds S] [--algo astar|jps] [--scope plan|search] MAP SCEN [MAP SCEN ...]\n",
                  argv[0]);
     return 2;

@@ -47,8 +47,7 @@ double forceCancellationRatio(const PotentialField& field, const Vec2& p, double
 
 ApfPlannerBase::ApfPlannerBase(const OccupancyGrid& grid, const DistanceField& distance, const FieldParams& field,
                                const ApfParams& apf, Algorithm tag)
-    : Planner(grid, tag), distance_(&distance), fieldParams_(field), apfParams_(apf),
-      field_(distance, field, Vec2::Zero()) {
+    : Planner(grid, tag), distance_(&distance), fieldParams_(field), apfParams_(apf), field_(distance, field, Vec2::Zero()) {
   validate(fieldParams_);
   validate(apfParams_);
 }
@@ -147,8 +146,8 @@ void ApfPlannerBase::emitStep(double freeRadius) {
 
 // ---------------------------------------------------------------------------------------------
 
-TraditionalApfPlanner::TraditionalApfPlanner(const OccupancyGrid& grid, const DistanceField& distance,
-                                             const FieldParams& field, const ApfParams& apf)
+TraditionalApfPlanner::TraditionalApfPlanner(const OccupancyGrid& grid, const DistanceField& distance, const FieldParams& field,
+                                             const ApfParams& apf)
     : ApfPlannerBase(grid, distance, field, apf, Algorithm::Apf) {}
 
 void TraditionalApfPlanner::advancePoint() {
@@ -160,9 +159,8 @@ void TraditionalApfPlanner::advancePoint() {
 
 // ---------------------------------------------------------------------------------------------
 
-ModifiedApfPlanner::ModifiedApfPlanner(const OccupancyGrid& grid, const DistanceField& distance,
-                                       const FieldParams& field, const ApfParams& apf,
-                                       const ModifiedApfParams& modified)
+ModifiedApfPlanner::ModifiedApfPlanner(const OccupancyGrid& grid, const DistanceField& distance, const FieldParams& field,
+                                       const ApfParams& apf, const ModifiedApfParams& modified)
     : ApfPlannerBase(grid, distance, field, apf, Algorithm::ModifiedApf), modified_(modified) {
   validate(modified_);
 }

@@ -23,7 +23,8 @@ GridSearch::GridSearch(const OccupancyGrid& grid, SearchWorkspace* workspace)
 void GridSearch::prepare(SearchKind kind) {
   // JPS jumps over the bit rows; Lazy Theta* walks its lines of sight over them.
   graph_ = graphFor(*grid_, workspace_, kind == SearchKind::JumpPoint, ownGraph_);
-  if (kind == SearchKind::LazyTheta) losGraph_ = graphFor(*losGrid_, workspace_, true, losGrid_ == grid_ ? ownGraph_ : ownLosGraph_);
+  if (kind == SearchKind::LazyTheta)
+    losGraph_ = graphFor(*losGrid_, workspace_, true, losGrid_ == grid_ ? ownGraph_ : ownLosGraph_);
   width_ = grid_->width();
   height_ = grid_->height();
   inverseWidth_ = 1.0 / double(width_);
@@ -49,8 +50,7 @@ void GridSearch::begin(Cell start, Cell goal, const AStarParams& params, SearchK
   if (costed_) {
     if (costs_->width() != width_ || costs_->height() != height_)
       throw std::invalid_argument("cost map " + std::to_string(costs_->width()) + "x" + std::to_string(costs_->height()) +
-                                  " does not match the " + std::to_string(width_) + "x" + std::to_string(height_) +
-                                  " map");
+                                  " does not match the " + std::to_string(width_) + "x" + std::to_string(height_) + " map");
     if (kind_ == SearchKind::JumpPoint) {  // JPS's pruning needs uniform costs: A* on its terms
       params_.connectivity = 8;
       params_.heuristic = Heuristic::Octile;
@@ -88,13 +88,16 @@ void GridSearch::begin(Cell start, Cell goal, const AStarParams& params, SearchK
   std::uint64_t h, tie;
   switch (kind_ == SearchKind::JumpPoint ? Heuristic::Octile : params_.heuristic) {
     case Heuristic::Manhattan:
-      h = costed_ ? costKey(costedHeuristicAt<Heuristic::Manhattan>(start.x, start.y)) : heuristicAt<Heuristic::Manhattan>(start.x, start.y);
+      h = costed_ ? costKey(costedHeuristicAt<Heuristic::Manhattan>(start.x, start.y))
+                  : heuristicAt<Heuristic::Manhattan>(start.x, start.y);
       break;
     case Heuristic::Octile:
-      h = costed_ ? costKey(costedHeuristicAt<Heuristic::Octile>(start.x, start.y)) : heuristicAt<Heuristic::Octile>(start.x, start.y);
+      h = costed_ ? costKey(costedHeuristicAt<Heuristic::Octile>(start.x, start.y))
+                  : heuristicAt<Heuristic::Octile>(start.x, start.y);
       break;
     default:
-      h = costed_ ? costKey(costedHeuristicAt<Heuristic::Euclidean>(start.x, start.y)) : heuristicAt<Heuristic::Euclidean>(start.x, start.y);
+      h = costed_ ? costKey(costedHeuristicAt<Heuristic::Euclidean>(start.x, start.y))
+                  : heuristicAt<Heuristic::Euclidean>(start.x, start.y);
       break;
   }
   tie = costed_ ? costedTie(costValue(h)) : h;
@@ -281,8 +284,15 @@ Status GridSearch::runLazyTheta(std::int64_t budget, EventSink* sink, Algorithm 
   // ("path 2") without checking the line of sight; the one check comes when the node is
   // expanded, and if it fails the node falls back to its best expanded neighbour ("path 1").
   const std::int64_t iw = std::int64_t(width_);
-  const ThetaArrays a{records_->gs.data(), records_->parent.data(), records_->heapPos.data(), graph_->moves(), losGraph_,
-                      std::uint32_t(width_), openStamp(), closedStamp(), euclideanCost(1, 1),
+  const ThetaArrays a{records_->gs.data(),
+                      records_->parent.data(),
+                      records_->heapPos.data(),
+                      graph_->moves(),
+                      losGraph_,
+                      std::uint32_t(width_),
+                      openStamp(),
+                      closedStamp(),
+                      euclideanCost(1, 1),
                       {-1, 1, -iw, iw, -iw - 1, -iw + 1, iw - 1, iw + 1}};
   const std::uint32_t moveMask = params_.connectivity == 4 ? 0x0fu : 0xffu;
   auto heuristic = [this](int x, int y) { return heuristicAt<H>(x, y); };
@@ -365,8 +375,7 @@ Status GridSearch::run(std::int64_t budget, EventSink* sink, Algorithm tag, Expa
 }
 
 template <bool Costed>
-Status GridSearch::dispatchAStar(std::int64_t budget, EventSink* sink, Algorithm tag, ExpansionTest* stopAt,
-                                 bool report) {
+Status GridSearch::dispatchAStar(std::int64_t budget, EventSink* sink, Algorithm tag, ExpansionTest* stopAt, bool report) {
   const bool eight = params_.connectivity == 8;
   switch (params_.heuristic) {
     case Heuristic::Manhattan:

@@ -103,8 +103,7 @@ OccupancyGrid inflateForRadius(const OccupancyGrid& grid, double radius, Inflati
         else if (d - h * std::sqrt(2.0) < radius) {
           for (int dy = -window; dy <= window && !block; ++dy)
             for (int dx = -window; dx <= window && !block; ++dx)
-              if (grid.inBounds(x + dx, y + dy) && grid.blocked(x + dx, y + dy) && distanceTo(dx, dy) < radius)
-                block = true;
+              if (grid.inBounds(x + dx, y + dy) && grid.blocked(x + dx, y + dy) && distanceTo(dx, dy) < radius) block = true;
         }
       }
       if (block) out.setBlocked(x, y, true);

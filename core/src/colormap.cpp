@@ -9,8 +9,8 @@ namespace fieldstar {
 
 namespace {
 // Viridis at nine evenly spaced stops [0..255 per channel].
-constexpr double kViridis[9][3] = {{68, 1, 84},    {71, 44, 122},  {59, 81, 139},  {44, 113, 142}, {33, 144, 141},
-                                   {39, 173, 129}, {92, 200, 99},  {170, 220, 50}, {253, 231, 37}};
+constexpr double kViridis[9][3] = {{68, 1, 84},    {71, 44, 122}, {59, 81, 139},  {44, 113, 142}, {33, 144, 141},
+                                   {39, 173, 129}, {92, 200, 99}, {170, 220, 50}, {253, 231, 37}};
 std::uint8_t channel(double v) { return std::uint8_t(std::lround(std::clamp(v, 0.0, 255.0))); }
 }  // namespace
 
@@ -42,8 +42,7 @@ double terrainTintAlpha(double cost) {
 Color tintForTerrain(Color under, double cost) {
   const unsigned a = unsigned(terrainTintAlpha(cost)), ia = 255u - a;
   auto mix = [&](std::uint8_t u, std::uint8_t t) { return std::uint8_t((unsigned(u) * ia + unsigned(t) * a) / 255u); };
-  return Color{mix(under.r, palette::terrain.r), mix(under.g, palette::terrain.g), mix(under.b, palette::terrain.b),
-               under.a};
+  return Color{mix(under.r, palette::terrain.r), mix(under.g, palette::terrain.g), mix(under.b, palette::terrain.b), under.a};
 }
 
 }  // namespace fieldstar

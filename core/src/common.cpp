@@ -63,8 +63,7 @@ int PlanResult::localMinimumCount() const { return countEvents(EventType::LocalM
 Termination Termination::after(double ms) {
   Termination t;
   t.deadline = std::chrono::steady_clock::now() +
-               std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                   std::chrono::duration<double, std::milli>(ms));
+               std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double, std::milli>(ms));
   return t;
 }
 
@@ -75,8 +74,7 @@ Status checkQuery(const OccupancyGrid& grid, const Query& query) {
 }
 
 std::string invalidQueryMessage(Status s) {
-  return s == Status::InvalidStart ? "start is outside the map or on an obstacle"
-                                   : "goal is outside the map or on an obstacle";
+  return s == Status::InvalidStart ? "start is outside the map or on an obstacle" : "goal is outside the map or on an obstacle";
 }
 
 Planner::Planner(const OccupancyGrid& grid, Algorithm algorithm) : grid_(&grid), algorithm_(algorithm) {

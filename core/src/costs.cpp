@@ -93,13 +93,13 @@ double inflationCost(double d, const CostParams& params, double robotRadius) {
   return std::min(c, params.maxCost);
 }
 
-CostMap combineCosts(const CostMap* terrain, const OccupancyGrid& grid, const DistanceField* distance,
-                     const CostParams& params, double robotRadius) {
+CostMap combineCosts(const CostMap* terrain, const OccupancyGrid& grid, const DistanceField* distance, const CostParams& params,
+                     double robotRadius) {
   CostMap out = terrain != nullptr ? *terrain : CostMap(grid.width(), grid.height());
   if (out.width() != grid.width() || out.height() != grid.height())
     throw std::invalid_argument("cost map " + std::to_string(out.width()) + "x" + std::to_string(out.height()) +
-                                " does not match the " + std::to_string(grid.width()) + "x" +
-                                std::to_string(grid.height()) + " map");
+                                " does not match the " + std::to_string(grid.width()) + "x" + std::to_string(grid.height()) +
+                                " map");
   const bool inflate = params.inflationRadius > 0.0 && distance != nullptr;
   for (int y = 0; y < grid.height(); ++y)
     for (int x = 0; x < grid.width(); ++x) {
@@ -119,8 +119,8 @@ CostMap combineCosts(const CostMap* terrain, const OccupancyGrid& grid, const Di
 void blockWalls(OccupancyGrid& grid, const CostMap& costs) {
   if (costs.width() != grid.width() || costs.height() != grid.height())
     throw std::invalid_argument("cost map " + std::to_string(costs.width()) + "x" + std::to_string(costs.height()) +
-                                " does not match the " + std::to_string(grid.width()) + "x" +
-                                std::to_string(grid.height()) + " map");
+                                " does not match the " + std::to_string(grid.width()) + "x" + std::to_string(grid.height()) +
+                                " map");
   for (int y = 0; y < grid.height(); ++y)
     for (int x = 0; x < grid.width(); ++x)
       if (costs.wall(costs.index(x, y)) && !grid.blocked(x, y)) grid.setBlocked(x, y, true);

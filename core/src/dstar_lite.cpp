@@ -49,7 +49,7 @@ bool DStarLitePlanner::moveCost(std::uint32_t from, int d, std::uint32_t& to, st
   const int x = int(from % std::uint32_t(width_)), y = int(from / std::uint32_t(width_));
   const int nx = x + kDx[d], ny = y + kDy[d];
   const OccupancyGrid& grid = *grid_;
-  if (grid.blocked(x, y) || grid.blocked(nx, ny)) return false;  // blocked() is true outside the map
+  if (grid.blocked(x, y) || grid.blocked(nx, ny)) return false;              // blocked() is true outside the map
   if (d >= 4 && (grid.blocked(nx, y) || grid.blocked(x, ny))) return false;  // no corner cutting
   to = std::uint32_t(ny) * std::uint32_t(width_) + std::uint32_t(nx);
   cost = d >= 4 ? kDiagonal : kStraight;

@@ -19,7 +19,6 @@ namespace {
 constexpr float kFar = 1.0e9f;
 }  // namespace
 
-
 namespace {
 
 // "No obstacle in this column": large and finite, so sums stay exact and branch-free.
@@ -295,8 +294,8 @@ PotentialField PotentialField::withRepulsiveScale(double factor) const {
 PotentialField PotentialField::withCosts(const CostMap* costs) const {
   if (costs != nullptr && (costs->width() != distance_->width() || costs->height() != distance_->height()))
     throw std::invalid_argument("PotentialField::withCosts: the cost layer is " + std::to_string(costs->width()) + "x" +
-                                std::to_string(costs->height()) + ", the field " + std::to_string(distance_->width()) +
-                                "x" + std::to_string(distance_->height()));
+                                std::to_string(costs->height()) + ", the field " + std::to_string(distance_->width()) + "x" +
+                                std::to_string(distance_->height()));
   PotentialField f = *this;
   f.costs_ = costs;
   return f;
@@ -341,8 +340,7 @@ double PotentialField::costPotentialAtCell(int x, int y) const {
 }
 
 double PotentialField::potentialAtCell(int x, int y) const {
-  return attractivePotential(Vec2(double(x), double(y))) + repulsiveForRho(distance_->rhoAt(x, y)) +
-         costPotentialAtCell(x, y);
+  return attractivePotential(Vec2(double(x), double(y))) + repulsiveForRho(distance_->rhoAt(x, y)) + costPotentialAtCell(x, y);
 }
 
 double PotentialField::attractivePotential(const Vec2& p) const {

@@ -16,11 +16,15 @@ namespace fieldstar {
 
 FusionPlanner::FusionPlanner(const OccupancyGrid& grid, const DistanceField& distance, const PlannerConfig& config,
                              const OccupancyGrid* hedgeGrid, SearchWorkspace* workspace)
-    : Planner(grid, Algorithm::Hybrid), config_(config), distance_(&distance),
+    : Planner(grid, Algorithm::Hybrid),
+      config_(config),
+      distance_(&distance),
       apf_(grid, distance, config.field, config.apf, config.modifiedApf),
       stretch_(grid, distance, config.field, config.apf, config.modifiedApf),
-      astar_(grid, distance, config.field, config.astar, config.modifiedAStar, workspace), basins_(grid, workspace),
-      hedgeGrid_(hedgeGrid != nullptr ? hedgeGrid : &grid), hedge_(*hedgeGrid_, workspace) {
+      astar_(grid, distance, config.field, config.astar, config.modifiedAStar, workspace),
+      basins_(grid, workspace),
+      hedgeGrid_(hedgeGrid != nullptr ? hedgeGrid : &grid),
+      hedge_(*hedgeGrid_, workspace) {
   validate(config_);
   // The arrays of every part now, so that the first query costs what a repeat does.
   astar_.setSearchKind(searchKind());
@@ -241,9 +245,7 @@ std::vector<Vec2> FusionPlanner::hedgeRoute() const {
   return route;
 }
 
-ShortenContext FusionPlanner::shortenContext() const {
-  return ShortenContext{shortenGraph_, costs_, config_.shorten.clearance};
-}
+ShortenContext FusionPlanner::shortenContext() const { return ShortenContext{shortenGraph_, costs_, config_.shorten.clearance}; }
 
 void FusionPlanner::shorten() {
   const double raw = pathLength(result_.path);
@@ -291,8 +293,7 @@ void FusionPlanner::descendFrom(const Vec2& from) {
   for (const Cell& c : cells) {
     points.push_back(centreOf(c));
     // The goal within APF's reach ends the descent there (the goal's sink can lie past it).
-    if ((points.back() - query_.goal).norm() <= config_.apf.goalTolerance &&
-        grid_->segmentIsFree(points.back(), query_.goal)) {
+    if ((points.back() - query_.goal).norm() <= config_.apf.goalTolerance && grid_->segmentIsFree(points.back(), query_.goal)) {
       points.push_back(query_.goal);
       atGoal = true;
       break;
@@ -516,7 +517,7 @@ std::int64_t FusionPlanner::activeWork() const {
     case Phase::Apf: return apf_.result().iterations;
     case Phase::Stretch: return stretch_.result().iterations;
     case Phase::AStar: return astar_.search().expansions();  // live: the escape may pause mid-run
-    default: return 0;  // the hedge is counted on its own
+    default: return 0;                                       // the hedge is counted on its own
   }
 }
 
@@ -537,7 +538,7 @@ void FusionPlanner::workInPhase(std::int64_t units) {
     hedgeFirst_ = false;
     s = advanceHedge(escapeExpansions_) ? Status::Reached : Status::Running;  // won: onAStarFinished takes it
   } else {
-    Planner& active = phase_ == Phase::AStar ? static_cast<Planner&>(astar_)
+    Planner& active = phase_ == Phase::AStar     ? static_cast<Planner&>(astar_)
                       : phase_ == Phase::Stretch ? static_cast<Planner&>(stretch_)
                                                  : static_cast<Planner&>(apf_);
     s = active.step(units);
@@ -550,9 +551,18 @@ void FusionPlanner::endPhase() {
   switch (phase_) {
     case Phase::Certify: onCertified(); return;
     case Phase::Hedge: takeHedge(); return;
-    case Phase::Apf: absorbCounters(apf_.result()); handleApfResult(apf_.result()); return;
-    case Phase::AStar: absorbCounters(astar_.result()); onAStarFinished(); return;
-    case Phase::Stretch: absorbCounters(stretch_.result()); onStretchFinished(); return;
+    case Phase::Apf:
+      absorbCounters(apf_.result());
+      handleApfResult(apf_.result());
+      return;
+    case Phase::AStar:
+      absorbCounters(astar_.result());
+      onAStarFinished();
+      return;
+    case Phase::Stretch:
+      absorbCounters(stretch_.result());
+      onStretchFinished();
+      return;
     case Phase::Done: return;
   }
 }

@@ -46,8 +46,8 @@ OccupancyGrid maze(int cols, int rows, int corridor, int wall, std::uint64_t see
   OccupancyGrid grid(int(size.width), int(size.height));
   grid.fillRect(0, 0, grid.width() - 1, grid.height() - 1, true);
   auto carveRoom = [&](int cx, int cy) {
-    grid.fillRect(wall + cx * pitch, wall + cy * pitch, wall + cx * pitch + corridor - 1,
-                  wall + cy * pitch + corridor - 1, false);
+    grid.fillRect(wall + cx * pitch, wall + cy * pitch, wall + cx * pitch + corridor - 1, wall + cy * pitch + corridor - 1,
+                  false);
   };
   std::vector<std::uint8_t> visited(std::size_t(cols) * std::size_t(rows), 0);
   std::vector<int> stack;
@@ -145,7 +145,8 @@ MovingDisc corridorDisc(SplitMix64& rng, const DynamicScene& s, int top, int bot
     }
     default:  // a round of three points
       d.path.emplace_back(within(), across());
-      for (int p = 0; p < 2; ++p) d.path.emplace_back(std::clamp(d.path.front().x() - 10.0 + 20.0 * rng.uniform(), 6.0, w - 7.0), across());
+      for (int p = 0; p < 2; ++p)
+        d.path.emplace_back(std::clamp(d.path.front().x() - 10.0 + 20.0 * rng.uniform(), 6.0, w - 7.0), across());
   }
   return d;
 }

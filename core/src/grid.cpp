@@ -12,8 +12,7 @@ namespace fieldstar {
 
 OccupancyGrid::OccupancyGrid(int width, int height) : width_(width), height_(height) {
   if (width <= 0 || height <= 0)
-    throw std::invalid_argument("grid size " + std::to_string(width) + "x" + std::to_string(height) +
-                                " is not positive");
+    throw std::invalid_argument("grid size " + std::to_string(width) + "x" + std::to_string(height) + " is not positive");
   cells_.assign(std::size_t(width) * std::size_t(height), 0);
 }
 
@@ -58,9 +57,7 @@ void OccupancyGrid::fillSegment(const Vec2& a, const Vec2& b, double halfWidth, 
   forEachCellNearSegment(width_, height_, a, b, halfWidth, [&](int x, int y) { cells_[index(x, y)] = value; });
 }
 
-std::size_t OccupancyGrid::blockedCount() const {
-  return std::size_t(std::count(cells_.begin(), cells_.end(), std::uint8_t(1)));
-}
+std::size_t OccupancyGrid::blockedCount() const { return std::size_t(std::count(cells_.begin(), cells_.end(), std::uint8_t(1))); }
 
 bool OccupancyGrid::pointIsFree(const Vec2& p) const {
   if (!p.allFinite()) return false;

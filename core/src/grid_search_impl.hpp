@@ -115,7 +115,10 @@ struct GridSearch::OpenList {
   std::uint32_t* positions;
 
   explicit OpenList(GridSearch& s)
-      : search(s), h(s.records_->heap.data()), size(s.heapSize_), capacity(std::uint32_t(s.records_->heap.size())),
+      : search(s),
+        h(s.records_->heap.data()),
+        size(s.heapSize_),
+        capacity(std::uint32_t(s.records_->heap.size())),
         positions(s.records_->heapPos.data()) {}
   ~OpenList() { search.heapSize_ = size; }
   OpenList(const OpenList&) = delete;

@@ -23,9 +23,7 @@ namespace {
 
 // The bit of move (sx, sy) in the move byte (grid_search_impl.hpp: W E N S NW NE SW SE).
 constexpr std::uint32_t moveBit(int sx, int sy) {
-  return sy == 0 ? (sx < 0 ? 1u : 2u)
-                 : sx == 0 ? (sy < 0 ? 4u : 8u)
-                           : sy < 0 ? (sx < 0 ? 16u : 32u) : (sx < 0 ? 64u : 128u);
+  return sy == 0 ? (sx < 0 ? 1u : 2u) : sx == 0 ? (sy < 0 ? 4u : 8u) : sy < 0 ? (sx < 0 ? 16u : 32u) : (sx < 0 ? 64u : 128u);
 }
 
 inline bool bitAt(const std::uint64_t* row, std::uint32_t p) { return (row[p >> 6] >> (p & 63)) & 1u; }
@@ -203,8 +201,8 @@ struct JumpRecords {
 /// Jumps from the expanded cell (cx, cy) in each direction of `dirs` and relaxes the jump points
 /// found. `heuristic(x, y)` is the octile h [cost units].
 template <class Open, class HeuristicAt>
-FIELDSTAR_HOT_INLINE void relaxJumps(const JumpView& view, const JumpRecords& r, Open& open, std::uint32_t cur, int cx,
-                                     int cy, std::uint64_t gcur, std::uint32_t dirs, const HeuristicAt& heuristic) {
+FIELDSTAR_HOT_INLINE void relaxJumps(const JumpView& view, const JumpRecords& r, Open& open, std::uint32_t cur, int cx, int cy,
+                                     std::uint64_t gcur, std::uint32_t dirs, const HeuristicAt& heuristic) {
   while (dirs != 0) {
     const int d = __builtin_ctz(dirs);
     dirs &= dirs - 1;
@@ -282,7 +280,7 @@ Status GridSearch::runJumpPoint(std::int64_t budget, EventSink* sink, Algorithm 
 
 Status GridSearch::runJumpPointSearch(std::int64_t budget, EventSink* sink, Algorithm tag, ExpansionTest* stopAt) {
   return sink != nullptr && sink->wantsHighVolume() ? runJumpPoint<true>(budget, sink, tag, stopAt)
-                                                     : runJumpPoint<false>(budget, sink, tag, stopAt);
+                                                    : runJumpPoint<false>(budget, sink, tag, stopAt);
 }
 
 // ---------------------------------------------------------------------------------------------

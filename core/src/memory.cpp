@@ -13,8 +13,8 @@ namespace fieldstar {
 
 namespace {
 
-constexpr double kGridBytes = 1.0;         // OccupancyGrid: one byte per cell
-constexpr double kFieldBytes = 4.0;        // DistanceField: rho as a float (gradients are taken from it)
+constexpr double kGridBytes = 1.0;   // OccupancyGrid: one byte per cell
+constexpr double kFieldBytes = 4.0;  // DistanceField: rho as a float (gradients are taken from it)
 // A shortest path visits a cell at most once and, with no shortcut through a neighbour, at most
 // about every other cell of the map (a serpentine of one-cell corridors and walls).
 constexpr double kPathCellsPerCell = 0.5;

@@ -33,11 +33,15 @@ int directionScore(const Vec2& fieldDirection, const Vec2& goalDirection) {
   return matrix[1 + fy][1 + fx];
 }
 
-ModifiedAStarPlanner::ModifiedAStarPlanner(const OccupancyGrid& grid, const DistanceField& distance,
-                                           const FieldParams& field, const AStarParams& astar,
-                                           const ModifiedAStarParams& params, SearchWorkspace* workspace)
-    : Planner(grid, Algorithm::ModifiedAStar), distance_(&distance), fieldParams_(field), astar_(astar),
-      params_(params), search_(grid, workspace) {
+ModifiedAStarPlanner::ModifiedAStarPlanner(const OccupancyGrid& grid, const DistanceField& distance, const FieldParams& field,
+                                           const AStarParams& astar, const ModifiedAStarParams& params,
+                                           SearchWorkspace* workspace)
+    : Planner(grid, Algorithm::ModifiedAStar),
+      distance_(&distance),
+      fieldParams_(field),
+      astar_(astar),
+      params_(params),
+      search_(grid, workspace) {
   validate(fieldParams_);
   validate(astar_);
   validate(params_);
@@ -86,6 +90,5 @@ void ModifiedAStarPlanner::debugDraw(DebugDraw& draw) const {
   Planner::debugDraw(draw);
   if (!candidates_.empty()) draw.point(route_[std::size_t(candidates_.front())], 1.2f, palette::borderPoint);
 }
-
 
 }  // namespace fieldstar

@@ -27,7 +27,8 @@ PathCheck validatePath(const OccupancyGrid& grid, const std::vector<Vec2>& path,
     return check;
   };
   if (path.empty()) return fail(-1, "empty path");
-  if ((path.front() - start).norm() > tolerance) return fail(0, "starts at " + describe(path.front()) + ", not at the start " + describe(start));
+  if ((path.front() - start).norm() > tolerance)
+    return fail(0, "starts at " + describe(path.front()) + ", not at the start " + describe(start));
   if ((path.back() - goal).norm() > tolerance)
     return fail(int(path.size()) - 1, "ends at " + describe(path.back()) + ", not at the goal " + describe(goal));
   for (std::size_t i = 0; i < path.size(); ++i) {
@@ -43,8 +44,7 @@ PathCheck validatePath(const OccupancyGrid& grid, const std::vector<Vec2>& path,
 
 namespace fieldstar {
 
-std::vector<int> shortcutPath(const SearchGraph& graph, const std::vector<Vec2>& path, double clearance,
-                              const CostMap* costs) {
+std::vector<int> shortcutPath(const SearchGraph& graph, const std::vector<Vec2>& path, double clearance, const CostMap* costs) {
   std::vector<int> kept;
   const int n = int(path.size());
   if (n == 0) return kept;

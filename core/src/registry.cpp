@@ -67,8 +67,8 @@ constexpr PlannerMemory kSearchMemory{false, 1.0, 0.0, kCellBytes + kPointBytes,
 constexpr PlannerMemory kApfMemory{true, 0.0, 0.0, 0.0, kPointBytes, 1.0, false};
 constexpr PlannerMemory kModifiedApfMemory{true, 0.0, 0.0, 0.0, kPointBytes + kEventBytes, 1.0, false};
 constexpr PlannerMemory kModifiedAStarMemory{true, 1.0, 0.0, kCellBytes + 2 * kPointBytes + sizeof(int), 0.0, 1.0, false};
-constexpr PlannerMemory kHybridMemory{true, 2.0, kBasinBytes, 2 * kCellBytes + 5 * kPointBytes + sizeof(int),
-                                      kPointBytes + kEventBytes, 4.0, true};
+constexpr PlannerMemory kHybridMemory{
+    true, 2.0, kBasinBytes, 2 * kCellBytes + 5 * kPointBytes + sizeof(int), kPointBytes + kEventBytes, 4.0, true};
 
 // The built-in planners, in the order users see them (fieldstar.algorithms() in Python).
 std::vector<PlannerInfo>& table() {
@@ -78,8 +78,8 @@ std::vector<PlannerInfo>& table() {
       {Algorithm::Jps, "jps", "JPS", "jps", palette::astarPath, true, false, true, kSearchMemory, &makeJps},
       {Algorithm::ThetaStar, "theta", "Theta*", "theta", palette::thetaPath, true, false, true, kSearchMemory, &makeTheta},
       {Algorithm::Apf, "apf", "traditional APF", "apf", palette::apfPath, false, false, true, kApfMemory, &makeApf},
-      {Algorithm::ModifiedApf, "modified-apf", "modified APF", "apf", palette::apfPath, false, false, true,
-       kModifiedApfMemory, &makeModifiedApf},
+      {Algorithm::ModifiedApf, "modified-apf", "modified APF", "apf", palette::apfPath, false, false, true, kModifiedApfMemory,
+       &makeModifiedApf},
       // The hybrid's escape search on its own: accepted by --algo and the API, not offered in lists.
       {Algorithm::ModifiedAStar, "modified-astar", "modified A*", "astar", palette::astarPath, true, false, false,
        kModifiedAStarMemory, &makeModifiedAStar},

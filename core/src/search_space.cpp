@@ -248,7 +248,8 @@ bool SearchGraph::segmentClear(const Vec2& a, const Vec2& b, double clearance) c
 
 double SearchGraph::pointClearance(const Vec2& p, double limit) const {
   if (!p.allFinite() || !grid_->pointIsFree(p)) return 0.0;
-  double best = std::min(limit, std::min({p.x() + 0.5, double(width_) - 0.5 - p.x(), p.y() + 0.5, double(height_) - 0.5 - p.y()}));
+  double best =
+      std::min(limit, std::min({p.x() + 0.5, double(width_) - 0.5 - p.x(), p.y() + 0.5, double(height_) - 0.5 - p.y()}));
   const double reach = best + 0.5 + kSlack;
   const std::int64_t y0 = std::max<std::int64_t>(0, std::int64_t(std::ceil(p.y() - reach)));
   const std::int64_t y1 = std::min<std::int64_t>(height_ - 1, std::int64_t(std::floor(p.y() + reach)));
@@ -338,13 +339,9 @@ RecordsLease<Records> lend(std::vector<std::unique_ptr<Records>>& idle, std::mut
 }
 }  // namespace
 
-RecordsLease<SearchRecords> SearchWorkspace::searchRecords(std::size_t cells) {
-  return lend(idleSearch_, mutex_, this, cells);
-}
+RecordsLease<SearchRecords> SearchWorkspace::searchRecords(std::size_t cells) { return lend(idleSearch_, mutex_, this, cells); }
 
-RecordsLease<BasinRecords> SearchWorkspace::basinRecords(std::size_t cells) {
-  return lend(idleBasin_, mutex_, this, cells);
-}
+RecordsLease<BasinRecords> SearchWorkspace::basinRecords(std::size_t cells) { return lend(idleBasin_, mutex_, this, cells); }
 
 void SearchWorkspace::giveBack(SearchRecords* r) {
   std::unique_ptr<SearchRecords> owned(r);

@@ -45,8 +45,7 @@ void keepPoints(const std::vector<int>& kept, std::vector<Vec2>& path, std::vect
     const Segment& from = segments[std::size_t(segmentOfEdge[std::size_t(kept[k])])];
     if (newSegments.empty() || newSegments.back().algorithm != from.algorithm)
       newSegments.push_back(Segment{from.algorithm, int(k), int(k) + 1});
-    else
-      newSegments.back().last = int(k) + 1;
+    else newSegments.back().last = int(k) + 1;
   }
   if (newSegments.empty() && !segments.empty()) newSegments.push_back(Segment{segments.front().algorithm, 0, 0});
   path = std::move(newPath);

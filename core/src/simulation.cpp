@@ -151,8 +151,15 @@ std::string_view replanReasonName(ReplanReason r) {
 Simulation::Simulation(OccupancyGrid grid, const Vec2& start, const Vec2& goal, const RobotParams& robot,
                        std::vector<MovingDisc> moving, Algorithm algorithm, const PlannerConfig& config,
                        const SimulationParams& params)
-    : map_(std::move(grid)), world_(inflateForRobot(map_, robot.radius), config.field), robot_(robot), moving_(std::move(moving)), algorithm_(algorithm),
-      config_(config), params_(params), position_(start), goal_(goal) {
+    : map_(std::move(grid)),
+      world_(inflateForRobot(map_, robot.radius), config.field),
+      robot_(robot),
+      moving_(std::move(moving)),
+      algorithm_(algorithm),
+      config_(config),
+      params_(params),
+      position_(start),
+      goal_(goal) {
   require(std::isfinite(robot_.radius) && robot_.radius >= 0.0, "robot.radius " + num(robot_.radius) + " must be >= 0");
   require(std::isfinite(robot_.speed) && robot_.speed > 0.0, "robot.speed " + num(robot_.speed) + " must be > 0");
   for (const MovingDisc& d : moving_) requireGoodDisc(d);
@@ -192,7 +199,8 @@ void Simulation::makePlanner() {
     world_.requireMemoryFor(Algorithm::AStar, config_);
     MemoryEstimate need;
     need.search = 2 * std::uint64_t(world_.grid().cellCount()) * DStarLitePlanner::bytesPerCell();  // two searches
-    requireMemory(need, params_.memoryLimitMB, "D* Lite on a " + std::to_string(map_.width()) + "x" + std::to_string(map_.height()) + " map");
+    requireMemory(need, params_.memoryLimitMB,
+                  "D* Lite on a " + std::to_string(map_.width()) + "x" + std::to_string(map_.height()) + " map");
     planner_ = std::make_unique<DStarLitePlanner>(world_.planningGrid(), config_.astar);
     // The routes on the static map (planThrough) repair their own search: that grid stays.
     throughPlanner_ = std::make_unique<DStarLitePlanner>(world_.grid(), config_.astar);
@@ -417,7 +425,8 @@ void Simulation::adoptPlan() {
   cost.ms += r.elapsedMs;
   cost.expansions += r.expansions;
   cost.iterations += r.iterations;
-  if (const auto* d = dynamic_cast<const DStarLitePlanner*>(&active()); d != nullptr && d->repaired() && !through_) ++cost.repaired;
+  if (const auto* d = dynamic_cast<const DStarLitePlanner*>(&active()); d != nullptr && d->repaired() && !through_)
+    ++cost.repaired;
   if (params_.compareFullPlans) measureFullPlan(cost);
   plan_.clear();
   planIndex_ = 1;
@@ -548,8 +557,7 @@ void Simulation::finishTick() {
   if (finished()) return;
   if (planReachesGoal_ && planIndex_ >= plan_.size() && (position_ - goal_).norm() <= 1e-9)
     finish(SimulationStatus::Reached, "goal reached at t = " + num(time_) + " s");
-  else if (time_ >= params_.maxTime)
-    finish(SimulationStatus::Timeout, "max-time " + num(params_.maxTime) + " s reached");
+  else if (time_ >= params_.maxTime) finish(SimulationStatus::Timeout, "max-time " + num(params_.maxTime) + " s reached");
 }
 
 bool Simulation::stepSlice(double dt, std::int64_t budget) {
@@ -620,10 +628,12 @@ void Simulation::drive(double dt) {
     m.onPlan = true;
     m.index = planIndex_;
     m.to = advanceAlongPlan(fraction * speed * dt, m.index);
-    m.worst = forecast.worst([&](double t) {
-      std::size_t i = planIndex_;
-      return advanceAlongPlan(fraction * speed * t, i);
-    }, &m.overlapAt);
+    m.worst = forecast.worst(
+        [&](double t) {
+          std::size_t i = planIndex_;
+          return advanceAlongPlan(fraction * speed * t, i);
+        },
+        &m.overlapAt);
     if (m.worst >= floor) return make(m);
     keepBest(m);
   }

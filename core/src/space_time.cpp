@@ -70,7 +70,8 @@ void SpaceTimePlanner::start(const Query& query) {
   const double gap = (centre - origin_).norm();
   if (gap > 0.0) {
     const std::uint32_t n = ticksFor(gap, params_);
-    for (std::uint32_t k = 1; k <= n; ++k) lead_.push_back(origin_ + (centre - origin_) * std::min(1.0, k * params_.speed * params_.dt / gap));
+    for (std::uint32_t k = 1; k <= n; ++k)
+      lead_.push_back(origin_ + (centre - origin_) * std::min(1.0, k * params_.speed * params_.dt / gap));
   }
   const std::int64_t first = params_.startTick + std::int64_t(lead_.size());
   const std::int64_t span = params_.endTick - first + 1;
@@ -176,7 +177,8 @@ void SpaceTimePlanner::reconstruct(std::uint32_t cell, std::uint32_t tick) {
   const Vec2 centre = path.back(), out = query_.goal - centre;
   const double gap = out.norm();
   if (gap > 0.0)
-    for (std::uint32_t k = 1, n = ticksFor(gap, params_); k <= n; ++k) path.push_back(centre + out * std::min(1.0, k * stepLength / gap));
+    for (std::uint32_t k = 1, n = ticksFor(gap, params_); k <= n; ++k)
+      path.push_back(centre + out * std::min(1.0, k * stepLength / gap));
   kept_ = clearance_;
   result_.segments = {Segment{algorithm(), 0, int(path.size()) - 1}};
   finish(Status::Reached, second_ ? "goal reached; no trajectory keeps the clearance, this one keeps 0" : "goal reached");

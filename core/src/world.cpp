@@ -84,8 +84,8 @@ const OccupancyGrid& World::searchGrid(double radius, Inflation inflation) const
   if (!(radius > 0.0)) return base;
   Inflated& cache = inflated_[inflation == Inflation::Centres ? 0 : 1];
   // A grid that is another object (setGrid) or was edited has another revision.
-  if (!cache.built || cache.radius != radius || cache.revision != base.revision() ||
-      cache.grid.width() != base.width() || cache.grid.height() != base.height()) {
+  if (!cache.built || cache.radius != radius || cache.revision != base.revision() || cache.grid.width() != base.width() ||
+      cache.grid.height() != base.height()) {
     cache.grid.assign(inflateForRadius(base, radius, inflation));
     cache.radius = radius;
     cache.revision = base.revision();
@@ -118,8 +118,8 @@ const CostMap* World::planningCosts(const PlannerConfig& config) const {
   const CostParams& p = config.costs;
   const bool same = combinedReady_ && combinedGridRevision_ == grid.revision() &&
                     combinedTerrainRevision_ == terrain_.revision() && combinedRadius_ == config.footprint.radius &&
-                    combinedParams_.inflationRadius == p.inflationRadius &&
-                    combinedParams_.costScaling == p.costScaling && combinedParams_.maxCost == p.maxCost;
+                    combinedParams_.inflationRadius == p.inflationRadius && combinedParams_.costScaling == p.costScaling &&
+                    combinedParams_.maxCost == p.maxCost;
   if (!same) {
     combined_ = combineCosts(terrainCosts(), grid, inflate ? &distance() : nullptr, p, config.footprint.radius);
     combinedReady_ = true;
@@ -133,8 +133,8 @@ const CostMap* World::planningCosts(const PlannerConfig& config) const {
 
 std::unique_ptr<Planner> makePlanner(Algorithm algorithm, const World& world, const PlannerConfig& config) {
   const PlannerInfo* row = findPlanner(algorithm);
-  if (row == nullptr) throw std::invalid_argument("makePlanner: no planner is registered for Algorithm value " +
-                                                  std::to_string(int(algorithm)));
+  if (row == nullptr)
+    throw std::invalid_argument("makePlanner: no planner is registered for Algorithm value " + std::to_string(int(algorithm)));
   world.requireMemoryFor(algorithm, config);
   validate(config.footprint);
   const double radius = config.footprint.radius;
@@ -149,8 +149,8 @@ std::unique_ptr<Planner> makePlanner(Algorithm algorithm, const World& world, co
   // the whole cells a robot disc needs clear, as Theta*'s lines of sight do.
   const Shortening shortening = shorteningFor(config, algorithm);
   if (planner != nullptr && algorithm != Algorithm::Hybrid && shortening != Shortening::Off)
-    planner->setShortening(shortening, ShortenContext{&world.workspace().graph(cells(), true), planner->costs(),
-                                                      config.shorten.clearance});
+    planner->setShortening(shortening,
+                           ShortenContext{&world.workspace().graph(cells(), true), planner->costs(), config.shorten.clearance});
   return planner;
 }
 

@@ -44,14 +44,16 @@ const std::vector<ToolFlag>& toolFlags() {
        [](ToolOptions& t, const std::string& v) {
          return std::sscanf(v.c_str(), "%dx%d", &t.host.width, &t.host.height) == 2 && t.host.width >= 64 && t.host.height >= 64;
        }},
-      {"--gles", "", "prefer an OpenGL ES 3.0 context", [](ToolOptions& t, const std::string&) { return t.host.preferGles = true; }},
+      {"--gles", "", "prefer an OpenGL ES 3.0 context",
+       [](ToolOptions& t, const std::string&) { return t.host.preferGles = true; }},
       {"--gl", "", "prefer an OpenGL 3.3 core context",
        [](ToolOptions& t, const std::string&) { return !(t.host.preferGles = false); }},
       {"--frames", "N", "quit after N frames",
        [](ToolOptions& t, const std::string& v) { return (t.frames = std::strtol(v.c_str(), nullptr, 10)), true; }},
       {"--until-finished", "", "quit once the run (and the simulation, when on) has finished (and 5 more frames)",
        [](ToolOptions& t, const std::string&) { return t.untilFinished = true; }},
-      {"--screenshot", "FILE", "write the last frame as PNG", [](ToolOptions& t, const std::string& v) { return (t.screenshot = v), true; }},
+      {"--screenshot", "FILE", "write the last frame as PNG",
+       [](ToolOptions& t, const std::string& v) { return (t.screenshot = v), true; }},
       {"--permalink", "URL", "open a page's permalink (its #s=...: map edits, start, goal, parameters)",
        [](ToolOptions& t, const std::string& v) {
          const std::size_t hash = v.find('#');
@@ -79,9 +81,10 @@ void usage() {
     line.resize(std::max<std::size_t>(line.size() + 1, 28), ' ');
     text += line + std::string(f.help) + "\n";
   }
-  text += "  --help                    this text\n"
-          "keys: space play/pause, right step, R reset, F fit, C compare, 0-3 field layer, A arrows,\n"
-          "      H/P/E pan/paint/erase; mouse: drag start/goal, wheel zoom, right-drag pan";
+  text +=
+      "  --help                    this text\n"
+      "keys: space play/pause, right step, R reset, F fit, C compare, 0-3 field layer, A arrows,\n"
+      "      H/P/E pan/paint/erase; mouse: drag start/goal, wheel zoom, right-drag pan";
   std::puts(text.c_str());
 }
 
@@ -145,10 +148,11 @@ struct FrameTimes {
   }
   void print(const fieldstar::app::App& app) const {
     const double k = counted > 0 ? 1.0 / double(counted) : 0.0;
-    std::printf("frames %ld on a %d x %d map: frame %.3f ms mean (%.3f worst); texture + UI %.3f ms "
-                "(heat map %.3f, upload %.3f, UI %.3f), CPU %.3f ms, GL submission %.3f ms (means)\n",
-                counted, app.world().grid().width(), app.world().grid().height(), sum * k, worst, texUi * k, field * k,
-                upload * k, ui * k, cpu * k, render * k);
+    std::printf(
+        "frames %ld on a %d x %d map: frame %.3f ms mean (%.3f worst); texture + UI %.3f ms "
+        "(heat map %.3f, upload %.3f, UI %.3f), CPU %.3f ms, GL submission %.3f ms (means)\n",
+        counted, app.world().grid().width(), app.world().grid().height(), sum * k, worst, texUi * k, field * k, upload * k,
+        ui * k, cpu * k, render * k);
   }
 };
 

@@ -58,8 +58,7 @@ ArrayView viewArray(py::handle value, const char* what, bool costs) {
   const py::module_ np = py::module_::import("numpy");
   py::array a = np.attr("asarray")(value);
   const std::string name = what;
-  if (a.ndim() != 2)
-    throw run::InputError(name + ": expected a 2-D array of shape (height, width), got shape " + shapeText(a));
+  if (a.ndim() != 2) throw run::InputError(name + ": expected a 2-D array of shape (height, width), got shape " + shapeText(a));
   const py::dtype dtype = a.dtype();
   const char kind = dtype.kind();
   const bool ok = costs ? (kind == 'f' || kind == 'i' || kind == 'u') : (kind == 'b' || kind == 'i' || kind == 'u');
@@ -68,8 +67,7 @@ ArrayView viewArray(py::handle value, const char* what, bool costs) {
                           (costs ? "a real number type (float or integer)" : "bool or integer (nonzero = wall)"));
   const io::ReadLimits limits;  // the readers' limits: per side and cells
   if (a.shape(0) == 0 || a.shape(1) == 0) throw run::InputError(name + ": shape " + shapeText(a) + " has no cells");
-  if (a.shape(0) > limits.maxDimension || a.shape(1) > limits.maxDimension ||
-      a.shape(0) * a.shape(1) > limits.maxCells)
+  if (a.shape(0) > limits.maxDimension || a.shape(1) > limits.maxDimension || a.shape(0) * a.shape(1) > limits.maxCells)
     throw run::InputError(name + ": shape " + shapeText(a) + " exceeds the limit of " + std::to_string(limits.maxDimension) +
                           " cells a side and " + std::to_string(limits.maxCells) + " cells");
   // Native byte order, and item sizes forEachValue reads (float16 and long double become float64).
@@ -103,8 +101,8 @@ CostMap costsFrom(const ArrayView& v) {
       costs.setCost(i, value);
     } else {
       char text[200];
-      std::snprintf(text, sizeof text, "costs: cell (%d,%d) (row %d, column %d) is %g; a cost is 1 to %g (0 or inf: a wall)",
-                    x, y, y, x, value, CostMap::kMaxCost);
+      std::snprintf(text, sizeof text, "costs: cell (%d,%d) (row %d, column %d) is %g; a cost is 1 to %g (0 or inf: a wall)", x,
+                    y, y, x, value, CostMap::kMaxCost);
       throw run::InputError(text);
     }
   });

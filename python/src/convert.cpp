@@ -57,7 +57,8 @@ Cell cellFrom(py::handle value, const std::string& what) {
   int* out[2] = {&c.x, &c.y};
   for (std::size_t i = 0; i < 2; ++i) {
     std::string text;
-    if (PyBool_Check(s[i].ptr()) || !integerText(s[i], text)) throw run::InputError(what + expected + std::string(py::repr(value)));
+    if (PyBool_Check(s[i].ptr()) || !integerText(s[i], text))
+      throw run::InputError(what + expected + std::string(py::repr(value)));
     const long long v = py::int_(py::reinterpret_borrow<py::object>(s[i])).cast<long long>();
     if (v < -1000000000LL || v > 1000000000LL) throw run::InputError(what + expected + std::string(py::repr(value)));
     *out[i] = int(v);

@@ -38,7 +38,8 @@ out-of-range parameter, a grid of the wrong shape or dtype), MemoryError when th
 need more than max_memory, KeyboardInterrupt when Ctrl-C stops it.
 )";
 
-inline constexpr const char* kPlanScenario = R"(Plans a scenario: a built-in name (fieldstar.scenarios()) or a scenario .json file.
+inline constexpr const char* kPlanScenario =
+    R"(Plans a scenario: a built-in name (fieldstar.scenarios()) or a scenario .json file.
 
 As `fieldstar plan --scenario NAME_OR_FILE`: the scenario's map, start, goal, costs and
 parameters, with the given parameters on top. costs: a cost map file (PGM or PNG, as
@@ -116,8 +117,7 @@ as fieldstar.plan().
 inline constexpr const char* kSimulationRun =
     "Runs ticks of dt until the run ends (as `fieldstar simulate`); returns the status. Ctrl-C stops it between "
     "two ticks (KeyboardInterrupt; run() again goes on).";
-inline constexpr const char* kSimulationStep =
-    "Runs one tick of dt seconds (default: the simulation's dt); returns the status.";
+inline constexpr const char* kSimulationStep = "Runs one tick of dt seconds (default: the simulation's dt); returns the status.";
 inline constexpr const char* kSimulationSetGoal = "Moves the goal to the point (x, y) [cells]; the next tick replans.";
 inline constexpr const char* kSimulationToJson =
     "The run as JSON text: what `fieldstar simulate --format json` prints for the same run, without the final newline.";

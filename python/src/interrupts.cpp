@@ -17,8 +17,7 @@ void recordMainThread() {
 }
 
 Interrupts::Interrupts()
-    : mainThread_(PyThread_get_thread_ident() == mainThreadId),
-      next_(std::chrono::steady_clock::now() + kCheckInterval) {}
+    : mainThread_(PyThread_get_thread_ident() == mainThreadId), next_(std::chrono::steady_clock::now() + kCheckInterval) {}
 
 bool Interrupts::requested() {
   if (raised_) return true;

@@ -30,16 +30,15 @@ CostsArgument costsArgument(py::object costs) {
   if (costs.is_none()) return c;
   if (py::isinstance<py::str>(costs) || py::hasattr(costs, "__fspath__"))
     c.file = py::str(py::module_::import("os").attr("fspath")(costs));
-  else
-    c.array = viewArray(costs, "costs", true);
+  else c.array = viewArray(costs, "costs", true);
   return c;
 }
 
 std::string pathText(py::object value) { return py::str(py::module_::import("os").attr("fspath")(value)); }
 
 /// World, plan and JSON for a configured problem (no GIL).
-PlanOutcome planProblem(run::PlanProblem problem, const CostsArgument& costs, double maxMemoryMB,
-                        const io::ReadLimits& limits, Interrupts& interrupts) {
+PlanOutcome planProblem(run::PlanProblem problem, const CostsArgument& costs, double maxMemoryMB, const io::ReadLimits& limits,
+                        Interrupts& interrupts) {
   if (costs.array) {
     requireSameShape(*costs.array, problem.grid.width(), problem.grid.height());
     problem.costs = costsFrom(*costs.array);
@@ -179,39 +178,46 @@ py::object optionalField(const PlanOutcome& r, const char* name) {
 
 void bindPlan(py::module_& m) {
   py::class_<PlanOutcome>(m, "Result", docs::kResult)
-      .def_property_readonly("path", [](const PlanOutcome& r) { return pointsArray(r.path); }, docs::kResultPath)
-      .def_property_readonly("scenario", [](const PlanOutcome& r) { return optionalField(r, "scenario"); },
-                             docs::kResultScenario)
-      .def_property_readonly("map", [](const PlanOutcome& r) { return optionalField(r, "map"); }, docs::kResultMap)
+      .def_property_readonly(
+          "path", [](const PlanOutcome& r) { return pointsArray(r.path); }, docs::kResultPath)
+      .def_property_readonly(
+          "scenario", [](const PlanOutcome& r) { return optionalField(r, "scenario"); }, docs::kResultScenario)
+      .def_property_readonly(
+          "map", [](const PlanOutcome& r) { return optionalField(r, "map"); }, docs::kResultMap)
       .def("__getattr__", &resultField, py::arg("name"), docs::kResultGetattr)
-      .def("__dir__", [](const PlanOutcome& r) {
-        py::list names;
-        for (const char* own : {"path", "scenario", "map", "to_json", "to_dict"}) names.append(own);
-        for (const auto& item : r.json.items())
-          if (item.key() != "path" && item.key() != "scenario" && item.key() != "map") names.append(item.key());
-        return names;
-      }, docs::kResultDir)
-      .def("to_json", [](const PlanOutcome& r) { return r.json.dump(); }, docs::kResultToJson)
-      .def("to_dict", [](const PlanOutcome& r) { return toPython(r.json); }, docs::kResultToDict)
+      .def(
+          "__dir__",
+          [](const PlanOutcome& r) {
+            py::list names;
+            for (const char* own : {"path", "scenario", "map", "to_json", "to_dict"}) names.append(own);
+            for (const auto& item : r.json.items())
+              if (item.key() != "path" && item.key() != "scenario" && item.key() != "map") names.append(item.key());
+            return names;
+          },
+          docs::kResultDir)
+      .def(
+          "to_json", [](const PlanOutcome& r) { return r.json.dump(); }, docs::kResultToJson)
+      .def(
+          "to_dict", [](const PlanOutcome& r) { return toPython(r.json); }, docs::kResultToDict)
       .def("__repr__", &resultRepr);
 
   m.def("plan", &plan, py::arg("grid"), py::arg("start"), py::arg("goal"), py::arg("algo") = "hybrid",
         py::arg("costs") = py::none(), py::kw_only(), py::arg("max_memory") = kDefaultMemoryLimitMB, docs::kPlan);
-  m.def("plan_scenario",
-        [](py::object scenario, const std::string& algo, py::object costs, py::object start, py::object goal,
-           double maxMemoryMB, const py::kwargs& parameters) {
-          return planRead(pathText(scenario), "", start, goal, algo, costs, maxMemoryMB, parameters);
-        },
-        py::arg("name_or_file"), py::arg("algo") = "hybrid", py::arg("costs") = py::none(), py::kw_only(),
-        py::arg("start") = py::none(), py::arg("goal") = py::none(), py::arg("max_memory") = kDefaultMemoryLimitMB,
-        docs::kPlanScenario);
-  m.def("plan_map",
-        [](py::object map, py::object start, py::object goal, const std::string& algo, py::object costs,
-           double maxMemoryMB, const py::kwargs& parameters) {
-          return planRead("", pathText(map), start, goal, algo, costs, maxMemoryMB, parameters);
-        },
-        py::arg("path_to_map"), py::arg("start"), py::arg("goal"), py::arg("algo") = "hybrid", py::arg("costs") = py::none(),
-        py::kw_only(), py::arg("max_memory") = kDefaultMemoryLimitMB, docs::kPlanMap);
+  m.def(
+      "plan_scenario",
+      [](py::object scenario, const std::string& algo, py::object costs, py::object start, py::object goal, double maxMemoryMB,
+         const py::kwargs& parameters) {
+        return planRead(pathText(scenario), "", start, goal, algo, costs, maxMemoryMB, parameters);
+      },
+      py::arg("name_or_file"), py::arg("algo") = "hybrid", py::arg("costs") = py::none(), py::kw_only(),
+      py::arg("start") = py::none(), py::arg("goal") = py::none(), py::arg("max_memory") = kDefaultMemoryLimitMB,
+      docs::kPlanScenario);
+  m.def(
+      "plan_map",
+      [](py::object map, py::object start, py::object goal, const std::string& algo, py::object costs, double maxMemoryMB,
+         const py::kwargs& parameters) { return planRead("", pathText(map), start, goal, algo, costs, maxMemoryMB, parameters); },
+      py::arg("path_to_map"), py::arg("start"), py::arg("goal"), py::arg("algo") = "hybrid", py::arg("costs") = py::none(),
+      py::kw_only(), py::arg("max_memory") = kDefaultMemoryLimitMB, docs::kPlanMap);
 
   py::class_<PyWorld>(m, "World", docs::kWorld)
       .def(py::init<py::object, py::object, double>(), py::arg("grid"), py::arg("costs") = py::none(), py::kw_only(),

@@ -33,8 +33,7 @@ class PySimulation {
     std::optional<ArrayView> costsArray;
     if (py::isinstance<py::str>(costs) || py::hasattr(costs, "__fspath__"))
       request.costs = py::str(py::module_::import("os").attr("fspath")(costs));
-    else if (!costs.is_none())
-      costsArray = viewArray(costs, "costs", true);
+    else if (!costs.is_none()) costsArray = viewArray(costs, "costs", true);
     py::gil_scoped_release release;
     run::SimulationSetup setup = run::readSimulation(request);
     if (costsArray) {
@@ -144,8 +143,10 @@ void bindSimulation(py::module_& m) {
       .def("run", &PySimulation::run, docs::kSimulationRun)
       .def("step", &PySimulation::step, py::arg("dt") = py::none(), docs::kSimulationStep)
       .def("set_goal", &PySimulation::setGoal, py::arg("goal"), docs::kSimulationSetGoal)
-      .def("to_json", [](PySimulation& s) { return s.json(true).dump(); }, docs::kSimulationToJson)
-      .def("to_dict", [](PySimulation& s) { return toPython(s.json(true)); }, docs::kSimulationToDict)
+      .def(
+          "to_json", [](PySimulation& s) { return s.json(true).dump(); }, docs::kSimulationToJson)
+      .def(
+          "to_dict", [](PySimulation& s) { return toPython(s.json(true)); }, docs::kSimulationToDict)
       .def("__getattr__", &simulationField, py::arg("name"), docs::kSimulationGetattr)
       .def_property_readonly("status", locked([](const Simulation& s) { return std::string(simulationStatusName(s.status())); }),
                              docs::kSimulationStatus)
@@ -154,8 +155,7 @@ void bindSimulation(py::module_& m) {
       .def_property_readonly("position", locked([xy](const Simulation& s) { return xy(s.position()); }),
                              docs::kSimulationPosition)
       .def_property_readonly("trajectory", locked(&trajectoryArray), docs::kSimulationTrajectory)
-      .def_property_readonly("plan", locked([](const Simulation& s) { return pointsArray(s.plan()); }),
-                             docs::kSimulationPlan)
+      .def_property_readonly("plan", locked([](const Simulation& s) { return pointsArray(s.plan()); }), docs::kSimulationPlan)
       .def_property_readonly("events", locked(&eventsList), docs::kSimulationEvents)
       .def_property_readonly("replans", locked([](const Simulation& s) { return s.replans(); }), docs::kSimulationReplans)
       .def_property_readonly("plans", locked([](const Simulation& s) { return s.plans(); }), docs::kSimulationPlans)
@@ -164,16 +164,16 @@ void bindSimulation(py::module_& m) {
       .def_property_readonly("length", locked([](const Simulation& s) { return s.length(); }), docs::kSimulationLength)
       .def_property_readonly("message", locked([](const Simulation& s) { return s.message(); }), docs::kSimulationMessage);
 
-  m.def("simulate",
-        [](py::object scenario, const std::string& algo, py::object costs, py::object dt, py::object maxTime,
-           double maxMemoryMB, const py::kwargs& parameters) {
-          auto sim = std::make_unique<PySimulation>(scenario, algo, costs, dt, maxTime, maxMemoryMB, parameters);
-          sim->run();
-          return sim;
-        },
-        py::arg("scenario"), py::arg("algo") = "hybrid", py::arg("costs") = py::none(), py::kw_only(),
-        py::arg("dt") = py::none(), py::arg("max_time") = py::none(), py::arg("max_memory") = kDefaultMemoryLimitMB,
-        docs::kSimulate);
+  m.def(
+      "simulate",
+      [](py::object scenario, const std::string& algo, py::object costs, py::object dt, py::object maxTime, double maxMemoryMB,
+         const py::kwargs& parameters) {
+        auto sim = std::make_unique<PySimulation>(scenario, algo, costs, dt, maxTime, maxMemoryMB, parameters);
+        sim->run();
+        return sim;
+      },
+      py::arg("scenario"), py::arg("algo") = "hybrid", py::arg("costs") = py::none(), py::kw_only(), py::arg("dt") = py::none(),
+      py::arg("max_time") = py::none(), py::arg("max_memory") = kDefaultMemoryLimitMB, docs::kSimulate);
 }
 
 }  // namespace fieldstar::python

@@ -88,7 +88,7 @@ void checkPlanJson(const json& j) {
   REQUIRE(j["events"].is_array());
   for (const json& e : j["events"]) {
     CHECK(e["type"].is_string());
-    CHECK(e["type"] != "apf_step");       // high-volume events stay out of the JSON
+    CHECK(e["type"] != "apf_step");  // high-volume events stay out of the JSON
     CHECK(e["type"] != "node_expanded");
     requirePoint(e["at"]);
     CHECK(e["iteration"].is_number_integer());
@@ -480,10 +480,9 @@ TEST_CASE("bench prints the paper's Table 6 layout with the paper's figures and 
   const Run r = run("bench --scenario all --repeat 1");
   INFO("stderr: " << r.err);
   REQUIRE(r.code == 0);
-  for (const char* needle : {"Case I", "Case II", "A* (4-connected, Manhattan)", "traditional APF", "modified APF",
-                             "hybrid", "Theta*", "1.163 s", "929", "0.032 s", "0.046 s", "669.7", "2.084 s", "951",
-                             "1.621 s", "748.4", "hybrid time / A* time", "hybrid length / A* length",
-                             "hybrid length / Theta* length"})
+  for (const char* needle : {"Case I", "Case II", "A* (4-connected, Manhattan)", "traditional APF", "modified APF", "hybrid",
+                             "Theta*", "1.163 s", "929", "0.032 s", "0.046 s", "669.7", "2.084 s", "951", "1.621 s", "748.4",
+                             "hybrid time / A* time", "hybrid length / A* length", "hybrid length / Theta* length"})
     CHECK(r.out.find(needle) != std::string::npos);
   const Run j = run("bench --scenario case2 --repeat 2 --format json");
   REQUIRE(j.code == 0);
@@ -581,14 +580,14 @@ TEST_CASE("bench --suite movingai: per map queries, reached, time and length rat
     maps.insert(m["map"].get<std::string>());
     CHECK(m["queries"].get<int>() == 2);
     CHECK(m["hybrid_reached"] == m["astar_reached"]);
-    for (const char* key : {"astar_ms", "hybrid_ms", "time_ratio", "expansion_ratio", "mean_length_ratio",
-                            "worst_length_ratio", "field_ms", "seeded_queries"})
+    for (const char* key : {"astar_ms", "hybrid_ms", "time_ratio", "expansion_ratio", "mean_length_ratio", "worst_length_ratio",
+                            "field_ms", "seeded_queries"})
       CHECK(m.contains(key));
     // The hybrid's work bound (hedge ratio 2) and length bound (1.15) hold on every query.
     CHECK(m["worst_expansion_ratio"].get<double>() <= 1.5);
     CHECK(m["worst_length_ratio"].get<double>() <= 1.15 + 1e-6);
   }
-  CHECK(maps.count("64room_000") == 1);  // a map with a .scen
+  CHECK(maps.count("64room_000") == 1);       // a map with a .scen
   CHECK(maps.count("maze-128-128-10") == 1);  // a map with seeded queries
   CHECK(b["total"]["queries"].get<int>() == 2 * int(b["maps"].size()));
   // A folder holding the bundled maps again adds none of them twice.
@@ -652,8 +651,10 @@ void checkSimulateJson(const json& j) {
 std::string corridorScenario(const std::string& robot, const std::string& moving) {
   return R"({"name": "dead end", "map": {"width": 30, "height": 3, "obstacles": [{"rect": [0, 0, 29, 0]}, {"rect": [0, 2, 29, 2]}]},
   "start": [3, 1], "goal": [28, 1],
-  "robot": )" + robot + R"(,
-  "moving": )" + moving + "}\n";
+  "robot": )" +
+         robot + R"(,
+  "moving": )" +
+         moving + "}\n";
 }
 
 }  // namespace
@@ -673,8 +674,8 @@ TEST_CASE("simulate on every dynamic built-in scenario reaches the goal without 
     // The robot moves at most speed * dt (4 * 0.05) per tick.
     const json& tr = j["trajectory"];
     for (std::size_t k = 1; k < tr.size(); ++k)
-      CHECK(std::hypot(tr[k][1].get<double>() - tr[k - 1][1].get<double>(), tr[k][2].get<double>() - tr[k - 1][2].get<double>()) <=
-            0.2 + 1e-3);
+      CHECK(std::hypot(tr[k][1].get<double>() - tr[k - 1][1].get<double>(),
+                       tr[k][2].get<double>() - tr[k - 1][2].get<double>()) <= 0.2 + 1e-3);
   }
   // The corridor's discs cross the route: the hybrid replans, and says why.
   const json j = json::parse(run("simulate --scenario moving_corridor").out);
@@ -684,7 +685,8 @@ TEST_CASE("simulate on every dynamic built-in scenario reaches the goal without 
 TEST_CASE("simulate: collision and timeout exit 1, and the flags reach the run", "[cli][simulate]") {
   // A corridor one cell wide and a faster disc sweeping it: the robot cannot get by.
   const std::string file = tmpPath("dead_end.json");
-  writeText(file, corridorScenario(R"({"radius": 0, "speed": 4})", R"([{"radius": 0.75, "path": [[27, 1], [0, 1]], "speed": 10}])"));
+  writeText(file,
+            corridorScenario(R"({"radius": 0, "speed": 4})", R"([{"radius": 0.75, "path": [[27, 1], [0, 1]], "speed": 10}])"));
   const Run c = run("simulate --algo astar --scenario " + quote(file));
   INFO(c.err);
   CHECK(c.code == 1);

@@ -12,9 +12,7 @@ namespace fieldstar::test {
 namespace {
 
 bool nameStart(char c) { return std::isalpha(static_cast<unsigned char>(c)) || c == '_' || c == ':' || (c & 0x80); }
-bool nameChar(char c) {
-  return nameStart(c) || std::isdigit(static_cast<unsigned char>(c)) || c == '-' || c == '.';
-}
+bool nameChar(char c) { return nameStart(c) || std::isdigit(static_cast<unsigned char>(c)) || c == '-' || c == '.'; }
 
 struct Parser {
   const std::string& s;

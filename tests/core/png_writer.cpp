@@ -10,7 +10,9 @@
 std::string pngOf(int w, int h, int channels, const std::vector<unsigned char>& pixels) {
   std::string out;
   stbi_write_png_to_func(
-      [](void* context, void* data, int size) { static_cast<std::string*>(context)->append(static_cast<char*>(data), std::size_t(size)); },
+      [](void* context, void* data, int size) {
+        static_cast<std::string*>(context)->append(static_cast<char*>(data), std::size_t(size));
+      },
       &out, w, h, channels, pixels.data(), w * channels);
   return out;
 }
@@ -18,7 +20,8 @@ std::string pngOf(int w, int h, int channels, const std::vector<unsigned char>& 
 // zlib (RFC 1950) compression of `bytes`, for hand-built PNG chunks.
 std::string zlibOf(const std::string& bytes) {
   int n = 0;
-  unsigned char* z = stbi_zlib_compress(reinterpret_cast<unsigned char*>(const_cast<char*>(bytes.data())), int(bytes.size()), &n, 8);
+  unsigned char* z =
+      stbi_zlib_compress(reinterpret_cast<unsigned char*>(const_cast<char*>(bytes.data())), int(bytes.size()), &n, 8);
   std::string out(reinterpret_cast<char*>(z), std::size_t(n));
   STBIW_FREE(z);
   return out;

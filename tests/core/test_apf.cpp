@@ -30,13 +30,13 @@ TEST_CASE("local-minimum tests: forces cancel and nothing is lower only at an eq
 TEST_CASE("Algorithm 2 direction matrix", "[astar][border]") {
   const Vec2 upRight(1, -1), right(1, 0), down(0, 1), left(-1, 0);
   REQUIRE(directionScore(upRight, upRight) == 3);
-  REQUIRE(directionScore(Vec2(1, -0.1), upRight) == 2);   // the x-axis cell leading to the goal
-  REQUIRE(directionScore(Vec2(0.1, -1), upRight) == 2);   // the y-axis cell
+  REQUIRE(directionScore(Vec2(1, -0.1), upRight) == 2);  // the x-axis cell leading to the goal
+  REQUIRE(directionScore(Vec2(0.1, -1), upRight) == 2);  // the y-axis cell
   REQUIRE(directionScore(down, upRight) == 0);
   REQUIRE(directionScore(left, upRight) == 0);
   REQUIRE(directionScore(right, right) == 3);
-  REQUIRE(directionScore(upRight, right) == 0);           // axis goal: only its own cell agrees
-  REQUIRE(directionScore(Vec2::Zero(), right) == 1);      // no field direction: the centre
+  REQUIRE(directionScore(upRight, right) == 0);       // axis goal: only its own cell agrees
+  REQUIRE(directionScore(Vec2::Zero(), right) == 1);  // no field direction: the centre
 }
 
 TEST_CASE("traditional APF on an empty map walks the straight line to the goal", "[apf]") {
@@ -73,7 +73,7 @@ TEST_CASE("modified APF: oscillation replaces the newest point by the mean of th
   const auto s = scenario("utrap");
   World w(s.grid, s.config.field);
   ModifiedApfParams m = s.config.modifiedApf;
-  m.localMinimumRatio = 0.0;      // only the oscillation check and the discrete test
+  m.localMinimumRatio = 0.0;  // only the oscillation check and the discrete test
   m.discreteMinimumTest = false;
   m.stallIterations = 30;
   ModifiedApfPlanner apf(w.grid(), w.distance(), s.config.field, s.config.apf, m);

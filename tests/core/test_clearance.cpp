@@ -44,8 +44,8 @@ OccupancyGrid bruteInflate(const OccupancyGrid& g, double radius, Inflation infl
       for (int by = 0; by < g.height(); ++by)
         for (int bx = 0; bx < g.width(); ++bx)
           if (g.blocked(bx, by))
-            best = std::min(best, std::hypot(std::max(0.0, std::abs(double(bx - x)) - h),
-                                             std::max(0.0, std::abs(double(by - y)) - h)));
+            best = std::min(best,
+                            std::hypot(std::max(0.0, std::abs(double(bx - x)) - h), std::max(0.0, std::abs(double(by - y)) - h)));
       if (best < radius) out.setBlocked(x, y, true);
     }
   return out;
@@ -104,7 +104,7 @@ TEST_CASE("pointClearance and segmentClearance are the exact distances to the bl
       const double spacing = (q - p).norm() / 400.0;
       INFO("segment to " << q.transpose());
       REQUIRE(exact <= sampled + 1e-12);
-      REQUIRE(exact >= sampled - spacing - 1e-12);  // the nearest sample lies within half a spacing
+      REQUIRE(exact >= sampled - spacing - 1e-12);                    // the nearest sample lies within half a spacing
       REQUIRE(segmentClearance(g, p, q) == Approx(exact).margin(0));  // deterministic
     }
   }

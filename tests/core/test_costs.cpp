@@ -19,7 +19,6 @@ std::string zlibOf(const std::string& bytes);
 
 namespace {
 
-
 std::string errorOf(const std::string& bytes, const io::ReadLimits& limits = {}) {
   try {
     io::parseCostMap(bytes, "terrain.pgm", limits);
@@ -150,7 +149,8 @@ TEST_CASE("cost map readers: errors name the file, the line or offset and the va
   CHECK(contains(errorOf("P2\n2 x\n255\n"), "terrain.pgm:2: height 'x' is not a number"));
   CHECK(contains(errorOf("P2\n2 1\n255\n1 300\n"), "pixel value '300' is not in [0, 255]"));
   CHECK(contains(errorOf("P2\n2 2\n255\n1 3\n"), "truncated pixel data: 2 of 4 pixels"));
-  CHECK(contains(errorOf(std::string("P5\n2 1\n100\n") + char(5) + char(200)), "pixel 1 (x 1, y 0, byte offset 12) value 200 exceeds maxval 100"));
+  CHECK(contains(errorOf(std::string("P5\n2 1\n100\n") + char(5) + char(200)),
+                 "pixel 1 (x 1, y 0, byte offset 12) value 200 exceeds maxval 100"));
   CHECK(contains(errorOf("P5\n100000 1\n255\n"), "width '100000' exceeds the limit"));
   io::ReadLimits small;
   small.maxCells = 4;

@@ -80,7 +80,7 @@ TEST_CASE("the robust escape stops at the first expanded cell outside the basin,
   const auto s = scenario("utrap");
   World w(s.grid, s.config.field);
   PlannerConfig robust = s.config;
-  robust.fusion.hedgeRatio = 0.0;  // the escape alone
+  robust.fusion.hedgeRatio = 0.0;              // the escape alone
   robust.fusion.search = HybridSearch::AStar;  // every cell it expands is asked (JPS: the next test)
   FusionPlanner hybrid(w.grid(), w.distance(), robust);
   Recorder rec;
@@ -92,15 +92,15 @@ TEST_CASE("the robust escape stops at the first expanded cell outside the basin,
   const std::vector<Vec2> escape = firstEscapeCells(rec.events);
   REQUIRE(escape.size() >= 2);
   // The labels the escape used: all but the last expanded cell drain back into the cup.
-  const Vec2 minimum = r.events[std::size_t(std::find_if(r.events.begin(), r.events.end(), [](const Event& e) {
-                                                return e.type == EventType::HandoffToAStar;
-                                              }) - r.events.begin())].at;
+  const Vec2 minimum = r.events[std::size_t(std::find_if(r.events.begin(), r.events.end(),
+                                                         [](const Event& e) { return e.type == EventType::HandoffToAStar; }) -
+                                            r.events.begin())]
+                           .at;
   BasinMap basins(w.grid());
   basins.reset(PotentialField(w.distance(), robust.field, centreOf(s.goal)));
   const std::uint32_t cup = basins.sinkOf(cellOf(minimum));
-  const Vec2 border = std::find_if(r.events.begin(), r.events.end(), [](const Event& e) {
-                        return e.type == EventType::BorderPoint;
-                      })->at;
+  const Vec2 border =
+      std::find_if(r.events.begin(), r.events.end(), [](const Event& e) { return e.type == EventType::BorderPoint; })->at;
   CHECK((escape.back() - border).norm() < 1e-9);
   CHECK(basins.sinkOf(cellOf(border)) != cup);
   for (std::size_t i = 0; i + 1 < escape.size(); ++i) {
@@ -140,7 +140,8 @@ TEST_CASE("a JPS escape borders at the first route cell outside the basin that p
     REQUIRE(r.status == Status::Reached);
     requireValid(s.grid, r, queryOf(s));
     // The first escape: from its minimum to its border, along the route it appended.
-    const auto handoff = std::find_if(r.events.begin(), r.events.end(), [](const Event& e) { return e.type == EventType::HandoffToAStar; });
+    const auto handoff =
+        std::find_if(r.events.begin(), r.events.end(), [](const Event& e) { return e.type == EventType::HandoffToAStar; });
     const auto borderAt = std::find_if(handoff, r.events.end(), [](const Event& e) { return e.type == EventType::BorderPoint; });
     REQUIRE(handoff != r.events.end());
     REQUIRE(borderAt != r.events.end());
@@ -242,7 +243,8 @@ TEST_CASE("line-of-sight shortening keeps the path valid and the clearance rule"
       for (std::size_t k = 1; k < kept.size(); ++k) {
         if (kept[k] == kept[k - 1] + 1) continue;  // an edge of the original path
         double replaced = std::numeric_limits<double>::infinity();
-        for (int i = kept[k - 1]; i <= kept[k]; ++i) replaced = std::min(replaced, pointClearance(w.grid(), a.path[std::size_t(i)]));
+        for (int i = kept[k - 1]; i <= kept[k]; ++i)
+          replaced = std::min(replaced, pointClearance(w.grid(), a.path[std::size_t(i)]));
         // Exact distances on both sides (clearance.hpp): no slack.
         CHECK(segmentClearance(w.grid(), shortened[k - 1], shortened[k]) >= std::min(replaced, clearance) - 1e-9);
         ++shortcuts;

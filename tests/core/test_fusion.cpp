@@ -280,7 +280,8 @@ TEST_CASE("event sinks get high-volume events only on request, results keep the 
   REQUIRE(seen == kept);
 }
 
-TEST_CASE("apf_step events: each step from its start (to) to its end (at), long steps with the radius proved free", "[events][apf]") {
+TEST_CASE("apf_step events: each step from its start (to) to its end (at), long steps with the radius proved free",
+          "[events][apf]") {
   const auto s = scenario("case1");
   World w(s.grid, s.config.field);
   PlannerConfig paper = s.config;

@@ -114,7 +114,8 @@ TEST_CASE("scenario JSON errors name the file, the line and the value", "[io][sc
   fails(R"({"map":{"width":4,"height":4,"obstacles":[{"rect":[0,0,3,3]}]},"start":[1,1],"goal":[2,2]})", "on an obstacle");
   fails(R"({"map":{"width":4,"height":4},"start":[0,0],"goal":[1,1],"parameters":{"step":-2}})", "parameter step: -2");
   fails(R"({"map":{"width":4,"height":4},"start":[0,0],"goal":[1,1],"parameters":{"warp":1}})", "unknown parameter 'warp'");
-  fails(R"({"map":{"width":4,"height":4},"start":[0,0],"goal":[1,1],"parameters":{"heuristic":"psychic"}})", "heuristic: 'psychic'");
+  fails(R"({"map":{"width":4,"height":4},"start":[0,0],"goal":[1,1],"parameters":{"heuristic":"psychic"}})",
+        "heuristic: 'psychic'");
   fails(R"({"map":{"width":1e12,"height":4},"start":[0,0],"goal":[1,1]})", "map.width");
   fails(R"({"map":{"width":60000,"height":60000},"start":[0,0],"goal":[1,1]})", "exceeds the limit");
   fails(R"({"map":{"file":"nope.map"},"start":[0,0],"goal":[1,1]})", "cannot read 'nope.map'");

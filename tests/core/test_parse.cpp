@@ -28,8 +28,8 @@ TEST_CASE("parseCellPair takes X,Y with whole numbers within the bound", "[parse
   CHECK(parseCellPair("-3,+4") == Cell{-3, 4});
   CHECK(parseCellPair("1000000000,-1000000000") == Cell{1000000000, -1000000000});
   CHECK(parseCellPair("20,30", 25.0) == std::nullopt);
-  for (const char* bad : {"", ",", "3", "3,", ",4", "3,4,5", "3 ,4", "3, 4", "3.0,4", "a,b", "-,4", "1000000001,0",
-                          "99999999999999999999,0"}) {
+  for (const char* bad :
+       {"", ",", "3", "3,", ",4", "3,4,5", "3 ,4", "3, 4", "3.0,4", "a,b", "-,4", "1000000001,0", "99999999999999999999,0"}) {
     INFO("'" << bad << "'");
     CHECK_FALSE(parseCellPair(bad));
   }

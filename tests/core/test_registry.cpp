@@ -43,8 +43,8 @@ std::unique_ptr<Planner> makeStraight(const World& world, const PlannerConfig&) 
 
 void registerStraight() {
   if (findPlanner(kStraight) != nullptr) return;
-  PlannerInfo row{kStraight, "straight", "straight line", "straight", Color{1, 2, 3, 255}, false, false, true,
-                  PlannerMemory{}, &makeStraight};
+  PlannerInfo row{kStraight, "straight", "straight line", "straight",   Color{1, 2, 3, 255}, false,
+                  false,     true,       PlannerMemory{}, &makeStraight};
   row.memory.historyBytesPerStep = 16.0;
   row.memory.historyRuns = 1.0;
   registerPlanner(row);

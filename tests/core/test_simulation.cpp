@@ -33,9 +33,9 @@ TEST_CASE("a moving disc follows its polyline and turns back at both ends", "[si
   CHECK(movingDiscPosition(line, 0.0).isApprox(Vec2(0, 0)));
   CHECK(movingDiscPosition(line, 2.5).isApprox(Vec2(5, 0)));
   CHECK(movingDiscPosition(line, 5.0).isApprox(Vec2(10, 0)));
-  CHECK(movingDiscPosition(line, 7.5).isApprox(Vec2(5, 0)));  // on its way back
-  CHECK(movingDiscPosition(line, 10.0).norm() < 1e-9);          // back at the start
-  CHECK(movingDiscPosition(line, 12.5).isApprox(Vec2(5, 0)));   // and out again
+  CHECK(movingDiscPosition(line, 7.5).isApprox(Vec2(5, 0)));   // on its way back
+  CHECK(movingDiscPosition(line, 10.0).norm() < 1e-9);         // back at the start
+  CHECK(movingDiscPosition(line, 12.5).isApprox(Vec2(5, 0)));  // and out again
   CHECK(movingDiscPosition(line, 1000.0 + 2.5).isApprox(Vec2(5, 0)));
   const MovingDisc bend = disc(1.0, {Vec2(0, 0), Vec2(4, 0), Vec2(4, 3)}, 1.0);  // 7 cells long
   CHECK(movingDiscPathLength(bend) == Approx(7.0));
@@ -76,8 +76,8 @@ TEST_CASE("the planners' grid carries the discs, the static map does not", "[sim
   const OccupancyGrid& planning = w.planningGrid();
   CHECK(planning.blocked(10, 10));
   CHECK(planning.blocked(9, 10));
-  CHECK(planning.free(11, 10));   // kept free (a query's start)
-  CHECK(planning.free(12, 10));   // 2 cells away: outside radius + inflation
+  CHECK(planning.free(11, 10));  // kept free (a query's start)
+  CHECK(planning.free(12, 10));  // 2 cells away: outside radius + inflation
   CHECK(w.grid().blockedCount() == 0);
   const auto r1 = planning.revision();
   CHECK(r1 > r0);
@@ -200,8 +200,8 @@ TEST_CASE("a disc that rams the robot in a dead end is a collision, and the run 
   CHECK(sim.trajectory().size() == ticks);
   CHECK(sim.time() == t);
   // Overlap at t = 0 is a collision at once.
-  Simulation overlap(g, Vec2(5, 1), Vec2(28, 1), RobotParams{0.5, 4.0}, {disc(1.0, {Vec2(5.5, 1)}, 0.0)},
-                     Algorithm::AStar, defaultPlannerConfig());
+  Simulation overlap(g, Vec2(5, 1), Vec2(28, 1), RobotParams{0.5, 4.0}, {disc(1.0, {Vec2(5.5, 1)}, 0.0)}, Algorithm::AStar,
+                     defaultPlannerConfig());
   CHECK(overlap.status() == SimulationStatus::Collision);
   CHECK(overlap.trajectory().size() == 1);
 }
@@ -211,10 +211,10 @@ TEST_CASE("collision and clearance measure the robot's disc against cells and di
   g.setBlocked(10, 10);
   Simulation sim(g, Vec2(3, 3), Vec2(16, 16), RobotParams{0.5, 4.0}, {disc(1.0, {Vec2(3, 15)}, 0.0)}, Algorithm::AStar,
                  defaultPlannerConfig());
-  CHECK(sim.staticClearance(Vec2(12, 10)) == Approx(1.5 - 0.5));           // cell (10,10) spans 9.5..10.5
+  CHECK(sim.staticClearance(Vec2(12, 10)) == Approx(1.5 - 0.5));                 // cell (10,10) spans 9.5..10.5
   CHECK(sim.staticClearance(Vec2(11.5, 11.5)) == Approx(std::sqrt(2.0) - 0.5));  // to its corner
-  CHECK(sim.staticClearance(Vec2(10.8, 10)) < 0.0);                         // overlap
-  CHECK(sim.staticClearance(Vec2(0.5, 5)) == Approx(0.5));                  // the map's outside is blocked
+  CHECK(sim.staticClearance(Vec2(10.8, 10)) < 0.0);                              // overlap
+  CHECK(sim.staticClearance(Vec2(0.5, 5)) == Approx(0.5));                       // the map's outside is blocked
   const std::vector<Disc> discs = sim.discsAt(0.0);
   CHECK(sim.discClearance(Vec2(3, 12), discs) == Approx(3.0 - 1.0 - 0.5));
   CHECK(sim.discClearance(Vec2(3, 14), discs) < 0.0);
@@ -291,15 +291,15 @@ TEST_CASE("a swept disc repels and is stamped along its capsule", "[simulation][
   double rho;
   Vec2 gradient;
   field.sample(Vec2(15, 13), rho, gradient);
-  CHECK(rho == Approx(2.0));              // 3 cells above the segment's middle, minus the radius
-  CHECK(gradient.isApprox(Vec2(0, 1)));   // away from the nearest point of the segment
+  CHECK(rho == Approx(2.0));                      // 3 cells above the segment's middle, minus the radius
+  CHECK(gradient.isApprox(Vec2(0, 1)));           // away from the nearest point of the segment
   CHECK(field.rho(Vec2(23, 10)) == Approx(2.0));  // beyond its end: from the end's centre
   CHECK(surfaceDistance(discs[0], Vec2(5, 10)) == Approx(4.0));
   World w(g);
   w.setDynamicObstacles(discs, 0.5, {});
   for (int x = 9; x <= 21; ++x) CHECK(w.planningGrid().blocked(x, 10));  // along the whole sweep
   CHECK(w.planningGrid().blocked(15, 11));
-  CHECK(w.planningGrid().free(15, 12));   // 2 cells off the segment: beyond radius + inflation
+  CHECK(w.planningGrid().free(15, 12));  // 2 cells off the segment: beyond radius + inflation
   CHECK(w.planningGrid().free(22, 10));
 }
 
@@ -368,7 +368,7 @@ TEST_CASE("sliced ticks end exactly as whole ones, the world waiting while a pla
       if (!sliced.stepSlice(0.05, 8)) {
         ++waits;
         REQUIRE(sliced.planning());
-        REQUIRE(sliced.time() == t);       // no time passes while the plan runs
+        REQUIRE(sliced.time() == t);  // no time passes while the plan runs
         REQUIRE(sliced.position() == p);
       }
     }

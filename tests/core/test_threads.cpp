@@ -28,9 +28,7 @@ struct Outcome {
   }
 };
 
-Outcome outcomeOf(const PlanResult& r) {
-  return Outcome{r.status, r.length, r.expansions, r.iterations, r.path.size()};
-}
+Outcome outcomeOf(const PlanResult& r) { return Outcome{r.status, r.length, r.expansions, r.iterations, r.path.size()}; }
 
 /// Queries between free cells of `grid`, spread over the map by a fixed stride (no randomness).
 std::vector<Query> queriesOn(const OccupancyGrid& grid, std::size_t count) {
@@ -68,8 +66,7 @@ TEST_CASE("planners on four threads sharing one World give the one-thread result
   std::vector<std::thread> threads;
   for (std::size_t t = 0; t < kThreads; ++t)
     threads.emplace_back([&, t] {
-      for (std::size_t k = t; k < queries.size(); k += kThreads)
-        threaded[k] = outcomeOf(planners[t][k % 4]->plan(queries[k]));
+      for (std::size_t k = t; k < queries.size(); k += kThreads) threaded[k] = outcomeOf(planners[t][k % 4]->plan(queries[k]));
     });
   for (std::thread& th : threads) th.join();
   for (std::size_t k = 0; k < queries.size(); ++k) {
@@ -86,8 +83,9 @@ TEST_CASE("simulations on three threads, each with its own world, give the one-t
     const io::Scenario s = scenario(names[i]);
     Simulation sim(s.grid, centreOf(s.start), centreOf(s.goal), s.robot, s.moving, algos[i], s.config);
     sim.run();
-    return std::vector<double>{double(int(sim.status())), sim.time(), double(sim.replans()), double(sim.plans()),
-                               sim.length(), sim.position().x(), sim.position().y()};
+    return std::vector<double>{double(int(sim.status())), sim.time(),   double(sim.replans()),
+                               double(sim.plans()),       sim.length(), sim.position().x(),
+                               sim.position().y()};
   };
   std::vector<std::vector<double>> reference, threaded(3);
   for (std::size_t i = 0; i < 3; ++i) reference.push_back(simulate(i));

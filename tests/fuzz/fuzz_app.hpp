@@ -67,8 +67,8 @@ inline void checkOptions(const fieldstar::app::AppOptions& o, const char* what) 
     try {
       fieldstar::setParameterText(scratch, name, value);
     } catch (const std::invalid_argument& e) {
-      std::fprintf(stderr, "%s: kept parameter %s = %.80s, which the table refuses: %s\n", what, name.c_str(),
-                   value.c_str(), e.what());
+      std::fprintf(stderr, "%s: kept parameter %s = %.80s, which the table refuses: %s\n", what, name.c_str(), value.c_str(),
+                   e.what());
       std::abort();
     }
   }

@@ -126,8 +126,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                      pathClearance(g, r.path));
         std::abort();
       }
-      if (algo == Algorithm::AStar &&
-          (r.status == Status::Reached) != std::isfinite(fsref::dijkstra(inflated, s, t, 8)))
+      if (algo == Algorithm::AStar && (r.status == Status::Reached) != std::isfinite(fsref::dijkstra(inflated, s, t, 8)))
         fsfuzz::fail("A* with a radius disagrees with Dijkstra on the inflated grid");
     }
   }

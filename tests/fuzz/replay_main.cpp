@@ -94,8 +94,7 @@ void run(const Bytes& input) {
 // raw output is used (the distributions are implementation-defined).
 class Mutator {
  public:
-  Mutator(const std::vector<Bytes>& seeds, std::uint64_t seed, std::size_t maxLen)
-      : seeds_(seeds), maxLen_(maxLen) {
+  Mutator(const std::vector<Bytes>& seeds, std::uint64_t seed, std::size_t maxLen) : seeds_(seeds), maxLen_(maxLen) {
     rng_.seed(seed);
   }
 
@@ -118,12 +117,64 @@ class Mutator {
 
   // Byte values and text tokens that parsers treat specially (numbers at type limits, separators).
   void insertToken(Bytes& b, std::size_t at) {
-    static const char* const tokens[] = {
-        "0", "1", "-1", "2", "255", "256", "65535", "65536", "2147483647", "2147483648", "-2147483649",
-        "4294967296", "9223372036854775808", "1e308", "1e309", "-1e308", "1e-320", "0.5", "-0.0", "nan",
-        "NaN", "inf", "Infinity", "1e", ".", "-", "+", "e", " ", "\n", "\r\n", "\t", "#", ",", ":", "[", "]",
-        "{", "}", "\"", "\\", "\\u0000", "null", "true", "false", "@", "T", "S", "W", "G", "height", "width",
-        "map", "octile", "type", "version 1", "P2", "P5"};
+    static const char* const tokens[] = {"0",
+                                         "1",
+                                         "-1",
+                                         "2",
+                                         "255",
+                                         "256",
+                                         "65535",
+                                         "65536",
+                                         "2147483647",
+                                         "2147483648",
+                                         "-2147483649",
+                                         "4294967296",
+                                         "9223372036854775808",
+                                         "1e308",
+                                         "1e309",
+                                         "-1e308",
+                                         "1e-320",
+                                         "0.5",
+                                         "-0.0",
+                                         "nan",
+                                         "NaN",
+                                         "inf",
+                                         "Infinity",
+                                         "1e",
+                                         ".",
+                                         "-",
+                                         "+",
+                                         "e",
+                                         " ",
+                                         "\n",
+                                         "\r\n",
+                                         "\t",
+                                         "#",
+                                         ",",
+                                         ":",
+                                         "[",
+                                         "]",
+                                         "{",
+                                         "}",
+                                         "\"",
+                                         "\\",
+                                         "\\u0000",
+                                         "null",
+                                         "true",
+                                         "false",
+                                         "@",
+                                         "T",
+                                         "S",
+                                         "W",
+                                         "G",
+                                         "height",
+                                         "width",
+                                         "map",
+                                         "octile",
+                                         "type",
+                                         "version 1",
+                                         "P2",
+                                         "P5"};
     const char* t = tokens[below(sizeof tokens / sizeof tokens[0])];
     b.insert(b.begin() + std::ptrdiff_t(at), t, t + std::strlen(t));
   }
@@ -233,9 +284,14 @@ int main(int argc, char** argv) {
     if (arg == "--mutations") value(mutations);
     else if (arg == "--seed") value(seed);
     else if (arg == "--max-len") value(maxLen);
-    else if (arg == "--only") { value(only); onlyGiven = true; }
-    else if (arg == "--artifact") {
-      if (i + 1 >= argc) { std::fprintf(stderr, "%s: --artifact needs a folder\n", argv[0]); return 2; }
+    else if (arg == "--only") {
+      value(only);
+      onlyGiven = true;
+    } else if (arg == "--artifact") {
+      if (i + 1 >= argc) {
+        std::fprintf(stderr, "%s: --artifact needs a folder\n", argv[0]);
+        return 2;
+      }
       artifactDir = argv[++i];
     } else if (arg.rfind("--", 0) == 0) {
       std::fprintf(stderr, "%s: unknown option '%s'\n", argv[0], arg.c_str());
@@ -292,13 +348,14 @@ int main(int argc, char** argv) {
     if (onlyGiven && k != only) continue;
     std::snprintf(gArtifactPath, sizeof gArtifactPath, "%s/crash-%llu-%llu", artifactDir.c_str(),
                   static_cast<unsigned long long>(seed), static_cast<unsigned long long>(k));
-    if (onlyGiven) std::fprintf(stderr, "mutation %llu of seed %llu (%zu bytes)\n", static_cast<unsigned long long>(k),
-                                static_cast<unsigned long long>(seed), input.size());
+    if (onlyGiven)
+      std::fprintf(stderr, "mutation %llu of seed %llu (%zu bytes)\n", static_cast<unsigned long long>(k),
+                   static_cast<unsigned long long>(seed), input.size());
     run(input);
   }
   if (onlyGiven) std::printf("mutation %llu passed\n", static_cast<unsigned long long>(only));
-  else std::printf("%llu mutations of seed %llu (inputs digest %016llx), no finding\n",
-                   static_cast<unsigned long long>(mutations), static_cast<unsigned long long>(seed),
-                   static_cast<unsigned long long>(digest));
+  else
+    std::printf("%llu mutations of seed %llu (inputs digest %016llx), no finding\n", static_cast<unsigned long long>(mutations),
+                static_cast<unsigned long long>(seed), static_cast<unsigned long long>(digest));
   return 0;
 }

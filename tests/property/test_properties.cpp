@@ -41,8 +41,8 @@ const PlanResult& run(Planner& p, const Query& q) {
 
 std::string describe(std::uint64_t seed, const fsref::TrapMap& m) {
   std::ostringstream o;
-  o << "seed " << seed << ": " << m.grid.width() << "x" << m.grid.height() << " start (" << m.start.x << ","
-    << m.start.y << ") goal (" << m.goal.x << "," << m.goal.y << ") cups " << m.cups << " walls " << m.walls;
+  o << "seed " << seed << ": " << m.grid.width() << "x" << m.grid.height() << " start (" << m.start.x << "," << m.start.y
+    << ") goal (" << m.goal.x << "," << m.goal.y << ") cups " << m.cups << " walls " << m.walls;
   return o.str();
 }
 
@@ -191,13 +191,11 @@ TEST_CASE("random trap maps: planners agree with Dijkstra and with each other", 
 
   std::ostringstream o;
   o << "property figures: maps " << maps << ", A* reached " << astarReached << ", JPS reached " << jpsReached
-    << ", robust hybrid reached "
-    << hybridReached << ", paper hybrid reached " << paperReached << ", APF reached " << apfReached
-    << ", modified APF reached " << mapfReached << ", robust hybrid mean local minima "
-    << double(hybridMinima) / maps << ", max handoffs robust " << maxHandoffs << " / paper " << maxPaperHandoffs
-    << ", max Theta*/A* length ratio " << maxThetaRatio << "; robust hybrid: expansions / JPS's at most "
-    << maxWorkRatio << ", length mean " << lengthRatioSum / std::max(1, astarReached) << " max " << maxLengthRatio
-    << ", A* hedge won " << hedgeWins << " runs";
+    << ", robust hybrid reached " << hybridReached << ", paper hybrid reached " << paperReached << ", APF reached " << apfReached
+    << ", modified APF reached " << mapfReached << ", robust hybrid mean local minima " << double(hybridMinima) / maps
+    << ", max handoffs robust " << maxHandoffs << " / paper " << maxPaperHandoffs << ", max Theta*/A* length ratio "
+    << maxThetaRatio << "; robust hybrid: expansions / JPS's at most " << maxWorkRatio << ", length mean "
+    << lengthRatioSum / std::max(1, astarReached) << " max " << maxLengthRatio << ", A* hedge won " << hedgeWins << " runs";
   WARN(o.str());
   CHECK(hybridReached == astarReached);
   CHECK(jpsReached == astarReached);
@@ -272,7 +270,6 @@ TEST_CASE("random trap maps with a robot radius: optimal on the inflated grid, c
     CHECK(smallestMargin >= -1e-9);
   }
   WARN("radius maps " << maps << ": A* reached " << astarReached << ", hybrid reached " << hybridReached
-                      << ", start or goal too near a wall " << invalid << ", smallest clearance - radius "
-                      << smallestMargin);
+                      << ", start or goal too near a wall " << invalid << ", smallest clearance - radius " << smallestMargin);
   CHECK(astarReached > maps / 4);
 }

@@ -110,9 +110,10 @@ TEST_CASE("dynamic scenes: speed bound, clearance of reached runs, hybrid reach 
     noPath += sim.status() == SimulationStatus::NoPath;
     replans += sim.replans();
   }
-  std::printf("dynamic scenes: %d of %d reached (%.1f%%), %d collisions, %d timeouts, %d no path; %.2f replans per run; "
-              "largest step / (speed * dt) %.4f\n",
-              reached, kScenes, 100.0 * reached / kScenes, collisions, timeouts, noPath, double(replans) / kScenes, worstStep);
+  std::printf(
+      "dynamic scenes: %d of %d reached (%.1f%%), %d collisions, %d timeouts, %d no path; %.2f replans per run; "
+      "largest step / (speed * dt) %.4f\n",
+      reached, kScenes, 100.0 * reached / kScenes, collisions, timeouts, noPath, double(replans) / kScenes, worstStep);
   CHECK(reached >= (kScenes * 95 + 99) / 100);
 }
 
@@ -152,11 +153,12 @@ TEST_CASE("hard dynamic scenes: no avoidable collision, the margin kept, hybrid 
     if (hit && found) ++avoidable;
     CHECK_FALSE((hit && found));
   }
-  std::printf("hard dynamic scenes: hybrid reached %d of %d (%.1f%%), %d collisions (%d avoidable: the reference reached), "
-              "margin %.2f kept in %d runs, %.3f%% of ticks within it, smallest clearance %.3f; reference reached %d of "
-              "%d runs\n",
-              reached, kScenes, 100.0 * reached / kScenes, collisions, avoidable, margin, keptMargin,
-              100.0 * belowMargin / kScenes, smallest, referenceFound, referenceRuns);
+  std::printf(
+      "hard dynamic scenes: hybrid reached %d of %d (%.1f%%), %d collisions (%d avoidable: the reference reached), "
+      "margin %.2f kept in %d runs, %.3f%% of ticks within it, smallest clearance %.3f; reference reached %d of "
+      "%d runs\n",
+      reached, kScenes, 100.0 * reached / kScenes, collisions, avoidable, margin, keptMargin, 100.0 * belowMargin / kScenes,
+      smallest, referenceFound, referenceRuns);
   CHECK(reached >= (kScenes * 95 + 99) / 100);
   CHECK(keptMargin >= (kScenes * 95 + 99) / 100);
 }

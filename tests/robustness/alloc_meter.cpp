@@ -54,8 +54,12 @@ void releaseAligned(void* p) noexcept {
 }
 }  // namespace
 
-void* operator new(std::size_t size, std::align_val_t a) { return allocateAligned(size, std::max<std::size_t>(16, std::size_t(a))); }
-void* operator new[](std::size_t size, std::align_val_t a) { return allocateAligned(size, std::max<std::size_t>(16, std::size_t(a))); }
+void* operator new(std::size_t size, std::align_val_t a) {
+  return allocateAligned(size, std::max<std::size_t>(16, std::size_t(a)));
+}
+void* operator new[](std::size_t size, std::align_val_t a) {
+  return allocateAligned(size, std::max<std::size_t>(16, std::size_t(a)));
+}
 void operator delete(void* p, std::align_val_t) noexcept { releaseAligned(p); }
 void operator delete[](void* p, std::align_val_t) noexcept { releaseAligned(p); }
 void operator delete(void* p, std::size_t, std::align_val_t) noexcept { releaseAligned(p); }

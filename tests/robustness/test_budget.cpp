@@ -140,8 +140,7 @@ TEST_CASE("APF with a billion iterations and no stall test is refused, a smaller
   World world(s.grid, c.field);
   REQUIRE_THROWS_WITH(makePlanner(Algorithm::Apf, world, c),
                       Catch::Contains("apf on a") && Catch::Contains("limit 2048 MB") && Catch::Contains("APF history"));
-  for (Algorithm a : {Algorithm::ModifiedApf, Algorithm::Hybrid})
-    REQUIRE_THROWS_AS(makePlanner(a, world, c), MemoryLimitError);
+  for (Algorithm a : {Algorithm::ModifiedApf, Algorithm::Hybrid}) REQUIRE_THROWS_AS(makePlanner(a, world, c), MemoryLimitError);
   // Within the budget the history is bounded by max-iterations: the run ends there.
   setParameter(c, "max-iterations", 5000);
   const auto apf = makePlanner(Algorithm::Apf, world, c);

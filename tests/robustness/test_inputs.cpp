@@ -46,8 +46,7 @@ std::string scenarioWith(const std::string& obstacle, const std::string& start =
 
 TEST_CASE("JSON nested 100000 deep is refused with the limit, not a stack overflow", "[robustness][json]") {
   const std::string deep = nested(100000);  // a recursive parser with no depth limit overflows the stack here
-  REQUIRE_THROWS_WITH(io::parseScenario(deep, "d.json", nullptr),
-                      Catch::Contains("d.json:1: JSON nested deeper than 64 levels"));
+  REQUIRE_THROWS_WITH(io::parseScenario(deep, "d.json", nullptr), Catch::Contains("d.json:1: JSON nested deeper than 64 levels"));
   REQUIRE_THROWS_WITH(io::parseJson(deep, "options"), Catch::Contains("nested deeper than 64"));
   // The limit itself: 64 levels parse, 65 do not; the line of the first bracket too deep is named.
   REQUIRE(io::parseJson(nested(io::kMaxJsonDepth), "ok.json").is_array());
@@ -80,7 +79,8 @@ TEST_CASE("the JSON shortener is bounded in length and works on any depth", "[ro
   REQUIRE(io::shortJson(big, 20) == "[0,1,2,3,4,5,6,7,...");
   REQUIRE(io::shortJson(json(std::string(1 << 20, 'x')), 10).size() == 10);
   // A string cut inside a UTF-8 sequence does not throw and ends on a whole character.
-  const std::string cut = io::shortJson(json(std::string(40, 'a') + "\xc3\xa9\xc3\xa9\xc3\xa9\xc3\xa9" + std::string(40, 'b')), 46);
+  const std::string cut =
+      io::shortJson(json(std::string(40, 'a') + "\xc3\xa9\xc3\xa9\xc3\xa9\xc3\xa9" + std::string(40, 'b')), 46);
   REQUIRE(cut.size() <= 46);
   REQUIRE(cut.substr(cut.size() - 3) == "...");
   REQUIRE_NOTHROW(json(cut).dump());  // valid UTF-8 (dump() throws on a broken sequence)
@@ -178,7 +178,8 @@ TEST_CASE("a .scen with no query is an error naming the file", "[robustness][sce
   // A line with a million fields is counted, not stored.
   std::string wide = "version 1\n";
   for (int i = 0; i < 1000000; ++i) wide += "1 ";
-  REQUIRE_THROWS_WITH(io::parseMovingAiScen(wide, "w.map.scen"), Catch::Contains("w.map.scen:2: expected 9 fields, found 1000000"));
+  REQUIRE_THROWS_WITH(io::parseMovingAiScen(wide, "w.map.scen"),
+                      Catch::Contains("w.map.scen:2: expected 9 fields, found 1000000"));
 }
 
 TEST_CASE("files: a FIFO and a directory are refused by name, without blocking", "[robustness][files]") {
@@ -197,7 +198,8 @@ TEST_CASE("files: a FIFO and a directory are refused by name, without blocking",
   // A scenario naming a directory as its map says so, under the scenario's name.
   const std::string scenarioPath = scratch("uses_dir.json");
   std::ofstream(scenarioPath) << R"({"map":{"file":"folder.map"},"start":[0,0],"goal":[1,1]})";
-  REQUIRE_THROWS_WITH(io::loadScenarioFile(scenarioPath), Catch::Contains("uses_dir.json:1: map.file:") && Catch::Contains("is a directory"));
+  REQUIRE_THROWS_WITH(io::loadScenarioFile(scenarioPath),
+                      Catch::Contains("uses_dir.json:1: map.file:") && Catch::Contains("is a directory"));
   // A regular file larger than the limit is refused before reading it.
   const std::string big = scratch("big.map");
   std::ofstream(big) << std::string(4096, '.');
@@ -207,14 +209,16 @@ TEST_CASE("files: a FIFO and a directory are refused by name, without blocking",
 
 TEST_CASE("maze sizes respect the per-side limit and range errors name the file", "[robustness][maze]") {
   // 4096 x 1 rooms, corridor 30: a 126977 x 32 map got past the 65536 per-side limit.
-  const std::string wide = R"({"map":{"generator":"maze","cols":4096,"rows":1,"corridor":30,"wall":1},"start":[1,1],"goal":[2,2]})";
+  const std::string wide =
+      R"({"map":{"generator":"maze","cols":4096,"rows":1,"corridor":30,"wall":1},"start":[1,1],"goal":[2,2]})";
   REQUIRE_THROWS_WITH(io::parseScenario(wide, "m.json", nullptr),
                       Catch::Contains("m.json:1: map of 126977x32 cells: a side exceeds the limit of 65536"));
   REQUIRE(mazeSize(4096, 1, 30, 1).width == 126977);
   // The generator's own range check (corridor <= 256) reaches the user with the file name.
-  const std::string corridor = R"({"map":{"generator":"maze","cols":2,"rows":2,"corridor":300,"wall":1},"start":[1,1],"goal":[2,2]})";
-  REQUIRE_THROWS_WITH(io::parseScenario(corridor, "c.json", nullptr), Catch::Contains("c.json:1: map: maze size") &&
-                                                                          Catch::Contains("out of range"));
+  const std::string corridor =
+      R"({"map":{"generator":"maze","cols":2,"rows":2,"corridor":300,"wall":1},"start":[1,1],"goal":[2,2]})";
+  REQUIRE_THROWS_WITH(io::parseScenario(corridor, "c.json", nullptr),
+                      Catch::Contains("c.json:1: map: maze size") && Catch::Contains("out of range"));
   // The per-side limit applies to random maps and inline maps too.
   io::ReadLimits small;
   small.maxDimension = 100;

@@ -70,6 +70,7 @@ TEST_CASE("a run set up by URL parameters ends as the CLI's run with the same fl
   CHECK(s["start"] == nlohmann::json::array({60, 300}));
   CHECK(s["parameters"]["connectivity"] == "4");
   CHECK(s["parameters"]["heuristic"] == "manhattan");
-  requireSameRun(s["result"], cliPlan("--scenario case1 --algo astar --start 60,300 --goal 390,60 --connectivity 4 --heuristic manhattan"));
+  requireSameRun(s["result"],
+                 cliPlan("--scenario case1 --algo astar --start 60,300 --goal 390,60 --connectivity 4 --heuristic manhattan"));
 }
 #endif

@@ -53,14 +53,14 @@ TEST_CASE("the cost brush paints terrain cost: A* goes around it, and undo takes
   CHECK(h.state()["map"]["edits"].get<int>() >= 1);
   CHECK(h.state()["map"]["costed"].get<int>() > 100);
   CHECK(h.app().world().grid().blockedCount() == 10766);  // the brush paints costs, never walls
-  CHECK(largestCostAlong(before.path, costs) == 15.0);   // the band lies across the old route
+  CHECK(largestCostAlong(before.path, costs) == 15.0);    // the band lies across the old route
   REQUIRE(h.runToEnd());
   const fieldstar::PlanResult after = h.app().result();
   REQUIRE(after.status == fieldstar::Status::Reached);
   // Around the band: cheaper than the old route through it, and the new route stays on cost 1.
   const double straightThrough = fieldstar::pathCost(before.path, &costs);
-  INFO("before: length " << before.length << "; through the band: cost " << straightThrough << "; after: length "
-                         << after.length << ", cost " << after.cost);
+  INFO("before: length " << before.length << "; through the band: cost " << straightThrough << "; after: length " << after.length
+                         << ", cost " << after.cost);
   CHECK(after.cost < straightThrough);
   // An 80-cell band: no route of the old length avoids it (a 28-cell one still leaves an equally
   // long octile route), so going around is longer, yet cheaper than crossing.
@@ -184,7 +184,8 @@ TEST_CASE("Copy link after cost strokes: the link opens the same costs and the s
 TEST_CASE("a permalink from before costs still opens, bad cost sections say what is wrong", "[ui][permalink][costs]") {
   // The fixed link of tests/ui/CMakeLists.txt (case1, A*, three cells flipped): no cost section.
   const auto old = fieldstar::app::decodePermalink(
-      "#s=AVNzY2VuYXJpbz1jYXNlMSZhbGdvPWFzdGFyJnN0YXJ0PTYwLDMwMCZnb2FsPTM5MCw2MCZsYXllcnM9dG90YWwscGF0aCZjb25uZWN0aXZpdHk9NAHMA-gCA_joAgPlpAc");
+      "#s=AVNzY2VuYXJpbz1jYXNlMSZhbGdvPWFzdGFyJnN0YXJ0PTYwLDMwMCZnb2FsPTM5MCw2MCZsYXllcnM9dG90YWwscGF0aCZjb25uZWN0aXZpdHk9NAHMA-"
+      "gCA_joAgPlpAc");
   CHECK(old.grid.has_value());
   CHECK_FALSE(old.costs.has_value());
   // A cost section of a 2x1 map with a cost below 1 (raw 10), then an unknown section.
@@ -205,7 +206,8 @@ TEST_CASE("a permalink from before costs still opens, bad cost sections say what
   };
   const std::string belowOne{'\x01', '\x02', '\x01', '\x01', '\x02', '\x0a'};
   CHECK_THROWS_WITH(fieldstar::app::decodePermalink(link(belowOne)), Catch::Contains("cost value 10 is below 256"));
-  CHECK_THROWS_WITH(fieldstar::app::decodePermalink(link(std::string(1, '\x07'))), Catch::Contains("extra bytes (7 starts no known section)"));
+  CHECK_THROWS_WITH(fieldstar::app::decodePermalink(link(std::string(1, '\x07'))),
+                    Catch::Contains("extra bytes (7 starts no known section)"));
   // 2x1, one run of 2 cells at raw 512 (cost 2): decodes.
   const auto two = fieldstar::app::decodePermalink(link(std::string{'\x01', '\x02', '\x01', '\x01', '\x02', '\x80', '\x04'}));
   REQUIRE(two.costs.has_value());
@@ -248,7 +250,8 @@ TEST_CASE("a scenario with costs (swamp) plays with them: the demo's run is the 
   }
 }
 
-TEST_CASE("painted costs plan as `fieldstar plan --costs` plans with the same cost map, field by field", "[ui][api][cli][costs]") {
+TEST_CASE("painted costs plan as `fieldstar plan --costs` plans with the same cost map, field by field",
+          "[ui][api][cli][costs]") {
   Harness h("scenario=case1&algo=astar&speed=max");
   REQUIRE(h.runToEnd());
   paintCostAcrossPath(h, 15.0, 14.0);
@@ -266,8 +269,10 @@ TEST_CASE("painted costs plan as `fieldstar plan --costs` plans with the same co
 
 TEST_CASE("load({costs}) takes the scenario's cost regions and plans as the CLI on that scenario", "[ui][api][cli][costs]") {
   Harness h("scenario=case1&autoplay=0");
-  const nlohmann::json regions = nlohmann::json::parse(R"([{"rect": [200, 0, 230, 359], "cost": 3}, {"rect": [60, 250, 120, 330], "cost": 2.5}])");
-  const auto loaded = nlohmann::json::parse(h.app().loadJson(nlohmann::json{{"algo", "astar"}, {"costs", regions}, {"speed", "max"}}.dump()));
+  const nlohmann::json regions =
+      nlohmann::json::parse(R"([{"rect": [200, 0, 230, 359], "cost": 3}, {"rect": [60, 250, 120, 330], "cost": 2.5}])");
+  const auto loaded =
+      nlohmann::json::parse(h.app().loadJson(nlohmann::json{{"algo", "astar"}, {"costs", regions}, {"speed", "max"}}.dump()));
   REQUIRE_FALSE(loaded.contains("error"));
   REQUIRE(h.runToEnd());
   // The same regions in a copy of case1's scenario file.

@@ -158,8 +158,7 @@ void soakRound(Harness& h, SoakCounts& n) {
 
 }  // namespace
 
-TEST_CASE("a long session: 1,500 plans, 200 replays and 10,000 simulation ticks keep heap_in_use within 4 MB",
-          "[ui][soak]") {
+TEST_CASE("a long session: 1,500 plans, 200 replays and 10,000 simulation ticks keep heap_in_use within 4 MB", "[ui][soak]") {
   Harness h("scenario=utrap&algo=hybrid&speed=max");
   SoakCounts warmUp, n;
   soakRound(h, warmUp);  // caches, the font atlas, the allocator's first chunks
@@ -167,9 +166,10 @@ TEST_CASE("a long session: 1,500 plans, 200 replays and 10,000 simulation ticks 
   for (int round = 0; round < kSoakRounds; ++round) soakRound(h, n);
   const auto heap1 = h.state()["memory"]["heap_in_use"].get<std::uint64_t>();
   const double growthMB = (double(heap1) - double(heap0)) / (1024.0 * 1024.0);
-  std::printf("long session: %d plans (%d refused), %d replays, %ld simulation ticks: heap_in_use %.2f MB -> %.2f MB "
-              "(%+.3f MB after the warm-up round)\n",
-              n.plans, n.errors, n.replays, n.ticks, double(heap0) / 1048576.0, double(heap1) / 1048576.0, growthMB);
+  std::printf(
+      "long session: %d plans (%d refused), %d replays, %ld simulation ticks: heap_in_use %.2f MB -> %.2f MB "
+      "(%+.3f MB after the warm-up round)\n",
+      n.plans, n.errors, n.replays, n.ticks, double(heap0) / 1048576.0, double(heap1) / 1048576.0, growthMB);
   CHECK(n.plans == 1500);
   CHECK(n.errors == 4 * n.plans / int(std::size(kSoakPlans)));  // the four bad requests, and only those
   CHECK(n.replays == 200);

@@ -40,7 +40,6 @@ using fieldstar::app::AppOptions;
 using fieldstar::app::GuiHost;
 using fieldstar::app::parseQuery;
 
-
 /// Keeps the GL driver libraries (Mesa's EGL/GLX vendor libraries, the DRI driver, LLVM) loaded
 /// until exit. Mesa keeps allocations for the life of the process, referenced from its globals;
 /// when SDL_Quit unloads the driver those references vanish and LeakSanitizer (the
@@ -77,9 +76,7 @@ class Harness {
   void frames(int n) {
     for (int i = 0; i < n; ++i) app_.frame();
   }
-  void moveTo(float x, float y) {
-    SDL_WarpMouseInWindow(window(), int(std::lround(x)), int(std::lround(y)));
-  }
+  void moveTo(float x, float y) { SDL_WarpMouseInWindow(window(), int(std::lround(x)), int(std::lround(y))); }
   /// A key pressed and released over the window, then one frame.
   void key(SDL_Keycode code) {
     for (Uint32 type : {Uint32(SDL_KEYDOWN), Uint32(SDL_KEYUP)}) {

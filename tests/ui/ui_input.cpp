@@ -70,8 +70,8 @@ TEST_CASE("touch: one finger drags the goal or pans (once), two fingers pinch-zo
   REQUIRE(h.runToEnd());
 
   // One finger on free map: a pan by exactly the finger's way.
-  const App::Rect area{h.state()["view"]["map_area"][0], h.state()["view"]["map_area"][1],
-                       h.state()["view"]["map_area"][2], h.state()["view"]["map_area"][3]};
+  const App::Rect area{h.state()["view"]["map_area"][0], h.state()["view"]["map_area"][1], h.state()["view"]["map_area"][2],
+                       h.state()["view"]["map_area"][3]};
   const ImVec2 p(area.cx(), area.cy());
   REQUIRE(h.state()["touch"]["gesture"] == "none");
   const ImVec2 origin = h.app().view().origin;
@@ -164,7 +164,8 @@ TEST_CASE("a dropped .map, .pgm, .png or scenario .json loads, a bad file leaves
   CHECK(h.app().loadFile("room.pgm", std::string("P2\n3 2\n255\n255 0 255\n255 255 255\n")));
   CHECK(h.app().world().grid().width() == 3);
   CHECK(h.app().world().grid().blockedCount() == 1);
-  CHECK(h.app().loadFile("wall.JSON", R"({"name": "wall", "map": {"width": 40, "height": 30, "obstacles": [{"rect": [18, 0, 21, 22]}]},
+  CHECK(h.app().loadFile("wall.JSON",
+                         R"({"name": "wall", "map": {"width": 40, "height": 30, "obstacles": [{"rect": [18, 0, 21, 22]}]},
                                           "start": [3, 3], "goal": [36, 3], "parameters": {"repulsive-gain": 250}})"));
   s = h.state();
   CHECK(s["map"]["width"] == 40);
@@ -173,7 +174,7 @@ TEST_CASE("a dropped .map, .pgm, .png or scenario .json loads, a bad file leaves
   CHECK(s["parameters"]["repulsive-gain"] == "250");
   // A PNG: 4 x 2 pixels, one black (blocked), the others white.
   {
-    const std::vector<std::uint8_t> pixels = {255, 255, 255, 0, 0, 0, 255, 255, 255, 255, 255, 255,
+    const std::vector<std::uint8_t> pixels = {255, 255, 255, 0,   0,   0,   255, 255, 255, 255, 255, 255,
                                               255, 255, 255, 255, 255, 255, 255, 255, 255, 255, 255, 255};
     const std::string b64 = fieldstar::io::encodePngBase64(4, 2, 3, pixels);
     std::string png;  // base64 back to bytes
@@ -205,7 +206,8 @@ TEST_CASE("a dropped .map, .pgm, .png or scenario .json loads, a bad file leaves
   REQUIRE(s["notices"].size() == 3);
   CHECK(s["notices"][0].get<std::string>().find("broken.map") != std::string::npos);
   CHECK(s["notices"][1].get<std::string>().find("could not load photo.png: photo.png") != std::string::npos);
-  CHECK(s["notices"][1].get<std::string>().find("not a PNG file (bad signature)") != std::string::npos);  // the cost-map reader's check
+  CHECK(s["notices"][1].get<std::string>().find("not a PNG file (bad signature)") !=
+        std::string::npos);  // the cost-map reader's check
   CHECK(s["notices"][2].get<std::string>().find("notes.txt: not a .map, .pgm, .png or scenario .json file") != std::string::npos);
   CHECK(h.app().world().grid().width() == 4);
 }

@@ -12,8 +12,7 @@ std::vector<fieldstar::Event> coreSteps(const App& app, std::int64_t k = std::in
   auto p = fieldstar::makePlanner(app.algorithm(), app.world(), app.scene().config);
   p->setEventSink(&recorder);
   p->reset({fieldstar::centreOf(app.scene().start), fieldstar::centreOf(app.scene().goal)});
-  for (int guard = 0; guard < 1000000 && !p->finished() && workOf(p->result()) < k; ++guard)
-    p->step(k - workOf(p->result()));
+  for (int guard = 0; guard < 1000000 && !p->finished() && workOf(p->result()) < k; ++guard) p->step(k - workOf(p->result()));
   return recorder.steps;
 }
 

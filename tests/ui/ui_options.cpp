@@ -2,7 +2,8 @@
 #include "ui_harness.hpp"
 
 TEST_CASE("URL options: bad values fall back to the defaults with one notice each", "[ui][options]") {
-  const AppOptions good = parseQuery("?scenario=case1&algo=apf&mode=paper&autoplay=0&speed=12.5&ui=minimal&layers=repulsive,arrows");
+  const AppOptions good =
+      parseQuery("?scenario=case1&algo=apf&mode=paper&autoplay=0&speed=12.5&ui=minimal&layers=repulsive,arrows");
   CHECK(good.notices.empty());
   CHECK(good.scenario == "case1");
   CHECK(good.algo == "apf");
@@ -40,8 +41,9 @@ TEST_CASE("URL options: bad values fall back to the defaults with one notice eac
 // ---- one options parser: the URL and the JS API take the same keys and values ------------------
 
 TEST_CASE("URL options: start, goal and every planner parameter by its CLI flag name", "[ui][options]") {
-  const AppOptions o = parseQuery("scenario=case1&start=60,300&goal=390,60&repulsive-gain=1000&connectivity=4"
-                                  "&heuristic=manhattan&mode=paper&border-is-obstacle=false&max-expansions=4000000000");
+  const AppOptions o = parseQuery(
+      "scenario=case1&start=60,300&goal=390,60&repulsive-gain=1000&connectivity=4"
+      "&heuristic=manhattan&mode=paper&border-is-obstacle=false&max-expansions=4000000000");
   INFO((o.notices.empty() ? std::string() : o.notices.front()));
   CHECK(o.notices.empty());
   REQUIRE(o.start.has_value());
@@ -64,15 +66,18 @@ TEST_CASE("URL options: start, goal and every planner parameter by its CLI flag 
   CHECK(p.modifiedApf.stallIterations == 25);
 
   // Bad values: validated like the CLI's flags, one notice each, the scenario's value kept.
-  const AppOptions bad = parseQuery("repulsive-gain=-5&connectivity=6&heuristic=chebyshev&border-is-obstacle=maybe"
-                                    "&step=nan&max-iterations=1.5&start=a,b&goal=1.5,2");
+  const AppOptions bad = parseQuery(
+      "repulsive-gain=-5&connectivity=6&heuristic=chebyshev&border-is-obstacle=maybe"
+      "&step=nan&max-iterations=1.5&start=a,b&goal=1.5,2");
   CHECK(bad.notices.size() == 8);
   CHECK(bad.parameters.empty());
   CHECK_FALSE(bad.start.has_value());
   CHECK_FALSE(bad.goal.has_value());
-  for (const char* name : {"repulsive-gain", "connectivity", "heuristic", "border-is-obstacle", "step", "max-iterations", "start", "goal"}) {
+  for (const char* name :
+       {"repulsive-gain", "connectivity", "heuristic", "border-is-obstacle", "step", "max-iterations", "start", "goal"}) {
     INFO(name);
-    CHECK(std::any_of(bad.notices.begin(), bad.notices.end(), [&](const std::string& n) { return n.find(name) != std::string::npos; }));
+    CHECK(std::any_of(bad.notices.begin(), bad.notices.end(),
+                      [&](const std::string& n) { return n.find(name) != std::string::npos; }));
   }
 }
 
@@ -98,8 +103,9 @@ TEST_CASE("URL start, goal and parameters that do not fit the map or each other 
 
 TEST_CASE("the JS API's options are the URL's: same keys, same values, errors instead of notices", "[ui][options]") {
   using fieldstar::app::parseOptionsJson;
-  const AppOptions fromUrl = parseQuery("scenario=case1&algo=hybrid-paper&start=60,300&goal=390,60&repulsive-gain=1000"
-                                        "&connectivity=4&speed=max&layers=repulsive,arrows&autoplay=0&compare=1");
+  const AppOptions fromUrl = parseQuery(
+      "scenario=case1&algo=hybrid-paper&start=60,300&goal=390,60&repulsive-gain=1000"
+      "&connectivity=4&speed=max&layers=repulsive,arrows&autoplay=0&compare=1");
   const AppOptions fromJson = parseOptionsJson(
       R"({"scenario":"case1","algo":"hybrid-paper","start":[60,300],"goal":"390,60","parameters":{"repulsive-gain":1000},
           "connectivity":4,"speed":"max","layers":"repulsive,arrows","autoplay":false,"compare":true})");

@@ -17,36 +17,37 @@ TEST_CASE("Copy link after a map edit, a moved goal and a parameter change: the 
   nlohmann::json before;
   fieldstar::OccupancyGrid grid;
   {
-  Harness h("scenario=case2&algo=hybrid&speed=max");
-  REQUIRE(h.runToEnd());
-  // An edit: a wall across the path a third of the way along it.
-  const std::vector<Vec2> path = h.app().result().path;
-  const Vec2 p = path[path.size() / 3];
-  h.click("tool:paint");
-  std::vector<ImVec2> stroke;
-  for (int k = -4; k <= 4; ++k) stroke.push_back(h.app().view().toScreen(p + Vec2(2.0 * k, 0.0)));
-  h.drag(stroke);
-  REQUIRE(h.state()["map"]["edits"].get<int>() >= 1);
-  // The goal moved, a parameter and the layers changed (through load(), as a script would).
-  const fieldstar::Cell goal{h.app().scene().goal.x - 30, h.app().scene().goal.y - 20};
-  REQUIRE(h.app().world().grid().free(goal));
-  const auto loaded = nlohmann::json::parse(h.app().loadJson(
-      nlohmann::json{{"goal", {goal.x, goal.y}}, {"repulsive-gain", 1234.5}, {"layers", "repulsive,arrows,path"}, {"speed", "max"}}.dump()));
-  REQUIRE_FALSE(loaded.contains("error"));
-  REQUIRE(h.runToEnd());
-  before = h.state();
+    Harness h("scenario=case2&algo=hybrid&speed=max");
+    REQUIRE(h.runToEnd());
+    // An edit: a wall across the path a third of the way along it.
+    const std::vector<Vec2> path = h.app().result().path;
+    const Vec2 p = path[path.size() / 3];
+    h.click("tool:paint");
+    std::vector<ImVec2> stroke;
+    for (int k = -4; k <= 4; ++k) stroke.push_back(h.app().view().toScreen(p + Vec2(2.0 * k, 0.0)));
+    h.drag(stroke);
+    REQUIRE(h.state()["map"]["edits"].get<int>() >= 1);
+    // The goal moved, a parameter and the layers changed (through load(), as a script would).
+    const fieldstar::Cell goal{h.app().scene().goal.x - 30, h.app().scene().goal.y - 20};
+    REQUIRE(h.app().world().grid().free(goal));
+    const auto loaded = nlohmann::json::parse(h.app().loadJson(nlohmann::json{
+        {"goal", {goal.x, goal.y}}, {"repulsive-gain", 1234.5}, {"layers", "repulsive,arrows,path"}, {"speed", "max"}}
+                                                                   .dump()));
+    REQUIRE_FALSE(loaded.contains("error"));
+    REQUIRE(h.runToEnd());
+    before = h.state();
 
-  h.click("copy-link");
-  link = h.app().lastCopy();
-  CHECK(h.app().lastCopyKind() == "link");
-  CHECK(h.state()["last_copy"]["text"] == link);
-  REQUIRE(link.rfind("index.html#s=", 0) == 0);
-  CHECK(link.size() < 400);  // compact: a few edits and one parameter, not the whole map
-  h.click("copy-embed");
-  CHECK(h.app().lastCopyKind() == "embed");
-  CHECK(h.app().lastCopy().find("<fieldstar-view src=\"" + link + "\"") != std::string::npos);
-  CHECK(h.app().lastCopy().find("fieldstar-embed.js") != std::string::npos);
-  grid = h.app().world().grid();
+    h.click("copy-link");
+    link = h.app().lastCopy();
+    CHECK(h.app().lastCopyKind() == "link");
+    CHECK(h.state()["last_copy"]["text"] == link);
+    REQUIRE(link.rfind("index.html#s=", 0) == 0);
+    CHECK(link.size() < 400);  // compact: a few edits and one parameter, not the whole map
+    h.click("copy-embed");
+    CHECK(h.app().lastCopyKind() == "embed");
+    CHECK(h.app().lastCopy().find("<fieldstar-view src=\"" + link + "\"") != std::string::npos);
+    CHECK(h.app().lastCopy().find("fieldstar-embed.js") != std::string::npos);
+    grid = h.app().world().grid();
   }
 
   AppOptions o = fieldstar::app::parseStartup("speed=max", link.substr(link.find('#')));

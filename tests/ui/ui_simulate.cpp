@@ -95,7 +95,7 @@ TEST_CASE("dragging a moving obstacle shifts its path and the run goes on, the t
   h.clickAt(s.x, s.y);
   REQUIRE(h.app().simulation().moving().size() == count + 1);
   const fieldstar::MovingDisc added = h.app().simulation().moving().back();
-  CHECK(added.speed > 0.0);  // "back and forth" is on by default
+  CHECK(added.speed > 0.0);                                                    // "back and forth" is on by default
   CHECK((fieldstar::movingDiscPosition(added, t) - spot).norm() < tolerance);  // where it was clicked, now
   CHECK(simulationOf(h.app()).moving().size() == count + 1);
   CHECK(h.state()["simulation"]["moving"].size() == count + 1);
@@ -134,7 +134,8 @@ TEST_CASE("dragging the goal during a simulation hands it to the running robot, 
   REQUIRE(simulationOf(h.app()).time() > 0.0);
   const fieldstar::Cell goal = h.app().scene().goal, target{goal.x - 4, goal.y - 3};
   REQUIRE(h.app().world().grid().free(target));
-  const ImVec2 from = h.app().view().toScreen(fieldstar::centreOf(goal)), to = h.app().view().toScreen(fieldstar::centreOf(target));
+  const ImVec2 from = h.app().view().toScreen(fieldstar::centreOf(goal)),
+               to = h.app().view().toScreen(fieldstar::centreOf(target));
   h.drag({from, ImVec2(0.5f * (from.x + to.x), 0.5f * (from.y + to.y)), to});
   REQUIRE(h.app().scene().goal == target);
   // Driving to the new goal; that it is the same run, not one from t = 0, shows in its goal_moved
@@ -147,7 +148,8 @@ TEST_CASE("dragging the goal during a simulation hands it to the running robot, 
   CHECK(sim.status() == fieldstar::SimulationStatus::Reached);
   CHECK(sim.position() == fieldstar::centreOf(target));
   CHECK(std::any_of(sim.events().begin(), sim.events().end(), [](const fieldstar::SimulationEvent& e) {
-    return e.event.type == fieldstar::EventType::Replan && fieldstar::ReplanReason(int(e.event.value)) == fieldstar::ReplanReason::GoalMoved;
+    return e.event.type == fieldstar::EventType::Replan &&
+           fieldstar::ReplanReason(int(e.event.value)) == fieldstar::ReplanReason::GoalMoved;
   }));
 }
 
@@ -218,7 +220,8 @@ TEST_CASE("moving scenarios played in the demo end as `fieldstar simulate` ends 
   }
 }
 
-TEST_CASE("a big map's plans run in slices over frames, and the run ends as `fieldstar simulate` ends it", "[ui][simulate][cli][slicing]") {
+TEST_CASE("a big map's plans run in slices over frames, and the run ends as `fieldstar simulate` ends it",
+          "[ui][simulate][cli][slicing]") {
   // moving_hall: 160x100 with walls and doors; its first plan is some 50 units of work (JPS
   // expansions and long APF steps). 8 units a frame stand for the budget a slow page would hit.
   constexpr std::int64_t kSliceWork = 8;
@@ -253,8 +256,8 @@ TEST_CASE("a big map's plans run in slices over frames, and the run ends as `fie
   const nlohmann::json page = h.state()["simulation"];
   CHECK(page["held_frames"] == held);
   const nlohmann::json cli = cliSimulate("--scenario moving_hall");
-  INFO("held frames " << held << ", the longest plan over " << longest + 1 << " frames; first plan "
-                      << cli["plan_expansions"] << " expansions");
+  INFO("held frames " << held << ", the longest plan over " << longest + 1 << " frames; first plan " << cli["plan_expansions"]
+                      << " expansions");
   // The first plan alone spans several frames.
   CHECK(longest + 1 >= 5);
   CHECK(page["status"] == cli["status"]);
@@ -279,7 +282,8 @@ TEST_CASE("load({scenario, simulate}) switches the simulation and state().simula
   s = nlohmann::json::parse(h.app().loadJson(R"({"scenario":"moving_corridor","simulate":true,"speed":"max"})"));
   REQUIRE(s["simulation"]["active"] == true);
   CHECK(s["simulation"]["time"] == 0.0);
-  for (const char* f : {"status", "time", "replans", "min_clearance", "robot", "discs", "moving", "result"}) CHECK(s["simulation"].contains(f));
+  for (const char* f : {"status", "time", "replans", "min_clearance", "robot", "discs", "moving", "result"})
+    CHECK(s["simulation"].contains(f));
   REQUIRE(h.runToEnd());
   const auto cli = cliSimulate("--scenario moving_corridor");
   CHECK(h.state()["simulation"]["status"] == cli["status"]);

@@ -28,8 +28,7 @@ namespace {
 std::unique_ptr<fieldstar::Planner> plannerAt(const App& app, std::int64_t k) {
   auto p = fieldstar::makePlanner(app.algorithm(), app.world(), app.scene().config);
   p->reset({fieldstar::centreOf(app.scene().start), fieldstar::centreOf(app.scene().goal)});
-  for (int guard = 0; guard < 1000000 && !p->finished() && workOf(p->result()) < k; ++guard)
-    p->step(k - workOf(p->result()));
+  for (int guard = 0; guard < 1000000 && !p->finished() && workOf(p->result()) < k; ++guard) p->step(k - workOf(p->result()));
   return p;
 }
 }  // namespace
@@ -47,9 +46,8 @@ TEST_CASE("replay: scrubbing shows the run at an iteration, the final figures an
 
   // At the first hand-off to A*: the path ends there, nothing searched yet; the row is that event's.
   const auto& events = final.events;
-  const auto handoff = std::find_if(events.begin(), events.end(), [](const fieldstar::Event& e) {
-    return e.type == fieldstar::EventType::HandoffToAStar;
-  });
+  const auto handoff = std::find_if(events.begin(), events.end(),
+                                    [](const fieldstar::Event& e) { return e.type == fieldstar::EventType::HandoffToAStar; });
   REQUIRE(handoff != events.end());
   const std::int64_t k = handoff->iteration;
   nlohmann::json s = nlohmann::json::parse(h.app().replayJson(k));

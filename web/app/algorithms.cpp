@@ -15,7 +15,7 @@ struct ModeEntry {
   Algorithm algorithm;
   const char* plainSuffix;  ///< added to the plain entry's label
   const char* id;
-  const char* suffix;       ///< added to the planner's label
+  const char* suffix;  ///< added to the planner's label
 };
 constexpr ModeEntry kModes[] = {{Algorithm::Hybrid, " (robust)", "hybrid-paper", " (paper)"}};
 

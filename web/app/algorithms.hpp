@@ -15,10 +15,10 @@
 namespace fieldstar::app {
 
 struct AlgorithmEntry {
-  std::string id;        ///< the URL / API value: a core algorithmName, or "hybrid-paper"
-  std::string label;     ///< for the picker and the status line
+  std::string id;     ///< the URL / API value: a core algorithmName, or "hybrid-paper"
+  std::string label;  ///< for the picker and the status line
   Algorithm algorithm;
-  bool paperMode;        ///< the hybrid with mode=paper
+  bool paperMode;  ///< the hybrid with mode=paper
 };
 /// The picker's entries, in the registry's order, each mode after its planner.
 const std::vector<AlgorithmEntry>& algorithmEntries();

@@ -52,7 +52,8 @@ App::App(SDL_Window* window, AppOptions options)
       replay_(session_, heatMap_, steps_, heatMap_.layers()),
       touch_(map_),
       parameters_(session_, notices_) {
-  for (SessionObserver* o : std::initializer_list<SessionObserver*>{&run_, &editor_, &map_, &heatMap_, &steps_, &compare_, &timeline_, &simulation_, &replay_})
+  for (SessionObserver* o : std::initializer_list<SessionObserver*>{&run_, &editor_, &map_, &heatMap_, &steps_, &compare_,
+                                                                    &timeline_, &simulation_, &replay_})
     session_.addObserver(o);
   map_.addOverlay(&heatMap_, MapOverlay::Depth::Field);
   map_.addOverlay(&compare_, MapOverlay::Depth::Paths);
@@ -132,8 +133,8 @@ void App::frame() {
   items_.beginFrame();
   processEvents();
   keepReplayAndCompareApart();  // last frame's controls and this frame's keys, before the map draws
-  editor_.apply();      // this frame's strokes and moved ends: the session re-plans once per frame
-  heatMap_.refresh();   // before the planner runs: its NodeExpanded events paint into the image
+  editor_.apply();              // this frame's strokes and moved ends: the session re-plans once per frame
+  heatMap_.refresh();           // before the planner runs: its NodeExpanded events paint into the image
   const auto tPlanner = Clock::now();
   run_.advance();
   replay_.advance();
@@ -223,8 +224,8 @@ void App::keepReplayAndCompareApart() {
 
 std::uint64_t App::memoryHeldBytes(bool withCompare) const {
   const OccupancyGrid& g = session_.world().grid();
-  const MemoryEstimate run = estimateMemory(session_.algorithm(), g.width(), g.height(), session_.config(),
-                                            session_.world().terrainCosts() != nullptr);
+  const MemoryEstimate run =
+      estimateMemory(session_.algorithm(), g.width(), g.height(), session_.config(), session_.world().terrainCosts() != nullptr);
   std::uint64_t held = run.total() + pageOwnMemory(g.width(), g.height()).total();
   if (replay_.active()) held += run.total() - run.grid - run.field;  // a second planner on the same world
   return held + (withCompare ? compare_.memoryBytes() : 0);

@@ -194,7 +194,7 @@ class App {
   Layout::Sheet sheet_ = Layout::Sheet::None;  // the compact layout's open sheet
   Layout layout_;                              // this frame's (state().layout)
   OverlayPlacer overlays_;
-  bool paused_ = false;                        // the host stopped the frames (setPaused)
+  bool paused_ = false;  // the host stopped the frames (setPaused)
   ItemRects items_;
   Notices notices_;
   // The parts. The session goes first: the others refer to it.

@@ -52,11 +52,10 @@ Json App::layoutJson() const {
   for (const auto& [name, rect] : overlays_.drawnThisFrame()) overlays[name] = rectJson(rect);
   Json keepClear = Json::array();
   for (const Rect& r : overlays_.keptClear()) keepClear.push_back(rectJson(r));
-  return {{"mode", layoutModeName(layout_.mode)},        {"sheet", sheetName(layout_.sheet)},
-          {"display", rectJson(layout_.display)},        {"map", rectJson(layout_.map)},
-          {"panel", rectJson(layout_.panel)},            {"timeline", rectJson(layout_.timeline)},
-          {"bar", rectJson(layout_.bar)},                {"overlays", std::move(overlays)},
-          {"keep_clear", std::move(keepClear)},          {"covered", overlays_.covered()}};
+  return {{"mode", layoutModeName(layout_.mode)}, {"sheet", sheetName(layout_.sheet)}, {"display", rectJson(layout_.display)},
+          {"map", rectJson(layout_.map)},         {"panel", rectJson(layout_.panel)},  {"timeline", rectJson(layout_.timeline)},
+          {"bar", rectJson(layout_.bar)},         {"overlays", std::move(overlays)},   {"keep_clear", std::move(keepClear)},
+          {"covered", overlays_.covered()}};
 }
 
 std::string App::stateJson() const {
@@ -122,8 +121,7 @@ std::string App::stateJson() const {
   // The GL context (lost: the page draws nothing until the browser restores it) and memory.
   j["graphics"] = {{"context_lost", graphics_.lost}, {"losses", graphics_.losses}, {"restores", graphics_.restores}};
   const MemoryUse memory = memoryUse();
-  j["memory"] = {{"wasm_bytes", memory.wasmBytes ? Json(*memory.wasmBytes) : Json(nullptr)},
-                 {"heap_in_use", memory.heapInUse}};
+  j["memory"] = {{"wasm_bytes", memory.wasmBytes ? Json(*memory.wasmBytes) : Json(nullptr)}, {"heap_in_use", memory.heapInUse}};
   Json items = Json::object();  // the controls as drawn in the last frame, for scripts that click them
   for (const std::string& name : items_.names())
     if (const Rect* rect = items_.find(name)) items[name] = {rect->x0, rect->y0, rect->x1, rect->y1};
@@ -138,14 +136,14 @@ std::string App::planJson(std::string_view optionsJson) const {
     // Beside what the page holds (the run on screen, compare, replay), within its budget.
     const OccupancyGrid& g = req.scene.grid;
     requirePageMemory(estimateMemory(req.algorithm, g.width(), g.height(), req.scene.config, !req.scene.costs.empty()),
-                      memoryHeldBytes(), std::string(algorithmName(req.algorithm)) + " on a " +
-                                             std::to_string(g.width()) + "x" + std::to_string(g.height()) + " map");
+                      memoryHeldBytes(),
+                      std::string(algorithmName(req.algorithm)) + " on a " + std::to_string(g.width()) + "x" +
+                          std::to_string(g.height()) + " map");
     World world(req.scene.grid, req.scene.config.field);
     if (!req.scene.costs.empty()) world.setCosts(req.scene.costs);
     const auto planner = makePlanner(req.algorithm, world, req.scene.config);
     // Budgeted steps against a deadline: plan() runs on the page's main thread.
-    const Clock::time_point deadline =
-        Clock::now() + std::chrono::microseconds(std::int64_t(o.timeLimitMs * 1000.0));
+    const Clock::time_point deadline = Clock::now() + std::chrono::microseconds(std::int64_t(o.timeLimitMs * 1000.0));
     planner->reset(Query{centreOf(req.scene.start), centreOf(req.scene.goal)});
     while (!planner->finished()) {
       if (Clock::now() > deadline) {
@@ -153,8 +151,8 @@ std::string App::planJson(std::string_view optionsJson) const {
         char limit[32];
         std::snprintf(limit, sizeof limit, "%g", o.timeLimitMs);
         throw std::runtime_error("plan() stopped at time_limit_ms " + std::string(limit) + " (" +
-                                 std::to_string(partial.expansions) + " expansions, " +
-                                 std::to_string(partial.iterations) + " APF iterations so far); give a larger "
+                                 std::to_string(partial.expansions) + " expansions, " + std::to_string(partial.iterations) +
+                                 " APF iterations so far); give a larger "
                                  "time_limit_ms or a smaller max-iterations");
       }
       planner->step(kPlanStepBudget);
@@ -173,7 +171,8 @@ std::string App::loadJson(std::string_view optionsJson) {
     Request req = resolveRequest(o, &session_.scene(), session_.algorithm());
     const bool wasCompare = compare_.active();
     if (req.sceneChanged) session_.setScene(std::move(req.scene), req.algorithm);
-    else if (o.has("costs")) session_.setQuery(req.scene.start, req.scene.goal, req.scene.config, req.algorithm, req.scene.grid, req.scene.costs);
+    else if (o.has("costs"))
+      session_.setQuery(req.scene.start, req.scene.goal, req.scene.config, req.algorithm, req.scene.grid, req.scene.costs);
     else session_.setQuery(req.scene.start, req.scene.goal, req.scene.config, req.algorithm);
     if (o.has("layers")) heatMap_.setLayers(o.layers);
     if (o.has("speed")) run_.setSpeed(o.speedMax ? run_.speed() : o.speed, o.speedMax);

@@ -11,7 +11,6 @@
 
 namespace fieldstar::app {
 
-
 std::string App::svgFigure() const {
   const Scene& scene = session_.scene();
   const World& world = session_.world();
@@ -19,8 +18,8 @@ std::string App::svgFigure() const {
   const io::RunInfo info = runInfoOf(scene, session_.algorithm());
   // The search area of the run so far: the same planner again up to the same work.
   const auto again = makePlanner(session_.algorithm(), world, scene.config);
-  const io::SvgScene figure = io::planFigure(world, info, session_.query(), r,
-                                             io::searchAreaOf(*again, session_.query(), r.iterations + r.expansions));
+  const io::SvgScene figure =
+      io::planFigure(world, info, session_.query(), r, io::searchAreaOf(*again, session_.query(), r.iterations + r.expansions));
   return io::renderSvg(figure);
 }
 

@@ -185,7 +185,8 @@ void CompareRun::drawBody(ItemRects& items) {
               scene.start.y, scene.goal.x, scene.goal.y);
   const ImGuiTableFlags tf = ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit;
   if (ImGui::BeginTable("compare", 9, tf)) {
-    for (const char* h : {"", "Algorithm", "Status", "Time [ms]", "Distance [cells]", "Cost", "Expansions", "APF steps", "Minima"})
+    for (const char* h :
+         {"", "Algorithm", "Status", "Time [ms]", "Distance [cells]", "Cost", "Expansions", "APF steps", "Minima"})
       ImGui::TableSetupColumn(h);
     ImGui::TableHeadersRow();
     for (std::size_t i = 0; i < rows_.size(); ++i) {

@@ -8,13 +8,12 @@
 namespace fieldstar::app {
 
 namespace {
-constexpr std::size_t kWindow = 120;      // frames in the means
+constexpr std::size_t kWindow = 120;        // frames in the means
 constexpr std::int64_t kWarmUpFrames = 10;  // left out: fonts, shaders, textures and the first heat map
 }  // namespace
 
 FrameStats::FrameStats()
-    : frameTimes_(kWindow, 0.0), cpuTimes_(kWindow, 0.0), textureUiTimes_(kWindow, 0.0),
-      lastFrame_(Clock::now()) {}
+    : frameTimes_(kWindow, 0.0), cpuTimes_(kWindow, 0.0), textureUiTimes_(kWindow, 0.0), lastFrame_(Clock::now()) {}
 
 void FrameStats::endFrame(const Perf& f) {
   const double startup = perf_.startupMs, fps = perf_.fps;
@@ -59,11 +58,20 @@ void FrameStats::draw(int mapWidth, int mapHeight, std::size_t searchedCells, bo
 
 nlohmann::ordered_json FrameStats::toJson(bool bench) const {
   const Perf& p = perf_;
-  return {{"frame_ms", p.frameMs},     {"frame_avg_ms", p.frameAvgMs}, {"frame_max_ms", p.frameMaxMs},
-          {"cpu_ms", p.cpuMs},         {"cpu_avg_ms", p.cpuAvgMs},     {"texture_ms", p.textureMs},
-          {"texture_ui_avg_ms", p.textureUiAvgMs}, {"upload_ms", p.uploadMs},
-          {"field_image_ms", p.fieldMs}, {"planner_ms", p.plannerMs},  {"ui_ms", p.uiMs},
-          {"render_ms", p.renderMs},   {"startup_ms", p.startupMs},   {"fps", p.fps},
+  return {{"frame_ms", p.frameMs},
+          {"frame_avg_ms", p.frameAvgMs},
+          {"frame_max_ms", p.frameMaxMs},
+          {"cpu_ms", p.cpuMs},
+          {"cpu_avg_ms", p.cpuAvgMs},
+          {"texture_ms", p.textureMs},
+          {"texture_ui_avg_ms", p.textureUiAvgMs},
+          {"upload_ms", p.uploadMs},
+          {"field_image_ms", p.fieldMs},
+          {"planner_ms", p.plannerMs},
+          {"ui_ms", p.uiMs},
+          {"render_ms", p.renderMs},
+          {"startup_ms", p.startupMs},
+          {"fps", p.fps},
           {"bench", bench}};
 }
 

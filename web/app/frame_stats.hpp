@@ -14,22 +14,22 @@
 namespace fieldstar::app {
 
 struct Perf {
-  double frameMs = 0;      ///< last frame: events + planner + texture + UI + GL submission (before swap)
-  double frameAvgMs = 0;   ///< mean of the last 120 frames (after the first 10)
-  double frameMaxMs = 0;   ///< worst of the last 120 frames
-  double textureMs = 0;    ///< last field texture update (heat-map compute when needed + upload)
-  double fieldMs = 0;      ///< last heat-map compute
-  double uploadMs = 0;     ///< texture upload in the last frame (glTex(Sub)Image2D; with a
-                           ///< software rasteriser this waits until it has finished with the texture)
-  double plannerMs = 0;    ///< planner time in the last frame (the run and the compare rows)
-  double uiMs = 0;         ///< ImGui: building the windows and draw lists (CPU) in the last frame
-  double renderMs = 0;     ///< GL: clear + ImGui_ImplOpenGL3_RenderDrawData (with a software
-                           ///< rasteriser this includes waiting for it)
-  double cpuMs = 0;        ///< texture + UI + planner + events: the frame without GL submission
-  double cpuAvgMs = 0;     ///< mean of cpuMs over the last 120 frames
+  double frameMs = 0;         ///< last frame: events + planner + texture + UI + GL submission (before swap)
+  double frameAvgMs = 0;      ///< mean of the last 120 frames (after the first 10)
+  double frameMaxMs = 0;      ///< worst of the last 120 frames
+  double textureMs = 0;       ///< last field texture update (heat-map compute when needed + upload)
+  double fieldMs = 0;         ///< last heat-map compute
+  double uploadMs = 0;        ///< texture upload in the last frame (glTex(Sub)Image2D; with a
+                              ///< software rasteriser this waits until it has finished with the texture)
+  double plannerMs = 0;       ///< planner time in the last frame (the run and the compare rows)
+  double uiMs = 0;            ///< ImGui: building the windows and draw lists (CPU) in the last frame
+  double renderMs = 0;        ///< GL: clear + ImGui_ImplOpenGL3_RenderDrawData (with a software
+                              ///< rasteriser this includes waiting for it)
+  double cpuMs = 0;           ///< texture + UI + planner + events: the frame without GL submission
+  double cpuAvgMs = 0;        ///< mean of cpuMs over the last 120 frames
   double textureUiAvgMs = 0;  ///< mean of textureMs + uiMs over the last 120 frames
   double fps = 0;
-  double startupMs = 0;    ///< App construction: scenario, world (distance field), planner
+  double startupMs = 0;  ///< App construction: scenario, world (distance field), planner
 };
 
 class FrameStats {

@@ -17,8 +17,7 @@ constexpr float kOneLineBelowHeight = 320.0f;
 constexpr float kOneLineBelowWidth = 420.0f;
 }  // namespace
 
-HeatMap::HeatMap(const Session& session, const Layers& layers, bool bench)
-    : session_(session), layers_(layers), bench_(bench) {
+HeatMap::HeatMap(const Session& session, const Layers& layers, bool bench) : session_(session), layers_(layers), bench_(bench) {
   image_.setShowSearch(layers_.search);
 }
 
@@ -151,8 +150,9 @@ void HeatMap::drawArrows(const MapCanvas& canvas) const {
   const OccupancyGrid& grid = session_.world().grid();
   const View& view = canvas.view;
   ImDrawList* dl = canvas.drawList;
-  const PotentialField field = PotentialField(session_.world().distance(), fieldParamsFor(session_.config()), session_.query().goal)
-                                   .withCosts(session_.planningCosts());
+  const PotentialField field =
+      PotentialField(session_.world().distance(), fieldParamsFor(session_.config()), session_.query().goal)
+          .withCosts(session_.planningCosts());
   int k = std::max(1, int(std::ceil(26.0f / view.scale)));
   const Vec2 c0 = view.toCell(ImVec2(canvas.area.x0, canvas.area.y0)), c1 = view.toCell(ImVec2(canvas.area.x1, canvas.area.y1));
   int x0 = std::max(0, int(std::floor(c0.x()))), y0 = std::max(0, int(std::floor(c0.y())));
@@ -234,7 +234,9 @@ float HeatMap::barLegendHeight(const Layout& layout) const {
   const ImGuiStyle& style = ImGui::GetStyle();
   const float line = ImGui::GetTextLineHeight(), bar = 12.0f;
   const bool hasBar = image_.showsCost() || (layers_.field != FieldLayer::None && image_.hasRange());
-  const float content = !hasBar ? 0.0f : legendOnOneLine(layout) ? std::max(line, bar) : 2.0f * line + bar + 2.0f * style.ItemSpacing.y;
+  const float content = !hasBar                   ? 0.0f
+                        : legendOnOneLine(layout) ? std::max(line, bar)
+                                                  : 2.0f * line + bar + 2.0f * style.ItemSpacing.y;
   return content + 2.0f * style.WindowPadding.y;
 }
 
@@ -250,12 +252,14 @@ void HeatMap::drawLegend(const Layout& layout, bool runPathShown, OverlayPlacer&
   if (costBar || (layers_.field != FieldLayer::None && image_.hasRange())) {
     const std::string field(fieldLayerName(layers_.field));
     if (oneLine) ImGui::Text("%s (log)", costBar ? "cost" : field.c_str());
-    else if (costBar) ImGui::TextUnformatted(barOnly ? "planning cost, log scale" : "planning cost (terrain, inflation), log scale");
+    else if (costBar)
+      ImGui::TextUnformatted(barOnly ? "planning cost, log scale" : "planning cost (terrain, inflation), log scale");
     else ImGui::Text("%s potential, log scale", field.c_str());
     if (oneLine) ImGui::SameLine();
     // At most 45 % of a narrow map's width (a quarter on one line) [px].
-    drawColourBar(oneLine ? std::clamp(0.25f * layout.map.width(), 60.0f, 120.0f) : std::clamp(0.45f * layout.map.width(), 100.0f, 220.0f),
-                  oneLine);
+    drawColourBar(
+        oneLine ? std::clamp(0.25f * layout.map.width(), 60.0f, 120.0f) : std::clamp(0.45f * layout.map.width(), 100.0f, 220.0f),
+        oneLine);
   }
   auto key = [&](Color c, const char* label, bool dot) {
     const ImVec2 p = ImGui::GetCursorScreenPos();

@@ -60,8 +60,7 @@ void restartGlBackend() {
 
 GuiHost::GuiHost(const HostOptions& o) {
   SDL_SetHint(SDL_HINT_MOUSE_FOCUS_CLICKTHROUGH, "1");
-  if (SDL_Init(SDL_INIT_VIDEO | SDL_INIT_TIMER) != 0)
-    throw std::runtime_error(std::string("SDL_Init failed: ") + SDL_GetError());
+  if (SDL_Init(SDL_INIT_VIDEO | SDL_INIT_TIMER) != 0) throw std::runtime_error(std::string("SDL_Init failed: ") + SDL_GetError());
 #if defined(__EMSCRIPTEN__)
   const bool order[1] = {true};  // WebGL2
   const int tries = 1;

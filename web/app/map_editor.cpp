@@ -171,13 +171,12 @@ void MapEditor::draw(ItemRects& items, MapView& view) {
   const World& world = session_.world();
   if (world.grid().inBounds(c)) {
     const CostMap* costs = session_.planningCosts();
-    const PotentialField pf = PotentialField(world.distance(), fieldParamsFor(session_.config()), session_.query().goal).withCosts(costs);
-    if (world.grid().blocked(c))
-      ImGui::Text("cell (%d, %d): obstacle", c.x, c.y);
+    const PotentialField pf =
+        PotentialField(world.distance(), fieldParamsFor(session_.config()), session_.query().goal).withCosts(costs);
+    if (world.grid().blocked(c)) ImGui::Text("cell (%d, %d): obstacle", c.x, c.y);
     else if (costs != nullptr)
       ImGui::Text("cell (%d, %d): U = %.4g, cost %.3g", c.x, c.y, pf.potential(centreOf(c)), costs->cost(c.x, c.y));
-    else
-      ImGui::Text("cell (%d, %d): U = %.4g", c.x, c.y, pf.potential(centreOf(c)));
+    else ImGui::Text("cell (%d, %d): U = %.4g", c.x, c.y, pf.potential(centreOf(c)));
   } else {
     ImGui::TextDisabled("cell: -");
   }

@@ -22,9 +22,7 @@ struct View {
   ImVec2 toScreen(const Vec2& p) const {
     return ImVec2(origin.x + float(p.x() + 0.5) * scale, origin.y + float(p.y() + 0.5) * scale);
   }
-  Vec2 toCell(ImVec2 s) const {
-    return Vec2(double((s.x - origin.x) / scale) - 0.5, double((s.y - origin.y) / scale) - 0.5);
-  }
+  Vec2 toCell(ImVec2 s) const { return Vec2(double((s.x - origin.x) / scale) - 0.5, double((s.y - origin.y) / scale) - 0.5); }
 };
 
 /// What an overlay draws on: the map's draw list (clipped to the map area) and the mapping.

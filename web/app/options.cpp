@@ -28,9 +28,9 @@ struct Problem {
   bool unknownKey = false;
 };
 
-constexpr double kMaxSpeed = 1e7;        // steps per frame
+constexpr double kMaxSpeed = 1e7;             // steps per frame
 constexpr double kMaxTimeLimitMs = 600000.0;  // plan()'s deadline: ten minutes at most
-constexpr double kMaxCoordinate = 1e9;   // |x|, |y| of a cell, as the CLI's --start / --goal
+constexpr double kMaxCoordinate = 1e9;        // |x|, |y| of a cell, as the CLI's --start / --goal
 
 std::string lower(std::string s) {
   for (char& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
@@ -124,7 +124,9 @@ void scenario(AppOptions& o, const std::string& name, const std::string& shownNa
   o.given.insert("scenario");
 }
 
-void applyScenario(AppOptions& o, const std::string& key, const json& v) { scenario(o, text(v, key, "a scenario name"), shown(v)); }
+void applyScenario(AppOptions& o, const std::string& key, const json& v) {
+  scenario(o, text(v, key, "a scenario name"), shown(v));
+}
 
 void applyMap(AppOptions& o, const std::string& key, const json& v) {
   if (v.is_object() || (v.is_string() && v.get<std::string>().find('\n') != std::string::npos)) {
@@ -134,7 +136,8 @@ void applyMap(AppOptions& o, const std::string& key, const json& v) {
   }
   const std::string name = text(v, key, "a bundled map name, Moving AI map text or a map object");
   const std::string id = name.rfind("map:", 0) == 0 ? name : "map:" + name;
-  if (resolveScenarioId(id).empty()) throw Problem{"map: no bundled map " + shown(v), ", showing '" + AppOptions().scenario + "'"};
+  if (resolveScenarioId(id).empty())
+    throw Problem{"map: no bundled map " + shown(v), ", showing '" + AppOptions().scenario + "'"};
   scenario(o, id, shown(v));
 }
 
@@ -148,7 +151,8 @@ void applyCosts(AppOptions& o, const std::string&, const json& v) {
     }
   }
   if (!c.is_array() && !c.is_object())
-    throw Problem{"costs " + shown(v) + " is neither an array of {rect, cost} regions nor {regions: [...]}", ", using the scenario's"};
+    throw Problem{"costs " + shown(v) + " is neither an array of {rect, cost} regions nor {regions: [...]}",
+                  ", using the scenario's"};
   o.costs = std::move(c);
   o.given.insert("costs");
 }
@@ -202,7 +206,8 @@ void applySpeed(AppOptions& o, const std::string&, const json& v) {
   } else {
     const auto d = number(v);
     if (!d || !std::isfinite(*d) || *d <= 0.0 || *d > kMaxSpeed)
-      throw Problem{"speed " + shown(v) + " is not a positive number or 'max'", ", using " + std::to_string(int(AppOptions().speed))};
+      throw Problem{"speed " + shown(v) + " is not a positive number or 'max'",
+                    ", using " + std::to_string(int(AppOptions().speed))};
     o.speed = *d;
     o.speedMax = false;
   }
@@ -218,7 +223,11 @@ void applyUi(AppOptions& o, const std::string&, const json& v) {
 
 /// The 0/1 switches: compare, bench, path, events, simulate.
 void applySwitch(AppOptions& o, const std::string& key, const json& v) {
-  bool& flag = key == "compare" ? o.compare : key == "bench" ? o.bench : key == "path" ? o.path : key == "events" ? o.events : o.simulate;
+  bool& flag = key == "compare"  ? o.compare
+               : key == "bench"  ? o.bench
+               : key == "path"   ? o.path
+               : key == "events" ? o.events
+                                 : o.simulate;
   flag = boolean(v, key, "");
   o.given.insert(key);
 }
@@ -226,8 +235,9 @@ void applySwitch(AppOptions& o, const std::string& key, const json& v) {
 void applyTimeLimit(AppOptions& o, const std::string& key, const json& v) {
   const auto d = number(v);
   if (!d || !std::isfinite(*d) || *d <= 0.0 || *d > kMaxTimeLimitMs)
-    throw Problem{"time_limit_ms " + shown(v) + " is not a number of milliseconds in (0, " + std::to_string(int(kMaxTimeLimitMs)) + "]",
-                  ", using " + std::to_string(int(AppOptions().timeLimitMs))};
+    throw Problem{
+        "time_limit_ms " + shown(v) + " is not a number of milliseconds in (0, " + std::to_string(int(kMaxTimeLimitMs)) + "]",
+        ", using " + std::to_string(int(AppOptions().timeLimitMs))};
   o.timeLimitMs = *d;
   o.given.insert(key);
 }
@@ -416,9 +426,13 @@ Layers parseLayers(std::string_view raw) {
     else if (item == "legend") l.legend = true;
     else if (item == "cost" || item == "costs") l.cost = true;
     else if (item == "steps") l.steps = true;
-    else if (item == "all") { l.field = FieldLayer::Total; l.arrows = l.search = l.path = l.markers = l.basin = l.raw = l.legend = l.steps = true; }
-    else throw std::invalid_argument("unknown layer " + shown(item) +
-                                     " (total, attractive, repulsive, none, arrows, search, path, markers, basin, raw, legend, cost, steps)");
+    else if (item == "all") {
+      l.field = FieldLayer::Total;
+      l.arrows = l.search = l.path = l.markers = l.basin = l.raw = l.legend = l.steps = true;
+    } else
+      throw std::invalid_argument(
+          "unknown layer " + shown(item) +
+          " (total, attractive, repulsive, none, arrows, search, path, markers, basin, raw, legend, cost, steps)");
   }
   if (!any) throw std::invalid_argument("layers " + shown(std::string(raw)) + " names no layer");
   return l;

@@ -31,13 +31,13 @@ std::string_view fieldLayerName(FieldLayer layer);
 /// What is drawn over the map.
 struct Layers {
   FieldLayer field = FieldLayer::Total;
-  bool arrows = false;   ///< gradient (force) arrows of the shown layer
-  bool search = true;    ///< A* search area
-  bool path = true;      ///< the path, coloured per segment
-  bool markers = true;   ///< local minima, border points
-  bool basin = true;     ///< the hybrid's escape: the expanded cells of the current minimum's basin
-  bool raw = true;       ///< the hybrid's path before shortening (thin, grey)
-  bool legend = true;    ///< colour legend
+  bool arrows = false;  ///< gradient (force) arrows of the shown layer
+  bool search = true;   ///< A* search area
+  bool path = true;     ///< the path, coloured per segment
+  bool markers = true;  ///< local minima, border points
+  bool basin = true;    ///< the hybrid's escape: the expanded cells of the current minimum's basin
+  bool raw = true;      ///< the hybrid's path before shortening (thin, grey)
+  bool legend = true;   ///< colour legend
   /// The cost layer the planners use (terrain and inflation, World::planningCosts) drawn as the
   /// heat map instead of the potential; off by default ("cost" in the list).
   bool cost = false;
@@ -64,24 +64,24 @@ struct CostRuns {
 };
 
 struct AppOptions {
-  std::string scenario = "case2";  ///< a built-in scenario id or "map:NAME" (bundled Moving AI map)
-  std::string algo = "hybrid";     ///< a kAlgorithms id other than hybrid-paper (that sets mode)
-  std::string mode;                ///< robust, paper; empty = the scenario's own setting
+  std::string scenario = "case2";   ///< a built-in scenario id or "map:NAME" (bundled Moving AI map)
+  std::string algo = "hybrid";      ///< a kAlgorithms id other than hybrid-paper (that sets mode)
+  std::string mode;                 ///< robust, paper; empty = the scenario's own setting
   std::optional<Cell> start, goal;  ///< empty: the scenario's
   /// Planner parameters by table name, as text, each already checked against the table.
   std::vector<std::pair<std::string, std::string>> parameters;
   std::optional<nlohmann::json> map;  ///< JS API: Moving AI text or a scenario-style map object
   bool autoplay = true;
-  double speed = 4.0;              ///< APF steps per frame (A* expansions: 50x that)
-  bool speedMax = false;           ///< as fast as a frame allows (time budget per frame)
+  double speed = 4.0;     ///< APF steps per frame (A* expansions: 50x that)
+  bool speedMax = false;  ///< as fast as a frame allows (time budget per frame)
   bool minimalUi = false;
   bool compare = false;
-  bool bench = false;              ///< rebuild the field texture every frame (frame-time measurement)
+  bool bench = false;  ///< rebuild the field texture every frame (frame-time measurement)
   /// Run the robot among the moving obstacles (simulation_view.hpp); when not given, on exactly
   /// when the scenario has moving obstacles.
   bool simulate = false;
-  bool path = true;                ///< plan(): include the path
-  bool events = true;              ///< plan(): include the events
+  bool path = true;    ///< plan(): include the path
+  bool events = true;  ///< plan(): include the events
   /// plan(): the run stops with an error after this long, so the tab never freezes [ms].
   double timeLimitMs = 5000.0;
   Layers layers;
@@ -90,7 +90,7 @@ struct AppOptions {
   /// "cost": c} or {"regions": [...]}), replacing the scene's; checked when applied to the map.
   std::optional<nlohmann::json> costs;
   std::optional<CostRuns> costRuns;  ///< from a permalink: the terrain costs, replacing the scenario's
-  std::set<std::string> given;     ///< the keys given (canonical: "algo" for "algorithm", ...)
+  std::set<std::string> given;       ///< the keys given (canonical: "algo" for "algorithm", ...)
   std::vector<std::string> notices;  ///< one line per bad value that was replaced by its default
 
   bool has(const std::string& key) const { return given.count(key) != 0; }

@@ -43,8 +43,8 @@ class OverlayPlacer {
   std::vector<Rect> keepClear_;
   std::map<std::string, Rect> last_;     // every box's rectangle when last drawn (its size)
   std::map<std::string, Rect> current_;  // the boxes drawn this frame
-  std::vector<Rect> placed_;              // where place() put this frame's boxes
-  float stack_[4] = {0, 0, 0, 0};  // height taken in each corner this frame [px]
+  std::vector<Rect> placed_;             // where place() put this frame's boxes
+  float stack_[4] = {0, 0, 0, 0};        // height taken in each corner this frame [px]
   int covered_ = 0;
 };
 

@@ -12,7 +12,7 @@ void ParametersPanel::draw(ItemRects& items) {
   ImGui::PushID("params");
   const PlannerConfig defaults = defaultPlannerConfig();
   for (const ParameterInfo& p : parameterTable()) {
-    if (p.name == "mode") continue;  // chosen with the algorithm ("hybrid (paper)")
+    if (p.name == "mode") continue;        // chosen with the algorithm ("hybrid (paper)")
     if (!p.deprecation.empty()) continue;  // no effect: accepted from URLs and files, no control
     const std::string name(p.name);
     const double v = p.get(c);
@@ -50,7 +50,8 @@ void ParametersPanel::draw(ItemRects& items) {
     hi = std::max(hi, v);
     const bool logarithmic = lo >= 0.0 && hi / std::max(lo, 1e-9) > 50.0;
     double edited = v;
-    if (ImGui::SliderScalar(name.c_str(), ImGuiDataType_Double, &edited, &lo, &hi, p.kind == ParameterKind::Integer ? "%.0f" : "%.4g",
+    if (ImGui::SliderScalar(name.c_str(), ImGuiDataType_Double, &edited, &lo, &hi,
+                            p.kind == ParameterKind::Integer ? "%.0f" : "%.4g",
                             logarithmic ? ImGuiSliderFlags_Logarithmic : ImGuiSliderFlags_None)) {
       if (p.kind == ParameterKind::Integer) edited = std::round(edited);
       try {

@@ -47,7 +47,8 @@ int base64Value(char c) {
 
 std::string unbase64url(std::string_view text) {
   for (std::size_t i = 0; i < text.size(); ++i)
-    if (base64Value(text[i]) < 0) throw std::invalid_argument("permalink: character " + std::to_string(i + 1) + " is not base64url");
+    if (base64Value(text[i]) < 0)
+      throw std::invalid_argument("permalink: character " + std::to_string(i + 1) + " is not base64url");
   if (text.size() % 4 == 1) throw std::invalid_argument("permalink: truncated (" + std::to_string(text.size()) + " characters)");
   std::string out;
   out.reserve(text.size() / 4 * 3 + 2);
@@ -127,14 +128,14 @@ std::string exactText(const ParameterInfo& p, const PlannerConfig& config) {
 
 void applyGridDiff(OccupancyGrid& grid, const GridDiff& d) {
   if (d.width != grid.width() || d.height != grid.height())
-    throw std::invalid_argument("permalink: its map edits are for a " + std::to_string(d.width) + "x" +
-                                std::to_string(d.height) + " map, this map is " + std::to_string(grid.width()) + "x" +
-                                std::to_string(grid.height()));
+    throw std::invalid_argument("permalink: its map edits are for a " + std::to_string(d.width) + "x" + std::to_string(d.height) +
+                                " map, this map is " + std::to_string(grid.width()) + "x" + std::to_string(grid.height()));
   const std::uint64_t cells = grid.cellCount();
   std::uint64_t at = 0;
   bool flip = false;
   for (const std::uint64_t run : d.runs) {
-    if (run > cells - at) throw std::invalid_argument("permalink: map edits run past the map's " + std::to_string(cells) + " cells");
+    if (run > cells - at)
+      throw std::invalid_argument("permalink: map edits run past the map's " + std::to_string(cells) + " cells");
     if (flip) {
       for (std::uint64_t i = at; i < at + run; ++i) {
         const int x = int(i % std::uint64_t(grid.width())), y = int(i / std::uint64_t(grid.width()));
@@ -145,7 +146,8 @@ void applyGridDiff(OccupancyGrid& grid, const GridDiff& d) {
     flip = !flip;
   }
   if (at != cells)
-    throw std::invalid_argument("permalink: map edits cover " + std::to_string(at) + " of the map's " + std::to_string(cells) + " cells");
+    throw std::invalid_argument("permalink: map edits cover " + std::to_string(at) + " of the map's " + std::to_string(cells) +
+                                " cells");
 }
 
 namespace {

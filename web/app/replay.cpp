@@ -23,8 +23,8 @@ int Replay::eventRow() const {
   const auto& events = session_.result().events;
   const std::int64_t k = iteration();
   // Events come in iteration order: the last one at or before k.
-  const auto after = std::upper_bound(events.begin(), events.end(), k,
-                                      [](std::int64_t v, const Event& e) { return v < e.iteration; });
+  const auto after =
+      std::upper_bound(events.begin(), events.end(), k, [](std::int64_t v, const Event& e) { return v < e.iteration; });
   return int(after - events.begin()) - 1;
 }
 

@@ -61,7 +61,8 @@ void RunControls::advance() {
         session_.step(session_.aStarPhase() ? kSlice : 1024);
       } while (!session_.finished() && msSince(t0) < kMaxSpeedBudgetMs);
     } else if (stepRequested_) {
-      session_.step(std::max<std::int64_t>(1, std::int64_t(std::ceil(speed_ * (session_.aStarPhase() ? kExpansionsPerStep : 1.0)))));
+      session_.step(
+          std::max<std::int64_t>(1, std::int64_t(std::ceil(speed_ * (session_.aStarPhase() ? kExpansionsPerStep : 1.0)))));
     } else {
       std::int64_t units = workBudget();
       while (units > 0 && !session_.finished() && msSince(t0) < kMaxSpeedBudgetMs) {
@@ -164,7 +165,7 @@ void RunControls::drawControls(ItemRects& items) {
     simulation_.drawStatus(session_.playing());
     return;
   }
-  const Color sc = r.status == Status::Reached ? Color{120, 230, 120, 255}
+  const Color sc = r.status == Status::Reached   ? Color{120, 230, 120, 255}
                    : r.status == Status::Running ? Color{230, 230, 230, 255}
                                                  : Color{255, 170, 90, 255};
   ImGui::TextColored(toVec4(sc), "%s%s", std::string(statusName(r.status)).c_str(),
@@ -204,10 +205,10 @@ std::vector<std::string> RunControls::statusLines(const Layout& layout) const {
     std::snprintf(line, sizeof line, "%s  |  %s  |  %s", scenarioLabel(session_.scene().id).c_str(),
                   algorithmEntryLabel(session_.algorithmId()), status.c_str());
   lines.emplace_back(line);
-  if (simulation_.active())
-    lines.push_back(simulation_.statusLine());
+  if (simulation_.active()) lines.push_back(simulation_.statusLine());
   else if (narrow)
-    std::snprintf(line, sizeof line, "length %.1f  |  %d minima  |  %lld exp.", r.length, r.localMinimumCount(), (long long)r.expansions);
+    std::snprintf(line, sizeof line, "length %.1f  |  %d minima  |  %lld exp.", r.length, r.localMinimumCount(),
+                  (long long)r.expansions);
   else
     std::snprintf(line, sizeof line, "length %.1f  |  cost %.1f  |  %d local minima  |  %lld expansions  |  %.2f ms", r.length,
                   r.cost, r.localMinimumCount(), (long long)r.expansions, r.elapsedMs);

@@ -59,8 +59,14 @@ bool pickEndpoints(const OccupancyGrid& grid, Cell& start, Cell& goal) {
       if (label[grid.index(x, y)] != best) continue;
       const double ds = double(x) * x + double(y) * y;
       const double dg = double(w - 1 - x) * (w - 1 - x) + double(h - 1 - y) * (h - 1 - y);
-      if (ds < bestStart) { bestStart = ds; start = Cell{x, y}; }
-      if (dg < bestGoal) { bestGoal = dg; goal = Cell{x, y}; }
+      if (ds < bestStart) {
+        bestStart = ds;
+        start = Cell{x, y};
+      }
+      if (dg < bestGoal) {
+        bestGoal = dg;
+        goal = Cell{x, y};
+      }
     }
   }
   return start != goal;
@@ -73,8 +79,7 @@ Scene sceneFromMap(const std::string& id, OccupancyGrid grid, const std::string&
   s.id = id;
   s.description = description;
   s.grid = std::move(grid);
-  if (!pickEndpoints(s.grid, s.start, s.goal))
-    throw std::runtime_error(id + ": the map has no two connected free cells");
+  if (!pickEndpoints(s.grid, s.start, s.goal)) throw std::runtime_error(id + ": the map has no two connected free cells");
   return s;
 }
 
@@ -144,7 +149,8 @@ CostMap costMapFromRuns(const CostRuns& r, int width, int height) {
   const std::uint64_t cells = costs.cellCount();
   std::uint64_t at = 0;
   for (const auto& [count, raw] : r.runs) {
-    if (count > cells - at) throw std::invalid_argument("permalink: costs run past the map's " + std::to_string(cells) + " cells");
+    if (count > cells - at)
+      throw std::invalid_argument("permalink: costs run past the map's " + std::to_string(cells) + " cells");
     for (std::uint64_t i = at; i < at + count; ++i) {
       if (raw == 0) costs.setWall(std::size_t(i));
       else costs.setCost(std::size_t(i), std::max(CostMap::kMinCost, double(raw) / double(CostMap::kScale)));
@@ -152,7 +158,8 @@ CostMap costMapFromRuns(const CostRuns& r, int width, int height) {
     at += count;
   }
   if (at != cells)
-    throw std::invalid_argument("permalink: costs cover " + std::to_string(at) + " of the map's " + std::to_string(cells) + " cells");
+    throw std::invalid_argument("permalink: costs cover " + std::to_string(at) + " of the map's " + std::to_string(cells) +
+                                " cells");
   return costs;
 }
 
@@ -182,7 +189,8 @@ Scene startupScene(const AppOptions& o, std::vector<std::string>& notices) {
     scene.grid = OccupancyGrid(o.gridDiff->width, o.gridDiff->height);
     try {
       applyGridDiff(scene.grid, *o.gridDiff);
-      if (!pickEndpoints(scene.grid, scene.start, scene.goal)) throw std::invalid_argument("permalink: the map has no two connected free cells");
+      if (!pickEndpoints(scene.grid, scene.start, scene.goal))
+        throw std::invalid_argument("permalink: the map has no two connected free cells");
       loaded = true;
     } catch (const std::exception& e) {
       notices.push_back(std::string(e.what()) + ", showing case2");
@@ -268,10 +276,12 @@ Request resolveRequest(const AppOptions& o, const Scene* current, Algorithm curr
   } else if (o.map) {
     const nlohmann::json& m = *o.map;
     if (m.is_string()) {
-      r.scene = sceneFromMap("custom", io::parseMapFile(m.get<std::string>(), "options.map", pageReadLimits()), "map given to the API");
+      r.scene =
+          sceneFromMap("custom", io::parseMapFile(m.get<std::string>(), "options.map", pageReadLimits()), "map given to the API");
     } else {
       if (!o.start || !o.goal) throw std::invalid_argument("map: a map object needs start and goal");
-      const nlohmann::json sc = {{"name", "custom"}, {"map", m}, {"start", {o.start->x, o.start->y}}, {"goal", {o.goal->x, o.goal->y}}};
+      const nlohmann::json sc = {
+          {"name", "custom"}, {"map", m}, {"start", {o.start->x, o.start->y}}, {"goal", {o.goal->x, o.goal->y}}};
       io::Scenario s = io::parseScenario(sc.dump(), "options", assets::resolver(), pageReadLimits());
       r.scene.id = "custom";
       r.scene.description = "map given to the API";
@@ -295,7 +305,8 @@ Request resolveRequest(const AppOptions& o, const Scene* current, Algorithm curr
   for (const auto& [name, c] : {std::pair<const char*, Cell>{"start", r.scene.start}, {"goal", r.scene.goal}}) {
     const std::string at = std::string(name) + " (" + std::to_string(c.x) + ", " + std::to_string(c.y) + ")";
     if (!g.inBounds(c.x, c.y))
-      throw std::invalid_argument(at + " is outside the " + std::to_string(g.width()) + "x" + std::to_string(g.height()) + " map");
+      throw std::invalid_argument(at + " is outside the " + std::to_string(g.width()) + "x" + std::to_string(g.height()) +
+                                  " map");
     if (g.blocked(c.x, c.y)) throw std::invalid_argument(at + " is on an obstacle");
   }
   r.algorithm = r.sceneChanged ? Algorithm::Hybrid : currentAlgorithm;

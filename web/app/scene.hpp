@@ -15,12 +15,12 @@
 namespace fieldstar::app {
 
 struct Scene {
-  std::string id;           ///< "case2", "map:arena", "custom"
+  std::string id;  ///< "case2", "map:arena", "custom"
   std::string description;
   OccupancyGrid grid;
   Cell start, goal;
   PlannerConfig config = defaultPlannerConfig();
-  int expectedMinMinima = -1;  ///< from the scenario's "expected" block, -1 when not stated
+  int expectedMinMinima = -1;      ///< from the scenario's "expected" block, -1 when not stated
   RobotParams robot;               ///< the scenario's "robot" (the simulation's; defaults for maps)
   std::vector<MovingDisc> moving;  ///< the scenario's "moving" obstacles (simulation_view.hpp)
   /// Terrain costs (fieldstar/costs.hpp; the scenario's "costs", the cost brush, load({costs}));

@@ -220,8 +220,9 @@ void SimulationView::drawControls(ItemRects& items) {
   if (ImGui::Checkbox("Simulate (robot, moving obstacles)", &on)) setActive(on);
   items.track("simulate");
   if (ImGui::IsItemHovered())
-    ImGui::SetTooltip("Drive a robot along the plan among the moving discs, replanning when they get in the way\n"
-                      "(fieldstar simulate). Speed = times real time.");
+    ImGui::SetTooltip(
+        "Drive a robot along the plan among the moving discs, replanning when they get in the way\n"
+        "(fieldstar simulate). Speed = times real time.");
   if (!active_) return;
   if (ImGui::Checkbox("add obstacle", &addTool_)) dragged_ = -1;
   items.track("tool:add-obstacle");
@@ -269,8 +270,7 @@ std::string SimulationView::statusLine() const {
   if (sim_ == nullptr) return "simulation not running";
   char line[160];
   std::snprintf(line, sizeof line, "%s  |  t %.2f s  |  %d replans  |  min clearance %.2f",
-                std::string(simulationStatusName(sim_->status())).c_str(), sim_->time(), sim_->replans(),
-                sim_->minClearance());
+                std::string(simulationStatusName(sim_->status())).c_str(), sim_->time(), sim_->replans(), sim_->minClearance());
   return line;
 }
 
@@ -295,7 +295,8 @@ nlohmann::ordered_json SimulationView::toJson() const {
   j["length"] = s.length();
   j["robot"] = io::pointJson(s.position());
   json discs = json::array();
-  for (const Disc& d : s.discsAt(s.time())) discs.push_back({io::roundTo(d.centre.x(), 4), io::roundTo(d.centre.y(), 4), d.radius});
+  for (const Disc& d : s.discsAt(s.time()))
+    discs.push_back({io::roundTo(d.centre.x(), 4), io::roundTo(d.centre.y(), 4), d.radius});
   j["discs"] = std::move(discs);
   j["plan_points"] = s.plan().size();
   j["planning"] = s.planning();

@@ -48,9 +48,9 @@ void Timeline::draw(ItemRects& items) {
   ImGui::Text("%zu events", events().size());
   ImGui::SameLine();
   if (simulated)
-    ImGui::TextDisabled("(along simulated time; every plan's events and the replans with their reason; a replan's iteration is its tick)");
-  else
-    ImGui::TextDisabled("(iteration = APF steps + A* expansions so far; click an event to centre the view on it)");
+    ImGui::TextDisabled(
+        "(along simulated time; every plan's events and the replans with their reason; a replan's iteration is its tick)");
+  else ImGui::TextDisabled("(iteration = APF steps + A* expansions so far; click an event to centre the view on it)");
   drawStrip(items);
   drawTable(items);
 }
@@ -84,7 +84,8 @@ void Timeline::drawStrip(ItemRects& items) {
   dl->AddRectFilled(p0, ImVec2(p0.x + stripW, p0.y + stripH), IM_COL32(40, 40, 46, 255), 3.0f);
   float progress = 0.0f;
   const double total = stripTotal(progress);
-  dl->AddRectFilled(ImVec2(p0.x, p0.y + stripH - 4), ImVec2(p0.x + stripW * progress, p0.y + stripH), IM_COL32(120, 120, 140, 255));
+  dl->AddRectFilled(ImVec2(p0.x, p0.y + stripH - 4), ImVec2(p0.x + stripW * progress, p0.y + stripH),
+                    IM_COL32(120, 120, 140, 255));
   if (replayIteration_ >= 0) {  // the replay's cursor
     const float x = p0.x + 4.0f + (stripW - 8.0f) * float(double(replayIteration_) / total);
     dl->AddTriangleFilled(ImVec2(x - 5, p0.y), ImVec2(x + 5, p0.y), ImVec2(x, p0.y + 7), IM_COL32(255, 255, 255, 255));
@@ -105,7 +106,8 @@ void Timeline::drawStrip(ItemRects& items) {
   }
   if (hovered >= 0) {
     const Event& e = events[std::size_t(hovered)];
-    ImGui::SetTooltip("#%d %s at (%.1f, %.1f), iteration %lld", hovered, eventLabel(e).c_str(), e.at.x(), e.at.y(), (long long)e.iteration);
+    ImGui::SetTooltip("#%d %s at (%.1f, %.1f), iteration %lld", hovered, eventLabel(e).c_str(), e.at.x(), e.at.y(),
+                      (long long)e.iteration);
     if (stripClicked) select(hovered);
   }
 }
@@ -115,9 +117,9 @@ void Timeline::drawTable(ItemRects& items) {
   // Narrower than the columns need (a phone): every column keeps its width and the table scrolls
   // sideways, the row number staying in view.
   const bool narrow = ImGui::GetContentRegionAvail().x < kTableMinWidth;
-  const ImGuiTableFlags tf = ImGuiTableFlags_ScrollY | ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV |
-                             ImGuiTableFlags_Resizable |
-                             (narrow ? ImGuiTableFlags_ScrollX | ImGuiTableFlags_SizingFixedFit : ImGuiTableFlags_SizingStretchProp);
+  const ImGuiTableFlags tf =
+      ImGuiTableFlags_ScrollY | ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_Resizable |
+      (narrow ? ImGuiTableFlags_ScrollX | ImGuiTableFlags_SizingFixedFit : ImGuiTableFlags_SizingStretchProp);
   const ImGuiTableColumnFlags stretch = narrow ? ImGuiTableColumnFlags_WidthFixed : ImGuiTableColumnFlags_None;
   if (!ImGui::BeginTable("events", 7, tf, ImVec2(0, ImGui::GetContentRegionAvail().y))) return;
   ImGui::TableSetupScrollFreeze(1, 1);

@@ -12,7 +12,7 @@
 namespace fieldstar::assets {
 
 struct Asset {
-  std::string_view path;     ///< relative to assets/, e.g. "maps/arena.map", "scenarios/case1.json"
+  std::string_view path;  ///< relative to assets/, e.g. "maps/arena.map", "scenarios/case1.json"
   std::string_view content;
 };
 

@@ -49,8 +49,8 @@ class ApfPlannerBase : public Planner {
   const Vec2& current() const { return result_.path.back(); }
 
  protected:
-  ApfPlannerBase(const OccupancyGrid& grid, const DistanceField& distance, const FieldParams& field,
-                 const ApfParams& apf, Algorithm tag);
+  ApfPlannerBase(const OccupancyGrid& grid, const DistanceField& distance, const FieldParams& field, const ApfParams& apf,
+                 Algorithm tag);
   void start(const Query& query) override;
   /// Runs advancePoint() up to `budget` times, checking the termination condition now and then.
   void advance(std::int64_t budget) override;
@@ -86,8 +86,7 @@ class ApfPlannerBase : public Planner {
 
 class TraditionalApfPlanner : public ApfPlannerBase {
  public:
-  TraditionalApfPlanner(const OccupancyGrid& grid, const DistanceField& distance,
-                        const FieldParams& field = defaultFieldParams(),
+  TraditionalApfPlanner(const OccupancyGrid& grid, const DistanceField& distance, const FieldParams& field = defaultFieldParams(),
                         const ApfParams& apf = defaultApfParams());
 
  protected:
@@ -96,10 +95,8 @@ class TraditionalApfPlanner : public ApfPlannerBase {
 
 class ModifiedApfPlanner : public ApfPlannerBase {
  public:
-  ModifiedApfPlanner(const OccupancyGrid& grid, const DistanceField& distance,
-                     const FieldParams& field = defaultFieldParams(),
-                     const ApfParams& apf = defaultApfParams(),
-                     const ModifiedApfParams& modified = defaultModifiedApfParams());
+  ModifiedApfPlanner(const OccupancyGrid& grid, const DistanceField& distance, const FieldParams& field = defaultFieldParams(),
+                     const ApfParams& apf = defaultApfParams(), const ModifiedApfParams& modified = defaultModifiedApfParams());
   /// After LocalMinimum: where it is (the last path point).
   Vec2 localMinimum() const { return result_.path.back(); }
   /// True when the steps are long: max-step above step, and no cost term in the field (a long

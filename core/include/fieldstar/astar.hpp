@@ -212,7 +212,7 @@ class GridSearch {
   AStarParams params_;
   SearchKind kind_ = SearchKind::AStar;
   bool found_ = false;
-  std::uint64_t lastF_ = 0;  ///< [cost units]
+  std::uint64_t lastF_ = 0;   ///< [cost units]
   std::uint64_t startH_ = 0;  ///< the heuristic at the start [cost units]
   std::int64_t expansions_ = 0;
   std::int64_t losChecks_ = 0;
@@ -223,8 +223,7 @@ class GridSearch {
 class AStarPlanner : public Planner {
  public:
   /// With a workspace (a World's; it must outlive the planner) the search borrows its arrays.
-  AStarPlanner(const OccupancyGrid& grid, const AStarParams& params = defaultAStarParams(),
-               SearchWorkspace* workspace = nullptr);
+  AStarPlanner(const OccupancyGrid& grid, const AStarParams& params = defaultAStarParams(), SearchWorkspace* workspace = nullptr);
   const GridSearch& search() const { return search_; }
   const AStarParams& params() const { return params_; }
   bool inSearchPhase() const override { return true; }
@@ -235,8 +234,7 @@ class AStarPlanner : public Planner {
   }
 
  protected:
-  AStarPlanner(const OccupancyGrid& grid, const AStarParams& params, Algorithm tag, SearchKind kind,
-               SearchWorkspace* workspace);
+  AStarPlanner(const OccupancyGrid& grid, const AStarParams& params, Algorithm tag, SearchKind kind, SearchWorkspace* workspace);
   void start(const Query& query) override;
   void advance(std::int64_t budget) override;
 

@@ -26,8 +26,7 @@ namespace fieldstar {
 /// Distance from p to the nearest blocked cell or the map's edge, exactly; 0 when p is in a blocked
 /// cell or outside the map. Scans no further than `limit`: the result is min(true value, limit)
 /// [cells].
-double pointClearance(const OccupancyGrid& grid, const Vec2& p,
-                      double limit = std::numeric_limits<double>::infinity());
+double pointClearance(const OccupancyGrid& grid, const Vec2& p, double limit = std::numeric_limits<double>::infinity());
 /// The same for every point of the segment a-b (the smallest distance over it) [cells].
 double segmentClearance(const OccupancyGrid& grid, const Vec2& a, const Vec2& b,
                         double limit = std::numeric_limits<double>::infinity());

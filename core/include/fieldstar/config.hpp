@@ -33,14 +33,14 @@ enum class Heuristic : std::uint8_t { Manhattan, Octile, Euclidean };
 std::string_view heuristicName(Heuristic h);
 
 struct AStarParams {
-  int connectivity = 8;                    ///< 4 or 8
+  int connectivity = 8;  ///< 4 or 8
   Heuristic heuristic = Heuristic::Octile;
-  double heuristicWeight = 1.0;            ///< >1 gives weighted A* (not optimal) [1]
+  double heuristicWeight = 1.0;              ///< >1 gives weighted A* (not optimal) [1]
   std::int64_t maxExpansions = 100'000'000;  ///< iteration bound [expansions]
 };
 
 struct ApfParams {
-  double stepLength = 1.0;             ///< length of one descent step [cells]
+  double stepLength = 1.0;  ///< length of one descent step [cells]
   /// Modified APF: a step may be as long as the distance field proves the disc around the point
   /// free, up to this (sphere tracing, docs/algorithm.md "long steps"); at or below stepLength
   /// every step is stepLength long, as in the paper (paper mode), and so it is on a field with a

@@ -25,8 +25,8 @@ class DistanceField;
 /// costs that way. raw 0 (and cost 0) marks a wall (grey 0).
 class CostMap {
  public:
-  static constexpr std::uint32_t kScale = 256;  ///< raw units per unit of cost
-  static constexpr double kMinCost = 1.0;       ///< the cost of open ground (white)
+  static constexpr std::uint32_t kScale = 256;          ///< raw units per unit of cost
+  static constexpr double kMinCost = 1.0;               ///< the cost of open ground (white)
   static constexpr double kMaxCost = 65535.0 / kScale;  ///< the largest cost (about 256; raw fits 16 bits)
 
   CostMap() = default;
@@ -97,8 +97,8 @@ double inflationCost(double d, const CostParams& params, double robotRadius);
 /// The cost layer the searches use: the larger of the terrain cost (nullptr: 1 everywhere) and
 /// the inflation cost from `distance` (rho: cell centre to obstacle surface). Cells blocked in
 /// `grid` keep raw 0. Throws std::invalid_argument when the sizes differ.
-CostMap combineCosts(const CostMap* terrain, const OccupancyGrid& grid, const DistanceField* distance,
-                     const CostParams& params, double robotRadius);
+CostMap combineCosts(const CostMap* terrain, const OccupancyGrid& grid, const DistanceField* distance, const CostParams& params,
+                     double robotRadius);
 
 /// Marks every wall of `costs` blocked in `grid` (same size, else std::invalid_argument).
 void blockWalls(OccupancyGrid& grid, const CostMap& costs);

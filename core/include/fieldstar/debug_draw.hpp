@@ -29,7 +29,7 @@ constexpr Color footprint{60, 140, 255, 45};     // faint blue: the robot disc s
 constexpr Color start{0, 170, 0, 255};
 constexpr Color goal{200, 0, 160, 255};
 constexpr Color obstacle{40, 40, 40, 255};
-constexpr Color terrain{140, 90, 40, 255};       // brown: terrain dearer than 1 (colormap.hpp tint)
+constexpr Color terrain{140, 90, 40, 255};  // brown: terrain dearer than 1 (colormap.hpp tint)
 }  // namespace palette
 
 /// Colour of a path segment by the algorithm that made it.

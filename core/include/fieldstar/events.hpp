@@ -49,9 +49,9 @@ struct Event {
   Vec2 to = Vec2::Zero();                ///< meaning depends on the type (eventInfo(type).toMeaning)
 
   // `value` read as what it is for the types that carry one of these.
-  Status status() const { return Status(int(value)); }                      ///< Finished
-  ReplanReason replanReason() const { return ReplanReason(int(value)); }    ///< Replan
-  int index() const { return int(value); }  ///< SegmentJoined: first path index; BorderPoint, BorderRejected: route index
+  Status status() const { return Status(int(value)); }                    ///< Finished
+  ReplanReason replanReason() const { return ReplanReason(int(value)); }  ///< Replan
+  int index() const { return int(value); }        ///< SegmentJoined: first path index; BorderPoint, BorderRejected: route index
   bool allTheWay() const { return value > 0.5; }  ///< HandoffToAStar: the A* goes on to the goal, not to a border
 };
 
@@ -69,9 +69,9 @@ enum class EventValue : std::uint8_t {
 /// the demo's timeline and the documentation. Every EventType has exactly one row.
 struct EventInfo {
   EventType type;
-  std::string_view name;          ///< the CLI JSON "type" (eventName)
-  std::string_view label;         ///< for people (the demo's timeline)
-  bool major;                     ///< a turn of the run: a tall tick on the timeline's strip
+  std::string_view name;   ///< the CLI JSON "type" (eventName)
+  std::string_view label;  ///< for people (the demo's timeline)
+  bool major;              ///< a turn of the run: a tall tick on the timeline's strip
   EventValue valueKind;
   std::string_view valueMeaning;  ///< what `value` is, with its unit; empty when unused
   std::string_view valueKey;      ///< the JSON key of value's readable copy; empty: none

@@ -31,9 +31,8 @@ class FusionPlanner : public Planner {
   /// the disc clear and reaches more than on the whole-cell one; it must outlive the planner).
   /// With a workspace (a World's; it must outlive the planner) the searches and the basin labels
   /// borrow their arrays from it.
-  FusionPlanner(const OccupancyGrid& grid, const DistanceField& distance,
-                const PlannerConfig& config = defaultPlannerConfig(), const OccupancyGrid* hedgeGrid = nullptr,
-                SearchWorkspace* workspace = nullptr);
+  FusionPlanner(const OccupancyGrid& grid, const DistanceField& distance, const PlannerConfig& config = defaultPlannerConfig(),
+                const OccupancyGrid* hedgeGrid = nullptr, SearchWorkspace* workspace = nullptr);
   void debugDraw(DebugDraw& draw) const override;
 
   /// Hedge: robust mode lets the A* from the start finish (after a minimum met twice or the
@@ -175,7 +174,7 @@ class FusionPlanner : public Planner {
   int handoffs_ = 0;
   Search search_ = Search::Escape;
   const OccupancyGrid* hedgeGrid_;  // the grid the hedge searches (grid_ unless given)
-  GridSearch hedge_;  // robust: A* from the start, advanced by the escapes
+  GridSearch hedge_;                // robust: A* from the start, advanced by the escapes
   // The graph (with bits) of the field parts' grid: the shortening's lines of sight and clearance.
   SearchGraph* shortenGraph_ = nullptr;
   std::unique_ptr<SearchGraph> ownShortenGraph_;
@@ -185,7 +184,7 @@ class FusionPlanner : public Planner {
   double certifyMeasure_ = 0.0;
   double measureOf(const std::vector<Vec2>& path) const;
   bool hedgeWon_ = false;
-  std::int64_t escapeExpansions_ = 0;  // all escape and to-goal expansions of the run
+  std::int64_t escapeExpansions_ = 0;       // all escape and to-goal expansions of the run
   std::vector<std::uint32_t> escapeBasin_;  // see escapeBasin()
   std::vector<Vec2> rawPath_;               // see rawPath()
   std::int64_t doneIterations_ = 0;

@@ -24,11 +24,9 @@ int directionScore(const Vec2& fieldDirection, const Vec2& goalDirection);
 class ModifiedAStarPlanner : public Planner {
  public:
   /// The field (with the query goal) supplies the force directions of the border test.
-  ModifiedAStarPlanner(const OccupancyGrid& grid, const DistanceField& distance,
-                       const FieldParams& field = defaultFieldParams(),
+  ModifiedAStarPlanner(const OccupancyGrid& grid, const DistanceField& distance, const FieldParams& field = defaultFieldParams(),
                        const AStarParams& astar = defaultAStarParams(),
-                       const ModifiedAStarParams& params = defaultModifiedAStarParams(),
-                       SearchWorkspace* workspace = nullptr);
+                       const ModifiedAStarParams& params = defaultModifiedAStarParams(), SearchWorkspace* workspace = nullptr);
   void setFieldParams(const FieldParams& field) { fieldParams_ = field; }
   bool inSearchPhase() const override { return true; }
   /// The search parameters for the next reset() (the robust escape searches greedier than A*).

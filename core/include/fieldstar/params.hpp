@@ -23,7 +23,18 @@ enum class ParameterKind : std::uint8_t {
 std::string_view parameterKindName(ParameterKind kind);
 
 /// Which definition struct of PlannerConfig a parameter lives in.
-enum class ParameterGroup : std::uint8_t { Fusion, AStar, Field, Apf, ModifiedApf, ModifiedAStar, Footprint, Costs, Shorten, Prediction };
+enum class ParameterGroup : std::uint8_t {
+  Fusion,
+  AStar,
+  Field,
+  Apf,
+  ModifiedApf,
+  ModifiedAStar,
+  Footprint,
+  Costs,
+  Shorten,
+  Prediction
+};
 
 struct ParameterInfo {
   std::string_view name;         ///< "attractive-gain": CLI flag; JSON and URL keys may use '_' for '-'

@@ -21,8 +21,8 @@ struct PathCheck {
 /// A path is valid when it is not empty, starts at `start` and ends at `goal` (within
 /// `tolerance` cells), every point is in a free cell and every segment between consecutive
 /// points touches no blocked cell (OccupancyGrid::segmentIsFree).
-PathCheck validatePath(const OccupancyGrid& grid, const std::vector<Vec2>& path, const Vec2& start,
-                       const Vec2& goal, double tolerance = 1e-6);
+PathCheck validatePath(const OccupancyGrid& grid, const std::vector<Vec2>& path, const Vec2& start, const Vec2& goal,
+                       double tolerance = 1e-6);
 
 /// Removes detours from a collision-free path with line-of-sight shortcuts (greedy string
 /// pulling): from each kept point, the farthest later point it sees is kept next. A shortcut is

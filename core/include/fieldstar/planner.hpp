@@ -36,16 +36,16 @@ struct Segment {
 struct PlanResult {
   Algorithm algorithm = Algorithm::AStar;
   Status status = Status::Running;
-  std::vector<Vec2> path;          ///< sub-cell points, start first [cells]
-  std::vector<Segment> segments;   ///< cover the path; consecutive segments share their joint
-  double length = 0.0;             ///< Euclidean length of `path` [cells]
-  double rawLength = 0.0;          ///< length before the hybrid's shortening (= length otherwise) [cells]
-  double cost = 0.0;               ///< pathCost of `path` under the planner's costs (= length without) [cost x cells]
-  std::int64_t iterations = 0;     ///< APF steps (all phases, for the hybrid)
-  std::int64_t expansions = 0;     ///< A* / Theta* node expansions (all phases)
-  double elapsedMs = 0.0;          ///< time spent inside plan()/step() [ms]
-  std::vector<Event> events;       ///< the low-volume events, in order
-  std::string message;             ///< why it stopped, for people
+  std::vector<Vec2> path;         ///< sub-cell points, start first [cells]
+  std::vector<Segment> segments;  ///< cover the path; consecutive segments share their joint
+  double length = 0.0;            ///< Euclidean length of `path` [cells]
+  double rawLength = 0.0;         ///< length before the hybrid's shortening (= length otherwise) [cells]
+  double cost = 0.0;              ///< pathCost of `path` under the planner's costs (= length without) [cost x cells]
+  std::int64_t iterations = 0;    ///< APF steps (all phases, for the hybrid)
+  std::int64_t expansions = 0;    ///< A* / Theta* node expansions (all phases)
+  double elapsedMs = 0.0;         ///< time spent inside plan()/step() [ms]
+  std::vector<Event> events;      ///< the low-volume events, in order
+  std::string message;            ///< why it stopped, for people
 
   int localMinimumCount() const;
   int countEvents(EventType t) const;

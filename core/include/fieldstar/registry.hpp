@@ -21,11 +21,11 @@ class World;
 
 /// What a planner adds to the memory estimate (fieldstar/memory.hpp, docs/robustness.md).
 struct PlannerMemory {
-  bool field = false;                 ///< needs the distance field (4 bytes per cell)
-  double searches = 0.0;              ///< grid searches per run (GridSearch records per cell each)
-  double extraBytesPerCell = 0.0;     ///< other per-cell arrays (the hybrid's basin labels) [bytes]
-  double bytesPerRoutePoint = 0.0;    ///< kept per route point (cells and points) [bytes]
-  double historyBytesPerStep = 0.0;   ///< APF history per step at the iteration bound [bytes]
+  bool field = false;                ///< needs the distance field (4 bytes per cell)
+  double searches = 0.0;             ///< grid searches per run (GridSearch records per cell each)
+  double extraBytesPerCell = 0.0;    ///< other per-cell arrays (the hybrid's basin labels) [bytes]
+  double bytesPerRoutePoint = 0.0;   ///< kept per route point (cells and points) [bytes]
+  double historyBytesPerStep = 0.0;  ///< APF history per step at the iteration bound [bytes]
   /// Runs whose history is kept: this many, plus one per allowed handoff when historyPerHandoff.
   double historyRuns = 1.0;
   bool historyPerHandoff = false;
@@ -37,13 +37,13 @@ using PlannerFactory = std::unique_ptr<Planner> (*)(const World& world, const Pl
 
 struct PlannerInfo {
   Algorithm algorithm;
-  std::string_view id;           ///< the --algo name and the results' "algo": "astar", ...
-  std::string_view label;        ///< for people: "A*", "Theta*", "APF", ...
-  std::string_view segment;      ///< the segments' "algo" (segmentName)
-  Color color;                   ///< its path segments' colour (colorFor)
-  bool searches = false;         ///< a grid search: node expansions are its work units
-  bool hasPhases = false;        ///< switches between phases (Planner::hasPhases)
-  bool listed = true;            ///< offered to users (help texts, the demo's picker, the compare run)
+  std::string_view id;       ///< the --algo name and the results' "algo": "astar", ...
+  std::string_view label;    ///< for people: "A*", "Theta*", "APF", ...
+  std::string_view segment;  ///< the segments' "algo" (segmentName)
+  Color color;               ///< its path segments' colour (colorFor)
+  bool searches = false;     ///< a grid search: node expansions are its work units
+  bool hasPhases = false;    ///< switches between phases (Planner::hasPhases)
+  bool listed = true;        ///< offered to users (help texts, the demo's picker, the compare run)
   PlannerMemory memory;
   PlannerFactory make = nullptr;
 };

@@ -106,10 +106,10 @@ struct TrajectoryPoint {
 /// What the plans of a run cost: the first plan, or the replans together.
 struct PlanCost {
   int plans = 0;
-  double ms = 0.0;                ///< planner time [ms]
-  std::int64_t expansions = 0;    ///< node expansions
-  std::int64_t iterations = 0;    ///< APF steps
-  int repaired = 0;               ///< plans that repaired the last search (D* Lite) instead of starting over
+  double ms = 0.0;              ///< planner time [ms]
+  std::int64_t expansions = 0;  ///< node expansions
+  std::int64_t iterations = 0;  ///< APF steps
+  int repaired = 0;             ///< plans that repaired the last search (D* Lite) instead of starting over
   /// With SimulationParams::compareFullPlans: what fresh A* searches on the same grids from the
   /// same points cost (0 without, or for planners that do not repair).
   std::int64_t fullExpansions = 0;
@@ -120,9 +120,8 @@ class Simulation {
  public:
   /// Throws std::invalid_argument for a bad robot, disc or parameter (naming it) and
   /// MemoryLimitError as makePlanner does. `start` and `goal` are points of the map.
-  Simulation(OccupancyGrid grid, const Vec2& start, const Vec2& goal, const RobotParams& robot,
-             std::vector<MovingDisc> moving, Algorithm algorithm, const PlannerConfig& config,
-             const SimulationParams& params = {});
+  Simulation(OccupancyGrid grid, const Vec2& start, const Vec2& goal, const RobotParams& robot, std::vector<MovingDisc> moving,
+             Algorithm algorithm, const PlannerConfig& config, const SimulationParams& params = {});
   Simulation(const Simulation&) = delete;
   Simulation& operator=(const Simulation&) = delete;
 
@@ -272,7 +271,7 @@ class Simulation {
   PlannerConfig config_;
   SimulationParams params_;
   std::unique_ptr<Planner> planner_;
-  std::unique_ptr<Planner> throughPlanner_;  // D* Lite on the static grid for planThrough (A* only)
+  std::unique_ptr<Planner> throughPlanner_;                 // D* Lite on the static grid for planThrough (A* only)
   std::unique_ptr<AStarPlanner> fullStamped_, fullStatic_;  // compareFullPlans' fresh searches
   EventSink* sink_ = nullptr;
 
@@ -285,9 +284,9 @@ class Simulation {
   bool discsEdited_ = false;
   bool staticallyReachable_ = true;
   std::vector<Vec2> plan_;
-  std::size_t planIndex_ = 0;      // the robot is on plan_[planIndex_] -> plan_[planIndex_ + 1]
+  std::size_t planIndex_ = 0;  // the robot is on plan_[planIndex_] -> plan_[planIndex_ + 1]
   bool planReachesGoal_ = false;
-  double nextRetry_ = 0.0;         // no replan after a failed one before this time [s]
+  double nextRetry_ = 0.0;  // no replan after a failed one before this time [s]
   // The tick in progress: its length, whether it is the last, and whether it waits for its plan.
   double tickDt_ = 0.0;
   bool lastTick_ = false;

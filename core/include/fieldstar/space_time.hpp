@@ -26,12 +26,12 @@
 namespace fieldstar {
 
 struct SpaceTimeParams {
-  double dt = 0.05;            ///< tick [s]
-  double speed = 4.0;          ///< the robot's speed [cells/s]
-  double robotRadius = 0.5;    ///< [cells]
-  double clearance = 0.5;      ///< kept from every disc where a trajectory can [cells]
-  std::int64_t startTick = 0;  ///< the query's start is at time startTick * dt
-  std::int64_t endTick = 1200;  ///< the goal is reached by this tick or not at all
+  double dt = 0.05;                                  ///< tick [s]
+  double speed = 4.0;                                ///< the robot's speed [cells/s]
+  double robotRadius = 0.5;                          ///< [cells]
+  double clearance = 0.5;                            ///< kept from every disc where a trajectory can [cells]
+  std::int64_t startTick = 0;                        ///< the query's start is at time startTick * dt
+  std::int64_t endTick = 1200;                       ///< the goal is reached by this tick or not at all
   std::uint64_t maxStates = std::uint64_t(1) << 28;  ///< cells x ticks the search may allocate [bytes]
 };
 

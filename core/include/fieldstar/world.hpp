@@ -33,9 +33,9 @@ class World {
   void setFieldParams(const FieldParams& field);
   /// Moving obstacles where they are now (Simulation): the field repels from `discs` analytically
   /// (DistanceField::setDiscs, no rebuild) and planningGrid() marks every cell whose centre lies
-  /// within a disc's radius + `inflation` (of its swept segment, Disc::sweep) as blocked, except the `keepFree` cells (a query's start
-  /// and goal stay valid). grid() stays the static map. Planners made after the first call search
-  /// planningGrid(); each call edits it in place (its revision moves on, so searches refresh).
+  /// within a disc's radius + `inflation` (of its swept segment, Disc::sweep) as blocked, except the `keepFree` cells (a query's
+  /// start and goal stay valid). grid() stays the static map. Planners made after the first call search planningGrid(); each call
+  /// edits it in place (its revision moves on, so searches refresh).
   void setDynamicObstacles(std::vector<Disc> discs, double inflation, const std::vector<Cell>& keepFree);
   const std::vector<Disc>& dynamicObstacles() const { return discs_; }
   /// The grid the planners search: grid() plus the stamped discs once setDynamicObstacles was called.

@@ -45,7 +45,8 @@ std::uint32_t bigEndian32(const unsigned char* p) {
 std::uint64_t pngRawBytes(std::uint64_t w, std::uint64_t h, std::uint64_t bitsPerPixel, bool interlaced) {
   auto rows = [&](std::uint64_t pw, std::uint64_t ph) { return pw == 0 || ph == 0 ? 0 : ph * (1 + (pw * bitsPerPixel + 7) / 8); };
   if (!interlaced) return rows(w, h);
-  static const int kAdam7[7][4] = {{0, 0, 8, 8}, {4, 0, 8, 8}, {0, 4, 4, 8}, {2, 0, 4, 4}, {0, 2, 2, 4}, {1, 0, 2, 2}, {0, 1, 1, 2}};
+  static const int kAdam7[7][4] = {{0, 0, 8, 8}, {4, 0, 8, 8}, {0, 4, 4, 8}, {2, 0, 4, 4},
+                                   {0, 2, 2, 4}, {1, 0, 2, 2}, {0, 1, 1, 2}};
   std::uint64_t total = 0;
   for (const auto& pass : kAdam7) {
     const std::uint64_t x0 = std::uint64_t(pass[0]), y0 = std::uint64_t(pass[1]), dx = std::uint64_t(pass[2]),
@@ -75,9 +76,9 @@ void checkPngStructure(std::string_view bytes, const std::string& source, const 
     const std::uint32_t length = bigEndian32(data + at);
     const std::string type(reinterpret_cast<const char*>(data + at + 4), 4);
     if (length > std::uint32_t(std::numeric_limits<std::int32_t>::max()) || std::uint64_t(length) + 12 > n - at) {
-      throw ReadError(source, 0, "PNG chunk " + detail::quote(type) + " at byte " + std::to_string(at) + " claims " +
-                                     std::to_string(length) + " bytes, but only " + std::to_string(n - at - 12) +
-                                     " follow");
+      throw ReadError(source, 0,
+                      "PNG chunk " + detail::quote(type) + " at byte " + std::to_string(at) + " claims " +
+                          std::to_string(length) + " bytes, but only " + std::to_string(n - at - 12) + " follow");
     }
     const unsigned char* body = data + at + 8;
     if (type == "IHDR" && length >= 13) {
@@ -86,8 +87,9 @@ void checkPngStructure(std::string_view bytes, const std::string& source, const 
       const unsigned channels = colour == 2 ? 3 : colour == 4 ? 2 : colour == 6 ? 4 : 1;
       if (w > std::uint64_t(std::min<long long>(limits.maxDimension, std::numeric_limits<int>::max())) ||
           h > std::uint64_t(std::min<long long>(limits.maxDimension, std::numeric_limits<int>::max()))) {
-        throw ReadError(source, 0, "PNG size " + std::to_string(w) + "x" + std::to_string(h) +
-                                       " exceeds the limit of " + std::to_string(limits.maxDimension));
+        throw ReadError(source, 0,
+                        "PNG size " + std::to_string(w) + "x" + std::to_string(h) + " exceeds the limit of " +
+                            std::to_string(limits.maxDimension));
       }
       if (const std::string problem = detail::gridSizeProblem(limits, int(w), int(h), "image"); !problem.empty())
         throw ReadError(source, 0, problem);
@@ -112,8 +114,8 @@ void checkPngStructure(std::string_view bytes, const std::string& source, const 
   const char* reason = got < 0 ? stbi_failure_reason() : nullptr;
   const bool overflowed = reason != nullptr && std::strcmp(reason, "output buffer limit") == 0;
   if (overflowed || got > std::int64_t(raw)) {
-    throw ReadError(source, 0, "PNG image data inflates to more than the " + std::to_string(raw) +
-                                   " bytes its header's size needs");
+    throw ReadError(source, 0,
+                    "PNG image data inflates to more than the " + std::to_string(raw) + " bytes its header's size needs");
   }
   // Other inflate errors are stb's to report, with its own message.
 }
@@ -137,13 +139,13 @@ GreyImage parsePngGrey(std::string_view bytes, const std::string& source, const 
   checkPngStructure(bytes, source, limits);
   // The header first: the limits are checked before stb allocates the pixels.
   clearStbReason();
-  if (!stbi_info_from_memory(data, size, &w, &h, &channels))
-    throw ReadError(source, 0, "bad PNG header: " + stbReason());
+  if (!stbi_info_from_memory(data, size, &w, &h, &channels)) throw ReadError(source, 0, "bad PNG header: " + stbReason());
   if (const std::string problem = detail::gridSizeProblem(limits, w, h, "image"); !problem.empty())
     throw ReadError(source, 0, problem);
   if (w > limits.maxDimension || h > limits.maxDimension)
-    throw ReadError(source, 0, "PNG size " + std::to_string(w) + "x" + std::to_string(h) + " exceeds the limit of " +
-                                   std::to_string(limits.maxDimension));
+    throw ReadError(source, 0,
+                    "PNG size " + std::to_string(w) + "x" + std::to_string(h) + " exceeds the limit of " +
+                        std::to_string(limits.maxDimension));
   const bool deep = stbi_is_16_bit_from_memory(data, size) != 0;
   clearStbReason();
   GreyImage image;

@@ -31,8 +31,8 @@ std::string readFile(const std::string& path, std::size_t maxBytes) {
   if (S_ISDIR(st.st_mode)) throw ReadError(path, 0, "is a directory");
   if (!S_ISREG(st.st_mode)) throw ReadError(path, 0, "is not a regular file");
   if (st.st_size < 0 || std::uint64_t(st.st_size) > maxBytes)
-    throw ReadError(path, 0, "file of " + std::to_string(st.st_size) + " bytes exceeds the limit of " +
-                                 std::to_string(maxBytes) + " bytes");
+    throw ReadError(
+        path, 0, "file of " + std::to_string(st.st_size) + " bytes exceeds the limit of " + std::to_string(maxBytes) + " bytes");
   // Read what fstat announced (a file that grows meanwhile is cut there, one that shrinks ends early).
   std::string data(std::size_t(st.st_size), '\0');
   std::size_t got = 0;
@@ -57,11 +57,12 @@ Scenario loadScenarioFile(const std::string& path, const ReadLimits& limits) {
   const std::string folder = slash == std::string::npos ? std::string() : path.substr(0, slash + 1);
   // A map file that cannot be read throws its own ReadError ("maps/x.map: is a directory"),
   // which parseScenario reports under the scenario's name.
-  return parseScenario(text, path,
-                       [&](const std::string& rel) -> std::optional<std::string> {
-                         return readFile(rel.empty() || rel[0] == '/' ? rel : folder + rel, limits.maxFileBytes);
-                       },
-                       limits);
+  return parseScenario(
+      text, path,
+      [&](const std::string& rel) -> std::optional<std::string> {
+        return readFile(rel.empty() || rel[0] == '/' ? rel : folder + rel, limits.maxFileBytes);
+      },
+      limits);
 }
 
 }  // namespace fieldstar::io

@@ -13,14 +13,13 @@ using detail::parseInteger;
 using detail::quote;
 
 namespace {
-long dimension(std::string_view value, const char* what, const std::string& source, long line,
-               const ReadLimits& limits) {
+long dimension(std::string_view value, const char* what, const std::string& source, long line, const ReadLimits& limits) {
   const auto v = parseInteger(value);
   if (!v) throw ReadError(source, line, std::string(what) + " " + quote(value) + " is not a number");
   if (*v <= 0) throw ReadError(source, line, std::string(what) + " " + quote(value) + " must be positive");
   if (*v > limits.maxDimension)
-    throw ReadError(source, line, std::string(what) + " " + quote(value) + " exceeds the limit of " +
-                                      std::to_string(limits.maxDimension));
+    throw ReadError(source, line,
+                    std::string(what) + " " + quote(value) + " exceeds the limit of " + std::to_string(limits.maxDimension));
   return long(*v);
 }
 }  // namespace
@@ -64,15 +63,21 @@ OccupancyGrid parseMovingAiMap(std::string_view text, const std::string& source,
     lines.next(line);
     const long lineNo = lines.number();
     if (long(line.size()) != width)
-      throw ReadError(source, lineNo, "row " + std::to_string(y) + " has " + std::to_string(line.size()) +
-                                          " characters, width is " + std::to_string(width));
+      throw ReadError(
+          source, lineNo,
+          "row " + std::to_string(y) + " has " + std::to_string(line.size()) + " characters, width is " + std::to_string(width));
     for (long x = 0; x < width; ++x) {
       switch (line[std::size_t(x)]) {
-        case '.': case 'G': case 'S': break;
-        case '@': case 'O': case 'T': case 'W': grid.setBlocked(int(x), int(y)); break;
+        case '.':
+        case 'G':
+        case 'S': break;
+        case '@':
+        case 'O':
+        case 'T':
+        case 'W': grid.setBlocked(int(x), int(y)); break;
         default:
-          throw ReadError(source, lineNo, "unknown terrain " + quote(line.substr(std::size_t(x), 1)) + " at column " +
-                                              std::to_string(x + 1));
+          throw ReadError(source, lineNo,
+                          "unknown terrain " + quote(line.substr(std::size_t(x), 1)) + " at column " + std::to_string(x + 1));
       }
     }
   }
@@ -109,8 +114,8 @@ std::vector<ScenQuery> parseMovingAiScen(std::string_view text, const std::strin
     for (int k = 0; k < 7; ++k) {
       const auto v = parseInteger(f[std::size_t(intFields[k])]);
       if (!v || *v < 0 || *v > (1LL << 31) - 1)
-        throw ReadError(source, lineNo, std::string(names[k]) + " " + quote(f[std::size_t(intFields[k])]) +
-                                            " is not a non-negative integer");
+        throw ReadError(source, lineNo,
+                        std::string(names[k]) + " " + quote(f[std::size_t(intFields[k])]) + " is not a non-negative integer");
       ints[k] = *v;
     }
     q.bucket = int(ints[0]);
@@ -130,7 +135,8 @@ std::vector<ScenQuery> parseMovingAiScen(std::string_view text, const std::strin
 }
 
 std::string formatMovingAiMap(const OccupancyGrid& grid) {
-  std::string out = "type octile\nheight " + std::to_string(grid.height()) + "\nwidth " + std::to_string(grid.width()) + "\nmap\n";
+  std::string out =
+      "type octile\nheight " + std::to_string(grid.height()) + "\nwidth " + std::to_string(grid.width()) + "\nmap\n";
   out.reserve(out.size() + grid.cellCount() + std::size_t(grid.height()));
   for (int y = 0; y < grid.height(); ++y) {
     for (int x = 0; x < grid.width(); ++x) out += grid.blocked(x, y) ? '@' : '.';

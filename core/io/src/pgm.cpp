@@ -26,8 +26,8 @@ struct Tokens {
       break;
     }
     const std::size_t start = pos;
-    while (pos < data.size() && !(data[pos] == ' ' || data[pos] == '\t' || data[pos] == '\r' || data[pos] == '\n' ||
-                                  data[pos] == '#'))
+    while (pos < data.size() &&
+           !(data[pos] == ' ' || data[pos] == '\t' || data[pos] == '\r' || data[pos] == '\n' || data[pos] == '#'))
       ++pos;
     return data.substr(start, pos - start);
   }
@@ -42,7 +42,8 @@ void readPgm(std::string_view bytes, const std::string& source, const ReadLimits
   if (bytes.empty()) throw ReadError(source, 0, "empty file");
   Tokens t{bytes};
   const std::string_view magic = t.next();
-  if (magic != "P2" && magic != "P5") throw ReadError(source, 1, "not a PGM file: magic " + detail::quote(magic) + " is not P2 or P5");
+  if (magic != "P2" && magic != "P5")
+    throw ReadError(source, 1, "not a PGM file: magic " + detail::quote(magic) + " is not P2 or P5");
   long long dims[3];
   static const char* names[3] = {"width", "height", "maxval"};
   for (int k = 0; k < 3; ++k) {
@@ -52,8 +53,9 @@ void readPgm(std::string_view bytes, const std::string& source, const ReadLimits
     if (!v) throw ReadError(source, t.line, std::string(names[k]) + " " + detail::quote(tok) + " is not a number");
     if (*v <= 0) throw ReadError(source, t.line, std::string(names[k]) + " " + detail::quote(tok) + " must be positive");
     if (k < 2 && *v > limits.maxDimension)
-      throw ReadError(source, t.line, std::string(names[k]) + " " + detail::quote(tok) + " exceeds the limit of " +
-                                          std::to_string(limits.maxDimension));
+      throw ReadError(
+          source, t.line,
+          std::string(names[k]) + " " + detail::quote(tok) + " exceeds the limit of " + std::to_string(limits.maxDimension));
     if (k == 2 && *v > 65535) throw ReadError(source, t.line, "maxval " + detail::quote(tok) + " exceeds 65535");
     dims[k] = *v;
   }
@@ -66,16 +68,18 @@ void readPgm(std::string_view bytes, const std::string& source, const ReadLimits
     const std::size_t bpp = maxval < 256 ? 1 : 2;
     const std::size_t need = std::size_t(w) * std::size_t(h) * bpp;
     if (bytes.size() < dataStart || bytes.size() - dataStart < need)
-      throw ReadError(source, t.line, "truncated pixel data: " + std::to_string(bytes.size() - std::min(bytes.size(), dataStart)) +
-                                          " bytes, expected " + std::to_string(need));
+      throw ReadError(source, t.line,
+                      "truncated pixel data: " + std::to_string(bytes.size() - std::min(bytes.size(), dataStart)) +
+                          " bytes, expected " + std::to_string(need));
     begin(int(w), int(h), unsigned(maxval));
     const auto* p = reinterpret_cast<const unsigned char*>(bytes.data() + dataStart);
     for (long long i = 0; i < w * h; ++i) {
       const unsigned v = bpp == 1 ? p[i] : (unsigned(p[2 * i]) << 8) | p[2 * i + 1];
       if (v > unsigned(maxval))
-        throw ReadError(source, 0, "pixel " + std::to_string(i) + " (x " + std::to_string(i % w) + ", y " + std::to_string(i / w) +
-                                       ", byte offset " + std::to_string(dataStart + std::size_t(i) * bpp) + ") value " +
-                                       std::to_string(v) + " exceeds maxval " + std::to_string(maxval));
+        throw ReadError(source, 0,
+                        "pixel " + std::to_string(i) + " (x " + std::to_string(i % w) + ", y " + std::to_string(i / w) +
+                            ", byte offset " + std::to_string(dataStart + std::size_t(i) * bpp) + ") value " + std::to_string(v) +
+                            " exceeds maxval " + std::to_string(maxval));
       put(std::size_t(i), v);
     }
     return;
@@ -87,7 +91,8 @@ void readPgm(std::string_view bytes, const std::string& source, const ReadLimits
     long long found = 0;
     while (found < w * h && !count.next().empty()) ++found;
     if (found < w * h)
-      throw ReadError(source, count.line, "truncated pixel data: " + std::to_string(found) + " of " + std::to_string(w * h) + " pixels");
+      throw ReadError(source, count.line,
+                      "truncated pixel data: " + std::to_string(found) + " of " + std::to_string(w * h) + " pixels");
   }
   begin(int(w), int(h), unsigned(maxval));
   for (long long i = 0; i < w * h; ++i) {

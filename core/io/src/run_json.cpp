@@ -51,7 +51,9 @@ Json build(const PlanResult& r, const RunInfo* info, const RunJsonOptions& optio
   j["raw_length"] = r.rawLength;
   j["cost"] = r.cost;
   if (info != nullptr && info->grid != nullptr)
-    j["clearance"] = r.path.empty() ? Json(nullptr) : Json(roundTo(pathClearance(*info->grid, r.path, kReportedClearanceLimit), kPointDecimals + 2));
+    j["clearance"] = r.path.empty()
+                         ? Json(nullptr)
+                         : Json(roundTo(pathClearance(*info->grid, r.path, kReportedClearanceLimit), kPointDecimals + 2));
   j["time_ms"] = roundTo(r.elapsedMs, kTimeDecimals);
   if (info != nullptr) j["field_ms"] = roundTo(info->fieldMs, kTimeDecimals);
   j["expansions"] = r.expansions;
@@ -89,7 +91,7 @@ Json build(const PlanResult& r, const RunInfo* info, const RunJsonOptions& optio
 
 double roundTo(double v, int decimals) {
   if (!std::isfinite(v)) return v;
-  const double scale = std::pow(10.0, decimals);  // exact for the small powers used here
+  const double scale = std::pow(10.0, decimals);   // exact for the small powers used here
   const double r = std::round(v * scale) / scale;  // division: the nearest double to the decimal
   return std::isfinite(r) ? r : v;
 }
@@ -118,7 +120,8 @@ Json eventJson(const Event& e) {
     j["handoff_to"] = handoff->to;
   }
   if (e.type == EventType::SegmentJoined) j["segment"] = text(segmentName(e.algorithm));
-  if (!info.valueKey.empty() && info.valueKind != EventValue::Status) j[std::string(info.valueKey)] = readableValue(e, info.valueKind);
+  if (!info.valueKey.empty() && info.valueKind != EventValue::Status)
+    j[std::string(info.valueKey)] = readableValue(e, info.valueKind);
   if (!info.toKey.empty()) j[std::string(info.toKey)] = pointJson(e.to);
   return j;
 }
@@ -140,7 +143,8 @@ Json simulationJson(const RunInfo& info, const Simulation& sim, const RunJsonOpt
   if (options.path) {
     Json trajectory = Json::array();
     for (const TrajectoryPoint& p : sim.trajectory())
-      trajectory.push_back(Json::array({roundTo(p.t, kTimeDecimals), roundTo(p.p.x(), kPointDecimals), roundTo(p.p.y(), kPointDecimals)}));
+      trajectory.push_back(
+          Json::array({roundTo(p.t, kTimeDecimals), roundTo(p.p.x(), kPointDecimals), roundTo(p.p.y(), kPointDecimals)}));
     j["trajectory"] = std::move(trajectory);
   }
   j["replans"] = sim.replans();

@@ -52,8 +52,7 @@ double number(const Context& cx, const json& v, const std::string& key, const st
   return d;
 }
 
-long long integer(const Context& cx, const json& v, const std::string& key, const std::string& path, long long lo,
-                  long long hi) {
+long long integer(const Context& cx, const json& v, const std::string& key, const std::string& path, long long lo, long long hi) {
   const double d = number(cx, v, key, path);
   if (d != std::floor(d) || d < double(lo) || d > double(hi))
     cx.fail(key, path + ": " + shortDump(v) + " must be an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
@@ -241,17 +240,21 @@ std::vector<MovingDisc> movingDiscs(const Context& cx, const json& m) {
     MovingDisc d;
     if (o.contains("radius")) {
       d.radius = number(cx, o["radius"], "moving", at + ".radius");
-      if (d.radius < 0 || d.radius > kMaxCoordinate) cx.fail("moving", at + ".radius: " + shortDump(o["radius"]) + " must be in [0, 1e7]");
+      if (d.radius < 0 || d.radius > kMaxCoordinate)
+        cx.fail("moving", at + ".radius: " + shortDump(o["radius"]) + " must be in [0, 1e7]");
     }
     if (o.contains("speed")) {
       d.speed = number(cx, o["speed"], "moving", at + ".speed");
-      if (d.speed < 0 || d.speed > kMaxCoordinate) cx.fail("moving", at + ".speed: " + shortDump(o["speed"]) + " must be in [0, 1e7]");
+      if (d.speed < 0 || d.speed > kMaxCoordinate)
+        cx.fail("moving", at + ".speed: " + shortDump(o["speed"]) + " must be in [0, 1e7]");
     }
     if (!o.contains("path")) cx.fail("moving", at + ": missing \"path\"");
     const json& path = o["path"];
-    if (!path.is_array() || path.empty()) cx.fail("moving", at + ".path: " + shortDump(path) + " is not a non-empty array of [x, y]");
+    if (!path.is_array() || path.empty())
+      cx.fail("moving", at + ".path: " + shortDump(path) + " is not a non-empty array of [x, y]");
     if (path.size() > kMaxMovingPathPoints)
-      cx.fail("moving", at + ".path: " + std::to_string(path.size()) + " points, more than " + std::to_string(kMaxMovingPathPoints));
+      cx.fail("moving",
+              at + ".path: " + std::to_string(path.size()) + " points, more than " + std::to_string(kMaxMovingPathPoints));
     points += path.size();
     if (points > kMaxMovingPointsInAll)
       cx.fail("moving", at + ".path: more than " + std::to_string(kMaxMovingPointsInAll) + " path points in all");
@@ -353,9 +356,11 @@ Scenario parseScenario(std::string_view text, const std::string& source, const R
   s.start = point(cx, root, "start");
   s.goal = point(cx, root, "goal");
   if (!s.grid.inBounds(s.start) || s.grid.blocked(s.start))
-    cx.fail("start", "start [" + std::to_string(s.start.x) + "," + std::to_string(s.start.y) + "] is outside the map or on an obstacle");
+    cx.fail("start",
+            "start [" + std::to_string(s.start.x) + "," + std::to_string(s.start.y) + "] is outside the map or on an obstacle");
   if (!s.grid.inBounds(s.goal) || s.grid.blocked(s.goal))
-    cx.fail("goal", "goal [" + std::to_string(s.goal.x) + "," + std::to_string(s.goal.y) + "] is outside the map or on an obstacle");
+    cx.fail("goal",
+            "goal [" + std::to_string(s.goal.x) + "," + std::to_string(s.goal.y) + "] is outside the map or on an obstacle");
   if (root.contains("parameters")) {
     const json& p = root["parameters"];
     if (!p.is_object()) cx.fail("parameters", "parameters: not an object");
@@ -384,7 +389,8 @@ Scenario parseScenario(std::string_view text, const std::string& source, const R
     s.costs = terrainCosts(cx, root["costs"], s.grid, resolve, limits);
     for (const auto& [what, c] : {std::pair<const char*, Cell>{"start", s.start}, {"goal", s.goal}})
       if (s.costs.wall(s.costs.index(c.x, c.y)))
-        cx.fail("costs", std::string(what) + " [" + std::to_string(c.x) + "," + std::to_string(c.y) + "] is on a wall of the costs");
+        cx.fail("costs",
+                std::string(what) + " [" + std::to_string(c.x) + "," + std::to_string(c.y) + "] is on a wall of the costs");
   }
   if (root.contains("robot")) {
     s.robot = robotParams(cx, root["robot"]);
@@ -406,8 +412,10 @@ Scenario parseScenario(std::string_view text, const std::string& source, const R
     const json& e = root["expected"];
     if (!e.is_object()) cx.fail("expected", "expected: not an object");
     for (auto it = e.begin(); it != e.end(); ++it) {
-      if (it.key() == "hybrid_min_local_minima") s.expected.hybridMinLocalMinima = int(integer(cx, *it, it.key(), "expected." + it.key(), 0, 1000));
-      else if (it.key() == "hybrid_first_astar_ends_at" && it->is_string()) s.expected.hybridFirstAStarEndsAt = it->get<std::string>();
+      if (it.key() == "hybrid_min_local_minima")
+        s.expected.hybridMinLocalMinima = int(integer(cx, *it, it.key(), "expected." + it.key(), 0, 1000));
+      else if (it.key() == "hybrid_first_astar_ends_at" && it->is_string())
+        s.expected.hybridFirstAStarEndsAt = it->get<std::string>();
       else if (it->is_string()) s.expected.status[it.key()] = it->get<std::string>();
       else cx.fail(it.key(), "expected." + it.key() + ": " + shortDump(*it) + " is not a status name");
     }

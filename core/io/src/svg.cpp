@@ -1,6 +1,6 @@
-// fieldstar::io: SVG figures (the CLI's plan/simulate --format svg, the demo's "Save SVG"). Everything is laid out in pixels (the map is scaled so its longer side
-// is 800 px); the heat map and the search area are embedded PNGs, one pixel per cell, so the file
-// stays small whatever the path looks like.
+// fieldstar::io: SVG figures (the CLI's plan/simulate --format svg, the demo's "Save SVG"). Everything is laid out in pixels (the
+// map is scaled so its longer side is 800 px); the heat map and the search area are embedded PNGs, one pixel per cell, so the
+// file stays small whatever the path looks like.
 #include "fieldstar/io/svg.hpp"
 
 #include "fieldstar/colormap.hpp"
@@ -68,21 +68,19 @@ struct Layout {
 
 double textWidth(const std::string& s, double font) { return double(s.size()) * font * 0.56; }
 
-void text(std::ostringstream& out, double x, double y, const std::string& s, double size = kFont,
-          const char* extra = "") {
-  out << "<text x=\"" << num(x) << "\" y=\"" << num(y) << "\" font-size=\"" << num(size) << "\"" << extra << ">"
-      << xmlEscape(s) << "</text>\n";
+void text(std::ostringstream& out, double x, double y, const std::string& s, double size = kFont, const char* extra = "") {
+  out << "<text x=\"" << num(x) << "\" y=\"" << num(y) << "\" font-size=\"" << num(size) << "\"" << extra << ">" << xmlEscape(s)
+      << "</text>\n";
 }
 
-void circle(std::ostringstream& out, double x, double y, double r, Color fill, const std::string& stroke,
-            double strokeWidth) {
-  out << "<circle cx=\"" << num(x) << "\" cy=\"" << num(y) << "\" r=\"" << num(r) << "\" fill=\"" << hex(fill)
-      << "\" stroke=\"" << stroke << "\" stroke-width=\"" << num(strokeWidth) << "\"/>\n";
+void circle(std::ostringstream& out, double x, double y, double r, Color fill, const std::string& stroke, double strokeWidth) {
+  out << "<circle cx=\"" << num(x) << "\" cy=\"" << num(y) << "\" r=\"" << num(r) << "\" fill=\"" << hex(fill) << "\" stroke=\""
+      << stroke << "\" stroke-width=\"" << num(strokeWidth) << "\"/>\n";
 }
 
 void diamond(std::ostringstream& out, double x, double y, double r, Color fill) {
-  out << "<polygon points=\"" << num(x) << "," << num(y - r) << " " << num(x + r) << "," << num(y) << " " << num(x)
-      << "," << num(y + r) << " " << num(x - r) << "," << num(y) << "\" fill=\"" << hex(fill)
+  out << "<polygon points=\"" << num(x) << "," << num(y - r) << " " << num(x + r) << "," << num(y) << " " << num(x) << ","
+      << num(y + r) << " " << num(x - r) << "," << num(y) << "\" fill=\"" << hex(fill)
       << "\" stroke=\"#000\" stroke-width=\"1\"/>\n";
 }
 
@@ -99,12 +97,12 @@ void polyline(std::ostringstream& out, const Layout& L, const std::vector<Vec2>&
 
 // The document's opening: XML prolog, the svg element of totalW x totalH, title, description,
 // `defs` (may be empty), the white page and the two heading lines.
-void openDocument(std::ostringstream& out, double totalW, double totalH, const std::string& title,
-                  const std::string& subtitle, const std::string& defs, double ox) {
+void openDocument(std::ostringstream& out, double totalW, double totalH, const std::string& title, const std::string& subtitle,
+                  const std::string& defs, double ox) {
   out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
   out << "<svg xmlns=\"http://www.w3.org/2000/svg\" xmlns:xlink=\"http://www.w3.org/1999/xlink\" version=\"1.1\" width=\""
-      << std::lround(totalW) << "\" height=\"" << std::lround(totalH) << "\" viewBox=\"0 0 " << num(totalW) << " "
-      << num(totalH) << "\" font-family=\"DejaVu Sans, Helvetica, Arial, sans-serif\">\n";
+      << std::lround(totalW) << "\" height=\"" << std::lround(totalH) << "\" viewBox=\"0 0 " << num(totalW) << " " << num(totalH)
+      << "\" font-family=\"DejaVu Sans, Helvetica, Arial, sans-serif\">\n";
   out << "<title>" << xmlEscape(title) << "</title>\n";
   out << "<desc>" << xmlEscape(subtitle) << "</desc>\n";
   out << defs;
@@ -124,10 +122,9 @@ void mapImage(std::ostringstream& out, const Layout& L, const char* id, int iw, 
 
 // The map's frame.
 void mapFrame(std::ostringstream& out, const Layout& L) {
-  out << "<rect x=\"" << num(L.ox) << "\" y=\"" << num(L.oy) << "\" width=\"" << num(L.mapW()) << "\" height=\""
-      << num(L.mapH()) << "\" fill=\"none\" stroke=\"#444\" stroke-width=\"1\"/>\n";
+  out << "<rect x=\"" << num(L.ox) << "\" y=\"" << num(L.oy) << "\" width=\"" << num(L.mapW()) << "\" height=\"" << num(L.mapH())
+      << "\" fill=\"none\" stroke=\"#444\" stroke-width=\"1\"/>\n";
 }
-
 
 std::string tickLabel(int k) {
   static const char* kLabels[] = {"1", "10", "100", "1000"};
@@ -160,7 +157,7 @@ namespace {
 /// The heat map's pixels: log10(1 + U) of the total potential at every free cell centre, one pixel
 /// per `sub` x `sub` cells (sub > 1 only on maps above kMaxImageCells).
 struct HeatImage {
-  int sub = 1, iw = 0, ih = 0;  // cells per pixel side; image size [px]
+  int sub = 1, iw = 0, ih = 0;    // cells per pixel side; image size [px]
   double vmax = 1.0, umax = 0.0;  // the largest log10(1 + U) and U drawn
   std::vector<std::uint8_t> rgb;
 };
@@ -262,7 +259,8 @@ std::vector<KeyItem> keyItems(const SvgScene& s, std::size_t searched, bool tint
   if (hasApf) key.push_back({KeyItem::Line, palette::apfPath, "APF segment"});
   if (hasAStar) key.push_back({KeyItem::Line, palette::astarPath, "A* segment"});
   if (hasTheta) key.push_back({KeyItem::Line, palette::thetaPath, "Theta* segment"});
-  if (searched > 0) key.push_back({KeyItem::Square, palette::searchArea, "A* search area (" + std::to_string(searched) + " cells)"});
+  if (searched > 0)
+    key.push_back({KeyItem::Square, palette::searchArea, "A* search area (" + std::to_string(searched) + " cells)"});
   key.push_back({KeyItem::Dot, palette::localMinimum, "local minimum (" + std::to_string(minima) + ")"});
   key.push_back({KeyItem::Diamond, palette::borderPoint, "border point (" + std::to_string(borders) + ")"});
   if (rejected > 0) key.push_back({KeyItem::Ring, palette::borderPoint, "rejected border (" + std::to_string(rejected) + ")"});
@@ -384,15 +382,15 @@ void writeKey(std::ostringstream& out, const std::vector<KeyItem>& key, const st
             << "\" stroke=\"" << hex(item.color) << "\" stroke-width=\"3\"/>\n";
         break;
       case KeyItem::Square:
-        out << "<rect x=\"" << num(x + 3) << "\" y=\"" << num(y - 7) << "\" width=\"14\" height=\"14\" fill=\""
-            << hex(item.color) << "\"" << (item.color.a < 255 ? " fill-opacity=\"" + num(item.color.a / 255.0) + "\"" : "")
+        out << "<rect x=\"" << num(x + 3) << "\" y=\"" << num(y - 7) << "\" width=\"14\" height=\"14\" fill=\"" << hex(item.color)
+            << "\"" << (item.color.a < 255 ? " fill-opacity=\"" + num(item.color.a / 255.0) + "\"" : "")
             << " stroke=\"#444\" stroke-width=\"0.5\"/>\n";
         break;
       case KeyItem::Dot: circle(out, x + 10, y, 6.0, item.color, "#000", 0.8); break;
       case KeyItem::Diamond: diamond(out, x + 10, y, 7.0, item.color); break;
       case KeyItem::Ring:
-        out << "<circle cx=\"" << num(x + 10) << "\" cy=\"" << num(y) << "\" r=\"4\" fill=\"none\" stroke=\""
-            << hex(item.color) << "\" stroke-width=\"1.5\"/>\n";
+        out << "<circle cx=\"" << num(x + 10) << "\" cy=\"" << num(y) << "\" r=\"4\" fill=\"none\" stroke=\"" << hex(item.color)
+            << "\" stroke-width=\"1.5\"/>\n";
         break;
     }
     text(out, x + 26.0, y + 4.0, item.label, kFont);
@@ -475,8 +473,8 @@ std::string renderSimulationSvg(const SimulationSvgScene& s) {
     const MovingDisc& d = sim.moving()[i];
     if (d.path.size() > 1)
       polyline(out, L, d.path, 0, int(d.path.size()) - 1, trackColour, std::max(2.0 * d.radius * L.scale, 1.0), 0.25);
-    out << "<circle cx=\"" << num(L.X(finalDiscs[i].centre.x())) << "\" cy=\"" << num(L.Y(finalDiscs[i].centre.y()))
-        << "\" r=\"" << num(std::max(d.radius * L.scale, 1.0)) << "\" fill=\"" << trackColour
+    out << "<circle cx=\"" << num(L.X(finalDiscs[i].centre.x())) << "\" cy=\"" << num(L.Y(finalDiscs[i].centre.y())) << "\" r=\""
+        << num(std::max(d.radius * L.scale, 1.0)) << "\" fill=\"" << trackColour
         << "\" fill-opacity=\"0.7\" stroke=\"#000\" stroke-width=\"0.8\"/>\n";
   }
   out << "</g>\n";
@@ -574,11 +572,12 @@ std::string planFigureSubtitle(const RunInfo& info, const PlanResult& result) {
   const std::string cost = std::fabs(result.cost - result.length) > 1e-9 * std::max(1.0, result.length)
                                ? format(", cost %.1f", result.cost)
                                : std::string();
-  return format("length %.1f cells%s, %d local minima, %lld A* expansions, %lld APF steps, %.2f ms; "
-                "%dx%d, start (%d,%d), goal (%d,%d), %d-connected %s",
-                result.length, cost.c_str(), result.localMinimumCount(), (long long)result.expansions, (long long)result.iterations,
-                result.elapsedMs, info.width, info.height, info.start.x, info.start.y, info.goal.x, info.goal.y,
-                info.config.astar.connectivity, std::string(heuristicName(info.config.astar.heuristic)).c_str());
+  return format(
+      "length %.1f cells%s, %d local minima, %lld A* expansions, %lld APF steps, %.2f ms; "
+      "%dx%d, start (%d,%d), goal (%d,%d), %d-connected %s",
+      result.length, cost.c_str(), result.localMinimumCount(), (long long)result.expansions, (long long)result.iterations,
+      result.elapsedMs, info.width, info.height, info.start.x, info.start.y, info.goal.x, info.goal.y,
+      info.config.astar.connectivity, std::string(heuristicName(info.config.astar.heuristic)).c_str());
 }
 
 }  // namespace fieldstar::io

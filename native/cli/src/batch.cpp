@@ -59,7 +59,8 @@ struct QueryOutcome {
 };
 
 QueryOutcome outcomeOf(const PlanResult& r, const OccupancyGrid& map) {
-  return QueryOutcome{r.status, r.length, r.elapsedMs, r.expansions, r.iterations, pathClearance(map, r.path, kReportedClearanceLimit)};
+  return QueryOutcome{r.status,     r.length,     r.elapsedMs,
+                      r.expansions, r.iterations, pathClearance(map, r.path, kReportedClearanceLimit)};
 }
 
 /// Runs queries [0, count) on `planners.size()` threads, one planner each, taking queries in turn
@@ -135,8 +136,8 @@ void requireQueriesFit(const OccupancyGrid& grid, const std::vector<io::ScenQuer
     const io::ScenQuery& q = queries[k];
     const std::string at = scen + ":" + std::to_string(q.line) + ": ";
     if ((q.mapWidth != 0 || q.mapHeight != 0) && (q.mapWidth != grid.width() || q.mapHeight != grid.height()))
-      throw UsageError(at + "query is for a " + std::to_string(q.mapWidth) + "x" + std::to_string(q.mapHeight) +
-                       " map, " + mapPath + " is " + std::to_string(grid.width()) + "x" + std::to_string(grid.height()));
+      throw UsageError(at + "query is for a " + std::to_string(q.mapWidth) + "x" + std::to_string(q.mapHeight) + " map, " +
+                       mapPath + " is " + std::to_string(grid.width()) + "x" + std::to_string(grid.height()));
     try {
       requireFreeCell(grid, q.start, "start");
       requireFreeCell(grid, q.goal, "goal");
@@ -214,9 +215,9 @@ void writeQueryLine(std::ostream& out, const std::string& outputFormat, std::siz
     if (r.iterations > 0) j["iterations"] = r.iterations;
     out << j.dump() << "\n";
   } else {
-    out << format("%6zu %-9s %-9s %-15s %12.5f %12.5f %10.4f %10ld%s\n", k, cellText(q.start).c_str(),
-                  cellText(q.goal).c_str(), std::string(statusName(r.status)).c_str(), r.length, q.optimalLength,
-                  r.elapsedMs, r.expansions, ok && off ? "  off optimum" : "");
+    out << format("%6zu %-9s %-9s %-15s %12.5f %12.5f %10.4f %10ld%s\n", k, cellText(q.start).c_str(), cellText(q.goal).c_str(),
+                  std::string(statusName(r.status)).c_str(), r.length, q.optimalLength, r.elapsedMs, r.expansions,
+                  ok && off ? "  off optimum" : "");
   }
 }
 
@@ -260,12 +261,13 @@ void writeSummaryText(std::ostream& out, const BatchTotals& t, const BatchSetup&
   const double meanMs = b.count > 0 ? t.totalMs / double(b.count) : 0.0;
   const double nsPerExpansion = t.totalExpansions > 0 ? t.totalMs * 1e6 / double(t.totalExpansions) : 0.0;
   const std::string nsText = t.totalExpansions > 0 ? format("%.1f", nsPerExpansion) : std::string("-");
-  out << format("summary: %zu queries, %zu reached, %zu off the optimum by more than %g (%zu longer, %zu shorter); total %.3f ms, mean %.4f ms, "
-                "%s ns per expansion (%lld expansions); field build %.3f ms; %s, %d-connected %s on %s\n",
-                b.count, t.reached, t.offOptimum, kOptimumTolerance, t.aboveOptimum, t.belowOptimum, t.totalMs, meanMs,
-                nsText.c_str(), t.totalExpansions,
-                b.world.fieldBuildMs(), std::string(algorithmName(b.algo)).c_str(), b.config.astar.connectivity,
-                std::string(heuristicName(b.config.astar.heuristic)).c_str(), b.mapPath.c_str());
+  out << format(
+      "summary: %zu queries, %zu reached, %zu off the optimum by more than %g (%zu longer, %zu shorter); total %.3f ms, mean "
+      "%.4f ms, "
+      "%s ns per expansion (%lld expansions); field build %.3f ms; %s, %d-connected %s on %s\n",
+      b.count, t.reached, t.offOptimum, kOptimumTolerance, t.aboveOptimum, t.belowOptimum, t.totalMs, meanMs, nsText.c_str(),
+      t.totalExpansions, b.world.fieldBuildMs(), std::string(algorithmName(b.algo)).c_str(), b.config.astar.connectivity,
+      std::string(heuristicName(b.config.astar.heuristic)).c_str(), b.mapPath.c_str());
 }
 
 /// Runs the queries, writing one line each in file order; returns the totals.
@@ -273,8 +275,8 @@ BatchTotals runQueries(std::ostream& out, const std::string& outputFormat, const
                        const OccupancyGrid& map, const std::vector<io::ScenQuery>& queries, std::size_t count) {
   BatchTotals totals;
   if (outputFormat == "text")
-    out << format("%6s %-9s %-9s %-15s %12s %12s %10s %10s\n", "id", "start", "goal", "status", "length", "optimal",
-                  "time_ms", "expansions");
+    out << format("%6s %-9s %-9s %-15s %12s %12s %10s %10s\n", "id", "start", "goal", "status", "length", "optimal", "time_ms",
+                  "expansions");
   Progress progress(count);
   runInOrder(planners, map, queries, count, [&](std::size_t k, const QueryOutcome& r) {
     const io::ScenQuery& q = queries[k];
@@ -297,10 +299,8 @@ int runBatch(const BatchOptions& o) {
   const io::ReadLimits limits = readLimitsFor(algo, o.maxMemoryMB);
 
   OccupancyGrid grid = io::loadMap(mapPath, limits);
-  const std::vector<io::ScenQuery> queries =
-      io::parseMovingAiScen(io::readFile(o.scen, limits.maxFileBytes), o.scen, limits);
-  const std::size_t count =
-      o.limit < 0 ? queries.size() : std::min(queries.size(), std::size_t(o.limit));
+  const std::vector<io::ScenQuery> queries = io::parseMovingAiScen(io::readFile(o.scen, limits.maxFileBytes), o.scen, limits);
+  const std::size_t count = o.limit < 0 ? queries.size() : std::min(queries.size(), std::size_t(o.limit));
   requireQueriesFit(grid, queries, count, o.scen, mapPath);
 
   Output output(o.output);

@@ -133,8 +133,8 @@ CaseResult measureCase(const std::string& name, const BenchOptions& o) {
   c.start = s.start;
   c.goal = s.goal;
   c.mode = modeName(config);
-  c.hybridSearch = std::to_string(config.astar.connectivity) + "-connected, " +
-                   std::string(heuristicName(config.astar.heuristic));
+  c.hybridSearch =
+      std::to_string(config.astar.connectivity) + "-connected, " + std::string(heuristicName(config.astar.heuristic));
   World world(std::move(s.grid), config.field);
   world.setMemoryLimitMB(o.maxMemoryMB);  // makePlanner refuses a row over the budget
   if (o.costs.empty() && !s.costs.empty()) world.setCosts(s.costs);
@@ -162,9 +162,9 @@ CaseResult measureCase(const std::string& name, const BenchOptions& o) {
         const std::int64_t bound = rc.astar.maxExpansions;
         rc.astar = defaultAStarParams();  // 8-connected, octile
         rc.astar.maxExpansions = bound;
-        m.algo = spec.kind == RowKind::Theta                                  ? Algorithm::ThetaStar
+        m.algo = spec.kind == RowKind::Theta                                ? Algorithm::ThetaStar
                  : spec.kind == RowKind::Jps || spec.kind == RowKind::JpsPs ? Algorithm::Jps
-                                                                              : Algorithm::AStar;
+                                                                            : Algorithm::AStar;
         if (spec.kind == RowKind::AStarPs || spec.kind == RowKind::JpsPs) rc.shorten.mode = Shortening::Greedy;
         break;
       }
@@ -357,8 +357,8 @@ void writeBenchJson(std::ostream& out, int repeat, const std::string& machine, c
 std::vector<std::string> writeTable(std::ostream& out, const std::vector<CaseResult>& cases) {
   const char* rowFmt = "%-8s %-31s %-14s %11s %9s   %10s %14s%s\n";
   out << format(rowFmt, "Case", "Algorithm", "Status", "Time", "Distance", "Paper time", "Paper distance", "");
-  out << format(rowFmt, "--------", "-------------------------------", "--------------", "-----------", "---------",
-                "----------", "--------------", "");
+  out << format(rowFmt, "--------", "-------------------------------", "--------------", "-----------", "---------", "----------",
+                "--------------", "");
   std::vector<std::string> notes;
   for (const CaseResult& c : cases) {
     bool first = true;
@@ -371,8 +371,8 @@ std::vector<std::string> writeTable(std::ostream& out, const std::vector<CaseRes
       }
       const std::string status = std::string(statusName(m.status)) + (m.deterministic ? "" : "*");
       out << format(rowFmt, first ? caseLabel(c.name).c_str() : "", m.spec.label, status.c_str(),
-                    format("%.3f ms", m.medianMs).c_str(), format("%.1f", m.length).c_str(),
-                    paperTime(m.paper).c_str(), paperLength(m.paper).c_str(), mark.c_str());
+                    format("%.3f ms", m.medianMs).c_str(), format("%.1f", m.length).c_str(), paperTime(m.paper).c_str(),
+                    paperLength(m.paper).c_str(), mark.c_str());
       first = false;
     }
   }
@@ -387,8 +387,8 @@ void writeRatios(std::ostream& out, const std::vector<CaseResult>& cases) {
   for (const CaseResult& c : cases) {
     bool first = true;
     for (const Ratio& r : ratios(c)) {
-      out << format(ratioFmt, first ? caseLabel(c.name).c_str() : "", r.label,
-                    r.ours ? format("%.4f", *r.ours).c_str() : "-", r.paper ? format("%.4f", *r.paper).c_str() : "-");
+      out << format(ratioFmt, first ? caseLabel(c.name).c_str() : "", r.label, r.ours ? format("%.4f", *r.ours).c_str() : "-",
+                    r.paper ? format("%.4f", *r.paper).c_str() : "-");
       first = false;
     }
   }

@@ -37,8 +37,8 @@ struct Run {
 struct Figures {
   int runs = 0, reached = 0, collisions = 0, timeouts = 0, noPath = 0;
   double smallestClearance = std::numeric_limits<double>::infinity();  ///< over runs without a collision
-  std::vector<double> clearances;                                        ///< each run's min_clearance
-  double belowMargin = 0.0;                                              ///< sum of time_below_margin
+  std::vector<double> clearances;                                      ///< each run's min_clearance
+  double belowMargin = 0.0;                                            ///< sum of time_below_margin
   long replans = 0;
   PlanCost first, again;
   std::int64_t fullExpansions = 0;
@@ -146,13 +146,13 @@ DynamicScene builtIn(const std::string& name) {
 }
 
 void printTable(std::ostream& out, const std::vector<std::string>& labels, const std::vector<Figures>& rows) {
-  out << format("%-18s %5s %5s %5s %5s %7s %7s %7s %8s %9s %9s %9s %6s\n", "variant", "runs", "reach", "coll", "tout",
-                "min cl", "med cl", "<margin", "replans", "plan exp", "repl exp", "full exp", "ratio");
+  out << format("%-18s %5s %5s %5s %5s %7s %7s %7s %8s %9s %9s %9s %6s\n", "variant", "runs", "reach", "coll", "tout", "min cl",
+                "med cl", "<margin", "replans", "plan exp", "repl exp", "full exp", "ratio");
   for (std::size_t v = 0; v < rows.size(); ++v) {
     const Figures& f = rows[v];
-    out << format("%-18s %5d %5d %5d %5d %7.3f %7.3f %6.2f%% %8.2f %9.0f %9.0f %9s %6s\n", labels[v].c_str(), f.runs,
-                  f.reached, f.collisions, f.timeouts, std::isfinite(f.smallestClearance) ? f.smallestClearance : 0.0,
-                  f.median(), f.runs ? 100.0 * f.belowMargin / f.runs : 0.0, f.runs ? double(f.replans) / f.runs : 0.0,
+    out << format("%-18s %5d %5d %5d %5d %7.3f %7.3f %6.2f%% %8.2f %9.0f %9.0f %9s %6s\n", labels[v].c_str(), f.runs, f.reached,
+                  f.collisions, f.timeouts, std::isfinite(f.smallestClearance) ? f.smallestClearance : 0.0, f.median(),
+                  f.runs ? 100.0 * f.belowMargin / f.runs : 0.0, f.runs ? double(f.replans) / f.runs : 0.0,
                   f.first.plans ? double(f.first.expansions) / f.first.plans : 0.0, f.perReplan(double(f.again.expansions)),
                   f.fullPlans ? format("%.0f", double(f.fullExpansions) / f.fullPlans).c_str() : "-",
                   f.fullPlans ? format("%.3f", f.replanRatio()).c_str() : "-");
@@ -208,12 +208,13 @@ int runBenchDynamic(const BenchOptions& o) {
     j["built_in"] = std::move(b);
     out << j.dump(2) << "\n";
   } else {
-    out << format("%d hard scenes (corridorDynamicScene seeds 1-%d: robot radius 0.8, speed 4; 6-10 discs at 0.3-0.85x its "
-                  "speed); safety margin %g cells, prediction horizon %g s. Clearances are min_clearance over runs without "
-                  "a collision (min) and over all runs (median); <margin: mean share of ticks within the margin of a disc; "
-                  "plan / repl exp: expansions of a first plan / a replan; full exp: a full A* plan's at the replans' moments; "
-                  "ratio: repl exp / full exp\n\n",
-                  scenes, scenes, config.prediction.safetyMargin, config.prediction.horizon);
+    out << format(
+        "%d hard scenes (corridorDynamicScene seeds 1-%d: robot radius 0.8, speed 4; 6-10 discs at 0.3-0.85x its "
+        "speed); safety margin %g cells, prediction horizon %g s. Clearances are min_clearance over runs without "
+        "a collision (min) and over all runs (median); <margin: mean share of ticks within the margin of a disc; "
+        "plan / repl exp: expansions of a first plan / a replan; full exp: a full A* plan's at the replans' moments; "
+        "ratio: repl exp / full exp\n\n",
+        scenes, scenes, config.prediction.safetyMargin, config.prediction.horizon);
     printTable(out, labels, hard);
     for (std::size_t n = 0; n < names.size(); ++n) {
       out << "\n" << names[n] << "\n";

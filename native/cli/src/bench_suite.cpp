@@ -102,7 +102,9 @@ std::vector<io::ScenQuery> seededQueries(const OccupancyGrid& grid, const std::s
   if (freeCells.size() < 2) return out;
   SplitMix64 rng(seedOf(name));
   AStarPlanner astar(grid);
-  const auto cellAt = [&](std::uint32_t i) { return Cell{int(i % std::uint32_t(grid.width())), int(i / std::uint32_t(grid.width()))}; };
+  const auto cellAt = [&](std::uint32_t i) {
+    return Cell{int(i % std::uint32_t(grid.width())), int(i / std::uint32_t(grid.width()))};
+  };
   // At most 20 draws per query: maps whose free cells are mostly disconnected give fewer queries.
   for (int attempt = 0; attempt < 20 * count && int(out.size()) < count; ++attempt) {
     const Cell s = cellAt(freeCells[rng.below(freeCells.size())]);
@@ -206,8 +208,8 @@ std::vector<const Contender*> chooseContenders(const std::string& list) {
   while (from <= list.size()) {
     const std::size_t comma = std::min(list.find(',', from), list.size());
     const std::string key = list.substr(from, comma - from);
-    const auto it = std::find_if(std::begin(kContenders), std::end(kContenders),
-                                 [&](const Contender& c) { return key == c.label; });
+    const auto it =
+        std::find_if(std::begin(kContenders), std::end(kContenders), [&](const Contender& c) { return key == c.label; });
     if (it == std::end(kContenders)) {
       std::string names;
       for (const Contender& c : kContenders) names += std::string(names.empty() ? "" : ", ") + c.label;
@@ -232,7 +234,8 @@ void countQuery(RowFigures& f, const PlanResult& r, double bestMs, double optimu
   f.ms += bestMs;
   f.expansions += r.expansions;
   f.iterations += r.iterations;
-  if (astarExpansions > 0) f.worstExpansionRatio = std::max(f.worstExpansionRatio, double(r.expansions) / double(astarExpansions));
+  if (astarExpansions > 0)
+    f.worstExpansionRatio = std::max(f.worstExpansionRatio, double(r.expansions) / double(astarExpansions));
   if (!(optimum > 0)) return;
   if (r.status != Status::Reached) {
     ++f.missed;
@@ -365,7 +368,8 @@ Json figuresJson(const MapFigures& f, const std::vector<const Contender*>& conte
 
 void writeText(std::ostream& out, const std::vector<MapFigures>& maps, const MapFigures& total,
                const std::vector<const Contender*>& contenders, const BenchOptions& o, const PlannerConfig& given) {
-  out << "hybrid (" << modeName(given) << " mode) against 8-connected octile A*, A* PS (post-smoothed), JPS, JPS PS and "
+  out << "hybrid (" << modeName(given)
+      << " mode) against 8-connected octile A*, A* PS (post-smoothed), JPS, JPS PS and "
          "Theta*; per query the minimum of "
       << o.repeat << " interleaved runs; field built once per map (not in the times)\n";
   out << "time: ms over the map's queries (x = / A*'s); length: mean and worst / the octile optimum\n\n";
@@ -388,10 +392,11 @@ void writeText(std::ostream& out, const std::vector<MapFigures>& maps, const Map
   out << std::string(33 + 22 * contenders.size(), '-') << "\n";
   line(total);
   if (const RowFigures* h = rowOf(total, contenders, "hybrid"))
-    out << format("\nhybrid: %.1f %% of its path length made by APF stretches, %zu of %zu reached queries answered by "
-                  "the A* hedge, %lld APF steps; field builds %.1f ms in all. -N after a length: queries not reached.\n",
-                  h->pathLength > 0 ? 100.0 * h->apfLength / h->pathLength : 0.0, h->hedgeAnswered, h->reached,
-                  (long long)h->iterations, total.fieldMs);
+    out << format(
+        "\nhybrid: %.1f %% of its path length made by APF stretches, %zu of %zu reached queries answered by "
+        "the A* hedge, %lld APF steps; field builds %.1f ms in all. -N after a length: queries not reached.\n",
+        h->pathLength > 0 ? 100.0 * h->apfLength / h->pathLength : 0.0, h->hedgeAnswered, h->reached, (long long)h->iterations,
+        total.fieldMs);
   if (total.scenMismatch) out << format("warning: %zu A* lengths differ from the .scen optimum\n", total.scenMismatch);
 }
 
@@ -408,7 +413,8 @@ int runBenchSuite(const BenchOptions& o) {
   for (const std::string& dir : o.maps)
     for (MapInput& m : folderMaps(dir, readLimitsFor(Algorithm::Hybrid, o.maxMemoryMB))) {
       // A folder's copy of a map already in the suite (same name, same cells) is counted once.
-      const bool seen = std::any_of(maps.begin(), maps.end(), [&](const MapInput& k) { return k.name == m.name && k.grid == m.grid; });
+      const bool seen =
+          std::any_of(maps.begin(), maps.end(), [&](const MapInput& k) { return k.name == m.name && k.grid == m.grid; });
       if (!seen) maps.push_back(std::move(m));
     }
   if (maps.empty()) throw UsageError("bench --suite movingai: no maps (--no-bundled needs --maps DIR)");

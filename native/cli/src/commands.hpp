@@ -41,8 +41,8 @@ struct PlanOptions {
   std::string costs;     ///< --costs: a terrain cost map (PGM or PNG) of the map's size
   std::string start;     ///< "X,Y"
   std::string goal;
-  std::string format = "json";  ///< json | text | svg
-  std::string output;           ///< -o FILE
+  std::string format = "json";                 ///< json | text | svg
+  std::string output;                          ///< -o FILE
   double maxMemoryMB = kDefaultMemoryLimitMB;  ///< --max-memory
 };
 int runPlan(const PlanOptions& options);
@@ -52,12 +52,12 @@ struct BatchOptions {
   std::string map;
   std::string costs;  ///< --costs: a terrain cost map (PGM or PNG) of the map's size
   std::string scen;
-  long limit = -1;  ///< -1: every query
+  long limit = -1;              ///< -1: every query
   std::string format = "json";  ///< json | text
   std::string output;
   double maxMemoryMB = kDefaultMemoryLimitMB;  ///< --max-memory
-  std::string jobs;        ///< worker threads, kept as text for the message
-  bool jobsGiven = false;  ///< false: one thread per core
+  std::string jobs;                            ///< worker threads, kept as text for the message
+  bool jobsGiven = false;                      ///< false: one thread per core
 };
 int runBatch(const BatchOptions& options);
 
@@ -71,7 +71,7 @@ struct BenchOptions {
   int queries = 200;              ///< suite: at most this many queries per map (0 = every query of a .scen)
   std::string planners;           ///< suite: the rows, comma-separated (bench_suite.cpp; empty: the baselines and the hybrid)
   int repeat = 5;
-  std::string format = "text";    ///< text | json
+  std::string format = "text";  ///< text | json
   std::string output;
   double maxMemoryMB = kDefaultMemoryLimitMB;  ///< --max-memory
 };

@@ -15,8 +15,9 @@ void addScenarioFlag(CLI::App& app, std::string& scenario) {
 }
 
 void addCostsFlag(CLI::App& app, std::string& costs, const std::string& note) {
-  const std::string help = "terrain costs: a PGM or PNG of the map's size; grey 0 is a wall, grey g costs 255 / g (white 1); "
-                           "the grid searches minimise the cost";
+  const std::string help =
+      "terrain costs: a PGM or PNG of the map's size; grey 0 is a wall, grey g costs 255 / g (white 1); "
+      "the grid searches minimise the cost";
   app.add_option("--costs", costs, note.empty() ? help : help + " " + note)->type_name("FILE");
 }
 
@@ -31,7 +32,8 @@ void addOutputFlag(CLI::App& app, std::string& output) {
 void addMemoryFlag(CLI::App& app, double& maxMemoryMB) {
   app.add_option("--max-memory", maxMemoryMB,
                  "memory budget of the run [MB]: a run that would need more (grid, distance field, search, path, APF "
-                 "history) is refused before it allocates, exit 2 (default " + format("%g", kDefaultMemoryLimitMB) + ")")
+                 "history) is refused before it allocates, exit 2 (default " +
+                     format("%g", kDefaultMemoryLimitMB) + ")")
       ->type_name("MB");
 }
 

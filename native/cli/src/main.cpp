@@ -25,8 +25,7 @@ using run::oneLine;
 /// Without `defaultAlgo` there is no --algo (bench runs every algorithm).
 std::vector<CLI::Option*> addPlannerFlags(CLI::App& app, PlannerFlags& f, const std::string& defaultAlgo) {
   if (!defaultAlgo.empty())
-    app.add_option("--algo", f.algo,
-                   plannerIdList(false, " | ") + " (hybrid = the fusion manager; default " + defaultAlgo + ")")
+    app.add_option("--algo", f.algo, plannerIdList(false, " | ") + " (hybrid = the fusion manager; default " + defaultAlgo + ")")
         ->type_name("ALGO");
   const auto& table = parameterTable();
   f.values.assign(table.size(), std::string());
@@ -34,12 +33,11 @@ std::vector<CLI::Option*> addPlannerFlags(CLI::App& app, PlannerFlags& f, const 
   std::vector<CLI::Option*> options;
   for (std::size_t i = 0; i < table.size(); ++i) {
     const ParameterInfo& p = table[i];
-    const char* type = p.kind == ParameterKind::Integer ? "INT"
-                       : p.kind == ParameterKind::Bool  ? "BOOL"
+    const char* type = p.kind == ParameterKind::Integer  ? "INT"
+                       : p.kind == ParameterKind::Bool   ? "BOOL"
                        : p.kind == ParameterKind::Choice ? "NAME"
-                                                          : "NUM";
-    options.push_back(app.add_option("--" + std::string(p.name), f.values[i],
-                                     std::string(p.description) + " " + p.summary())
+                                                         : "NUM";
+    options.push_back(app.add_option("--" + std::string(p.name), f.values[i], std::string(p.description) + " " + p.summary())
                           ->type_name(type)
                           ->group("Planner parameters"));
   }
@@ -54,18 +52,20 @@ void markGiven(PlannerFlags& f, const std::vector<CLI::Option*>& options) {
 
 /// bench's flags that list planners, kept beside --algo's list.
 void addBenchSuiteFlags(CLI::App* benchCmd, BenchOptions& bench) {
-  benchCmd->add_option("--suite", bench.suite,
-                       "movingai: the hybrid against A*, A* PS, JPS, JPS PS and Theta* on every bundled Moving AI map "
-                       "(and --maps): time, reached, length / the octile optimum; dynamic: the simulation on --queries seeded hard "
-                       "scenes (default 200) and the moving_* scenarios, for hybrid, A* and APF")
+  benchCmd
+      ->add_option("--suite", bench.suite,
+                   "movingai: the hybrid against A*, A* PS, JPS, JPS PS and Theta* on every bundled Moving AI map "
+                   "(and --maps): time, reached, length / the octile optimum; dynamic: the simulation on --queries seeded hard "
+                   "scenes (default 200) and the moving_* scenarios, for hybrid, A* and APF")
       ->type_name("NAME");
   benchCmd->add_option("--maps", bench.maps, "suite: also every .map in DIR (its .map.scen where there is one)")
       ->type_name("DIR");
   benchCmd->add_flag("!--no-bundled", bench.bundled, "suite: leave out the bundled maps (dynamic: the moving_* scenarios)");
-  benchCmd->add_option("--planners", bench.planners,
-                       "suite: the rows, comma-separated: astar, astar-ps, jps, jps-ps, theta, astar-taut, hybrid "
-                       "(as the flags say), hybrid-astar, hybrid-jps (search astar / jps); default astar, astar-ps, "
-                       "jps, jps-ps, theta, hybrid")
+  benchCmd
+      ->add_option("--planners", bench.planners,
+                   "suite: the rows, comma-separated: astar, astar-ps, jps, jps-ps, theta, astar-taut, hybrid "
+                   "(as the flags say), hybrid-astar, hybrid-jps (search astar / jps); default astar, astar-ps, "
+                   "jps, jps-ps, theta, hybrid")
       ->type_name("LIST");
 }
 

@@ -20,8 +20,7 @@ int runPlan(const PlanOptions& o) {
 
   // Input: a scenario (built-in or file) or a map with start and goal (fieldstar/run.hpp: the
   // Python module makes its runs with the same stages).
-  run::PlanProblem problem =
-      run::readPlanProblem(o.scenario, o.map, !o.start.empty() && !o.goal.empty(), algo, limits);
+  run::PlanProblem problem = run::readPlanProblem(o.scenario, o.map, !o.start.empty() && !o.goal.empty(), algo, limits);
   if (!o.start.empty()) problem.info.start = parseCellFlag("--start", o.start);
   if (!o.goal.empty()) problem.info.goal = parseCellFlag("--goal", o.goal);
   run::configure(problem, o.planner);
@@ -56,8 +55,7 @@ Command planCommand() {
     addScenarioFlag(app, o->scenario);
     app.add_option("--map", o->map, "a Moving AI .map or a PGM image")->type_name("FILE");
     addCostsFlag(app, o->costs);
-    app.add_option("--start", o->start, "start cell X,Y (x = column, y = row); overrides the scenario's")
-        ->type_name("X,Y");
+    app.add_option("--start", o->start, "start cell X,Y (x = column, y = row); overrides the scenario's")->type_name("X,Y");
     app.add_option("--goal", o->goal, "goal cell X,Y; overrides the scenario's")->type_name("X,Y");
     addFormatFlag(app, o->format, "json | text | svg (default json)");
     addOutputFlag(app, o->output);

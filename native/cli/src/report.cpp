@@ -8,9 +8,8 @@ namespace fieldstar::cli {
 void writePlanText(std::ostream& out, const RunInfo& info, const PlanResult& r) {
   const std::string where = !info.scenario.empty() ? info.scenario : info.map;
   out << where << ": " << algorithmName(info.algorithm) << " (" << modeName(info.config) << " mode, "
-      << info.config.astar.connectivity << "-connected, " << heuristicName(info.config.astar.heuristic)
-      << ") on " << info.width << "x" << info.height << ", start " << cellText(info.start) << ", goal "
-      << cellText(info.goal) << "\n";
+      << info.config.astar.connectivity << "-connected, " << heuristicName(info.config.astar.heuristic) << ") on " << info.width
+      << "x" << info.height << ", start " << cellText(info.start) << ", goal " << cellText(info.goal) << "\n";
   out << format("  status        %s\n", std::string(statusName(r.status)).c_str());
   if (!r.message.empty()) out << "  message       " << r.message << "\n";
   out << format("  length        %.3f cells (%zu points)\n", r.length, r.path.size());
@@ -20,7 +19,8 @@ void writePlanText(std::ostream& out, const RunInfo& info, const PlanResult& r) 
   out << format("  local minima  %d\n", r.localMinimumCount());
   out << "  segments     ";
   if (r.segments.empty()) out << " none";
-  for (const Segment& s : r.segments) out << " " << std::string(segmentName(s.algorithm)) << "[" << s.first << ".." << s.last << "]";
+  for (const Segment& s : r.segments)
+    out << " " << std::string(segmentName(s.algorithm)) << "[" << s.first << ".." << s.last << "]";
   out << "\n";
   int shown = 0;
   for (const Event& e : r.events) {
@@ -30,8 +30,8 @@ void writePlanText(std::ostream& out, const RunInfo& info, const PlanResult& r) 
       out << "    ... (" << r.events.size() << " events in all; --format json lists them)\n";
       break;
     }
-    out << format("    %-16s at (%.2f, %.2f)  iteration %lld  value %.4g\n", std::string(eventName(e.type)).c_str(),
-                  e.at.x(), e.at.y(), (long long)e.iteration, e.value);
+    out << format("    %-16s at (%.2f, %.2f)  iteration %lld  value %.4g\n", std::string(eventName(e.type)).c_str(), e.at.x(),
+                  e.at.y(), (long long)e.iteration, e.value);
   }
 }
 

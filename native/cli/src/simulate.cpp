@@ -62,12 +62,13 @@ int runSimulate(const SimulateOptions& o) {
     SimulationSvgScene scene;
     scene.sim = sim.get();
     scene.start = centreOf(info.start);
-    scene.title = o.scenario + ": simulate " + std::string(algorithmName(algo)) + ", " +
-                  std::string(simulationStatusName(sim->status()));
-    scene.subtitle = format("t %.2f s, length %.1f cells, %d replans, min clearance %.2f cells; robot radius %g speed %g, "
-                            "%zu moving obstacles",
-                            sim->time(), sim->length(), sim->replans(), sim->minClearance(), sim->robot().radius,
-                            sim->robot().speed, sim->moving().size());
+    scene.title =
+        o.scenario + ": simulate " + std::string(algorithmName(algo)) + ", " + std::string(simulationStatusName(sim->status()));
+    scene.subtitle = format(
+        "t %.2f s, length %.1f cells, %d replans, min clearance %.2f cells; robot radius %g speed %g, "
+        "%zu moving obstacles",
+        sim->time(), sim->length(), sim->replans(), sim->minClearance(), sim->robot().radius, sim->robot().speed,
+        sim->moving().size());
     output.stream() << renderSimulationSvg(scene);
   }
   output.finish();
@@ -78,8 +79,9 @@ Command simulateCommand() {
   const auto o = std::make_shared<SimulateOptions>();
   Command c;
   c.name = "simulate";
-  c.description = "Drive a robot (the scenario's \"robot\") toward the goal among moving obstacles (\"moving\"), "
-                  "replanning when needed; exit 0 reached without collision, 1 otherwise";
+  c.description =
+      "Drive a robot (the scenario's \"robot\") toward the goal among moving obstacles (\"moving\"), "
+      "replanning when needed; exit 0 reached without collision, 1 otherwise";
   c.addFlags = [o](CLI::App& app) {
     addScenarioFlag(app, o->scenario);
     addCostsFlag(app, o->costs);

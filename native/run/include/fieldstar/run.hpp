@@ -94,8 +94,7 @@ std::unique_ptr<World> makePlanWorld(PlanProblem problem, const std::string& cos
 /// info.fieldMs and info.grid (then io::planJson(info, result) is what `fieldstar plan --format
 /// json` prints). Throws InputError for a start or goal the planner refuses, MemoryLimitError
 /// over the budget.
-PlanResult planQuery(const World& world, io::RunInfo& info, const Termination& termination = {},
-                     std::int64_t sliceBudget = 0);
+PlanResult planQuery(const World& world, io::RunInfo& info, const Termination& termination = {}, std::int64_t sliceBudget = 0);
 
 /// What `simulate` gets: the scenario and the flags, as text.
 struct SimulationRequest {

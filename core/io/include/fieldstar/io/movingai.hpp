@@ -25,8 +25,7 @@ struct ScenQuery {
   long line = 0;               ///< where it came from (for messages)
 };
 
-std::vector<ScenQuery> parseMovingAiScen(std::string_view text, const std::string& source,
-                                         const ReadLimits& limits = {});
+std::vector<ScenQuery> parseMovingAiScen(std::string_view text, const std::string& source, const ReadLimits& limits = {});
 
 /// Writes a grid as a Moving AI map ('.' free, '@' blocked).
 std::string formatMovingAiMap(const OccupancyGrid& grid);

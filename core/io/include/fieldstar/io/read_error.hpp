@@ -12,7 +12,8 @@ class ReadError : public std::runtime_error {
  public:
   ReadError(std::string source, long line, const std::string& problem)
       : std::runtime_error(source + (line > 0 ? ":" + std::to_string(line) : std::string()) + ": " + problem),
-        source_(std::move(source)), line_(line) {}
+        source_(std::move(source)),
+        line_(line) {}
   const std::string& source() const { return source_; }
   long line() const { return line_; }  ///< 1-based; 0 when the problem has no line
 
@@ -23,8 +24,8 @@ class ReadError : public std::runtime_error {
 
 /// Limits that protect against absurd headers (refused before any allocation).
 struct ReadLimits {
-  long long maxCells = 1LL << 28;   ///< 268 M cells (a 16384 x 16384 map)
-  long long maxDimension = 1 << 16; ///< per side [cells]
+  long long maxCells = 1LL << 28;    ///< 268 M cells (a 16384 x 16384 map)
+  long long maxDimension = 1 << 16;  ///< per side [cells]
   std::size_t maxScenQueries = 10'000'000;
   std::size_t maxFileBytes = std::size_t(1) << 31;  ///< loadMap / loadScenarioFile refuse larger files
   /// Memory budget of the run the map is read for [MB] (0: none), and what that run needs per cell

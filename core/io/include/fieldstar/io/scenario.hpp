@@ -53,9 +53,9 @@ struct Scenario {
   Cell start, goal;
   PlannerConfig config = defaultPlannerConfig();
   ExpectedOutcome expected;
-  RobotParams robot;                ///< the robot of `simulate` (defaults when not given)
-  std::vector<MovingDisc> moving;   ///< moving obstacles of `simulate` (plan ignores them)
-  CostMap costs;                    ///< terrain costs (\"costs\"); empty when not given
+  RobotParams robot;               ///< the robot of `simulate` (defaults when not given)
+  std::vector<MovingDisc> moving;  ///< moving obstacles of `simulate` (plan ignores them)
+  CostMap costs;                   ///< terrain costs (\"costs\"); empty when not given
 };
 
 /// Most points of one moving obstacle's path, most moving obstacles, and most path points in all,
@@ -69,14 +69,13 @@ using Resolver = std::function<std::optional<std::string>(const std::string& pat
 
 /// Parses a scenario. Map files are read through `resolve`. Throws ReadError naming the source,
 /// the JSON line where possible and the offending value.
-Scenario parseScenario(std::string_view json, const std::string& source, const Resolver& resolve,
-                       const ReadLimits& limits = {});
+Scenario parseScenario(std::string_view json, const std::string& source, const Resolver& resolve, const ReadLimits& limits = {});
 
 /// A scenario's "costs" value alone (a {"file", "regions"} object or an array of regions, as above)
 /// for a width x height map: the page's load({costs}). Throws ReadError naming `source` and the
 /// offending value.
-CostMap parseCosts(const nlohmann::json& costs, int width, int height, const std::string& source,
-                   const Resolver& resolve, const ReadLimits& limits = {});
+CostMap parseCosts(const nlohmann::json& costs, int width, int height, const std::string& source, const Resolver& resolve,
+                   const ReadLimits& limits = {});
 
 /// Parses a map file by its extension (.map, .pgm); throws ReadError.
 OccupancyGrid parseMapFile(std::string_view content, const std::string& source, const ReadLimits& limits = {});

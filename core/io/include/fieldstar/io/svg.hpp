@@ -1,6 +1,6 @@
-// fieldstar::io: the SVG figure of one run (the CLI's --format svg and the demo's "Save SVG") (what the paper's Figs. 8-20 show): obstacles, the total
-// potential as a log-scale heat map with a colour legend, the A* search area, the path coloured by
-// the algorithm of each segment, local minima, border points, start and goal.
+// fieldstar::io: the SVG figure of one run (the CLI's --format svg and the demo's "Save SVG") (what the paper's Figs. 8-20 show):
+// obstacles, the total potential as a log-scale heat map with a colour legend, the A* search area, the path coloured by the
+// algorithm of each segment, local minima, border points, start and goal.
 #pragma once
 
 #include "fieldstar/fieldstar.hpp"
@@ -15,7 +15,7 @@ namespace fieldstar::io {
 struct SvgScene {
   const OccupancyGrid* grid = nullptr;
   const DistanceField* distance = nullptr;
-  FieldParams field;           ///< gains of the drawn field
+  FieldParams field;                 ///< gains of the drawn field
   const CostMap* costs = nullptr;    ///< the planning cost layer: its cost potential is in the heat map
   const CostMap* terrain = nullptr;  ///< terrain costs: cells dearer than 1 are tinted (colormap.hpp)
   Vec2 start = Vec2::Zero();
@@ -30,8 +30,7 @@ struct SvgScene {
 /// expanded (NodeExpanded) in the first `work` units (APF steps + A* expansions; default: the whole
 /// run). Runs the planner again with a sink that wants the high-volume events (the planners are
 /// deterministic; a timed run stays free of the sink's overhead).
-std::vector<std::uint8_t> searchAreaOf(Planner& planner, const Query& query,
-                                       std::int64_t work = std::int64_t(1) << 62);
+std::vector<std::uint8_t> searchAreaOf(Planner& planner, const Query& query, std::int64_t work = std::int64_t(1) << 62);
 
 /// A complete, well-formed SVG document.
 std::string renderSvg(const SvgScene& scene);
