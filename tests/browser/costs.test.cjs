@@ -10,7 +10,7 @@ const fs = require('fs');
 const os = require('os');
 const path = require('path');
 const { spawnSync } = require('child_process');
-const { env, launch, check, watch: watchInto, waitFinished, finish, run, toScreen, clickItem: clickPageItem } = require('./harness.cjs');
+const { env, launch, check, watch: watchInto, waitFinished, finish, run, toScreen, clickItem: clickPageItem, desktopContext, drag } = require('./harness.cjs');
 
 const { root, base, outDir, cli } = env;
 
@@ -39,7 +39,7 @@ async function main() {
   const problems = [];
   const watch = (page) => watchInto(page, '', problems);
   try {
-    const context = await browser.newContext({ viewport: { width: 1280, height: 800 }, deviceScaleFactor: 1 });
+    const context = await desktopContext(browser);
     const page = await context.newPage();
     watch(page);
     // 0. A scenario with "costs" (swamp) plays with them, as `fieldstar plan --scenario swamp`.
@@ -93,11 +93,7 @@ async function main() {
     const clickItem = (name) => clickPageItem(page, name);
     await clickItem('tool:cost');
     const a = toScreen(t.view, [t.start[0] - 12, t.start[1]]), b = toScreen(t.view, [t.start[0] + 12, t.start[1]]);
-    await page.mouse.move(a[0], a[1]);
-    await page.mouse.down();
-    await page.mouse.move(b[0], b[1], { steps: 8 });
-    await page.mouse.up();
-    await page.waitForTimeout(200);
+    await drag(page, a, b);
     await clickItem('tool:pan');
     const painted = await waitFinished(page, 30000);
     check(painted.map.costed > 0 && painted.cost > painted.length && painted.cost > t.cost && painted.cost === painted.result.cost,

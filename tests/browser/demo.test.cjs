@@ -12,7 +12,7 @@ const http = require('http');
 const { spawnSync } = require('child_process');
 const path = require('path');
 const zlib = require('zlib');
-const { env, launch, check, watch, waitFinished, finish, run, toScreen, clickItem: clickPageItem } = require('./harness.cjs');
+const { env, launch, check, watch, waitFinished, finish, run, toScreen, clickItem: clickPageItem, desktopContext, drag } = require('./harness.cjs');
 const { decodePng, countNear, VIRIDIS } = require('./png.cjs');
 
 const { base, outDir, cli } = env;
@@ -78,7 +78,7 @@ async function main() {
   const browser = await launch();
   const allProblems = [];
   try {
-    const context = await browser.newContext({ viewport: { width: 1280, height: 800 }, deviceScaleFactor: 1 });
+    const context = await desktopContext(browser);
 
     // 1. Case II with the hybrid, played to the end at full speed.
     {
@@ -346,11 +346,7 @@ async function main() {
       const blockedBefore = s.map.blocked;
       await clickItem('tool:paint');
       const a = toScreen(s.view, [Math.round(p[0]) - 8, Math.round(p[1])]), b = toScreen(s.view, [Math.round(p[0]) + 8, Math.round(p[1])]);
-      await page.mouse.move(a[0], a[1]);
-      await page.mouse.down();
-      await page.mouse.move(b[0], b[1], { steps: 8 });
-      await page.mouse.up();
-      await page.waitForTimeout(200);
+      await drag(page, a, b);
       await clickItem('tool:pan');
       s = await waitFinished(page, 30000);
       // The goal dragged to another free cell.

@@ -8,7 +8,7 @@
 
 const http = require('http');
 const path = require('path');
-const { env, launch, check, watch, waitFor, waitFinished, finish, run } = require('./harness.cjs');
+const { env, launch, check, watch, waitFor, waitFinished, finish, run, desktopContext } = require('./harness.cjs');
 
 const { base, outDir } = env;
 
@@ -250,7 +250,7 @@ async function main() {
   const browser = await launch();
   const problems = [];
   try {
-    const context = await browser.newContext({ viewport: { width: 1280, height: 800 }, deviceScaleFactor: 1 });
+    const context = await desktopContext(browser);
     const scratch = await context.newPage();
     await contextLoss(context, scratch, problems);
     await messageBoundary(context, problems);

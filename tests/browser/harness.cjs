@@ -75,6 +75,20 @@ async function clickItem(page, name) {
   await page.waitForTimeout(80);
 }
 
+// A person's drag from screen point a to b [CSS px] (the brush tools paint along it).
+async function drag(page, a, b) {
+  await page.mouse.move(a[0], a[1]);
+  await page.mouse.down();
+  await page.mouse.move(b[0], b[1], { steps: 8 });
+  await page.mouse.up();
+  await page.waitForTimeout(200);
+}
+
+// The desktop browser context every test starts with: 1280 x 800 CSS px at one device pixel each.
+function desktopContext(browser) {
+  return browser.newContext({ viewport: { width: 1280, height: 800 }, deviceScaleFactor: 1 });
+}
+
 // The last line (every check passed, or how many failed) and the exit code: 0 or 1.
 function finish(what) {
   console.log(failures === 0 ? `# all ${what} checks passed` : `# ${failures} ${what} check(s) failed`);
@@ -84,4 +98,4 @@ function finish(what) {
 // Runs the test's async main; an exception fails the run with its stack.
 function run(main) { main().catch((e) => { console.error(e); process.exit(1); }); }
 
-module.exports = { env, launchArgs, launch, check, watch, waitFor, waitFinished, finish, run, centre, toScreen, clickItem };
+module.exports = { env, launchArgs, launch, check, watch, waitFor, waitFinished, finish, run, centre, toScreen, clickItem, drag, desktopContext };

@@ -7,7 +7,7 @@
 
 const path = require('path');
 const { spawnSync } = require('child_process');
-const { env, launch, check, watch, waitFor, finish, run } = require('./harness.cjs');
+const { env, launch, check, watch, waitFor, finish, run, desktopContext } = require('./harness.cjs');
 
 const { base, outDir, cli } = env;
 
@@ -57,7 +57,7 @@ async function main() {
   const browser = await launch();
   const problems = [];
   try {
-    const context = await browser.newContext({ viewport: { width: 1280, height: 800 }, deviceScaleFactor: 1 });
+    const context = await desktopContext(browser);
     const page = await context.newPage();
     watch(page, '', problems);
 

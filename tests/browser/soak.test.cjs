@@ -7,7 +7,7 @@
 // time is not asserted).
 'use strict';
 
-const { env, launch, check, watch, waitFor, waitFinished, finish, run } = require('./harness.cjs');
+const { env, launch, check, watch, waitFor, waitFinished, finish, run, desktopContext } = require('./harness.cjs');
 
 const { base } = env;
 
@@ -69,7 +69,7 @@ async function main() {
   const browser = await launch();
   const problems = [];
   try {
-    const context = await browser.newContext({ viewport: { width: 1280, height: 800 }, deviceScaleFactor: 1 });
+    const context = await desktopContext(browser);
     const page = await context.newPage();
     watch(page, 'soak', problems);
     await page.goto(`${base}?scenario=utrap&algo=hybrid&speed=max`, { waitUntil: 'load' });
