@@ -38,6 +38,25 @@ inline void requireSegmentsCover(const PlanResult& r) {
 
 inline io::Scenario scenario(const std::string& name) { return assets::loadScenario(name); }
 
+/// A planner of type P asked 60 random queries (SplitMix64 `seed`) on a 64x64 clutter map gives
+/// what a fresh one gives for each: its reused buffers never leak a previous query.
+template <class P>
+void requireReuseGivesFresh(std::uint64_t seed) {
+  const OccupancyGrid g = randomClutter(64, 64, 0.25, 42);
+  P reused(g);
+  SplitMix64 rng(seed);
+  for (int k = 0; k < 60; ++k) {
+    const Cell s{int(rng.below(64)), int(rng.below(64))}, t{int(rng.below(64)), int(rng.below(64))};
+    if (g.blocked(s) || g.blocked(t)) continue;
+    const Query q{centreOf(s), centreOf(t)};
+    const PlanResult expected = P(g).plan(q);
+    const PlanResult& got = reused.plan(q);
+    REQUIRE(got.status == expected.status);
+    REQUIRE(got.path == expected.path);
+    REQUIRE(got.expansions == expected.expansions);
+  }
+}
+
 /// A moving obstacle of the simulation (radius, polyline and speed in cells and cells/s).
 inline MovingDisc disc(double radius, std::vector<Vec2> path, double speed) {
   MovingDisc d;

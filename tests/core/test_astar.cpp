@@ -124,20 +124,7 @@ TEST_CASE("A* reports invalid queries, start == goal and the expansion bound", "
 }
 
 TEST_CASE("A* reuses its buffers: repeated and interleaved queries give the fresh results", "[astar]") {
-  const OccupancyGrid g = randomClutter(64, 64, 0.25, 42);
-  AStarPlanner reused(g);
-  SplitMix64 rng(5);
-  for (int k = 0; k < 60; ++k) {
-    Cell s{int(rng.below(64)), int(rng.below(64))}, t{int(rng.below(64)), int(rng.below(64))};
-    if (g.blocked(s) || g.blocked(t)) continue;
-    const Query q{centreOf(s), centreOf(t)};
-    AStarPlanner fresh(g);
-    const PlanResult expected = fresh.plan(q);
-    const PlanResult& got = reused.plan(q);
-    REQUIRE(got.status == expected.status);
-    REQUIRE(got.path == expected.path);
-    REQUIRE(got.expansions == expected.expansions);
-  }
+  requireReuseGivesFresh<AStarPlanner>(5);
 }
 
 TEST_CASE("A* in slices equals A* in one go", "[astar][slicing]") {

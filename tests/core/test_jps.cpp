@@ -109,19 +109,7 @@ TEST_CASE("JPS in slices equals JPS in one go, and reuses its buffers", "[jps][s
       REQUIRE(sliced.result().expansions == full.expansions);
     }
   }
-  const OccupancyGrid g = randomClutter(64, 64, 0.25, 42);
-  JpsPlanner reused(g);
-  SplitMix64 rng(9);
-  for (int k = 0; k < 60; ++k) {
-    const Cell s{int(rng.below(64)), int(rng.below(64))}, t{int(rng.below(64)), int(rng.below(64))};
-    if (g.blocked(s) || g.blocked(t)) continue;
-    const Query q{centreOf(s), centreOf(t)};
-    const PlanResult expected = JpsPlanner(g).plan(q);
-    const PlanResult& got = reused.plan(q);
-    REQUIRE(got.status == expected.status);
-    REQUIRE(got.path == expected.path);
-    REQUIRE(got.expansions == expected.expansions);
-  }
+  requireReuseGivesFresh<JpsPlanner>(9);
 }
 
 TEST_CASE("JPS reports each expanded jump point as an event and draws the jump points", "[jps][events]") {
