@@ -331,9 +331,8 @@ Command batchCommand() {
     addCostsFlag(app, o->costs);
     app.add_option("--scen", o->scen, "the Moving AI .map.scen")->type_name("FILE")->required();
     app.add_option("--limit", o->limit, "run only the first N queries")->type_name("N");
-    addFormatFlag(app, o->format, "json | text (default json: one line per query, then a summary line)");
-    addOutputFlag(app, o->output);
-    addMemoryFlag(app, o->maxMemoryMB);
+    addOutputFlags(app, o->format, "json | text (default json: one line per query, then a summary line)", o->output,
+                   o->maxMemoryMB);
     *jobsOption = app.add_option("--jobs", o->jobs,
                                  "worker threads, each with its own planner (default: the machine's cores); the output is "
                                  "the same for every N, in file order")

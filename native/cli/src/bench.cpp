@@ -455,9 +455,7 @@ Command benchCommand() {
         ->type_name("N");
     app.add_option("--repeat", o->repeat, "runs per row; the median time is reported (suite: the minimum per query; default 5)")
         ->type_name("N");
-    addFormatFlag(app, o->format, "text | json (default text)");
-    addOutputFlag(app, o->output);
-    addMemoryFlag(app, o->maxMemoryMB);
+    addOutputFlags(app, o->format, "text | json (default text)", o->output, o->maxMemoryMB);
   };
   c.planner = &o->planner;  // no --algo: bench runs every algorithm
   c.run = [o] { return runBench(*o); };

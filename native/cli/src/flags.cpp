@@ -37,4 +37,10 @@ void addMemoryFlag(CLI::App& app, double& maxMemoryMB) {
       ->type_name("MB");
 }
 
+void addOutputFlags(CLI::App& app, std::string& format, const std::string& formatHelp, std::string& output, double& maxMemoryMB) {
+  addFormatFlag(app, format, formatHelp);
+  addOutputFlag(app, output);
+  addMemoryFlag(app, maxMemoryMB);
+}
+
 }  // namespace fieldstar::cli

@@ -19,5 +19,7 @@ void addFormatFlag(CLI::App& app, std::string& format, const std::string& help);
 void addOutputFlag(CLI::App& app, std::string& output);
 /// --max-memory MB: the run's memory budget (fieldstar/memory.hpp).
 void addMemoryFlag(CLI::App& app, double& maxMemoryMB);
+/// --format, -o,--output and --max-memory, in that order: the output flags of a command that plans.
+void addOutputFlags(CLI::App& app, std::string& format, const std::string& formatHelp, std::string& output, double& maxMemoryMB);
 
 }  // namespace fieldstar::cli

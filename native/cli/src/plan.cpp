@@ -57,9 +57,7 @@ Command planCommand() {
     addCostsFlag(app, o->costs);
     app.add_option("--start", o->start, "start cell X,Y (x = column, y = row); overrides the scenario's")->type_name("X,Y");
     app.add_option("--goal", o->goal, "goal cell X,Y; overrides the scenario's")->type_name("X,Y");
-    addFormatFlag(app, o->format, "json | text | svg (default json)");
-    addOutputFlag(app, o->output);
-    addMemoryFlag(app, o->maxMemoryMB);
+    addOutputFlags(app, o->format, "json | text | svg (default json)", o->output, o->maxMemoryMB);
   };
   c.planner = &o->planner;
   c.defaultAlgo = "hybrid";

@@ -87,9 +87,7 @@ Command simulateCommand() {
     addCostsFlag(app, o->costs);
     app.add_option("--dt", o->dt, "tick length [s] (default 0.05)")->type_name("S");
     app.add_option("--max-time", o->maxTime, "the run ends with timeout at this time [s] (default 60)")->type_name("S");
-    addFormatFlag(app, o->format, "json | text | svg (default json)");
-    addOutputFlag(app, o->output);
-    addMemoryFlag(app, o->maxMemoryMB);
+    addOutputFlags(app, o->format, "json | text | svg (default json)", o->output, o->maxMemoryMB);
   };
   c.planner = &o->planner;
   c.defaultAlgo = "hybrid";
