@@ -285,12 +285,20 @@ TEST_CASE("every parameter of the table has a validated flag", "[cli]") {
 }
 
 TEST_CASE("a parameter with no effect is accepted with one notice on stderr and changes nothing", "[cli]") {
+  auto withoutTimes = [](const std::string& text) {  // the "time ... ms" line differs from run to run
+    std::istringstream in(text);
+    std::string out, line;
+    while (std::getline(in, line))
+      if (line.find(" ms") == std::string::npos) out += line + "\n";
+    return out;
+  };
   const Run plain = run("plan --scenario case2 --algo hybrid --format text");
   for (const std::string flag : {"--max-border-probes 3", "--border-probe-skip 7"}) {
     INFO(flag);
     const Run r = run("plan --scenario case2 --algo hybrid --format text " + flag);
     CHECK(r.code == plain.code);
-    CHECK(r.out == plain.out);
+    CHECK(withoutTimes(r.out) == withoutTimes(plain.out));
+    CHECK(withoutTimes(r.out).find("goal reached") != std::string::npos);
     CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
     CHECK(r.err.find(flag.substr(0, flag.find(' '))) != std::string::npos);
     CHECK(r.err.find("no effect") != std::string::npos);
