@@ -10,6 +10,10 @@ endif()
 add_executable(fieldstar_ui_tests ui_main.cpp ui_options.cpp ui_run.cpp ui_compare.cpp ui_api.cpp ui_permalink.cpp
   ui_simulate.cpp ui_timeline.cpp ui_layers.cpp ui_input.cpp ui_costs.cpp ui_layout.cpp ui_faults.cpp)
 target_link_libraries(fieldstar_ui_tests PRIVATE fieldstar_app Catch2::Catch2)
+# Every part includes ui_harness.hpp (the App, Dear ImGui, Catch2, JSON): parsed once for all of
+# them. Catch2's main is built without it (CATCH_CONFIG_MAIN must come before catch.hpp).
+target_precompile_headers(fieldstar_ui_tests PRIVATE ui_harness.hpp)
+set_source_files_properties(ui_main.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 target_link_libraries(fieldstar_ui_tests PRIVATE ${CMAKE_DL_LIBS})
 if(TARGET fieldstar_cli)
   target_compile_definitions(fieldstar_ui_tests PRIVATE FIELDSTAR_CLI_PATH="$<TARGET_FILE:fieldstar_cli>"
