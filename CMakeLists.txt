@@ -59,6 +59,7 @@ add_subdirectory(core)
 add_subdirectory(assets)
 if(EMSCRIPTEN)
   fieldstar_wasm_target(fieldstar_core fieldstar_io fieldstar_assets)  # web/ adds ImGui, the app and the page
+  fieldstar_wasm_own_flags(fieldstar_core ${FIELDSTAR_WASM_CORE_FLAGS})
 endif()
 
 if(NOT EMSCRIPTEN AND (FIELDSTAR_BUILD_CLI OR FIELDSTAR_BUILD_DEMO OR NOT FIELDSTAR_BUILD_PYTHON STREQUAL "OFF"))

@@ -2,7 +2,8 @@
 # rather than through directory-scoped variables, so core, io, assets, Dear ImGui, the app and the
 # page are built alike:
 #   - one optimisation level, FIELDSTAR_WASM_OPTIMIZE (default -O2: what was verified with Debian's
-#     emscripten 3.1.6; emcmake's Release default would be -O3, and -Os / -Oz trade speed for size);
+#     emscripten 3.1.6; emcmake's Release default would be -O3, and -Os / -Oz trade speed for size),
+#     and on top of it for the search core alone FIELDSTAR_WASM_CORE_FLAGS (-O3 -msimd128);
 #   - C++ exceptions everywhere: the core's parameter checks and the readers throw, the app
 #     catches; code built without them would abort on a throw passing through it.
 #     FIELDSTAR_WASM_EXCEPTIONS picks how: "wasm" (default, -fwasm-exceptions: the WebAssembly
@@ -34,9 +35,16 @@ endif()
 # bench/wasm/run --flags compares them against native.
 set(FIELDSTAR_WASM_FLAGS "" CACHE STRING "further compile and link flags of every wasm target (a ;-list)")
 
+# The search core's own compile flags, after the level above (so a level here wins): -O3 and wasm
+# SIMD bring JPS's scans and the field's per-cell loops from about 1.6x native to 1.2-1.3x
+# (docs/performance.md, "wasm and native") for about 10 KB; ImGui and the app keep the level above.
+# SIMD needs Chrome 91+, Firefox 89+, Safari 16.4+; an empty value builds the core like the rest.
+set(FIELDSTAR_WASM_CORE_FLAGS "-O3;-msimd128" CACHE STRING "further compile flags of the wasm core library (a ;-list)")
+
 add_library(fieldstar_wasm_options INTERFACE)
 target_compile_options(fieldstar_wasm_options INTERFACE
-  $<$<NOT:$<CONFIG:Debug>>:${FIELDSTAR_WASM_OPTIMIZE}> ${_fs_exceptions_flag} ${FIELDSTAR_WASM_FLAGS})
+  $<$<NOT:$<CONFIG:Debug>>:${FIELDSTAR_WASM_OPTIMIZE}> ${_fs_exceptions_flag} ${FIELDSTAR_WASM_FLAGS}
+  "$<$<NOT:$<CONFIG:Debug>>:$<TARGET_PROPERTY:FIELDSTAR_WASM_OWN_FLAGS>>")
 # The link step optimises (binaryen) and must know how exceptions are caught.
 target_link_options(fieldstar_wasm_options INTERFACE
   $<$<NOT:$<CONFIG:Debug>>:${FIELDSTAR_WASM_OPTIMIZE}> ${_fs_exceptions_flag} ${FIELDSTAR_WASM_FLAGS})
@@ -46,4 +54,9 @@ function(fieldstar_wasm_target)
   foreach(t IN LISTS ARGN)
     target_link_libraries(${t} PRIVATE $<BUILD_INTERFACE:fieldstar_wasm_options>)
   endforeach()
+endfunction()
+
+# fieldstar_wasm_own_flags(T FLAG...): compile flags of T alone, placed after the shared ones.
+function(fieldstar_wasm_own_flags target)
+  set_property(TARGET ${target} APPEND PROPERTY FIELDSTAR_WASM_OWN_FLAGS ${ARGN})
 endfunction()

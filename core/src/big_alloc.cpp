@@ -12,9 +12,11 @@ namespace fieldstar {
 
 namespace detail {
 
+#if defined(__linux__) && !defined(__EMSCRIPTEN__)
 namespace {
-constexpr std::size_t kHugePage = std::size_t(2) << 20;
+constexpr std::size_t kHugePage = std::size_t(2) << 20;  // bytes: one transparent huge page
 }
+#endif
 
 void* allocateBig(std::size_t bytes) {
 #if defined(__linux__) && !defined(__EMSCRIPTEN__)
