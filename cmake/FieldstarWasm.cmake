@@ -37,7 +37,7 @@ set(FIELDSTAR_WASM_FLAGS "" CACHE STRING "further compile and link flags of ever
 
 # The search core's own compile flags, after the level above (so a level here wins): -O3 and wasm
 # SIMD bring JPS's scans and the field's per-cell loops from about 1.6x native to 1.2-1.3x
-# (docs/performance.md, "wasm and native") for about 10 KB; ImGui and the app keep the level above.
+# (docs/performance.md, "wasm and native") for 17 KB (4 KB compressed); ImGui and the app keep the level above.
 # SIMD needs Chrome 91+, Firefox 89+, Safari 16.4+; an empty value builds the core like the rest.
 set(FIELDSTAR_WASM_CORE_FLAGS "-O3;-msimd128" CACHE STRING "further compile flags of the wasm core library (a ;-list)")
 
