@@ -4,6 +4,7 @@
 #include "fieldstar/debug_draw.hpp"
 
 #include <cmath>
+#include <cstdio>
 
 namespace fieldstar {
 
@@ -80,10 +81,20 @@ void ModifiedAStarPlanner::advance(std::int64_t budget) {
       if (directionScore(field.force(p), query_.goal - p) >= params_.borderMinScore) candidates_.push_back(i);
     }
   }
-  const int last = candidates_.empty() ? int(route_.size()) - 1 : candidates_.front();
+  // A stop rule's route ends at its border cell whatever stopAtBorder_ says.
+  const bool cut = !candidates_.empty() && (stopAtBorder_ || stopRule_ != nullptr);
+  const int last = cut ? candidates_.front() : int(route_.size()) - 1;
   result_.path.assign(route_.begin(), route_.begin() + last + 1);
   result_.segments = {Segment{Algorithm::AStar, 0, last}};
-  finish(Status::Reached, candidates_.empty() ? "goal reached" : "local-minimum border reached");
+  finish(Status::Reached, cut ? "local-minimum border reached" : reachedMessage());
+}
+
+std::string ModifiedAStarPlanner::reachedMessage() const {
+  if (candidates_.empty()) return "goal reached (no route point passes the border test)";
+  const Vec2& b = route_[std::size_t(candidates_.front())];
+  char text[160];
+  std::snprintf(text, sizeof text, "goal reached; the local-minimum border (Algorithm 2) is at (%.1f, %.1f)", b.x(), b.y());
+  return text;
 }
 
 void ModifiedAStarPlanner::debugDraw(DebugDraw& draw) const {

@@ -50,7 +50,11 @@ std::unique_ptr<Planner> makeModifiedApf(const World& w, const PlannerConfig& c)
   return std::make_unique<ModifiedApfPlanner>(cells(w, c), w.distance(), c.field, c.apf, c.modifiedApf);
 }
 std::unique_ptr<Planner> makeModifiedAStar(const World& w, const PlannerConfig& c) {
-  return std::make_unique<ModifiedAStarPlanner>(cells(w, c), w.distance(), c.field, c.astar, c.modifiedAStar, &w.workspace());
+  // On its own it plans to the goal and marks the border; the fusion's stretch stops there.
+  auto planner =
+      std::make_unique<ModifiedAStarPlanner>(cells(w, c), w.distance(), c.field, c.astar, c.modifiedAStar, &w.workspace());
+  planner->setStopAtBorder(false);
+  return planner;
 }
 std::unique_ptr<Planner> makeHybrid(const World& w, const PlannerConfig& c) {
   // The field parts on whole cells, the hedge A* on centres (it then reaches where A* does).

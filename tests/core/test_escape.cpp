@@ -362,3 +362,26 @@ TEST_CASE("the demo's basin and raw-path layers: the escape's basin cells and th
   CHECK(hybrid.escapeBasin().empty());
   CHECK(hybrid.rawPath().empty());
 }
+
+TEST_CASE("modified A* on its own reaches the goal and marks the border where the fusion's stretch stops", "[fusion][escape]") {
+  // The fusion's stretch ends at the first border candidate; the registry's planner (the CLI's
+  // --algo modified-astar) must not call that "reached": it goes on to the goal.
+  const auto s = scenario("case2");
+  World w(s.grid, s.config.field);
+  const Query q = queryOf(s);
+  ModifiedAStarPlanner stretch(w.grid(), w.distance(), s.config.field, s.config.astar, s.config.modifiedAStar);
+  const PlanResult cut = stretch.plan(q);
+  REQUIRE(cut.status == Status::Reached);
+  REQUIRE(stretch.endsAtBorder());
+  CHECK(cut.message == "local-minimum border reached");
+  const auto alone = makePlanner(Algorithm::ModifiedAStar, w, s.config);
+  const PlanResult& r = alone->plan(q);
+  REQUIRE(r.status == Status::Reached);
+  requireValid(s.grid, r, q);
+  requireSegmentsCover(r);
+  // The same route, on past the border: the stretch is its beginning.
+  REQUIRE(cut.path.size() < r.path.size());
+  CHECK(std::equal(cut.path.begin(), cut.path.end(), r.path.begin()));
+  CHECK(r.message.find("local-minimum border") != std::string::npos);
+  CHECK(r.expansions == cut.expansions);
+}

@@ -66,8 +66,10 @@ def test_lists_of_lists(fs, reference):
 
 @pytest.mark.parametrize("algo", ALGORITHMS)
 def test_one_row_one_column_and_one_cell(fs, algo):
-    # Modified A* ends at the first border point of the route (Algorithm 2), not at the goal.
-    end = (lambda p, goal: True) if algo == "modified-astar" else (lambda p, goal: p[-1].tolist() == goal)
+    # Every planner ends at the goal (modified A* on its own too: only the fusion's stretch stops at its border).
+    def end(p, goal):
+        return p[-1].tolist() == goal
+
     r = fs.plan(np.zeros((1, 9), bool), (0, 0), (8, 0), algo=algo)
     assert r.status == "reached" and r.size == [9, 1]
     assert r.path[0].tolist() == [0.0, 0.0] and end(r.path, [8.0, 0.0])

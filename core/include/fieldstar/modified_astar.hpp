@@ -11,6 +11,7 @@
 #include "fieldstar/config.hpp"
 #include "fieldstar/field.hpp"
 
+#include <string>
 #include <vector>
 
 namespace fieldstar {
@@ -34,6 +35,10 @@ class ModifiedAStarPlanner : public Planner {
   /// The rule that ends the search at a border cell (not owned; nullptr: the paper's search to
   /// the goal and route walk). Takes effect at the next reset().
   void setStopRule(ExpansionTest* rule) { stopRule_ = rule; }
+  /// true (the fusion's stretch): result().path ends at the first border candidate. false (the
+  /// planner on its own, the registry's "modified-astar"): it goes on to the goal, so Reached
+  /// keeps its meaning, and the border is only marked (message, debug draw, borderCandidates()).
+  void setStopAtBorder(bool stop) { stopAtBorder_ = stop; }
   /// The engine of the next reset()'s search (A* or Jump Point Search; prepared when set).
   void setSearchKind(SearchKind kind) {
     kind_ = kind;
@@ -43,7 +48,7 @@ class ModifiedAStarPlanner : public Planner {
 
   /// After Reached: the whole route local minimum -> goal, and the indices of every route point
   /// that passes the border test, in route order. result().path ends at the first candidate (or
-  /// the goal when there is none).
+  /// the goal when there is none, or when the planner does not stop at the border).
   const std::vector<Vec2>& route() const { return route_; }
   const std::vector<int>& borderCandidates() const { return candidates_; }
   bool endsAtBorder() const { return !candidates_.empty(); }
@@ -54,6 +59,7 @@ class ModifiedAStarPlanner : public Planner {
   void advance(std::int64_t budget) override;
 
  private:
+  std::string reachedMessage() const;
   const DistanceField* distance_;
   FieldParams fieldParams_;
   AStarParams astar_;
@@ -61,6 +67,7 @@ class ModifiedAStarPlanner : public Planner {
   GridSearch search_;
   SearchKind kind_ = SearchKind::AStar;
   ExpansionTest* stopRule_ = nullptr;
+  bool stopAtBorder_ = true;
   std::vector<Vec2> route_;
   std::vector<int> candidates_;
 };
