@@ -62,17 +62,30 @@ function waitFinished(page, timeoutMs) { return waitFor(page, (s) => s.finished,
 const centre = (r) => [(r[0] + r[2]) / 2, (r[1] + r[3]) / 2];
 const toScreen = (v, c) => [v.origin[0] + (c[0] + 0.5) * v.scale, v.origin[1] + (c[1] + 0.5) * v.scale];
 
+// At least `ms` and two of the app's frames (state().frames): on a loaded machine one frame can
+// take longer than the pause, and the app must see the press and the release in different
+// frames. Frames that stop coming (a page in the background) end the wait after 5 s; a page
+// that navigated away (no state() to ask) gets the plain pause.
+async function pauseFrames(page, ms) {
+  const frames = () => page.evaluate(() => window.fieldstar.state().frames).catch(() => null);
+  const before = await frames();
+  await page.waitForTimeout(ms);
+  if (before === null) return;
+  await page.waitForFunction((f) => window.fieldstar.state().frames >= f + 2, before, { polling: 10, timeout: 5000 })
+    .catch(() => {});
+}
+
 // Clicks the page's item `name` (state().items) the way a person does: move, press, release,
 // with pauses the app sees as separate frames.
 async function clickItem(page, name) {
   const st = await page.evaluate(() => window.fieldstar.state());
   const at = centre(st.items[name]);
   await page.mouse.move(at[0], at[1]);
-  await page.waitForTimeout(50);
+  await pauseFrames(page, 50);
   await page.mouse.down();
-  await page.waitForTimeout(80);
+  await pauseFrames(page, 80);
   await page.mouse.up();
-  await page.waitForTimeout(80);
+  await pauseFrames(page, 80);
 }
 
 // A person's drag from screen point a to b [CSS px] (the brush tools paint along it).
