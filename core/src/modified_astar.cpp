@@ -81,12 +81,12 @@ void ModifiedAStarPlanner::advance(std::int64_t budget) {
       if (directionScore(field.force(p), query_.goal - p) >= params_.borderMinScore) candidates_.push_back(i);
     }
   }
-  // A stop rule's route ends at its border cell whatever stopAtBorder_ says.
-  const bool cut = !candidates_.empty() && (stopAtBorder_ || stopRule_ != nullptr);
-  const int last = cut ? candidates_.front() : int(route_.size()) - 1;
+  const int last = stopAtBorder_ && !candidates_.empty() ? candidates_.front() : int(route_.size()) - 1;
   result_.path.assign(route_.begin(), route_.begin() + last + 1);
   result_.segments = {Segment{Algorithm::AStar, 0, last}};
-  finish(Status::Reached, cut ? "local-minimum border reached" : reachedMessage());
+  // A stop rule's route ends at its border cell, short of the goal, either way.
+  const bool endsAtGoal = atGoal && last == int(route_.size()) - 1;
+  finish(Status::Reached, endsAtGoal ? reachedMessage() : "local-minimum border reached");
 }
 
 std::string ModifiedAStarPlanner::reachedMessage() const {
