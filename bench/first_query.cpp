@@ -1,15 +1,16 @@
 // bench/first_query.cpp: a first query against its repeats. One planner is made for the map (its
 // records fitted, pages touched) and plans the same query N times; each plan's time is printed.
-// Under valgrind the instruction counts split the first query's extra time in two: run with
-// N = 0, 1 and 2 (`--repeats`), the differences of the totals are the first query's and a
-// repeat's instructions (and cachegrind's I1 misses). When the first retires about a repeat's
-// instructions but takes longer, its extra time is cold caches and predictors, not one-time work.
+// Under callgrind, with a profile dump before and after each plan, the counts of each plan are
+// in their own dump file (deterministic): when the first query retires about a repeat's
+// instructions but takes longer, its extra time is cold caches and predictors, not one-time work
+// (docs/performance.md, "What the first query's extra time is").
 //
 //   fieldstar_first_query [--algo ID] [--repeats N] MAP SX SY GX GY
-//   valgrind --tool=cachegrind --cache-sim=yes fieldstar_first_query --repeats 1 MAP ...
+//   valgrind --tool=callgrind --cache-sim=yes --dump-before='fieldstar::Planner::plan(fieldstar::Query const&)'
+//            --dump-after='fieldstar::Planner::plan(fieldstar::Query const&)' fieldstar_first_query --repeats 3 MAP ...
 //
 // Prints one line per plan (index, time [us], status), then first / median of the rest.
-#include "fieldstar/io/movingai.hpp"
+#include "fieldstar/io/files.hpp"
 #include "fieldstar/registry.hpp"
 #include "fieldstar/world.hpp"
 
@@ -18,23 +19,11 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <fstream>
-#include <sstream>
+#include <exception>
 #include <string>
 #include <vector>
 
 namespace {
-
-std::string slurp(const char* path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    std::fprintf(stderr, "fieldstar_first_query: cannot read %s\n", path);
-    std::exit(2);
-  }
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 double medianOfRest(std::vector<double> v) {
   v.erase(v.begin());
@@ -60,10 +49,17 @@ int main(int argc, char** argv) {
                  plannerIdList(true, "|").c_str());
     return 2;
   }
-  World world(io::parseMovingAiMap(slurp(rest[0]), rest[0]));
+  std::unique_ptr<World> world;
+  std::unique_ptr<Planner> planner;
+  try {
+    world = std::make_unique<World>(io::loadMap(rest[0]));
+    planner = makePlanner(row->algorithm, *world, PlannerConfig{});
+  } catch (const std::exception& e) {  // io's errors name the file and line
+    std::fprintf(stderr, "fieldstar_first_query: %s\n", e.what());
+    return 2;
+  }
   const Query query{centreOf(Cell{std::atoi(rest[1]), std::atoi(rest[2])}),
                     centreOf(Cell{std::atoi(rest[3]), std::atoi(rest[4])})};
-  const std::unique_ptr<Planner> planner = makePlanner(row->algorithm, world, PlannerConfig{});
   std::vector<double> times;
   std::vector<Status> statuses;
   for (int k = 0; k < repeats; ++k) {  // printed afterwards: nothing but the plans in the loop
