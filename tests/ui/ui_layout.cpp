@@ -114,15 +114,21 @@ TEST_CASE("a 360x240 embed: the minimal and the full UI keep the map clear, the 
 
 TEST_CASE("the legend and the status box move off the goal, the start and the robot", "[ui][layout]") {
   SECTION("moving_crowd at 1280x800 after Fit view, while the robot drives") {
-    Harness h("scenario=moving_crowd&speed=max");
+    Harness h("scenario=moving_crowd&speed=20");
     h.key(SDLK_f);
-    for (int i = 0; i < 40 && !h.app().simulation().finished(); ++i) {
-      h.frames(3);
+    // Every frame from the plan to the simulation's end (it starts once the plan is there; at
+    // speed=max the harness's frames would run it in one): a box's glitch lasts a frame.
+    int driving = 0;
+    for (int i = 0; i < 3000; ++i) {
+      h.frames(1);
       const nlohmann::json s = h.state();
-      REQUIRE(s["simulation"]["active"] == true);
+      if (s["simulation"]["active"] != true) continue;
+      ++driving;
       CHECK(s["layout"]["keep_clear"].size() == 3);  // start, goal, robot
       checkLayout(s);
+      if (s["simulation"]["finished"] == true) break;
     }
+    CHECK(driving > 10);  // about 100 frames at this speed
   }
   SECTION("a 512x512 map: the status box stays off the corners") {
     Harness h("scenario=map:64room_000&algo=astar&speed=max");
