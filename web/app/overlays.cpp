@@ -64,7 +64,12 @@ void OverlayPlacer::place(const std::string& name, const std::vector<Corner>& or
   stack_[int(best)] += h + kGap;
   placed_.push_back(r);
   if (before != nullptr) covered_ += coverCount(r);
-  ImGui::SetNextWindowPos(ImVec2(r.x0, r.y0), ImGuiCond_Always);
+  // Pinned by its corner (the pivot), so a box whose size changed since the last frame (a new
+  // legend's first size is ImGui's 32x32) still ends at the map's margin, not past it.
+  const bool left = best == Corner::TopLeft || best == Corner::BottomLeft;
+  const bool top = best == Corner::TopLeft || best == Corner::TopRight;
+  ImGui::SetNextWindowPos(ImVec2(left ? r.x0 : r.x1, top ? r.y0 : r.y1), ImGuiCond_Always,
+                          ImVec2(left ? 0.0f : 1.0f, top ? 0.0f : 1.0f));
 }
 
 void OverlayPlacer::drawn(const std::string& name) {
