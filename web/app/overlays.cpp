@@ -9,6 +9,7 @@ namespace fieldstar::app {
 namespace {
 constexpr float kMargin = 10.0f;  // from the map area's edge [px]
 constexpr float kGap = 4.0f;      // between boxes stacked in one corner [px]
+constexpr float kParked = 1e5f;   // a box being measured is this far off the screen [px]
 }  // namespace
 
 bool overlaps(const Rect& a, const Rect& b) { return a.x0 < b.x1 && b.x0 < a.x1 && a.y0 < b.y1 && b.y0 < a.y1; }
@@ -18,6 +19,7 @@ void OverlayPlacer::beginFrame(const Rect& map, std::vector<Rect> keepClear) {
   keepClear_ = std::move(keepClear);
   current_.clear();
   placed_.clear();
+  parked_.clear();
   std::fill(std::begin(stack_), std::end(stack_), 0.0f);
   covered_ = 0;
 }
@@ -46,7 +48,12 @@ int OverlayPlacer::overlapCount(const Rect& r) const {
 void OverlayPlacer::place(const std::string& name, const std::vector<Corner>& order) {
   if (order.empty()) return;
   const Rect* before = last(name);
-  const float w = before != nullptr ? before->width() : 0.0f, h = before != nullptr ? before->height() : 0.0f;
+  if (before == nullptr) {  // its size is not known yet: drawn off the screen once, to measure it
+    parked_.push_back(name);
+    ImGui::SetNextWindowPos(ImVec2(-kParked, -kParked), ImGuiCond_Always);
+    return;
+  }
+  const float w = before->width(), h = before->height();
   // A corner where the box lies over another box scores worse than any where it covers a marker.
   constexpr int kOverBox = 1000;
   Corner best = order.front();
@@ -63,7 +70,7 @@ void OverlayPlacer::place(const std::string& name, const std::vector<Corner>& or
   const Rect r = candidate(best, w, h);
   stack_[int(best)] += h + kGap;
   placed_.push_back(r);
-  if (before != nullptr) covered_ += coverCount(r);
+  covered_ += coverCount(r);
   // Pinned by its corner (the pivot), so a box whose size changed since the last frame (a new
   // legend's first size is ImGui's 32x32) still ends at the map's margin, not past it.
   const bool left = best == Corner::TopLeft || best == Corner::BottomLeft;
@@ -73,8 +80,11 @@ void OverlayPlacer::place(const std::string& name, const std::vector<Corner>& or
 }
 
 void OverlayPlacer::drawn(const std::string& name) {
+  // A new window's first size is ImGui's guess (32x32; the window is hidden that frame).
+  if (ImGui::IsWindowAppearing()) return;
   const ImVec2 p = ImGui::GetWindowPos(), s = ImGui::GetWindowSize();
-  last_[name] = current_[name] = Rect{p.x, p.y, p.x + s.x, p.y + s.y};
+  last_[name] = Rect{p.x, p.y, p.x + s.x, p.y + s.y};
+  if (std::find(parked_.begin(), parked_.end(), name) == parked_.end()) current_[name] = last_[name];
 }
 
 const Rect* OverlayPlacer::last(const std::string& name) const {

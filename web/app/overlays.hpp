@@ -20,7 +20,9 @@ class OverlayPlacer {
   /// Starts a frame: the map area and the rectangles to keep clear [screen px].
   void beginFrame(const Rect& map, std::vector<Rect> keepClear);
   /// Sets the next window's position for the box `name`: the first corner of `order` where it
-  /// covers nothing to keep clear (else the one covering the fewest); call before ImGui::Begin().
+  /// covers nothing to keep clear (else the one covering the fewest), pinned by that corner; a box
+  /// not measured yet is drawn off the screen (and left out of the frame's boxes) until it is.
+  /// Call before ImGui::Begin().
   void place(const std::string& name, const std::vector<Corner>& order);
   /// Records the box's drawn rectangle (call between its ImGui::Begin() and End()).
   void drawn(const std::string& name);
@@ -44,6 +46,7 @@ class OverlayPlacer {
   std::map<std::string, Rect> last_;     // every box's rectangle when last drawn (its size)
   std::map<std::string, Rect> current_;  // the boxes drawn this frame
   std::vector<Rect> placed_;             // where place() put this frame's boxes
+  std::vector<std::string> parked_;      // this frame's boxes drawn off the screen to be measured
   float stack_[4] = {0, 0, 0, 0};        // height taken in each corner this frame [px]
   int covered_ = 0;
 };
