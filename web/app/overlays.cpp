@@ -80,11 +80,11 @@ void OverlayPlacer::place(const std::string& name, const std::vector<Corner>& or
 }
 
 void OverlayPlacer::drawn(const std::string& name) {
-  // A new window's first size is ImGui's guess (32x32; the window is hidden that frame).
-  if (ImGui::IsWindowAppearing()) return;
   const ImVec2 p = ImGui::GetWindowPos(), s = ImGui::GetWindowSize();
-  last_[name] = Rect{p.x, p.y, p.x + s.x, p.y + s.y};
-  if (std::find(parked_.begin(), parked_.end(), name) == parked_.end()) current_[name] = last_[name];
+  const Rect r{p.x, p.y, p.x + s.x, p.y + s.y};
+  if (std::find(parked_.begin(), parked_.end(), name) == parked_.end()) current_[name] = r;
+  // Not the size of a window that (re)appears: for a new one it is ImGui's 32x32 guess.
+  if (!ImGui::IsWindowAppearing()) last_[name] = r;
 }
 
 const Rect* OverlayPlacer::last(const std::string& name) const {
