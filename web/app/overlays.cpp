@@ -71,8 +71,8 @@ void OverlayPlacer::place(const std::string& name, const std::vector<Corner>& or
   stack_[int(best)] += h + kGap;
   placed_.push_back(r);
   covered_ += coverCount(r);
-  // Pinned by its corner (the pivot), so a box whose size changed since the last frame (a new
-  // legend's first size is ImGui's 32x32) still ends at the map's margin, not past it.
+  // Pinned by its corner (the pivot), so a box whose size changed since the last frame (its
+  // content grew) still ends at the map's margin, not past it.
   const bool left = best == Corner::TopLeft || best == Corner::BottomLeft;
   const bool top = best == Corner::TopLeft || best == Corner::TopRight;
   ImGui::SetNextWindowPos(ImVec2(left ? r.x0 : r.x1, top ? r.y0 : r.y1), ImGuiCond_Always,
