@@ -22,9 +22,9 @@ GridSearch::GridSearch(const OccupancyGrid& grid, SearchWorkspace* workspace)
 
 void GridSearch::prepare(SearchKind kind) {
   // JPS jumps over the bit rows; Lazy Theta* walks its lines of sight over them.
-  graph_ = graphFor(*grid_, workspace_, kind == SearchKind::JumpPoint, ownGraph_);
+  graph_ = graphFor(*grid_, workspace_, kind == SearchKind::JumpPoint ? GraphParts::Bits : GraphParts::Moves, ownGraph_);
   if (kind == SearchKind::LazyTheta)
-    losGraph_ = graphFor(*losGrid_, workspace_, true, losGrid_ == grid_ ? ownGraph_ : ownLosGraph_);
+    losGraph_ = graphFor(*losGrid_, workspace_, GraphParts::Sight, losGrid_ == grid_ ? ownGraph_ : ownLosGraph_);
   width_ = grid_->width();
   height_ = grid_->height();
   inverseWidth_ = 1.0 / double(width_);

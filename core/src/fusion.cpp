@@ -28,7 +28,7 @@ FusionPlanner::FusionPlanner(const OccupancyGrid& grid, const DistanceField& dis
   validate(config_);
   // The arrays of every part now, so that the first query costs what a repeat does.
   astar_.setSearchKind(searchKind());
-  shortenGraph_ = graphFor(grid, workspace, true, ownShortenGraph_);
+  shortenGraph_ = graphFor(grid, workspace, GraphParts::Bits, ownShortenGraph_);
   if (robust()) {
     basins_.prepare();
     if (config_.fusion.hedgeRatio > 0.0 || config_.fusion.lengthBound < 1e6) hedge_.prepare(searchKind());

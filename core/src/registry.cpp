@@ -68,6 +68,9 @@ std::unique_ptr<Planner> makeHybrid(const World& w, const PlannerConfig& c) {
 // keeps an oscillation event per step; the hybrid keeps every APF run it accepts (at most one per
 // handoff, plus the first), and its main, stretch and probe planners hold one run each.
 constexpr PlannerMemory kSearchMemory{false, 1.0, 0.0, kCellBytes + kPointBytes, 0.0, 1.0, false};
+// Lazy Theta* also keeps its line-of-sight graph's blocked-cell sums.
+constexpr PlannerMemory kThetaMemory{false, 1.0,  double(SearchGraph::sightBytesPerCell()), kCellBytes + kPointBytes, 0.0,
+                                     1.0,   false};
 constexpr PlannerMemory kApfMemory{true, 0.0, 0.0, 0.0, kPointBytes, 1.0, false};
 constexpr PlannerMemory kModifiedApfMemory{true, 0.0, 0.0, 0.0, kPointBytes + kEventBytes, 1.0, false};
 constexpr PlannerMemory kModifiedAStarMemory{true, 1.0, 0.0, kCellBytes + 2 * kPointBytes + sizeof(int), 0.0, 1.0, false};
@@ -80,7 +83,7 @@ std::vector<PlannerInfo>& table() {
   static std::vector<PlannerInfo> rows = {
       {Algorithm::AStar, "astar", "A*", "astar", palette::astarPath, true, false, true, kSearchMemory, &makeAStar},
       {Algorithm::Jps, "jps", "JPS", "jps", palette::astarPath, true, false, true, kSearchMemory, &makeJps},
-      {Algorithm::ThetaStar, "theta", "Theta*", "theta", palette::thetaPath, true, false, true, kSearchMemory, &makeTheta},
+      {Algorithm::ThetaStar, "theta", "Theta*", "theta", palette::thetaPath, true, false, true, kThetaMemory, &makeTheta},
       {Algorithm::Apf, "apf", "traditional APF", "apf", palette::apfPath, false, false, true, kApfMemory, &makeApf},
       {Algorithm::ModifiedApf, "modified-apf", "modified APF", "apf", palette::apfPath, false, false, true, kModifiedApfMemory,
        &makeModifiedApf},

@@ -19,13 +19,14 @@ bool SearchGraph::current() const {
 
 void SearchGraph::refresh() {
   if (current()) return;
-  const bool bits = bitsReady_;
+  const bool bits = bitsReady_, sight = sightReady_;
   width_ = grid_->width();
   height_ = grid_->height();
   revision_ = grid_->revision();
   buildMoves();
-  bitsReady_ = false;
-  if (bits) buildBits();
+  bitsReady_ = sightReady_ = false;
+  if (sight) buildSight();
+  else if (bits) buildBits();
 }
 
 void SearchGraph::buildMoves() {
@@ -81,6 +82,28 @@ void SearchGraph::buildBits() {
     }
   }
   bitsReady_ = true;
+}
+
+void SearchGraph::buildSight() {
+  buildBits();
+  if (!sightReady_) buildSums();
+}
+
+void SearchGraph::buildSums() {
+  const std::uint8_t* cells = grid_->cells().data();
+  const std::size_t sw = std::size_t(width_) + 1;
+  blockedSums_.assign(sw * (std::size_t(height_) + 1), 0);
+  for (int y = 0; y < height_; ++y) {
+    const std::uint8_t* in = cells + std::size_t(y) * std::size_t(width_);
+    const std::uint16_t* above = blockedSums_.data() + std::size_t(y) * sw;
+    std::uint16_t* out = blockedSums_.data() + std::size_t(y + 1) * sw;
+    std::uint16_t run = 0;
+    for (int x = 0; x < width_; ++x) {
+      run = std::uint16_t(run + (in[x] != 0));
+      out[x + 1] = std::uint16_t(above[x + 1] + run);
+    }
+  }
+  sightReady_ = true;
 }
 
 namespace {
@@ -160,8 +183,18 @@ bool walkRows(const std::uint64_t* rows, std::size_t stride, int x0, int y0, int
 
 }  // namespace
 
+bool SearchGraph::boxFree(int x0, int y0, int x1, int y1) const {
+  const std::size_t sw = std::size_t(width_) + 1;
+  const std::size_t xa = std::size_t(std::min(x0, x1)), xb = std::size_t(std::max(x0, x1)) + 1;
+  const std::uint16_t* top = blockedSums_.data() + std::size_t(std::min(y0, y1)) * sw;
+  const std::uint16_t* bottom = blockedSums_.data() + (std::size_t(std::max(y0, y1)) + 1) * sw;
+  return std::uint16_t(bottom[xb] - bottom[xa] - top[xb] + top[xa]) == 0;
+}
+
 bool SearchGraph::lineOfSight(int x0, int y0, int x1, int y1) const {
   const int adx = std::abs(x1 - x0), ady = std::abs(y1 - y0);
+  // Every cell the segment touches lies in its ends' bounding box: a free box answers at once.
+  if (sightReady_ && (adx + 1) * (ady + 1) < 0x10000 && boxFree(x0, y0, x1, y1)) return true;
   if (ady <= adx) {
     if (ady == 0) {
       const int lo = std::min(x0, x1), hi = std::max(x0, x1);
@@ -296,7 +329,15 @@ void BasinRecords::fit(std::size_t cells) {
 // ---------------------------------------------------------------------------------------------
 // SearchWorkspace
 
-SearchGraph& SearchWorkspace::graph(const OccupancyGrid& grid, bool bits) {
+namespace {
+void build(SearchGraph& g, GraphParts parts) {
+  g.refresh();
+  if (parts == GraphParts::Sight) g.buildSight();
+  else if (parts == GraphParts::Bits) g.buildBits();
+}
+}  // namespace
+
+SearchGraph& SearchWorkspace::graph(const OccupancyGrid& grid, GraphParts parts) {
   std::lock_guard<std::mutex> lock(mutex_);
   SearchGraph* g = nullptr;
   for (const auto& candidate : graphs_)
@@ -305,16 +346,15 @@ SearchGraph& SearchWorkspace::graph(const OccupancyGrid& grid, bool bits) {
     graphs_.push_back(std::make_unique<SearchGraph>(grid));
     g = graphs_.back().get();
   }
-  g->refresh();
-  if (bits) g->buildBits();
+  build(*g, parts);
   return *g;
 }
 
-SearchGraph* graphFor(const OccupancyGrid& grid, SearchWorkspace* workspace, bool bits, std::unique_ptr<SearchGraph>& own) {
-  if (workspace != nullptr) return &workspace->graph(grid, bits);
+SearchGraph* graphFor(const OccupancyGrid& grid, SearchWorkspace* workspace, GraphParts parts,
+                      std::unique_ptr<SearchGraph>& own) {
+  if (workspace != nullptr) return &workspace->graph(grid, parts);
   if (!own || &own->grid() != &grid) own = std::make_unique<SearchGraph>(grid);
-  own->refresh();
-  if (bits) own->buildBits();
+  build(*own, parts);
   return own.get();
 }
 

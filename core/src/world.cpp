@@ -149,8 +149,8 @@ std::unique_ptr<Planner> makePlanner(Algorithm algorithm, const World& world, co
   // the whole cells a robot disc needs clear, as Theta*'s lines of sight do.
   const Shortening shortening = shorteningFor(config, algorithm);
   if (planner != nullptr && algorithm != Algorithm::Hybrid && shortening != Shortening::Off)
-    planner->setShortening(shortening,
-                           ShortenContext{&world.workspace().graph(cells(), true), planner->costs(), config.shorten.clearance});
+    planner->setShortening(shortening, ShortenContext{&world.workspace().graph(cells(), GraphParts::Bits), planner->costs(),
+                                                      config.shorten.clearance});
   return planner;
 }
 

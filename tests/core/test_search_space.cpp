@@ -40,12 +40,18 @@ bool exactSight(const OccupancyGrid& g, int x0, int y0, int x1, int y1) {
   return true;
 }
 
-// Every pair of free cells: the integer walk gives the exact answer, and segmentIsFree (floating
-// point) never sees a blocked cell the walk misses (it may miss an exact corner touch itself).
-// Returns the pairs seen.
-std::size_t requireSameSightEverywhere(const OccupancyGrid& g) {
+SearchGraph graphWith(const OccupancyGrid& g, GraphParts parts) {
   SearchGraph graph(g);
-  graph.buildBits();
+  if (parts == GraphParts::Sight) graph.buildSight();
+  else graph.buildBits();
+  return graph;
+}
+
+// Every pair of free cells: the integer walk (and, with `parts` Sight, the free-box answer before
+// it) gives the exact answer, and segmentIsFree (floating point) never sees a blocked cell the walk
+// misses (it may miss an exact corner touch itself). Returns the pairs seen.
+std::size_t requireSameSightEverywhere(const OccupancyGrid& g, GraphParts parts) {
+  const SearchGraph graph = graphWith(g, parts);
   std::size_t pairs = 0;
   for (int y0 = 0; y0 < g.height(); ++y0)
     for (int x0 = 0; x0 < g.width(); ++x0) {
@@ -72,7 +78,8 @@ TEST_CASE("SearchGraph::lineOfSight is exact for every pair of cells of small gr
   std::size_t pairs = 0, visible = 0;
   for (std::uint32_t seed = 1; seed <= 12; ++seed) {
     const OccupancyGrid g = randomGrid(9 + int(seed % 5), 7 + int(seed % 4), 0.08 * double(seed % 5), seed);
-    pairs += requireSameSightEverywhere(g);
+    pairs += requireSameSightEverywhere(g, GraphParts::Bits);
+    pairs += requireSameSightEverywhere(g, GraphParts::Sight);
     SearchGraph graph(g);
     graph.buildBits();
     for (int y0 = 0; y0 < g.height(); ++y0)
@@ -81,19 +88,23 @@ TEST_CASE("SearchGraph::lineOfSight is exact for every pair of cells of small gr
           visible += graph.lineOfSight(x0, y0, g.width() - 1 - x0, g.height() - 1 - y0) ? 1 : 0;
   }
   // Both answers occur: the comparison is not all "free" or all "blocked".
-  CHECK(pairs > 50000);
+  CHECK(pairs > 100000);
   CHECK(visible > 20);
 }
 
-TEST_CASE("SearchGraph::lineOfSight is exact on long lines of a wide map", "[search][los]") {
-  // Wider than 64 cells so that the runs cross words of the bit rows; lines of every slope.
-  const OccupancyGrid g = randomGrid(203, 141, 0.01, 77);
-  SearchGraph graph(g);
-  graph.buildBits();
-  std::mt19937 rng(5);
-  std::uniform_int_distribution<int> px(0, g.width() - 1), py(0, g.height() - 1);
+namespace {
+struct SightCounts {
   int checked = 0, free = 0;
-  for (int k = 0; k < 200000; ++k) {
+};
+
+// `lines` random segments between free cells inside [x0, x1) x [y0, y1): lineOfSight's answer,
+// with `parts` built, is the exact one.
+SightCounts requireExactOnRandomLines(const OccupancyGrid& g, GraphParts parts, int lines, std::uint32_t seed, int xLo, int xHi) {
+  const SearchGraph graph = graphWith(g, parts);
+  std::mt19937 rng(seed);
+  std::uniform_int_distribution<int> px(xLo, xHi - 1), py(0, g.height() - 1);
+  SightCounts counts;
+  for (int k = 0; k < lines; ++k) {
     const int x0 = px(rng), y0 = py(rng), x1 = px(rng), y1 = py(rng);
     if (g.blocked(x0, y0) || g.blocked(x1, y1)) continue;
     const bool expected = exactSight(g, x0, y0, x1, y1);
@@ -102,12 +113,47 @@ TEST_CASE("SearchGraph::lineOfSight is exact on long lines of a wide map", "[sea
       REQUIRE(graph.lineOfSight(x0, y0, x1, y1) == expected);
     }
     if (expected) REQUIRE(g.segmentIsFree(Vec2(x0, y0), Vec2(x1, y1)));
-    ++checked;
-    free += expected ? 1 : 0;
+    ++counts.checked;
+    counts.free += expected ? 1 : 0;
   }
-  CHECK(checked > 150000);
-  CHECK(free > 1000);
-  CHECK(checked - free > 1000);
+  return counts;
+}
+}  // namespace
+
+TEST_CASE("SearchGraph::lineOfSight is exact on long lines of a wide map", "[search][los]") {
+  // Wider than 64 cells so that the runs cross words of the bit rows; lines of every slope.
+  const OccupancyGrid g = randomGrid(203, 141, 0.01, 77);
+  for (const GraphParts parts : {GraphParts::Bits, GraphParts::Sight}) {
+    INFO("parts " << int(parts));
+    const SightCounts counts = requireExactOnRandomLines(g, parts, 200000, 5, 0, g.width());
+    CHECK(counts.checked > 150000);
+    CHECK(counts.free > 1000);
+    CHECK(counts.checked - counts.free > 1000);
+  }
+}
+
+TEST_CASE("lineOfSight's free-box answer stays exact where its 16-bit sums wrap", "[search][los]") {
+  // 300 x 400 cells: the left third 90 % walls (about 36,000 cells, so the sums pass 2^16 within
+  // the map), the rest 0.2 %, where most boxes are free; boxes of 2^16 cells or more are walked.
+  OccupancyGrid g = randomGrid(300, 400, 0.002, 91);
+  std::mt19937 rng(92);
+  std::bernoulli_distribution wall(0.9);
+  for (int y = 0; y < g.height(); ++y)
+    for (int x = 0; x < 100; ++x)
+      if (wall(rng)) g.setBlocked(x, y);
+  const SightCounts right = requireExactOnRandomLines(g, GraphParts::Sight, 100000, 93, 100, 300);
+  CHECK(right.free > 10000);
+  CHECK(right.checked - right.free > 1000);
+  requireExactOnRandomLines(g, GraphParts::Sight, 20000, 94, 0, 300);
+  // A box holding exactly 2^16 walls sums to 0 modulo 2^16: it must be walked, not taken as free.
+  // 257 x 256 cells, free only (0, 0), (256, 255) and 254 cells of row 0.
+  OccupancyGrid full(257, 256);
+  for (int y = 0; y < full.height(); ++y)
+    for (int x = 0; x < full.width(); ++x)
+      if (!(y == 0 && x < 255) && !(x == 256 && y == 255)) full.setBlocked(x, y);
+  REQUIRE(full.cellCount() - 256 == 65536);
+  CHECK_FALSE(graphWith(full, GraphParts::Sight).lineOfSight(0, 0, 256, 255));
+  CHECK(graphWith(full, GraphParts::Sight).lineOfSight(0, 0, 254, 0));
 }
 
 TEST_CASE("SearchGraph::lineOfSight refuses corners and edges touched, as the Moving AI rule", "[search][los]") {
@@ -134,14 +180,20 @@ TEST_CASE("SearchGraph follows edits of its grid", "[search]") {
   OccupancyGrid g(6, 3);
   SearchGraph graph(g);
   graph.buildBits();
+  SearchGraph sight(g);
+  sight.buildSight();
   REQUIRE(graph.lineOfSight(0, 1, 5, 1));
+  REQUIRE(sight.lineOfSight(0, 2, 5, 0));             // a free box
   REQUIRE((graph.moves()[g.index(2, 1)] & 2u) != 0);  // east of (2,1) is legal
   g.setBlocked(3, 1);
   CHECK_FALSE(graph.current());
   graph.refresh();
+  sight.refresh();
   CHECK(graph.current());
   CHECK((graph.moves()[g.index(2, 1)] & 2u) == 0);
   CHECK_FALSE(graph.lineOfSight(0, 1, 5, 1));  // the bits were rebuilt too
+  CHECK_FALSE(sight.lineOfSight(0, 2, 5, 0));  // and the sums
+  CHECK(sight.lineOfSight(0, 2, 2, 0));
 }
 
 TEST_CASE("A World's planners borrow the same search records query after query", "[search][workspace]") {

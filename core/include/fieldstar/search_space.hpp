@@ -38,6 +38,9 @@ class SearchGraph {
   bool current() const;
   /// Builds the bit rows and columns for the grid as it is (once per grid revision).
   void buildBits();
+  /// Builds the bits and the blocked-cell sums that give lineOfSight its free-box answer (once
+  /// per grid revision; sightBytesPerCell() more).
+  void buildSight();
 
   /// Per cell, bit d set when move d is legal (grid_search_impl.hpp: W E N S NW NE SW SE; a
   /// diagonal needs both orthogonal neighbours free).
@@ -51,8 +54,9 @@ class SearchGraph {
 
   /// The straight segment between the centres of two cells touches no blocked cell (closed
   /// cells: a corner or an edge touched counts), exactly OccupancyGrid::segmentIsFree's answer
-  /// for cell centres; needs buildBits(). Walks the rows (or columns) the segment crosses with
-  /// integer arithmetic and tests each row's run of cells 64 at a time.
+  /// for cell centres; needs buildBits(). True at once when the ends' bounding box holds no
+  /// blocked cell (after buildSight(): four sums), else walks the rows (or columns) the segment
+  /// crosses with integer arithmetic and tests each row's run of cells 64 at a time.
   bool lineOfSight(int x0, int y0, int x1, int y1) const;
   /// For any segment: true when it stays in the map and no blocked cell (closed square) comes
   /// closer than `clearance` to it; with clearance 0, when it touches no blocked cell
@@ -66,6 +70,8 @@ class SearchGraph {
 
   /// Memory of the moves [bytes per cell]; the bits add 2 bits per cell.
   static constexpr std::size_t bytesPerCell() { return sizeof(std::uint8_t); }
+  /// Memory of buildSight()'s sums [bytes per cell] (a row and a column more than the map).
+  static constexpr std::size_t sightBytesPerCell() { return sizeof(std::uint16_t); }
 
  private:
   void buildMoves();
@@ -74,14 +80,24 @@ class SearchGraph {
   int width_ = -1, height_ = -1;
   bool movesReady_ = false;
   bool bitsReady_ = false;
+  bool sightReady_ = false;
   CellArray<std::uint8_t> moves_;
   std::vector<std::uint64_t> rowBits_, colBits_;
   std::size_t rowStride_ = 0, colStride_ = 0;
+  // Blocked cells in [0, x) x [0, y) at x + y (width + 1), modulo 2^16: a box of fewer than 2^16
+  // cells is free when four of them sum to 0 (differences modulo 2^16 are exact below 2^16).
+  CellArray<std::uint16_t> blockedSums_;
+  void buildSums();
+  bool boxFree(int x0, int y0, int x1, int y1) const;
 };
 
+/// What a search reads of a graph beyond the moves: the bit rows (JPS, segmentClear), and the sums
+/// of lineOfSight's free-box answer (Lazy Theta*).
+enum class GraphParts { Moves, Bits, Sight };
+
 /// The graph of `grid`: the workspace's when there is one, else `own` (made or remade for that
-/// grid), refreshed, with its bits when `bits`.
-SearchGraph* graphFor(const OccupancyGrid& grid, SearchWorkspace* workspace, bool bits, std::unique_ptr<SearchGraph>& own);
+/// grid), refreshed, with `parts` built.
+SearchGraph* graphFor(const OccupancyGrid& grid, SearchWorkspace* workspace, GraphParts parts, std::unique_ptr<SearchGraph>& own);
 
 /// One item of a grid search's open list (a binary heap with decrease-key).
 struct SearchHeapItem {
@@ -144,8 +160,8 @@ class SearchWorkspace {
   SearchWorkspace& operator=(const SearchWorkspace&) = delete;
 
   /// The graph of `grid` (a grid of the World, which outlives the workspace's users), refreshed
-  /// for the grid as it is now, with its bits when `bits`.
-  SearchGraph& graph(const OccupancyGrid& grid, bool bits);
+  /// for the grid as it is now, with `parts` built.
+  SearchGraph& graph(const OccupancyGrid& grid, GraphParts parts);
   /// Records for `cells` cells, fitted (pages touched); from the pool when it has some.
   RecordsLease<SearchRecords> searchRecords(std::size_t cells);
   RecordsLease<BasinRecords> basinRecords(std::size_t cells);
