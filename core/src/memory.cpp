@@ -25,8 +25,24 @@ PlannerMemory memoryOf(Algorithm a) {
   return p != nullptr ? p->memory : PlannerMemory{false, 0.0, 0.0, 0.0, 0.0, 0.0, false};
 }
 
+// The graphs' bit rows and columns: about 2 bits a cell (SearchGraph::bitsBytes is exact).
+constexpr double kBitsBytesPerCell = 0.25;
+// A line-of-sight graph beside the search's (Lazy Theta*): its moves, bits and box sums.
+constexpr double kSightGraphBytesPerCell =
+    double(SearchGraph::bytesPerCell()) + kBitsBytesPerCell + double(SearchGraph::sightBytesPerCell());
+
 double searchBytesPerCell(const PlannerMemory& m) {
-  return m.searches * double(GridSearch::bytesPerCell()) + m.extraBytesPerCell;
+  return m.searches * double(GridSearch::bytesPerCell()) + m.extraBytesPerCell + kBitsBytesPerCell +
+         (m.lineOfSight ? kSightGraphBytesPerCell : 0.0);
+}
+
+// The graphs' per-cell terms made exact for the map's shape: each line of bits is padded to whole
+// words and a guard word each side, and the sums have a row and a column more than the map [bytes].
+double graphShapeBytes(const PlannerMemory& m, double width, double height) {
+  const double cells = width * height;
+  const double bits = SearchGraph::bitsBytes(width, height) - kBitsBytesPerCell * cells;
+  if (!m.lineOfSight) return bits;
+  return 2.0 * bits + SearchGraph::sightBytes(width, height) - double(SearchGraph::sightBytesPerCell()) * cells;
 }
 
 std::uint64_t saturate(double bytes) {
@@ -67,7 +83,8 @@ MemoryEstimate estimateMemory(Algorithm a, long long width, long long height, co
     e.costs = saturate(cells * (double(CostMap::bytesPerCell()) * (terrain ? 2.0 : 1.0) +
                                 m.searches * double(GridSearch::costedBytesPerCell())));
   if (m.searches > 0.0) {
-    e.search = saturate(cells * searchBytesPerCell(m));
+    e.search =
+        saturate(cells * searchBytesPerCell(m) + graphShapeBytes(m, double(std::max(0LL, width)), double(std::max(0LL, height))));
     e.path = saturate(cells * kPathCellsPerCell * m.bytesPerRoutePoint);
   }
   // The APF history at the iteration bound: the row's runs (one per handoff more for the hybrid).

@@ -68,9 +68,8 @@ std::unique_ptr<Planner> makeHybrid(const World& w, const PlannerConfig& c) {
 // keeps an oscillation event per step; the hybrid keeps every APF run it accepts (at most one per
 // handoff, plus the first), and its main, stretch and probe planners hold one run each.
 constexpr PlannerMemory kSearchMemory{false, 1.0, 0.0, kCellBytes + kPointBytes, 0.0, 1.0, false};
-// Lazy Theta* also keeps its line-of-sight graph's blocked-cell sums.
-constexpr PlannerMemory kThetaMemory{false, 1.0,  double(SearchGraph::sightBytesPerCell()), kCellBytes + kPointBytes, 0.0,
-                                     1.0,   false};
+// Lazy Theta* also keeps a line-of-sight graph (the grid of whole cells when a robot radius is set).
+constexpr PlannerMemory kThetaMemory{false, 1.0, 0.0, kCellBytes + kPointBytes, 0.0, 1.0, false, true};
 constexpr PlannerMemory kApfMemory{true, 0.0, 0.0, 0.0, kPointBytes, 1.0, false};
 constexpr PlannerMemory kModifiedApfMemory{true, 0.0, 0.0, 0.0, kPointBytes + kEventBytes, 1.0, false};
 constexpr PlannerMemory kModifiedAStarMemory{true, 1.0, 0.0, kCellBytes + 2 * kPointBytes + sizeof(int), 0.0, 1.0, false};

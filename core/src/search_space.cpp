@@ -65,8 +65,8 @@ void SearchGraph::buildBits() {
   // Padded coordinates: cell (x, y) is bit x + 1 of row y + 1; the border rows and columns stay
   // 0 (blocked), and each row has a guard word on both sides for the scans' neighbour reads.
   const std::size_t pw = std::size_t(width_) + 2, ph = std::size_t(height_) + 2;
-  rowStride_ = (pw + 63) / 64 + 2;
-  colStride_ = (ph + 63) / 64 + 2;
+  rowStride_ = wordsPerLine(std::size_t(width_));
+  colStride_ = wordsPerLine(std::size_t(height_));
   rowBits_.assign(rowStride_ * ph, 0);
   colBits_.assign(colStride_ * pw, 0);
   const std::uint8_t* cells = grid_->cells().data();
@@ -82,6 +82,11 @@ void SearchGraph::buildBits() {
     }
   }
   bitsReady_ = true;
+}
+
+double SearchGraph::bitsBytes(double width, double height) {
+  auto words = [](double cells) { return std::floor((cells + 2 + 63) / 64) + 2; };  // wordsPerLine
+  return double(sizeof(std::uint64_t)) * (words(width) * (height + 2) + words(height) * (width + 2));
 }
 
 void SearchGraph::buildSight() {

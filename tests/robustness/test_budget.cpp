@@ -6,10 +6,12 @@
 #include "fieldstar/io/movingai.hpp"
 #include "fieldstar/io/scenario.hpp"
 #include "fieldstar/path.hpp"
+#include "fieldstar/search_space.hpp"
 
 #include <catch2/catch.hpp>
 
 #include <string>
+#include <utility>
 
 using namespace fieldstar;
 using fsrobust::AllocationMeter;
@@ -31,7 +33,11 @@ TEST_CASE("the estimate counts grid, field, search, path and APF history by algo
   const MemoryEstimate astar = estimateMemory(Algorithm::AStar, 1000, 500, c);
   CHECK(astar.grid == std::uint64_t(cells));
   CHECK(astar.field == 0);  // A* never builds the distance field
-  CHECK(astar.search == std::uint64_t(cells) * GridSearch::bytesPerCell());
+  CHECK(astar.search == std::uint64_t(cells) * GridSearch::bytesPerCell() + std::uint64_t(SearchGraph::bitsBytes(1000, 500)));
+  // Lazy Theta* also counts its line-of-sight graph: moves, bits and the box sums.
+  const MemoryEstimate theta = estimateMemory(Algorithm::ThetaStar, 1000, 500, c);
+  CHECK(theta.search == astar.search + std::uint64_t(cells) * SearchGraph::bytesPerCell() +
+                            std::uint64_t(SearchGraph::bitsBytes(1000, 500) + SearchGraph::sightBytes(1000, 500)));
   CHECK(astar.path > 0);
   CHECK(astar.history == 0);
   const MemoryEstimate apf = estimateMemory(Algorithm::Apf, 1000, 500, c);
@@ -41,9 +47,12 @@ TEST_CASE("the estimate counts grid, field, search, path and APF history by algo
   const MemoryEstimate hybrid = estimateMemory(Algorithm::Hybrid, 1000, 500, c);
   CHECK(hybrid.total() > astar.total());
   CHECK(hybrid.history > apf.history);
-  // The per-cell part the readers use is the estimate's per-cell part.
-  CHECK(memoryBytesPerCell(Algorithm::Hybrid) * double(cells) ==
-        Approx(double(hybrid.grid + hybrid.field + hybrid.search + hybrid.path)).epsilon(1e-9));
+  // The per-cell part the readers use is the estimate's per-cell part, less the padding of the
+  // graph's bit lines (the estimate's is exact for the map's shape).
+  const double bitPadding = SearchGraph::bitsBytes(1000, 500) - 0.25 * double(cells);
+  CHECK(double(hybrid.grid + hybrid.field + hybrid.search + hybrid.path) -
+            memoryBytesPerCell(Algorithm::Hybrid) * double(cells) ==
+        Approx(bitPadding).margin(4));
   // No overflow for absurd sizes: saturates.
   CHECK(estimateMemory(Algorithm::Hybrid, 1LL << 40, 1LL << 40, c).total() == UINT64_MAX);
 }
@@ -65,6 +74,38 @@ TEST_CASE("the estimate covers what a run really allocates", "[robustness][budge
       }
       CHECK(meter.peakBytes() <= e.total());
     }
+  }
+}
+
+TEST_CASE("a grid graph's bits and sums are what the estimate counts, for any map shape", "[robustness][budget]") {
+  // Bit lines are padded to whole words with a guard word each side: on a thin map that is most
+  // of them (a 1 x 40000 map's rows take 24 bytes a cell, not 2 bits).
+  for (const auto& [w, h] : {std::pair{1, 40000}, {40000, 1}, {3, 7}, {300, 200}}) {
+    INFO(w << "x" << h);
+    const OccupancyGrid g(w, h);
+    const double cells = double(w) * double(h);
+    const double expected =
+        cells * double(SearchGraph::bytesPerCell()) + SearchGraph::bitsBytes(w, h) + SearchGraph::sightBytes(w, h);
+    const AllocationMeter meter;
+    {
+      SearchGraph graph(g);
+      graph.buildSight();
+      REQUIRE(graph.lineOfSight(0, 0, w - 1, h - 1));
+    }
+    CHECK(double(meter.peakBytes()) >= expected);
+    CHECK(double(meter.peakBytes()) <= expected + 4096);  // vector rounding, nothing per cell more
+    // And a whole Theta* run stays within its estimate there (on maps of some size: a few fixed
+    // kilobytes, such as the open list's first 1024 items, are not in the estimate).
+    if (cells < 10000) continue;
+    const PlannerConfig config = defaultPlannerConfig();
+    const MemoryEstimate e = estimateMemory(Algorithm::ThetaStar, w, h, config);
+    const AllocationMeter run;
+    {
+      World world(g, config.field);
+      REQUIRE(makePlanner(Algorithm::ThetaStar, world, config)->plan(Query{Vec2(0, 0), Vec2(w - 1, h - 1)}).status ==
+              Status::Reached);
+    }
+    CHECK(run.peakBytes() <= e.total());
   }
 }
 

@@ -29,6 +29,8 @@ struct PlannerMemory {
   /// Runs whose history is kept: this many, plus one per allowed handoff when historyPerHandoff.
   double historyRuns = 1.0;
   bool historyPerHandoff = false;
+  /// Keeps a line-of-sight graph (Lazy Theta*): its own moves, bits and box sums.
+  bool lineOfSight = false;
 };
 
 /// A planner made for a world (the common part, memory check, footprint, costs and shortening, is

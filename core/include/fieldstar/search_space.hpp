@@ -72,6 +72,13 @@ class SearchGraph {
   static constexpr std::size_t bytesPerCell() { return sizeof(std::uint8_t); }
   /// Memory of buildSight()'s sums [bytes per cell] (a row and a column more than the map).
   static constexpr std::size_t sightBytesPerCell() { return sizeof(std::uint16_t); }
+  /// Words of one padded bit line of `cells` cells (the border ring and a guard word each side).
+  static constexpr std::size_t wordsPerLine(std::size_t cells) { return (cells + 2 + 63) / 64 + 2; }
+  /// Memory of buildBits()'s rows and columns for a width x height grid [bytes] (in doubles, for
+  /// estimates of any size).
+  static double bitsBytes(double width, double height);
+  /// Memory of buildSight()'s sums for a width x height grid [bytes].
+  static double sightBytes(double width, double height) { return double(sightBytesPerCell()) * (width + 1) * (height + 1); }
 
  private:
   void buildMoves();
