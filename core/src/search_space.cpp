@@ -199,7 +199,7 @@ bool SearchGraph::boxFree(int x0, int y0, int x1, int y1) const {
 bool SearchGraph::lineOfSight(int x0, int y0, int x1, int y1) const {
   const int adx = std::abs(x1 - x0), ady = std::abs(y1 - y0);
   // Every cell the segment touches lies in its ends' bounding box: a free box answers at once.
-  if (sightReady_ && (adx + 1) * (ady + 1) < 0x10000 && boxFree(x0, y0, x1, y1)) return true;
+  if (sightReady_ && std::int64_t(adx + 1) * (ady + 1) < 0x10000 && boxFree(x0, y0, x1, y1)) return true;
   if (ady <= adx) {
     if (ady == 0) {
       const int lo = std::min(x0, x1), hi = std::max(x0, x1);
